@@ -1,0 +1,46 @@
+cmake_minimum_required(VERSION 3.25)
+project(polydem VERSION 0.1.0 LANGUAGES C CXX)
+
+# polydem: 2D discrete-element simulation of granular soil made of convex polygons.
+# Layers (each its own target, a lower one never links a higher one):
+#   util -> core -> physics -> boundary -> fluid -> sim -> analysis -> io -> script -> app
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(POLYDEM_TESTS "Build the GoogleTest suite" ON)
+option(POLYDEM_BENCH "Build the benchmark" ON)
+option(POLYDEM_FUZZ "Build the libFuzzer target for the deck interpreter (needs clang)" OFF)
+
+# Determinism: no floating-point contraction (FMA) anywhere, so that results do not
+# depend on what the compiler fuses; same deck, same numbers on every x86_64 machine.
+add_compile_options(-ffp-contract=off)
+set(POLYDEM_WARNINGS -Wall -Wextra)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(CGAL REQUIRED)
+find_package(HDF5 REQUIRED COMPONENTS C CXX)
+find_package(VTK 9 REQUIRED COMPONENTS CommonCore CommonDataModel IOXML)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+
+# A CMake imported target for HDF5 (FindHDF5 of CMake 3.25 provides hdf5::hdf5 and hdf5::hdf5_cpp).
+if(NOT TARGET hdf5::hdf5_cpp)
+  message(FATAL_ERROR "HDF5 C++ bindings not found (install libhdf5-dev)")
+endif()
+
+add_subdirectory(src)
+
+if(POLYDEM_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()
+
+if(POLYDEM_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,30 @@
+#pragma once
+// Narrow-phase contact geometry of the overlap-area penalty model (Matuttis & Chen 2014 ch. 7;
+// Tillemans & Herrmann 1995). Pure functions of the two outlines in world coordinates: no
+// state, no allocation, never NaN.
+#include "core/vec2.hpp"
+
+namespace polydem {
+
+struct Overlap {
+  double area = 0.0;   // overlap area (m^2)
+  Vec2 centroid;       // centroid of the overlap polygon: the force point
+  Vec2 normal;         // unit contact normal, pointing from polygon a towards polygon b
+  double chord = 0.0;  // distance between the two boundary crossing points S1, S2 (m)
+};
+
+// Overlap of two convex counter-clockwise polygons a (na vertices) and b (nb vertices).
+// Returns false (and leaves `out` untouched) when they do not overlap with positive area.
+// The normal is perpendicular to the chord S1S2 and oriented from a to b. When one polygon lies
+// wholly inside the other (no crossing points) the normal is taken along the line between the
+// two polygons' vertex means, and the chord is the overlap's extent perpendicular to it.
+// Swapping a and b gives the same area, centroid and chord, and the opposite normal.
+bool polygon_overlap(const Vec2* a, int na, const Vec2* b, int nb, Overlap& out);
+
+// Overlap of a convex counter-clockwise polygon with the solid half-plane behind a wall line:
+// the solid is { x : dot(x - point, inward) < 0 }, where `inward` is the unit normal of the
+// wall pointing into the sample. The normal of the result points from the polygon into the
+// wall (= -inward); the chord is the length of the wall line inside the polygon.
+bool halfplane_overlap(const Vec2* a, int na, Vec2 point, Vec2 inward, Overlap& out);
+
+}  // namespace polydem

@@ -1,0 +1,61 @@
+#include "util/log.hpp"
+
+#include <iostream>
+
+#include "util/error.hpp"
+
+namespace polydem {
+
+Log::Log() = default;
+Log::~Log() { flush(); }
+
+void Log::open_file(const std::string& path, bool append) {
+  close_file();
+  if (path == "none") return;
+  auto file = std::make_unique<std::ofstream>(path, append ? std::ios::app : std::ios::trunc);
+  if (!*file) throw Error("cannot open log file '" + path + "'");
+  file_ = std::move(file);
+}
+
+void Log::close_file() {
+  if (file_) file_->flush();
+  file_.reset();
+}
+
+void Log::end_progress() {
+  if (progress_open_) {
+    std::cout << "\r\033[K";
+    progress_open_ = false;
+  }
+}
+
+void Log::line(const std::string& text) {
+  screen_line(text);
+  file_line(text);
+}
+
+void Log::screen_line(const std::string& text) {
+  if (!screen_) return;
+  end_progress();
+  std::cout << text << '\n';
+}
+
+void Log::file_line(const std::string& text) {
+  if (file_) *file_ << text << '\n';
+}
+
+void Log::warning(const std::string& text) { line("WARNING: " + text); }
+
+void Log::progress(const std::string& text) {
+  if (!screen_) return;
+  std::cout << '\r' << text << "\033[K" << std::flush;
+  progress_open_ = true;
+}
+
+void Log::flush() {
+  end_progress();
+  std::cout.flush();
+  if (file_) file_->flush();
+}
+
+}  // namespace polydem

@@ -1,0 +1,43 @@
+#pragma once
+// Text output of a run: the screen and the log file, as in LAMMPS. Every layer that has
+// something to tell the user (warnings, thermo rows, progress) writes here; nothing prints
+// to std::cout directly.
+#include <fstream>
+#include <memory>
+#include <string>
+
+namespace polydem {
+
+class Log {
+public:
+  Log();
+  ~Log();
+  Log(const Log&) = delete;
+  Log& operator=(const Log&) = delete;
+
+  // Open (truncate) a log file; "none" closes it. Throws polydem::Error if it cannot be opened.
+  void open_file(const std::string& path, bool append = false);
+  void close_file();
+  void set_screen(bool on) { screen_ = on; }
+  bool screen() const { return screen_; }
+  bool has_file() const { return file_ != nullptr; }
+
+  // A line to both screen and log (a newline is added).
+  void line(const std::string& text);
+  // Only to the screen / only to the log file.
+  void screen_line(const std::string& text);
+  void file_line(const std::string& text);
+  // "WARNING: text" to both.
+  void warning(const std::string& text);
+  // A transient progress line on the screen only (overwritten by the next one).
+  void progress(const std::string& text);
+  void flush();
+
+private:
+  void end_progress();
+  bool screen_ = true;
+  bool progress_open_ = false;
+  std::unique_ptr<std::ofstream> file_;
+};
+
+}  // namespace polydem

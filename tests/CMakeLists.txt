@@ -1,0 +1,36 @@
+# One GoogleTest executable per layer folder: tests/<layer>/*.cpp -> polydem_tests_<layer>.
+# Tests that need deck files or the executable find them through these definitions.
+include(GoogleTest)
+
+set(POLYDEM_TEST_DEFS
+    POLYDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    POLYDEM_BINARY_DIR="${PROJECT_BINARY_DIR}"
+    POLYDEM_EXECUTABLE="$<TARGET_FILE:polydem>")
+
+function(polydem_test_layer folder library)
+  file(GLOB _sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cpp)
+  if(NOT _sources)
+    return()
+  endif()
+  add_executable(polydem_tests_${folder} ${_sources})
+  target_link_libraries(polydem_tests_${folder} PRIVATE ${library} GTest::gtest GTest::gtest_main)
+  target_include_directories(polydem_tests_${folder} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(polydem_tests_${folder} PRIVATE ${POLYDEM_TEST_DEFS})
+  add_dependencies(polydem_tests_${folder} polydem)
+  gtest_discover_tests(polydem_tests_${folder}
+    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
+    DISCOVERY_TIMEOUT 60
+    PROPERTIES LABELS "${folder}")
+endfunction()
+
+polydem_test_layer(util polydem_util)
+polydem_test_layer(core polydem_core)
+polydem_test_layer(physics polydem_physics)
+polydem_test_layer(boundary polydem_boundary)
+polydem_test_layer(fluid polydem_fluid)
+polydem_test_layer(sim polydem_sim)
+polydem_test_layer(analysis polydem_analysis)
+polydem_test_layer(io polydem_io)
+polydem_test_layer(script polydem_script)
+polydem_test_layer(commands polydem_script)
+polydem_test_layer(decks polydem_script)
