@@ -16,7 +16,9 @@ function(polydem_test_layer folder library)
   target_link_libraries(polydem_tests_${folder} PRIVATE ${library} GTest::gtest GTest::gtest_main)
   target_include_directories(polydem_tests_${folder} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(polydem_tests_${folder} PRIVATE ${POLYDEM_TEST_DEFS})
-  add_dependencies(polydem_tests_${folder} polydem)
+  if(folder STREQUAL "decks" OR folder STREQUAL "io")
+    add_dependencies(polydem_tests_${folder} polydem)  # these run the executable
+  endif()
   gtest_discover_tests(polydem_tests_${folder}
     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
     DISCOVERY_TIMEOUT 60
@@ -28,7 +30,7 @@ polydem_test_layer(core polydem_core)
 polydem_test_layer(physics polydem_physics)
 polydem_test_layer(boundary polydem_boundary)
 polydem_test_layer(fluid polydem_fluid)
-polydem_test_layer(sim polydem_sim)
+polydem_test_layer(sim polydem_analysis)
 polydem_test_layer(analysis polydem_analysis)
 polydem_test_layer(io polydem_io)
 polydem_test_layer(script polydem_script)

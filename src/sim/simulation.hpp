@@ -1,13 +1,121 @@
 #pragma once
-// Placeholder: the Simulation owns the state and components and runs the step loop.
+// The Simulation owns the model (shapes, materials, contact law), the state (particles, walls,
+// contacts, clock), and the components that act on it (the running stage and the writers), and
+// runs the step loop. Commands call its API; it knows nothing of decks.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "boundary/walls.hpp"
+#include "core/neighbor_grid.hpp"
+#include "core/particles.hpp"
+#include "core/shape.hpp"
+#include "physics/contact_law.hpp"
+#include "physics/contacts.hpp"
+#include "physics/material.hpp"
+#include "sim/component.hpp"
+#include "util/random.hpp"
+
 namespace polydem {
+
 class Log;
+
+struct RunSummary {
+  long steps = 0;
+  double wall_seconds = 0.0;
+  int threads = 1;
+};
+
 class Simulation {
 public:
-  explicit Simulation(Log& log) : log_(&log) {}
-  void clear() {}
+  explicit Simulation(Log& log);
+  ~Simulation();
+  Simulation(const Simulation&) = delete;
+  Simulation& operator=(const Simulation&) = delete;
+
   Log& log() const { return *log_; }
+  // Deletes everything but the log: back to the state of a new Simulation.
+  void clear();
+
+  // ---- model ----
+  double thickness = 1.0;  // out-of-plane thickness t (m)
+  Vec2 gravity;
+  ContactSettings contact;
+  std::vector<Shape> shapes;
+  std::vector<Material> materials;
+  int find_shape(const std::string& name) const;     // -1 when absent
+  int find_material(const std::string& name) const;  // -1 when absent
+  void add_shape(Shape shape);        // replaces a shape of the same name if no particle uses it
+  void add_material(Material material);  // replaces a material of the same name
+
+  // ---- state ----
+  Particles particles;
+  Walls walls;
+  ContactList contacts;
+  NeighborGrid grid;
+  Random rng;
+  long step = 0;
+  double time = 0.0;
+
+  // Adds one particle at rest; throws if shape or material index is invalid.
+  std::size_t add_particle(int shape, int material, Vec2 position, double angle);
+
+  // ---- time step ----
+  // Fixed step (warns when above the critical estimate) or automatic: safety * critical.
+  void set_timestep(double dt);
+  void set_timestep_auto(double safety);
+  double timestep() const;  // the step in force now (auto: recomputed from the model)
+  // Critical time step estimate 2 min(sqrt(m/k), sqrt(I/(k r^2))) over particles and
+  // materials; 0 when there are no particles.
+  double critical_timestep() const;
+  bool timestep_is_auto() const { return dt_auto_; }
+  double timestep_safety() const { return dt_safety_; }
+  double timestep_fixed() const { return dt_fixed_; }
+  // Restores the settings exactly as saved (restart), without the warning of set_timestep.
+  void restore_timestep(bool automatic, double safety, double fixed) {
+    dt_auto_ = automatic;
+    dt_safety_ = safety;
+    dt_fixed_ = fixed;
+  }
+
+  // ---- components ----
+  void add_writer(std::unique_ptr<Writer> writer);  // replaces one with the same id
+  bool remove_writer(const std::string& id);
+  Writer* find_writer(const std::string& id) const;
+
+  // ---- running ----
+  // Runs `steps` steps, or fewer when the stage says it is finished (stage may be null).
+  // Writes the LAMMPS-style Loop time / Performance summary to the log.
+  RunSummary run(long steps, Stage* stage = nullptr);
+  // Evaluates forces for the current state without changing it (for output at run start).
+  void setup_forces();
+  // Largest particle-particle or particle-wall depth / radius of the last force evaluation.
+  double last_max_depth_ratio() const { return max_depth_ratio_; }
+
+  // Lower bound of the stop-the-run guard on depth / radius (blow-up detection).
+  double max_depth_ratio_allowed = 0.5;
+  // Seconds between progress lines on the screen during long runs.
+  double progress_interval = 5.0;
+
 private:
+  void step_once();
+  // Forces at the current positions. With update_history false (run setup, run 0) the
+  // tangential springs are evaluated but not advanced, so the state is left unchanged.
+  void compute_forces(double dt, bool update_history);
+  void kick_and_drift(double dt);
+  void check_motion() const;
+  void update_outlines();
+  void prepare_run();
+
   Log* log_;
+  double dt_fixed_ = 0.0;
+  double dt_safety_ = 0.1;
+  bool dt_auto_ = true;
+  double dt_ = 0.0;  // step of the current run
+  double max_depth_ratio_ = 0.0;
+  PairTable pair_table_;
+  std::vector<PairIndex> fresh_pairs_;
+  std::vector<std::unique_ptr<Writer>> writers_;
 };
+
 }  // namespace polydem

@@ -35,6 +35,7 @@ void Log::line(const std::string& text) {
 }
 
 void Log::screen_line(const std::string& text) {
+  if (capture_) capture_->append(text).push_back('\n');
   if (!screen_) return;
   end_progress();
   std::cout << text << '\n';

@@ -33,10 +33,14 @@ public:
   void progress(const std::string& text);
   void flush();
 
+  // Tests: also append every line() / screen_line() text (with '\n') to *buffer; null stops it.
+  void set_capture(std::string* buffer) { capture_ = buffer; }
+
 private:
   void end_progress();
   bool screen_ = true;
   bool progress_open_ = false;
+  std::string* capture_ = nullptr;
   std::unique_ptr<std::ofstream> file_;
 };
 

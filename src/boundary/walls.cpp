@@ -1,0 +1,91 @@
+#include "boundary/walls.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/overlap.hpp"
+
+namespace polydem {
+
+const char* wall_name(int side) {
+  static const char* names[kWallCount] = {"left", "right", "bottom", "top"};
+  return names[side];
+}
+
+Vec2 Walls::inward_normal(int side) {
+  switch (side) {
+    case kLeft: return {1.0, 0.0};
+    case kRight: return {-1.0, 0.0};
+    case kBottom: return {0.0, 1.0};
+    default: return {0.0, -1.0};
+  }
+}
+
+Vec2 Walls::point(int side) const {
+  return side <= kRight ? Vec2{position[side], 0.0} : Vec2{0.0, position[side]};
+}
+
+double Walls::length(int side) const { return side <= kRight ? height() : width(); }
+
+double Walls::stress(int side, double thickness) const {
+  // The force on the wall points out of the sample: compression is positive.
+  const double normal_force = -dot(force[side], inward_normal(side));
+  return normal_force / (length(side) * thickness);
+}
+
+void Walls::move(double dt) {
+  for (int s = 0; s < kWallCount; ++s) position[s] += velocity[s] * dt;
+}
+
+WallForceStats compute_wall_forces(Particles& p, const std::vector<Material>& materials,
+                                   const ContactSettings& settings, double dt,
+                                   bool update_history, Walls& walls) {
+  WallForceStats stats;
+  walls.force.fill(Vec2{});
+  walls.contacts.fill(0);
+  if (!walls.active) return stats;
+  const std::size_t n = p.size();
+  walls.tangential.resize(4 * n, 0.0);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2 x = p.position[i];
+    const double r = p.radius[i];
+    for (int s = 0; s < kWallCount; ++s) {
+      double& ft = walls.tangential[4 * i + s];
+      const Vec2 inward = Walls::inward_normal(s);
+      const Vec2 wall_point = walls.point(s);
+      Overlap ov;
+      if (dot(x - wall_point, inward) >= r ||
+          !halfplane_overlap(p.outline(i), p.vertex_count(i), wall_point, inward, ov)) {
+        if (update_history) ft = 0.0;
+        continue;
+      }
+      const Material& m = materials[p.material[i]];
+      PairProperties props;
+      props.kn = walls.kn >= 0.0 ? walls.kn : m.kn;
+      props.ks = walls.ks >= 0.0 ? walls.ks : m.ks;
+      props.friction = walls.friction >= 0.0 ? walls.friction : m.friction;
+      ContactSettings wall_settings = settings;
+      wall_settings.friction_override = -1.0;  // the wall keeps its own friction
+      const Vec2 wall_velocity =
+          s <= kRight ? Vec2{walls.velocity[s], 0.0} : Vec2{0.0, walls.velocity[s]};
+      const BodyMotion a{x, p.velocity[i], p.omega[i]};
+      const BodyMotion b{ov.centroid, wall_velocity, 0.0};
+      const ContactResult res =
+          contact_force(ov, a, b, props, wall_settings, p.mass[i], ft, dt);
+      if (update_history) ft = res.tangential_force;
+      p.force[i] += res.force_on_a;
+      p.torque[i] += cross(ov.centroid - x, res.force_on_a);
+      walls.force[s] -= res.force_on_a;
+      ++walls.contacts[s];
+      const double ratio = (ov.chord > 0.0 ? ov.area / ov.chord : 0.0) / r;
+      if (ratio > stats.max_depth_ratio) {
+        stats.max_depth_ratio = ratio;
+        stats.worst_particle = static_cast<int>(i);
+        stats.worst_wall = s;
+      }
+    }
+  }
+  return stats;
+}
+
+}  // namespace polydem

@@ -1,0 +1,56 @@
+#pragma once
+// The four rigid walls of a biaxial box: left and right (lines x = const), bottom and top
+// (lines y = const). Walls translate along their normal but do not rotate; a particle meets a
+// wall through the same overlap law as two particles (the wall is a solid half-plane).
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "core/particles.hpp"
+#include "physics/contact_law.hpp"
+#include "physics/material.hpp"
+
+namespace polydem {
+
+enum WallSide : int { kLeft = 0, kRight = 1, kBottom = 2, kTop = 3 };
+constexpr int kWallCount = 4;
+const char* wall_name(int side);
+
+struct Walls {
+  bool active = false;
+  std::array<double, kWallCount> position{};  // x of left/right, y of bottom/top (m)
+  std::array<double, kWallCount> velocity{};  // along x (left/right) or y (bottom/top), m/s
+  // Wall contact properties; a negative value takes the particle material's value.
+  double kn = -1.0;
+  double ks = -1.0;
+  double friction = -1.0;
+
+  // Last evaluation: force exerted by the particles on each wall (N) and contacts per wall.
+  std::array<Vec2, kWallCount> force{};
+  std::array<int, kWallCount> contacts{};
+  // Tangential history per particle and wall: tangential[4 * i + side].
+  std::vector<double> tangential;
+
+  static Vec2 inward_normal(int side);
+  Vec2 point(int side) const;          // a point on the wall line
+  double length(int side) const;       // length of the wall between its neighbours (m)
+  double width() const { return position[kRight] - position[kLeft]; }
+  double height() const { return position[kTop] - position[kBottom]; }
+  double area() const { return width() * height(); }
+  // Compressive normal stress on a wall: normal force / (length * thickness), Pa.
+  double stress(int side, double thickness) const;
+  void move(double dt);
+};
+
+struct WallForceStats {
+  double max_depth_ratio = 0.0;
+  int worst_particle = -1;
+  int worst_wall = -1;
+};
+
+// Adds wall contact forces to the particles (in particle order) and records the wall forces.
+WallForceStats compute_wall_forces(Particles& p, const std::vector<Material>& materials,
+                                   const ContactSettings& settings, double dt,
+                                   bool update_history, Walls& walls);
+
+}  // namespace polydem

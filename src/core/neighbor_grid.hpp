@@ -1,0 +1,45 @@
+#pragma once
+// Broad phase: candidate pairs of particles whose bounding circles come within a skin of each
+// other, found on a uniform cell grid (cost linear in N). The list stays valid until some
+// particle has moved more than skin/2 since the build (rotation does not matter: the bounding
+// circle is centred on the centroid). Pairs are sorted by (i, j), i < j, so the order of every
+// sum over pairs is a function of the state alone.
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "core/particles.hpp"
+
+namespace polydem {
+
+struct PairIndex {
+  std::int32_t i;
+  std::int32_t j;
+  bool operator<(const PairIndex& o) const { return i < o.i || (i == o.i && j < o.j); }
+  bool operator==(const PairIndex& o) const { return i == o.i && j == o.j; }
+};
+
+class NeighborGrid {
+public:
+  void set_skin(double skin) { skin_ = skin; }
+  double skin() const { return skin_; }
+
+  // True when the list must be rebuilt before the next contact search.
+  bool needs_rebuild(const Particles& p) const;
+  // Builds the sorted candidate list into `pairs`.
+  void build(const Particles& p, std::vector<PairIndex>& pairs);
+  void invalidate() { built_ = false; }
+  long builds() const { return builds_; }
+
+private:
+  double skin_ = 0.0;
+  bool built_ = false;
+  long builds_ = 0;
+  std::vector<Vec2> reference_position_;
+  // Scratch, kept to avoid reallocation.
+  std::vector<int> cell_start_;
+  std::vector<int> cell_particles_;
+  std::vector<int> particle_cell_;
+};
+
+}  // namespace polydem

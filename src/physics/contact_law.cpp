@@ -1,0 +1,59 @@
+#include "physics/contact_law.hpp"
+
+#include <cmath>
+
+namespace polydem {
+
+double effective_normal_stiffness(const ContactSettings& settings, double kn, double chord) {
+  return settings.normal == NormalLaw::Depth ? kn : kn * chord;
+}
+
+ContactResult contact_force(const Overlap& ov, const BodyMotion& a, const BodyMotion& b,
+                            const PairProperties& props, const ContactSettings& settings,
+                            double m_eff, double ft, double dt) {
+  const Vec2 n = ov.normal;
+  const Vec2 t = perp(n);
+  // Velocity of a relative to b at the force point; positive normal part = approaching.
+  const Vec2 va = a.velocity + cross(a.omega, ov.centroid - a.centroid);
+  const Vec2 vb = b.velocity + cross(b.omega, ov.centroid - b.centroid);
+  const Vec2 v_rel = va - vb;
+  const double vn = dot(v_rel, n);
+  const double vt = dot(v_rel, t);
+
+  // Normal: Fn = kn * delta, delta = A / chord (depth law), or Fn = kn * A (area law).
+  double fn;
+  double kn_eff;
+  if (settings.normal == NormalLaw::Depth) {
+    const double depth = ov.chord > 0.0 ? ov.area / ov.chord : 0.0;
+    fn = props.kn * depth;
+    kn_eff = props.kn;
+  } else {
+    fn = props.kn * ov.area;
+    kn_eff = props.kn * ov.chord;
+  }
+  if (settings.damping == Damping::Viscous && m_eff > 0.0) {
+    // Linear dashpot c = 2 zeta sqrt(m_eff k), not clipped while the polygons overlap, so that
+    // the restitution is exactly e = exp(-pi zeta / sqrt(1 - zeta^2)).
+    fn += 2.0 * settings.viscous_zeta * std::sqrt(m_eff * kn_eff) * vn;
+  }
+
+  // Tangential: incremental spring dFt = -ks vt dt, stored along the current tangent (so it
+  // turns with the contact plane), capped at mu Fn.
+  const double mu = settings.friction_override >= 0.0 ? settings.friction_override : props.friction;
+  double ft_new = ft - props.ks * vt * dt;
+  const double cap = fn > 0.0 ? mu * fn : 0.0;
+  bool sliding = false;
+  if (std::fabs(ft_new) > cap) {
+    ft_new = std::copysign(cap, ft_new);
+    sliding = true;
+  }
+
+  ContactResult r;
+  r.force_on_a = t * ft_new - n * fn;
+  r.normal_force = fn;
+  r.tangential_force = ft_new;
+  r.sliding = sliding;
+  return r;
+}
+
+}  // namespace polydem

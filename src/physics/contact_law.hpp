@@ -1,0 +1,49 @@
+#pragma once
+// The contact force law of the overlap-area penalty model (PHYSICS.md section 2): a linear
+// normal spring on the mean penetration depth (or on the overlap area), an incremental
+// Cundall-Strack tangential spring capped by Coulomb friction, optional viscous normal damping.
+// Pure function of the overlap geometry, the relative motion and the stored tangential force.
+#include "core/overlap.hpp"
+#include "core/vec2.hpp"
+#include "physics/material.hpp"
+
+namespace polydem {
+
+enum class NormalLaw { Depth, Area };
+enum class Damping { None, Local, Viscous };
+
+struct ContactSettings {
+  NormalLaw normal = NormalLaw::Depth;
+  Damping damping = Damping::None;
+  double local_alpha = 0.0;   // Cundall local damping coefficient (PFC default 0.7)
+  double viscous_zeta = 0.0;  // critical damping ratio of the normal dashpot
+  // Friction override for every contact while >= 0 (consolidation `friction MU`).
+  double friction_override = -1.0;
+};
+
+// Motion of one side of the contact, evaluated at its centroid.
+struct BodyMotion {
+  Vec2 centroid;
+  Vec2 velocity;
+  double omega = 0.0;
+};
+
+struct ContactResult {
+  Vec2 force_on_a;         // force on body a (the force on b is its opposite), N
+  double normal_force = 0; // normal force, N (compressive > 0; the dashpot may pull)
+  double tangential_force = 0;  // new stored tangential force along perp(normal), on a
+  bool sliding = false;
+};
+
+// a, b: the two bodies (normal from a to b). ft: the stored tangential force of the contact
+// (force on a along t = perp(normal)) from the previous step; m_eff: effective mass for the
+// viscous damping; dt: time step.
+ContactResult contact_force(const Overlap& ov, const BodyMotion& a, const BodyMotion& b,
+                            const PairProperties& props, const ContactSettings& settings,
+                            double m_eff, double ft, double dt);
+
+// Normal stiffness of a contact seen by the time-step estimate (N/m): kn for the depth law,
+// kn times a characteristic chord for the area law.
+double effective_normal_stiffness(const ContactSettings& settings, double kn, double chord);
+
+}  // namespace polydem

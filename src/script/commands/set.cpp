@@ -1,0 +1,45 @@
+// set particle ID|all [vx V] [vy V] [omega W] [x X] [y Y] [angle DEG]
+#include "script/args.hpp"
+#include "sim/simulation.hpp"
+#include "util/error.hpp"
+
+namespace polydem::script {
+
+namespace {
+
+constexpr double kDegree = 3.14159265358979323846 / 180.0;
+
+void set_command(Context& ctx, const Args& args) {
+  require_args(args, 3, "set particle ID|all KEYWORD VALUE ...");
+  if (args[0] != "particle") throw Error("expected 'particle', got '" + args[0] + "'");
+  Particles& p = ctx.sim.particles;
+  std::size_t first = 0;
+  std::size_t last = p.size();
+  if (args[1] != "all") {
+    const long id = parse_integer(args[1], "particle id");
+    if (id < 1 || id > static_cast<long>(p.size()))
+      throw Error("no particle with id " + args[1] + " (ids are 1 to " + std::to_string(p.size()) +
+                  ")");
+    first = static_cast<std::size_t>(id - 1);
+    last = first + 1;
+  }
+  const Keywords kw(args, 2, {{"vx", 1}, {"vy", 1}, {"omega", 1}, {"x", 1}, {"y", 1}, {"angle", 1}});
+  for (std::size_t i = first; i < last; ++i) {
+    p.velocity[i].x = kw.number("vx", p.velocity[i].x);
+    p.velocity[i].y = kw.number("vy", p.velocity[i].y);
+    p.omega[i] = kw.number("omega", p.omega[i]);
+    p.position[i].x = kw.number("x", p.position[i].x);
+    p.position[i].y = kw.number("y", p.position[i].y);
+    if (kw.has("angle")) p.angle[i] = kw.number("angle", 0.0) * kDegree;
+    p.update_outline(i, ctx.sim.shapes[p.shape[i]]);
+  }
+  if (kw.has("x") || kw.has("y")) ctx.sim.grid.invalidate();
+}
+
+}  // namespace
+
+void register_command_set(Registry& registry) {
+  registry.add({"set", "set velocities, spin or position of particles", set_command});
+}
+
+}  // namespace polydem::script

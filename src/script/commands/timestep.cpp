@@ -1,0 +1,34 @@
+// timestep DT | timestep auto SAFETY
+#include <sstream>
+
+#include "script/args.hpp"
+#include "sim/simulation.hpp"
+#include "util/error.hpp"
+#include "util/log.hpp"
+
+namespace polydem::script {
+
+namespace {
+void timestep_command(Context& ctx, const Args& args) {
+  require_args(args, 1, "timestep DT | timestep auto SAFETY");
+  if (args[0] == "auto") {
+    require_args(args, 2, "timestep auto SAFETY");
+    if (args.size() > 2) throw Error("timestep auto takes one value");
+    ctx.sim.set_timestep_auto(parse_number(args[1], "safety"));
+  } else {
+    if (args.size() > 1) throw Error("timestep takes one value");
+    ctx.sim.set_timestep(parse_number(args[0], "time step"));
+  }
+  std::ostringstream os;
+  os << "time step " << ctx.sim.timestep() << " s (critical estimate " << ctx.sim.critical_timestep()
+     << " s)";
+  ctx.log.line(os.str());
+}
+}  // namespace
+
+void register_command_timestep(Registry& registry) {
+  registry.add({"timestep", "set the time step, fixed or a fraction of the critical step",
+                timestep_command});
+}
+
+}  // namespace polydem::script

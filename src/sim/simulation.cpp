@@ -1,0 +1,341 @@
+#include "sim/simulation.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include "util/error.hpp"
+#include "util/log.hpp"
+#include "util/parallel.hpp"
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+namespace polydem {
+
+namespace {
+int thread_count() {
+#ifdef _OPENMP
+  return omp_get_max_threads();
+#else
+  return 1;
+#endif
+}
+
+std::string format_duration(double seconds) {
+  const long s = static_cast<long>(seconds + 0.5);
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%ld:%02ld:%02ld", s / 3600, (s / 60) % 60, s % 60);
+  return buf;
+}
+}  // namespace
+
+Simulation::Simulation(Log& log) : log_(&log) {}
+Simulation::~Simulation() = default;
+
+void Simulation::clear() {
+  Log* log = log_;
+  thickness = 1.0;
+  gravity = Vec2{};
+  contact = ContactSettings{};
+  shapes.clear();
+  materials.clear();
+  particles.clear();
+  walls = Walls{};
+  contacts.clear();
+  grid = NeighborGrid{};
+  rng = Random{};
+  step = 0;
+  time = 0.0;
+  dt_fixed_ = 0.0;
+  dt_safety_ = 0.1;
+  dt_auto_ = true;
+  dt_ = 0.0;
+  max_depth_ratio_ = 0.0;
+  writers_.clear();
+  log_ = log;
+}
+
+int Simulation::find_shape(const std::string& name) const {
+  for (std::size_t k = 0; k < shapes.size(); ++k)
+    if (shapes[k].name == name) return static_cast<int>(k);
+  return -1;
+}
+
+int Simulation::find_material(const std::string& name) const {
+  for (std::size_t k = 0; k < materials.size(); ++k)
+    if (materials[k].name == name) return static_cast<int>(k);
+  return -1;
+}
+
+void Simulation::add_shape(Shape shape) {
+  const int k = find_shape(shape.name);
+  if (k < 0) {
+    shapes.push_back(std::move(shape));
+    return;
+  }
+  if (std::find(particles.shape.begin(), particles.shape.end(), k) != particles.shape.end())
+    throw Error("shape '" + shape.name + "' is already used by particles and cannot be redefined");
+  shapes[k] = std::move(shape);
+}
+
+void Simulation::add_material(Material material) {
+  const int k = find_material(material.name);
+  if (k < 0)
+    materials.push_back(std::move(material));
+  else
+    materials[k] = std::move(material);
+}
+
+std::size_t Simulation::add_particle(int shape, int material, Vec2 position, double angle) {
+  if (shape < 0 || shape >= static_cast<int>(shapes.size())) throw Error("no such shape");
+  if (material < 0 || material >= static_cast<int>(materials.size()))
+    throw Error("no such material");
+  grid.invalidate();
+  return particles.add(shapes[shape], shape, material, materials[material].density, thickness,
+                       position, angle);
+}
+
+// ---------------------------------------------------------------- time step
+
+double Simulation::critical_timestep() const {
+  double dt = 0.0;
+  for (std::size_t i = 0; i < particles.size(); ++i) {
+    const Material& m = materials[particles.material[i]];
+    const Shape& s = shapes[particles.shape[i]];
+    double k = std::max(effective_normal_stiffness(contact, m.kn, 2.0 * s.radius), m.ks);
+    if (walls.active && walls.kn > 0.0)
+      k = std::max(k, effective_normal_stiffness(contact, walls.kn, 2.0 * s.radius));
+    if (k <= 0.0) continue;
+    const double r = s.radius;
+    const double translation = std::sqrt(particles.mass[i] / k);
+    const double rotation = std::sqrt(particles.inertia[i] / (k * r * r));
+    const double local = 2.0 * std::min(translation, rotation);
+    if (dt == 0.0 || local < dt) dt = local;
+  }
+  return dt;
+}
+
+void Simulation::set_timestep(double dt) {
+  if (!(dt > 0.0) || !std::isfinite(dt)) throw Error("time step must be positive");
+  dt_fixed_ = dt;
+  dt_auto_ = false;
+  const double crit = critical_timestep();
+  if (crit > 0.0 && dt > 0.2 * crit) {
+    std::ostringstream os;
+    os << "time step " << dt << " s is more than 0.2 of the critical step " << crit
+       << " s: the run may be unstable";
+    log_->warning(os.str());
+  }
+}
+
+void Simulation::set_timestep_auto(double safety) {
+  if (!(safety > 0.0) || safety > 1.0) throw Error("auto time step safety must be in (0, 1]");
+  dt_auto_ = true;
+  dt_safety_ = safety;
+}
+
+double Simulation::timestep() const {
+  if (!dt_auto_) return dt_fixed_;
+  return dt_safety_ * critical_timestep();
+}
+
+// ---------------------------------------------------------------- components
+
+void Simulation::add_writer(std::unique_ptr<Writer> writer) {
+  for (auto& w : writers_) {
+    if (w->id() == writer->id()) {
+      w = std::move(writer);
+      return;
+    }
+  }
+  writers_.push_back(std::move(writer));
+}
+
+bool Simulation::remove_writer(const std::string& id) {
+  const auto it = std::find_if(writers_.begin(), writers_.end(),
+                               [&](const auto& w) { return w->id() == id; });
+  if (it == writers_.end()) return false;
+  writers_.erase(it);
+  return true;
+}
+
+Writer* Simulation::find_writer(const std::string& id) const {
+  for (const auto& w : writers_)
+    if (w->id() == id) return w.get();
+  return nullptr;
+}
+
+// ---------------------------------------------------------------- the step
+
+void Simulation::update_outlines() {
+  const long n = static_cast<long>(particles.size());
+#pragma omp parallel for schedule(static) if (n > kParallelThreshold)
+  for (long i = 0; i < n; ++i) particles.update_outline(i, shapes[particles.shape[i]]);
+}
+
+void Simulation::compute_forces(double dt, bool update_history) {
+  if (grid.needs_rebuild(particles)) {
+    grid.build(particles, fresh_pairs_);
+    contacts.replace_pairs(fresh_pairs_);
+  }
+  std::fill(particles.force.begin(), particles.force.end(), Vec2{});
+  std::fill(particles.torque.begin(), particles.torque.end(), 0.0);
+  if (gravity != Vec2{}) {
+    for (std::size_t i = 0; i < particles.size(); ++i)
+      particles.force[i] += gravity * particles.mass[i];
+  }
+  const PairForceStats pair_stats =
+      compute_pair_forces(particles, pair_table_, contact, dt, update_history, contacts);
+  const WallForceStats wall_stats =
+      compute_wall_forces(particles, materials, contact, dt, update_history, walls);
+  max_depth_ratio_ = std::max(pair_stats.max_depth_ratio, wall_stats.max_depth_ratio);
+  if (max_depth_ratio_ > max_depth_ratio_allowed) {
+    std::ostringstream os;
+    os << "step " << step << ": overlap too deep (depth " << max_depth_ratio_
+       << " of the particle radius) between ";
+    if (pair_stats.max_depth_ratio >= wall_stats.max_depth_ratio) {
+      const PairIndex pr = contacts.pairs[pair_stats.worst_pair];
+      os << "particles " << pr.i + 1 << " and " << pr.j + 1;
+    } else {
+      os << "particle " << wall_stats.worst_particle + 1 << " and the "
+         << wall_name(wall_stats.worst_wall) << " wall";
+    }
+    os << ": the time step is too large, the stiffness too low for the load, or a wall moves "
+          "too fast";
+    throw Error(os.str());
+  }
+}
+
+// Central differences (leapfrog), as in PFC: forces at x(t) with the velocities v(t - dt/2),
+// then v(t + dt/2) = v(t - dt/2) + dt (F + F_damp) / m and x(t + dt) = x(t) + dt v(t + dt/2).
+// The state between steps is (x, v, tangential history): nothing needs recomputing at the
+// start of a run or after a restart, so continuation is bit-identical.
+void Simulation::kick_and_drift(double dt) {
+  const long n = static_cast<long>(particles.size());
+  const bool local = contact.damping == Damping::Local;
+  const double alpha = contact.local_alpha;
+  Particles& p = particles;
+#pragma omp parallel for schedule(static) if (n > kParallelThreshold)
+  for (long i = 0; i < n; ++i) {
+    Vec2 f = p.force[i];
+    double t = p.torque[i];
+    if (local) {
+      // Cundall's local non-viscous damping: -alpha |F| sign(v) per degree of freedom.
+      f.x -= alpha * std::fabs(f.x) * ((p.velocity[i].x > 0) - (p.velocity[i].x < 0));
+      f.y -= alpha * std::fabs(f.y) * ((p.velocity[i].y > 0) - (p.velocity[i].y < 0));
+      t -= alpha * std::fabs(t) * ((p.omega[i] > 0) - (p.omega[i] < 0));
+    }
+    p.velocity[i] += f * (dt / p.mass[i]);
+    p.omega[i] += t * (dt / p.inertia[i]);
+    p.position[i] += p.velocity[i] * dt;
+    p.angle[i] += p.omega[i] * dt;
+  }
+  walls.move(dt);
+}
+
+void Simulation::check_motion() const {
+  // A particle crossing more than its own radius in one step means the run has blown up.
+  for (std::size_t i = 0; i < particles.size(); ++i) {
+    const Vec2 v = particles.velocity[i];
+    const double travel = norm(v) * dt_ + std::fabs(particles.omega[i]) * dt_ * particles.radius[i];
+    if (!std::isfinite(travel) || !std::isfinite(particles.position[i].x) ||
+        !std::isfinite(particles.position[i].y) || travel > particles.radius[i]) {
+      std::ostringstream os;
+      os << "step " << step << ": particle " << i + 1
+         << " moved too far in one step (velocity " << v.x << " " << v.y << " m/s, spin "
+         << particles.omega[i] << " rad/s): the run is unstable; reduce the time step";
+      throw Error(os.str());
+    }
+  }
+}
+
+void Simulation::step_once() {
+  compute_forces(dt_, true);
+  kick_and_drift(dt_);
+  update_outlines();
+  ++step;
+  time += dt_;
+}
+
+void Simulation::prepare_run() {
+  if (materials.empty() && !particles.empty()) throw Error("no material defined");
+  pair_table_.build(materials);
+  dt_ = timestep();
+  if (!particles.empty() && !(dt_ > 0.0))
+    throw Error("the time step is zero: set `timestep` or give the materials a stiffness");
+  if (grid.skin() <= 0.0) {
+    // Skin: a tenth of the smallest bounding radius, so that lists last tens of steps.
+    double rmin = 0.0;
+    for (double r : particles.radius) rmin = (rmin == 0.0 || r < rmin) ? r : rmin;
+    grid.set_skin(0.2 * rmin);
+  }
+  update_outlines();
+}
+
+void Simulation::setup_forces() {
+  prepare_run();
+  compute_forces(dt_, false);
+}
+
+RunSummary Simulation::run(long steps, Stage* stage) {
+  if (steps < 0) throw Error("number of steps must be non-negative");
+  setup_forces();
+  if (stage) stage->setup(*this);
+  for (auto& w : writers_) w->start_of_run(*this);
+
+  using clock = std::chrono::steady_clock;
+  const auto start = clock::now();
+  auto last_progress = start;
+  const long first_step = step;
+  long done = 0;
+  while (done < steps && !(stage && stage->finished(*this))) {
+    step_once();
+    ++done;
+    if (stage) stage->end_of_step(*this);
+    // Checked on every step: cheap next to the contacts, and a blown-up run must stop at once.
+    check_motion();
+    const bool last = done == steps || (stage && stage->finished(*this));
+    for (auto& w : writers_) w->after_step(*this, last);
+    if ((done & 255) == 0) {
+      const auto now = clock::now();
+      const double since = std::chrono::duration<double>(now - last_progress).count();
+      if (since >= progress_interval) {
+        last_progress = now;
+        const double elapsed = std::chrono::duration<double>(now - start).count();
+        double fraction = static_cast<double>(done) / static_cast<double>(steps);
+        if (stage && stage->progress(*this) >= 0.0) fraction = stage->progress(*this);
+        std::ostringstream os;
+        os << (stage ? stage->name() : std::string("run")) << ": step " << step << ", "
+           << static_cast<int>(100.0 * fraction) << "% done";
+        if (fraction > 0.0) os << ", about " << format_duration(elapsed * (1.0 - fraction) / fraction) << " left";
+        log_->progress(os.str());
+      }
+    }
+  }
+  if (done == 0) {
+    for (auto& w : writers_) w->after_step(*this, true);
+  }
+  for (auto& w : writers_) w->end_of_run(*this);
+  RunSummary summary;
+  summary.steps = step - first_step;
+  summary.wall_seconds = std::chrono::duration<double>(clock::now() - start).count();
+  summary.threads = thread_count();
+  std::ostringstream os;
+  os << "Loop time of " << summary.wall_seconds << " on " << summary.threads
+     << " threads for " << summary.steps << " steps with " << particles.size() << " particles";
+  log_->line(os.str());
+  const double rate = summary.wall_seconds > 0.0
+                          ? static_cast<double>(summary.steps) * particles.size() / summary.wall_seconds
+                          : 0.0;
+  std::ostringstream perf;
+  perf.precision(4);
+  perf << "Performance: " << rate << " particle-steps/s";
+  log_->line(perf.str());
+  return summary;
+}
+
+}  // namespace polydem

@@ -1,0 +1,99 @@
+// Unit tests of the contact force law alone: normal spring, dashpot, tangential spring and
+// Coulomb cap, for a prescribed overlap geometry.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "physics/contact_law.hpp"
+
+using namespace polydem;
+
+namespace {
+
+Overlap face_overlap(double width, double depth) {
+  Overlap ov;
+  ov.area = width * depth;
+  ov.chord = width;
+  ov.centroid = {0.0, 0.0};
+  ov.normal = {1.0, 0.0};
+  return ov;
+}
+
+PairProperties props(double kn, double ks, double mu) { return {kn, ks, mu}; }
+
+}  // namespace
+
+TEST(ContactLaw, DepthLawForceIsStiffnessTimesMeanPenetration) {
+  const Overlap ov = face_overlap(2e-3, 1e-6);
+  const BodyMotion a{{-1e-3, 0}, {}, 0};
+  const BodyMotion b{{1e-3, 0}, {}, 0};
+  const ContactResult r = contact_force(ov, a, b, props(1e8, 5e7, 0.5), {}, 1.0, 0.0, 1e-7);
+  EXPECT_DOUBLE_EQ(r.normal_force, 1e8 * 1e-6);
+  // The force on a pushes it away from b: along -normal.
+  EXPECT_DOUBLE_EQ(r.force_on_a.x, -100.0);
+  EXPECT_DOUBLE_EQ(r.force_on_a.y, 0.0);
+  EXPECT_FALSE(r.sliding);
+}
+
+TEST(ContactLaw, AreaLawForceIsStiffnessTimesOverlapArea) {
+  const Overlap ov = face_overlap(2e-3, 1e-6);
+  ContactSettings s;
+  s.normal = NormalLaw::Area;
+  const ContactResult r = contact_force(ov, {}, {{1, 0}, {}, 0}, props(1e11, 0, 0), s, 1, 0, 1e-7);
+  EXPECT_DOUBLE_EQ(r.normal_force, 1e11 * 2e-9);
+}
+
+TEST(ContactLaw, TangentialSpringOpposesSlipAndIsCappedByCoulomb) {
+  const Overlap ov = face_overlap(2e-3, 1e-6);  // Fn = 100 N
+  // a moves up (+y = +t for normal +x) relative to b.
+  const BodyMotion a{{-1e-3, 0}, {0.0, 1.0}, 0};
+  const BodyMotion b{{1e-3, 0}, {}, 0};
+  const double dt = 1e-7;
+  ContactResult r = contact_force(ov, a, b, props(1e8, 5e7, 0.5), {}, 1, 0.0, dt);
+  EXPECT_DOUBLE_EQ(r.tangential_force, -5e7 * 1.0 * dt);
+  EXPECT_LT(r.force_on_a.y, 0.0);
+  EXPECT_FALSE(r.sliding);
+  // A large stored force is capped at mu Fn and flagged as sliding.
+  r = contact_force(ov, a, b, props(1e8, 5e7, 0.5), {}, 1, -80.0, dt);
+  EXPECT_DOUBLE_EQ(r.tangential_force, -50.0);
+  EXPECT_TRUE(r.sliding);
+}
+
+TEST(ContactLaw, FrictionOverrideReplacesMaterialFriction) {
+  const Overlap ov = face_overlap(2e-3, 1e-6);
+  ContactSettings s;
+  s.friction_override = 0.0;
+  const ContactResult r =
+      contact_force(ov, {{0, 0}, {0, 1}, 0}, {}, props(1e8, 5e7, 0.5), s, 1, -10.0, 1e-7);
+  EXPECT_DOUBLE_EQ(r.tangential_force, 0.0);
+  EXPECT_TRUE(r.sliding);
+}
+
+TEST(ContactLaw, SpinAtTheForcePointContributesToRelativeVelocity) {
+  // a spins about its centroid 1 mm to the left of the force point: v = omega x r = (0, w r).
+  const Overlap ov = face_overlap(2e-3, 1e-6);
+  const BodyMotion a{{-1e-3, 0}, {}, 1000.0};
+  const ContactResult spin = contact_force(ov, a, {}, props(1e8, 5e7, 0.5), {}, 1, 0, 1e-7);
+  const BodyMotion a_slide{{-1e-3, 0}, {0.0, 1.0}, 0.0};
+  const ContactResult slide = contact_force(ov, a_slide, {}, props(1e8, 5e7, 0.5), {}, 1, 0, 1e-7);
+  EXPECT_DOUBLE_EQ(spin.tangential_force, slide.tangential_force);
+}
+
+TEST(ContactLaw, DashpotAddsTwoZetaSqrtMkTimesApproachSpeed) {
+  const Overlap ov = face_overlap(2e-3, 1e-6);
+  ContactSettings s;
+  s.damping = Damping::Viscous;
+  s.viscous_zeta = 0.3;
+  const BodyMotion a{{-1e-3, 0}, {2.0, 0.0}, 0};
+  const double m_eff = 0.01;
+  const ContactResult r = contact_force(ov, a, {}, props(1e8, 0, 0), s, m_eff, 0, 1e-7);
+  EXPECT_NEAR(r.normal_force, 100.0 + 2 * 0.3 * std::sqrt(m_eff * 1e8) * 2.0, 1e-9);
+}
+
+TEST(MaterialMixing, SameMaterialKeepsItsValuesAndFrictionIsTheSmaller) {
+  const Material a{"a", 2650, 2e8, 1e8, 0.5};
+  const Material b{"b", 2650, 1e8, 1e8, 0.3};
+  EXPECT_DOUBLE_EQ(pair_properties(a, a).kn, 2e8);
+  EXPECT_DOUBLE_EQ(pair_properties(a, b).friction, 0.3);
+  EXPECT_NEAR(pair_properties(a, b).kn, 2 * 2e8 * 1e8 / 3e8, 1e-6);
+}

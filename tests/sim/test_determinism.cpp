@@ -1,0 +1,108 @@
+// Same input, same output: the state after a run does not depend on the thread count, and a
+// run split in two gives the same state as one run.
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <cstring>
+
+#include "scene.hpp"
+#include "sim/sample.hpp"
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+using namespace polydem;
+using namespace polydem::test;
+
+namespace {
+
+std::uint64_t hash_state(const Simulation& sim) {
+  std::uint64_t h = 1469598103934665603ULL;
+  auto mix = [&](double v) {
+    std::uint64_t bits;
+    std::memcpy(&bits, &v, sizeof bits);
+    h = (h ^ bits) * 1099511628211ULL;
+  };
+  const Particles& p = sim.particles;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    mix(p.position[i].x);
+    mix(p.position[i].y);
+    mix(p.angle[i]);
+    mix(p.velocity[i].x);
+    mix(p.velocity[i].y);
+    mix(p.omega[i]);
+  }
+  for (double t : sim.contacts.tangential) mix(t);
+  return h;
+}
+
+void packed_box(Simulation& sim) {
+  for (Shape& s : study_shapes()) sim.add_shape(s);
+  sim.add_material(sand());
+  sim.contact.damping = Damping::Local;
+  sim.contact.local_alpha = 0.7;
+  sim.walls.active = true;
+  sim.walls.position = {0.0, 0.04, 0.0, 0.04};
+  sim.gravity = {0.0, -9.81};
+  RandomSampleSpec spec;
+  spec.count = 150;
+  for (int s = 0; s < 9; ++s) spec.shapes.push_back(s);
+  spec.fractions.assign(9, 1.0);
+  spec.material = 0;
+  spec.seed = 42;
+  spec.x1 = 0.04;
+  spec.y1 = 0.04;
+  create_random_sample(sim, spec);
+  sim.set_timestep_auto(0.1);
+}
+
+std::uint64_t run_with_threads(int threads, long steps) {
+#ifdef _OPENMP
+  const int saved = omp_get_max_threads();
+  omp_set_num_threads(threads);
+#else
+  (void)threads;
+#endif
+  Log log;
+  log.set_screen(false);
+  Simulation sim(log);
+  packed_box(sim);
+  sim.run(steps);
+  const std::uint64_t h = hash_state(sim);
+#ifdef _OPENMP
+  omp_set_num_threads(saved);
+#endif
+  return h;
+}
+
+}  // namespace
+
+TEST(Determinism, OneAndTwoThreadsGiveBitIdenticalStates) {
+  EXPECT_EQ(run_with_threads(1, 3000), run_with_threads(2, 3000));
+}
+
+TEST(Determinism, SplitRunEqualsSingleRun) {
+  Log log;
+  log.set_screen(false);
+  Simulation one(log);
+  packed_box(one);
+  one.run(3000);
+  Simulation two(log);
+  packed_box(two);
+  two.run(1000);
+  two.run(1234);
+  two.run(766);
+  EXPECT_EQ(hash_state(one), hash_state(two));
+}
+
+TEST(Determinism, SameSeedSameSample) {
+  Log log;
+  log.set_screen(false);
+  Simulation a(log);
+  packed_box(a);
+  Simulation b(log);
+  packed_box(b);
+  EXPECT_EQ(hash_state(a), hash_state(b));
+  EXPECT_EQ(a.particles.size(), 150u);
+}
