@@ -33,6 +33,32 @@ if(NOT TARGET hdf5::hdf5_cpp)
   message(FATAL_ERROR "HDF5 C++ bindings not found (install libhdf5-dev)")
 endif()
 
+# Fuzzing the deck interpreter (tests/fuzz/, run by scripts/fuzz.sh): needs clang. Everything is
+# built with AddressSanitizer, UndefinedBehaviorSanitizer and libFuzzer's coverage; the fuzz
+# target links libFuzzer. ctest -L fuzz-short fuzzes for 10 s, starting from the seed corpus.
+if(POLYDEM_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "POLYDEM_FUZZ needs clang: -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  set(POLYDEM_SANITIZERS -fsanitize=address,undefined -fno-sanitize-recover=undefined
+                         -fno-omit-frame-pointer)
+  add_compile_options(${POLYDEM_SANITIZERS} -fsanitize=fuzzer-no-link -g)
+  add_link_options(${POLYDEM_SANITIZERS})
+  add_executable(polydem_fuzz_deck tests/fuzz/fuzz_deck.cpp)
+  target_compile_options(polydem_fuzz_deck PRIVATE ${POLYDEM_WARNINGS})
+  target_link_libraries(polydem_fuzz_deck PRIVATE polydem_script)
+  target_link_options(polydem_fuzz_deck PRIVATE -fsanitize=fuzzer)
+  # New inputs go to the build tree; the seed corpus in the source tree is only read.
+  set(POLYDEM_FUZZ_CORPUS ${PROJECT_BINARY_DIR}/fuzz-corpus)
+  file(MAKE_DIRECTORY ${POLYDEM_FUZZ_CORPUS})
+  enable_testing()
+  add_test(NAME fuzz_deck_short
+           COMMAND polydem_fuzz_deck -max_total_time=10 -timeout=10 -rss_limit_mb=2048
+                   -dict=${PROJECT_SOURCE_DIR}/tests/fuzz/deck.dict
+                   ${POLYDEM_FUZZ_CORPUS} ${PROJECT_SOURCE_DIR}/tests/fuzz/corpus)
+  set_tests_properties(fuzz_deck_short PROPERTIES LABELS fuzz-short TIMEOUT 120)
+endif()
+
 add_subdirectory(src)
 
 if(POLYDEM_TESTS)

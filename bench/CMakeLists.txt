@@ -1,1 +1,17 @@
+# The engine benchmark (see bench_shear.cpp): build/bench/polydem_bench
+add_executable(polydem_bench bench_shear.cpp)
+target_link_libraries(polydem_bench PRIVATE polydem_analysis)
+target_compile_options(polydem_bench PRIVATE ${POLYDEM_WARNINGS})
 
+# ---- bench_overlap: narrow-phase micro-benchmark (owned by core geometry) -----------------
+# build/bench/bench_overlap; needs Google Benchmark (Debian: libbenchmark-dev). Skipped when
+# the library is absent so that the rest of the build does not depend on it.
+find_package(benchmark QUIET)
+if(benchmark_FOUND)
+  add_executable(bench_overlap bench_overlap.cpp)
+  target_link_libraries(bench_overlap PRIVATE polydem_core benchmark::benchmark)
+  target_compile_options(bench_overlap PRIVATE ${POLYDEM_WARNINGS})
+else()
+  message(STATUS "Google Benchmark not found: bench_overlap not built")
+endif()
+# ---- end bench_overlap ---------------------------------------------------------------------

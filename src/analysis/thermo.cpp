@@ -5,6 +5,8 @@
 #include <map>
 
 #include "analysis/measure.hpp"
+#include "analysis/soil.hpp"
+#include "boundary/servo.hpp"
 #include "sim/simulation.hpp"
 #include "util/error.hpp"
 
@@ -13,6 +15,11 @@ namespace polydem {
 namespace {
 
 using Getter = std::function<double(const Simulation&)>;
+
+const Walls& active_walls(const Simulation& s) {
+  if (!s.walls.active) throw Error("needs walls: give `walls box ...` first");
+  return s.walls;
+}
 
 const std::map<std::string, Getter>& getters() {
   static const std::map<std::string, Getter> table = {
@@ -27,6 +34,33 @@ const std::map<std::string, Getter>& getters() {
       {"ncontacts", [](const Simulation& s) { return static_cast<double>(contact_count(s)); }},
       {"cn", [](const Simulation& s) { return coordination_number(s); }},
       {"ufr", [](const Simulation& s) { return unbalanced_force_ratio(s); }},
+      // Biaxial laboratory (analysis/soil.hpp, manual/thermo_keywords.md).
+      {"npart", [](const Simulation& s) { return static_cast<double>(s.particles.size()); }},
+      {"ea", [](const Simulation& s) { return lab_strains(s).axial; }},
+      {"el", [](const Simulation& s) { return lab_strains(s).lateral; }},
+      {"ev", [](const Simulation& s) { return lab_strains(s).volumetric; }},
+      {"e", [](const Simulation& s) { return void_ratio(s); }},
+      {"sxx", [](const Simulation& s) { return love_weber_stress(s).xx; }},
+      {"syy", [](const Simulation& s) { return love_weber_stress(s).yy; }},
+      {"sxy", [](const Simulation& s) { return love_weber_stress(s).xy; }},
+      {"s1", [](const Simulation& s) { return principal_stresses(love_weber_stress(s)).s1; }},
+      {"s3", [](const Simulation& s) { return principal_stresses(love_weber_stress(s)).s3; }},
+      {"p", [](const Simulation& s) {
+         const PrincipalStresses ps = principal_stresses(love_weber_stress(s));
+         return 0.5 * (ps.s1 + ps.s3);
+       }},
+      {"q", [](const Simulation& s) {
+         const PrincipalStresses ps = principal_stresses(love_weber_stress(s));
+         return ps.s1 - ps.s3;
+       }},
+      {"u", [](const Simulation& s) { return excess_pore_pressure(s); }},
+      {"wxx", [](const Simulation& s) { return pair_stress(active_walls(s), kPairX, s.thickness); }},
+      {"wyy", [](const Simulation& s) { return pair_stress(active_walls(s), kPairY, s.thickness); }},
+      {"inertial", [](const Simulation& s) { return inertial_number(s); }},
+      {"ac", [](const Simulation& s) { return contact_fabric_anisotropy(s); }},
+      {"width", [](const Simulation& s) { return active_walls(s).width(); }},
+      {"height", [](const Simulation& s) { return active_walls(s).height(); }},
+      {"area", [](const Simulation& s) { return active_walls(s).area(); }},
   };
   return table;
 }

@@ -24,7 +24,9 @@ bool polygon_overlap(const Vec2* a, int na, const Vec2* b, int nb, Overlap& out)
 // Overlap of a convex counter-clockwise polygon with the solid half-plane behind a wall line:
 // the solid is { x : dot(x - point, inward) < 0 }, where `inward` is the unit normal of the
 // wall pointing into the sample. The normal of the result points from the polygon into the
-// wall (= -inward); the chord is the length of the wall line inside the polygon.
+// wall (= -inward); the chord is the length of the wall line inside the polygon. A polygon wholly
+// behind the wall (the line misses it) gets, as in polygon_overlap's containment case, its extent
+// along the wall as the chord, so that area / chord stays finite.
 bool halfplane_overlap(const Vec2* a, int na, Vec2 point, Vec2 inward, Overlap& out);
 
 }  // namespace polydem

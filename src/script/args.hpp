@@ -23,6 +23,12 @@ long parse_integer(const std::string& word, const std::string& what);
 // Throws "expected N arguments: USAGE" style errors when args.size() < count.
 void require_args(const Args& args, std::size_t count, const std::string& usage);
 
+// Throws "unexpected argument 'WORD' (at most N arguments): USAGE" when args.size() > count.
+void require_at_most_args(const Args& args, std::size_t count, const std::string& usage);
+
+// "yes" or "no"; anything else throws "expected yes or no for 'WHAT', got 'WORD'".
+bool parse_yes_no(const std::string& word, const std::string& what);
+
 struct KeywordSpec {
   std::string name;
   // Number of values after the keyword; kVariadic takes every following word up to the next

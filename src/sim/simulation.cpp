@@ -45,6 +45,7 @@ void Simulation::clear() {
   materials.clear();
   particles.clear();
   walls = Walls{};
+  lab = Laboratory{};
   contacts.clear();
   grid = NeighborGrid{};
   rng = Random{};

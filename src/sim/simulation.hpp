@@ -14,6 +14,7 @@
 #include "physics/contacts.hpp"
 #include "physics/material.hpp"
 #include "sim/component.hpp"
+#include "sim/laboratory.hpp"
 #include "util/random.hpp"
 
 namespace polydem {
@@ -51,6 +52,7 @@ public:
   // ---- state ----
   Particles particles;
   Walls walls;
+  Laboratory lab;
   ContactList contacts;
   NeighborGrid grid;
   Random rng;

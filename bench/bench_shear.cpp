@@ -1,0 +1,204 @@
+// polydem benchmark: a dense packing of the study's nine polygon shapes under slow biaxial
+// compression, timed over a measured segment of steps.
+//
+//   build/bench/polydem_bench [--particles N] [--steps S] [--threads T]
+//
+// N is rounded to a whole number of 1000-particle tiles. Preparation (not timed): one tile of
+// 1000 polygons is placed at random in a 0.07 m x 0.14 m box and compacted by the walls with
+// the stiffness divided by 100 (a hundred times longer time step) to a wall stress of 2 kPa;
+// the tiles are copied side by side for larger N; then the real stiffness is restored, which
+// puts the packing near 200 kPa. Measured: S steps with the top and bottom walls closing at an
+// axial strain rate of 0.1/s (slow shearing). Printed: particle-steps/s, contacts per particle,
+// neighbour-list builds, peak resident memory per particle.
+#include <sys/resource.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+
+#include "analysis/measure.hpp"
+#include "core/shape.hpp"
+#include "sim/sample.hpp"
+#include "sim/simulation.hpp"
+#include "util/log.hpp"
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+using namespace polydem;
+
+namespace {
+
+constexpr double kWidth = 0.07;
+constexpr double kHeight = 0.14;
+
+void add_study_shapes(Simulation& sim) {
+  const std::vector<Vec2> a{{0, 0}, {2.4, -0.3}, {3.2, 1.2}, {1.8, 2.6}, {-0.2, 1.6}};
+  const std::vector<Vec2> b{{0, 0}, {2.0, -0.4}, {3.4, 0.4}, {3.6, 1.6}, {1.6, 2.2}, {0.2, 1.4}};
+  const std::vector<Vec2> c{{0, 0}, {2.6, 0.2}, {2.2, 2.4}, {-0.2, 1.8}};
+  const std::vector<Vec2>* types[3] = {&a, &b, &c};
+  const char* names[3] = {"A", "B", "C"};
+  const double scales[3] = {1.0e-3, 0.8e-3, 0.6e-3};
+  for (int t = 0; t < 3; ++t)
+    for (int s = 0; s < 3; ++s)
+      sim.add_shape(make_shape(std::string(names[t]) + std::to_string(s), *types[t], scales[s]));
+}
+
+double mean_wall_stress(const Simulation& sim) {
+  double s = 0.0;
+  for (int side = 0; side < kWallCount; ++side) s += sim.walls.stress(side, sim.thickness);
+  return 0.25 * s;
+}
+
+double solid_fraction(const Simulation& sim) {
+  double solid = 0.0;
+  for (int shape : sim.particles.shape) solid += sim.shapes[shape].area;
+  return solid / sim.walls.area();
+}
+
+// Walls close fast to a solid fraction of 0.7, then a PFC-style servo on each wall pair,
+// v = G (target - s), G = alpha L t / (kn Nc dt), updated every `chunk` steps (alpha / chunk),
+// until the mean stress stays within 10% of `target`.
+void compact(Simulation& sim, double target, double speed) {
+  while (solid_fraction(sim) < 0.7) {
+    sim.walls.velocity = {speed, -speed, speed, -speed};
+    sim.run(200);
+  }
+  const long chunk = 50;
+  const double dt = sim.timestep();
+  const double kn = sim.materials[0].kn;
+  int settled = 0;
+  for (int k = 0; k < 20000 && settled < 10; ++k) {
+    for (int pair = 0; pair < 2; ++pair) {
+      const int a = 2 * pair;
+      const double s = 0.5 * (sim.walls.stress(a, sim.thickness) + sim.walls.stress(a + 1, sim.thickness));
+      const double nc = std::max(1, sim.walls.contacts[a] + sim.walls.contacts[a + 1]) * 0.5;
+      const double gain = 0.5 / chunk * sim.walls.length(a) * sim.thickness / (kn * nc * dt);
+      const double v = std::clamp(gain * (target - s), -speed, speed);
+      sim.walls.velocity[a] = v;
+      sim.walls.velocity[a + 1] = -v;
+    }
+    sim.run(chunk);
+    settled = std::fabs(mean_wall_stress(sim) - target) < 0.1 * target ? settled + 1 : 0;
+    if (std::getenv("POLYDEM_BENCH_VERBOSE") && k % 20 == 0)
+      std::fprintf(stderr, "compact: step %ld stress %.4g solid fraction %.4f\n", sim.step,
+                   mean_wall_stress(sim), solid_fraction(sim));
+  }
+  sim.walls.velocity = {0, 0, 0, 0};
+}
+
+void prepare_tile(Simulation& sim) {
+  add_study_shapes(sim);
+  sim.add_material({"soft", 2650, 2.0e6, 1.0e6, 0.0});  // frictionless: dense
+  sim.contact.damping = Damping::Local;
+  sim.contact.local_alpha = 0.7;
+  sim.walls.active = true;
+  sim.walls.position = {0.0, kWidth, 0.0, kHeight};
+  sim.walls.friction = 0.0;
+  RandomSampleSpec spec;
+  spec.count = 1000;
+  for (int s = 0; s < 9; ++s) spec.shapes.push_back(s);
+  spec.fractions.assign(9, 1.0);
+  spec.material = 0;
+  spec.seed = 7;
+  spec.x1 = kWidth;
+  spec.y1 = kHeight;
+  create_random_sample(sim, spec);
+  sim.set_timestep_auto(0.1);
+  compact(sim, 2.0e3, 0.5);
+}
+
+// Copies the tile nx * ny times into `out`, side by side.
+void tile(const Simulation& tile, int nx, int ny, Simulation& out) {
+  add_study_shapes(out);
+  out.add_material(tile.materials[0]);
+  out.contact = tile.contact;
+  const double w = tile.walls.width();
+  const double h = tile.walls.height();
+  const Vec2 origin{tile.walls.position[kLeft], tile.walls.position[kBottom]};
+  for (int ty = 0; ty < ny; ++ty)
+    for (int tx = 0; tx < nx; ++tx)
+      for (std::size_t i = 0; i < tile.particles.size(); ++i) {
+        const Vec2 x = tile.particles.position[i] - origin + Vec2{tx * w, ty * h};
+        out.add_particle(tile.particles.shape[i], 0, x, tile.particles.angle[i]);
+      }
+  out.walls.active = true;
+  out.walls.position = {0.0, nx * w, 0.0, ny * h};
+  out.walls.friction = 0.0;
+  out.set_timestep_auto(0.1);
+}
+
+double peak_rss_bytes() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return static_cast<double>(u.ru_maxrss) * 1024.0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  long particles = 1000;
+  long steps = 20000;
+  for (int k = 1; k + 1 < argc; k += 2) {
+    if (!std::strcmp(argv[k], "--particles")) particles = std::atol(argv[k + 1]);
+    else if (!std::strcmp(argv[k], "--steps")) steps = std::atol(argv[k + 1]);
+#ifdef _OPENMP
+    else if (!std::strcmp(argv[k], "--threads")) omp_set_num_threads(std::atoi(argv[k + 1]));
+#endif
+    else {
+      std::fprintf(stderr, "usage: polydem_bench [--particles N] [--steps S] [--threads T]\n");
+      return 1;
+    }
+  }
+  const long tiles = std::max(1L, (particles + 500) / 1000);
+  int nx = static_cast<int>(std::lround(std::sqrt(static_cast<double>(tiles) / 2.0)));
+  nx = std::max(1, nx);
+  while (tiles % nx) --nx;
+  const int ny = static_cast<int>(tiles / nx);
+
+  Log log;
+  log.set_screen(false);
+  const double rss_start = peak_rss_bytes();
+  Simulation one(log);
+  prepare_tile(one);
+  Simulation sim(log);
+  tile(one, nx, ny, sim);
+  // Close the seams between tiles at the soft stiffness, then restore the real one.
+  if (tiles > 1) compact(sim, 2.0e3, 0.2);
+  sim.materials[0].kn = 2.0e8;
+  sim.materials[0].ks = 1.0e8;
+  sim.materials[0].friction = 0.5;
+  sim.set_timestep_auto(0.1);
+  sim.run(1000);
+
+  // Measured segment: slow axial compression, 0.1/s.
+  const double rate = 0.1;
+  const double v = 0.5 * rate * sim.walls.height();
+  sim.walls.velocity = {0.0, 0.0, v, -v};
+  const long builds_before = sim.grid.builds();
+  const auto t0 = std::chrono::steady_clock::now();
+  sim.run(steps);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double n = static_cast<double>(sim.particles.size());
+  int threads = 1;
+#ifdef _OPENMP
+  threads = omp_get_max_threads();
+#endif
+  std::printf("particles            %ld\n", static_cast<long>(sim.particles.size()));
+  std::printf("threads              %d\n", threads);
+  std::printf("steps                %ld\n", steps);
+  std::printf("time step            %.4g s\n", sim.timestep());
+  std::printf("wall stress          %.4g Pa\n", mean_wall_stress(sim));
+  std::printf("contacts/particle    %.3f\n", static_cast<double>(contact_count(sim)) / n);
+  std::printf("candidate pairs/part %.3f\n", static_cast<double>(sim.contacts.size()) / n);
+  std::printf("neighbour builds     %ld\n", sim.grid.builds() - builds_before);
+  std::printf("seconds              %.3f\n", seconds);
+  std::printf("particle-steps/s     %.4g\n", n * static_cast<double>(steps) / seconds);
+  std::printf("peak memory/particle %.0f bytes\n", (peak_rss_bytes() - rss_start) / n);
+  return 0;
+}

@@ -1,0 +1,109 @@
+#include "analysis/particle_stress.hpp"
+
+#include <cmath>
+
+#include "core/overlap.hpp"
+#include "physics/contact_law.hpp"
+#include "sim/simulation.hpp"
+
+namespace polydem {
+
+double StressTensor::mean() const { return 0.5 * (xx + yy); }
+
+double StressTensor::deviator() const {
+  // s1 - s3 = 2 * radius of Mohr's circle.
+  const double half_difference = 0.5 * (xx - yy);
+  return 2.0 * std::sqrt(half_difference * half_difference + xy * xy);
+}
+
+StressTensor love_weber_stress(Vec2 centroid, double volume, const ParticleContactForce* contacts,
+                               std::size_t count) {
+  double sxx = 0.0, syy = 0.0, sxy = 0.0, syx = 0.0;
+  for (std::size_t c = 0; c < count; ++c) {
+    const Vec2 f = contacts[c].force;
+    const Vec2 arm = contacts[c].point - centroid;
+    sxx += f.x * arm.x;
+    syy += f.y * arm.y;
+    sxy += f.x * arm.y;
+    syx += f.y * arm.x;
+  }
+  StressTensor s;
+  if (!(volume > 0.0)) return s;
+  s.xx = -sxx / volume;
+  s.yy = -syy / volume;
+  s.xy = -0.5 * (sxy + syx) / volume;
+  return s;
+}
+
+namespace {
+
+// The wall contacts of particle i at the current configuration. The walls keep no per-contact
+// record of the last evaluation (only the total per wall), so the overlap with each wall is
+// recomputed with the same geometry and law as compute_wall_forces, with the stored tangential
+// force and dt = 0 (no spring increment): the force the wall exerts now, with the history as it
+// stands. At equilibrium this equals the force of the last step; in motion it differs by O(v dt).
+void add_wall_contacts(const Simulation& sim, std::size_t i,
+                       std::vector<ParticleContactForce>& out) {
+  const Particles& p = sim.particles;
+  const Walls& walls = sim.walls;
+  if (!walls.active) return;
+  const Material& m = sim.materials[p.material[i]];
+  PairProperties props;
+  props.kn = walls.kn >= 0.0 ? walls.kn : m.kn;
+  props.ks = walls.ks >= 0.0 ? walls.ks : m.ks;
+  props.friction = walls.friction >= 0.0 ? walls.friction : m.friction;
+  ContactSettings settings = sim.contact;
+  settings.friction_override = -1.0;  // walls keep their own friction, as in the step
+  for (int side = 0; side < kWallCount; ++side) {
+    const Vec2 inward = Walls::inward_normal(side);
+    const Vec2 wall_point = walls.point(side);
+    Overlap ov;
+    if (dot(p.position[i] - wall_point, inward) >= p.radius[i] ||
+        !halfplane_overlap(p.outline(i), p.vertex_count(i), wall_point, inward, ov))
+      continue;
+    const std::size_t slot = 4 * i + side;
+    const double ft = slot < walls.tangential.size() ? walls.tangential[slot] : 0.0;
+    const Vec2 wall_velocity =
+        side <= kRight ? Vec2{walls.velocity[side], 0.0} : Vec2{0.0, walls.velocity[side]};
+    const BodyMotion particle{p.position[i], p.velocity[i], p.omega[i]};
+    const BodyMotion wall{ov.centroid, wall_velocity, 0.0};
+    const ContactResult r = contact_force(ov, particle, wall, props, settings, p.mass[i], ft, 0.0);
+    out.push_back({r.force_on_a, ov.centroid});
+  }
+}
+
+}  // namespace
+
+std::vector<StressTensor> particle_stresses(const Simulation& sim) {
+  const Particles& p = sim.particles;
+  const ContactList& c = sim.contacts;
+  // Contact forces of every particle, gathered in pair order (then walls), so the sums have an
+  // order fixed by the state.
+  std::vector<std::vector<ParticleContactForce>> forces(p.size());
+  for (std::size_t k = 0; k < c.size(); ++k) {
+    if (k >= c.touching.size() || !c.touching[k]) continue;
+    const PairIndex pair = c.pairs[k];
+    forces[pair.i].push_back({c.force[k], c.point[k]});
+    forces[pair.j].push_back({-c.force[k], c.point[k]});
+  }
+  std::vector<StressTensor> stress(p.size());
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    add_wall_contacts(sim, i, forces[i]);
+    const double volume = sim.shapes[p.shape[i]].area * sim.thickness;
+    stress[i] = love_weber_stress(p.position[i], volume, forces[i].data(), forces[i].size());
+  }
+  return stress;
+}
+
+std::vector<int> particle_coordination(const Simulation& sim) {
+  const ContactList& c = sim.contacts;
+  std::vector<int> count(sim.particles.size(), 0);
+  for (std::size_t k = 0; k < c.size() && k < c.touching.size(); ++k) {
+    if (!c.touching[k]) continue;
+    ++count[c.pairs[k].i];
+    ++count[c.pairs[k].j];
+  }
+  return count;
+}
+
+}  // namespace polydem

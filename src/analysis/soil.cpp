@@ -1,0 +1,157 @@
+#include "analysis/soil.hpp"
+
+#include <cmath>
+
+#include "boundary/servo.hpp"
+#include "core/overlap.hpp"
+#include "sim/simulation.hpp"
+#include "util/error.hpp"
+
+namespace polydem {
+
+namespace {
+
+void require_walls(const Simulation& sim, const char* what) {
+  if (!sim.walls.active)
+    throw Error(std::string(what) + " needs walls: give `walls box ...` first");
+}
+
+// Adds -f (x) r of one contact (f the force on the particle, r its arm from the centroid).
+void add_term(double sum[2][2], Vec2 f, Vec2 r) {
+  sum[0][0] -= f.x * r.x;
+  sum[0][1] -= f.x * r.y;
+  sum[1][0] -= f.y * r.x;
+  sum[1][1] -= f.y * r.y;
+}
+
+// The wall contact forces on the particles, as compute_wall_forces evaluates them, without
+// changing anything.
+void add_wall_terms(const Simulation& sim, double sum[2][2]) {
+  const Particles& p = sim.particles;
+  const Walls& walls = sim.walls;
+  ContactSettings settings = sim.contact;
+  settings.friction_override = -1.0;
+  const double dt = sim.timestep();
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const Vec2 x = p.position[i];
+    for (int s = 0; s < kWallCount; ++s) {
+      const Vec2 inward = Walls::inward_normal(s);
+      const Vec2 wall_point = walls.point(s);
+      Overlap ov;
+      if (dot(x - wall_point, inward) >= p.radius[i] ||
+          !halfplane_overlap(p.outline(i), p.vertex_count(i), wall_point, inward, ov))
+        continue;
+      const Material& m = sim.materials[p.material[i]];
+      PairProperties props;
+      props.kn = walls.kn >= 0.0 ? walls.kn : m.kn;
+      props.ks = walls.ks >= 0.0 ? walls.ks : m.ks;
+      props.friction = walls.friction >= 0.0 ? walls.friction : m.friction;
+      const Vec2 wall_velocity =
+          s <= kRight ? Vec2{walls.velocity[s], 0.0} : Vec2{0.0, walls.velocity[s]};
+      const BodyMotion a{x, p.velocity[i], p.omega[i]};
+      const BodyMotion b{ov.centroid, wall_velocity, 0.0};
+      const double ft = 4 * i + s < walls.tangential.size() ? walls.tangential[4 * i + s] : 0.0;
+      const ContactResult res = contact_force(ov, a, b, props, settings, p.mass[i], ft, dt);
+      add_term(sum, res.force_on_a, ov.centroid - x);
+    }
+  }
+}
+
+}  // namespace
+
+Stress2 love_weber_stress(const Simulation& sim) {
+  require_walls(sim, "the Love-Weber stress");
+  double sum[2][2] = {{0, 0}, {0, 0}};
+  const ContactList& c = sim.contacts;
+  const Particles& p = sim.particles;
+  for (std::size_t k = 0; k < c.size(); ++k) {
+    if (!c.touching[k]) continue;
+    const PairIndex pr = c.pairs[k];
+    add_term(sum, c.force[k], p.position[pr.j] - p.position[pr.i]);
+  }
+  add_wall_terms(sim, sum);
+  const double volume = sim.walls.area() * sim.thickness;
+  Stress2 s;
+  if (!(volume > 0.0)) return s;
+  s.xx = sum[0][0] / volume;
+  s.yy = sum[1][1] / volume;
+  s.xy = 0.5 * (sum[0][1] + sum[1][0]) / volume;
+  return s;
+}
+
+PrincipalStresses principal_stresses(const Stress2& s) {
+  const double centre = 0.5 * (s.xx + s.yy);
+  const double radius = std::hypot(0.5 * (s.xx - s.yy), s.xy);
+  return {centre + radius, centre - radius};
+}
+
+double solid_area(const Simulation& sim) {
+  double a = 0.0;
+  for (std::size_t i = 0; i < sim.particles.size(); ++i)
+    a += sim.shapes[sim.particles.shape[i]].area;
+  return a;
+}
+
+double void_ratio(const Simulation& sim) {
+  require_walls(sim, "the void ratio");
+  const double as = solid_area(sim);
+  if (!(as > 0.0)) throw Error("the void ratio needs particles");
+  return (sim.walls.area() - as) / as;
+}
+
+LabStrains lab_strains(const Simulation& sim) {
+  const Laboratory& lab = sim.lab;
+  LabStrains e;
+  if (!lab.sheared || !sim.walls.active) return e;
+  e.axial = (lab.height0 - sim.walls.height()) / lab.height0;
+  e.lateral = (lab.width0 - sim.walls.width()) / lab.width0;
+  e.volumetric = (lab.area0 - sim.walls.area()) / lab.area0;
+  return e;
+}
+
+double fabric_anisotropy(const std::vector<Vec2>& normals) {
+  if (normals.empty()) return 0.0;
+  double f11 = 0.0, f22 = 0.0, f12 = 0.0;
+  for (const Vec2& n0 : normals) {
+    const double len = norm(n0);
+    if (!(len > 0.0)) continue;
+    const Vec2 n = n0 * (1.0 / len);
+    f11 += n.x * n.x;
+    f22 += n.y * n.y;
+    f12 += n.x * n.y;
+  }
+  const double count = static_cast<double>(normals.size());
+  f11 /= count;
+  f22 /= count;
+  f12 /= count;
+  return 2.0 * std::sqrt((f11 - f22) * (f11 - f22) + 4.0 * f12 * f12);
+}
+
+double contact_fabric_anisotropy(const Simulation& sim) {
+  std::vector<Vec2> normals;
+  const ContactList& c = sim.contacts;
+  for (std::size_t k = 0; k < c.size(); ++k)
+    if (c.touching[k]) normals.push_back(c.normal[k]);
+  return fabric_anisotropy(normals);
+}
+
+double inertial_number(const Simulation& sim) {
+  if (!sim.lab.shearing || !sim.walls.active || sim.particles.empty()) return 0.0;
+  const Stress2 s = love_weber_stress(sim);
+  const double p = 0.5 * (s.xx + s.yy);
+  if (!(p > 0.0)) return 0.0;
+  double mass = 0.0;
+  const double as = solid_area(sim);
+  for (double m : sim.particles.mass) mass += m;
+  const double rho = mass / (as * sim.thickness);
+  return sim.lab.shear_rate * mean_particle_size(sim) * std::sqrt(rho / p);
+}
+
+double excess_pore_pressure(const Simulation& sim) {
+  const Laboratory& lab = sim.lab;
+  if (!lab.sheared || lab.shear_drainage != Drainage::ConstantVolume || !sim.walls.active)
+    return 0.0;
+  return lab.lateral_stress0 - pair_stress(sim.walls, kPairX, sim.thickness);
+}
+
+}  // namespace polydem

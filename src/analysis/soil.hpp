@@ -1,0 +1,61 @@
+#pragma once
+// Soil-mechanics measurements of a biaxial sample (PHYSICS.md 1 and 3): Love-Weber stress,
+// principal stresses, strains, void ratio, contact fabric, inertial number, equivalent excess
+// pore pressure. Read-only functions of the Simulation, computed only when asked (thermo rows,
+// expressions), never on every step. Compression positive throughout.
+#include <vector>
+
+#include "core/vec2.hpp"
+
+namespace polydem {
+
+class Simulation;
+
+struct Stress2 {
+  double xx = 0.0, yy = 0.0, xy = 0.0;  // Pa
+};
+
+struct PrincipalStresses {
+  double s1 = 0.0;  // major (largest compression), Pa
+  double s3 = 0.0;  // minor, Pa
+};
+
+// Love-Weber average over the sample inside the walls, force-point form:
+//   sigma_ij = -(1 / (A t)) sum_p sum_{c of p} f_i^{c on p} (x_c - x_p)_j, symmetrised,
+// over particle-particle and particle-wall contacts. For a particle pair the two terms add up to
+// -f_on_i (x) (x_j - x_i), the usual branch-vector form; wall contacts enter with their force
+// point (the overlap centroid) so that in equilibrium the average equals the wall stresses.
+// A = area inside the walls. Wall contact forces are re-evaluated from the stored tangential
+// springs at the current positions (the walls keep only their totals). Throws without walls.
+Stress2 love_weber_stress(const Simulation& sim);
+
+PrincipalStresses principal_stresses(const Stress2& s);
+
+// Sum of the particles' shape areas As (m^2).
+double solid_area(const Simulation& sim);
+// e = (A - As) / As with A the area inside the walls. Throws without walls or particles.
+double void_ratio(const Simulation& sim);
+
+// Strains from the start of the current (or last) shear, contraction positive; 0 before any.
+struct LabStrains {
+  double axial = 0.0;       // ea = (H0 - H) / H0
+  double lateral = 0.0;     // el = (W0 - W) / W0
+  double volumetric = 0.0;  // ev = (A0 - A) / A0
+};
+LabStrains lab_strains(const Simulation& sim);
+
+// Rothenburg-Bathurst contact-normal anisotropy a of E(theta) = (1 + a cos 2(theta - theta_c))
+// / (2 pi) from the fabric tensor F = <n n>: a = 2 sqrt((F11 - F22)^2 + 4 F12^2). 0 for none.
+double fabric_anisotropy(const std::vector<Vec2>& normals);
+// Of the touching particle-particle contacts.
+double contact_fabric_anisotropy(const Simulation& sim);
+
+// I = R d sqrt(rho / p) during a shear (R the axial strain rate, d the mean particle size,
+// rho the mean particle density, p the Love-Weber mean stress); 0 when not shearing or p <= 0.
+double inertial_number(const Simulation& sim);
+
+// Equivalent excess pore pressure of a constant-volume shear: u = s3'(start) - s3', s3' the
+// mean lateral wall stress (total lateral stress taken constant); 0 otherwise.
+double excess_pore_pressure(const Simulation& sim);
+
+}  // namespace polydem

@@ -1,0 +1,53 @@
+#include "boundary/servo.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "util/error.hpp"
+
+namespace polydem {
+
+double servo_gain(double alpha, double wall_length, double thickness, double kn, int contacts,
+                  double dt) {
+  if (!(kn > 0.0) || !(wall_length > 0.0) || !(thickness > 0.0) || !(dt > 0.0))
+    throw Error("servo: stiffness, wall length, thickness and time step must be positive");
+  const int nc = std::max(contacts, 1);
+  return alpha * wall_length * thickness / (kn * nc * dt);
+}
+
+double servo_speed(double gain, double measured, double target, double max_speed) {
+  if (!(max_speed > 0.0)) throw Error("servo: the maximum wall speed must be positive");
+  const double v = gain * (measured - target);
+  if (!std::isfinite(v)) return measured > target ? max_speed : -max_speed;
+  return std::clamp(v, -max_speed, max_speed);
+}
+
+double pair_stress(const Walls& walls, int pair, double thickness) {
+  const int a = pair == kPairX ? kLeft : kBottom;
+  return 0.5 * (walls.stress(a, thickness) + walls.stress(a + 1, thickness));
+}
+
+int pair_contacts(const Walls& walls, int pair) {
+  const int a = pair == kPairX ? kLeft : kBottom;
+  return walls.contacts[a] + walls.contacts[a + 1];
+}
+
+double pair_length(const Walls& walls, int pair) {
+  return pair == kPairX ? walls.height() : walls.width();
+}
+
+void set_pair_outward_speed(Walls& walls, int pair, double outward_speed) {
+  const int a = pair == kPairX ? kLeft : kBottom;
+  walls.velocity[a] = -outward_speed;     // left / bottom: outward is -x / -y
+  walls.velocity[a + 1] = outward_speed;  // right / top
+}
+
+double servo_pair(Walls& walls, int pair, double target, const ServoSettings& s) {
+  const int per_wall = (pair_contacts(walls, pair) + 1) / 2;
+  const double gain = servo_gain(s.alpha, pair_length(walls, pair), s.thickness, s.kn, per_wall, s.dt);
+  const double v = servo_speed(gain, pair_stress(walls, pair, s.thickness), target, s.max_speed);
+  set_pair_outward_speed(walls, pair, v);
+  return v;
+}
+
+}  // namespace polydem

@@ -1,0 +1,53 @@
+#pragma once
+// Stress servo of a wall pair (PFC style, PHYSICS.md 3): the two walls of a pair (left/right
+// or bottom/top) move symmetrically, so the sample stays centred, at the outward speed
+//   v = G (sigma_measured - sigma_target),   G = alpha * L * t / (kn * Nc * dt),
+// where sigma_measured is the mean compressive stress of the two walls, L the wall length, t
+// the thickness, kn the contact normal stiffness (N/m), Nc the contacts on the pair (at least
+// 1) and dt the time step. A wall with contacts of total stiffness kn Nc that moves by v dt
+// changes its stress by kn Nc v dt / (L t) = alpha (sigma_measured - sigma_target): alpha < 1
+// removes that fraction of the error per step, without overshoot, if the wall contacts were
+// the only compliance. Nc is the contact count per wall (the mean of the pair, rounded up):
+// the sample behind the wall contacts is much softer than kn Nc, so the real correction per
+// step is well below alpha.
+// The speed is then clamped to [-max_speed, max_speed] whatever the gain: the cap is a hard
+// bound on how far a wall moves in one step (max_speed * dt).
+#include "boundary/walls.hpp"
+
+namespace polydem {
+
+enum WallPair : int { kPairX = 0, kPairY = 1 };  // left/right, bottom/top
+
+// Default cap on a servo wall's travel per step, as a fraction of the mean particle size.
+constexpr double kDefaultServoStepFraction = 2e-4;
+constexpr double kDefaultServoAlpha = 0.5;
+
+// G in (m/s)/Pa. Throws polydem::Error for a non-positive stiffness, length, thickness or step.
+double servo_gain(double alpha, double wall_length, double thickness, double kn, int contacts,
+                  double dt);
+
+// Outward speed of each wall (m/s; negative: into the sample), clamped to +-max_speed.
+// max_speed must be positive.
+double servo_speed(double gain, double measured, double target, double max_speed);
+
+// Mean compressive stress of the two walls of a pair (Pa) and their total contact count.
+double pair_stress(const Walls& walls, int pair, double thickness);
+int pair_contacts(const Walls& walls, int pair);
+// Length of the walls of a pair (height for the x pair, width for the y pair).
+double pair_length(const Walls& walls, int pair);
+
+// Sets the velocities of a pair so that each wall moves out of the sample at outward_speed.
+void set_pair_outward_speed(Walls& walls, int pair, double outward_speed);
+
+// One servo update of a pair: gain from the current contacts, speed towards the target.
+// Returns the outward speed set.
+struct ServoSettings {
+  double alpha = kDefaultServoAlpha;
+  double kn = 0.0;         // N/m
+  double max_speed = 0.0;  // m/s
+  double dt = 0.0;         // s
+  double thickness = 1.0;  // m
+};
+double servo_pair(Walls& walls, int pair, double target, const ServoSettings& settings);
+
+}  // namespace polydem

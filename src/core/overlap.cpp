@@ -1,0 +1,362 @@
+// Overlap of two convex polygons, and of a polygon with a wall half-plane.
+//
+// Algorithm (polygon_overlap):
+//  1. Put the pair in a canonical order (lexicographic on the vertex lists) so that (a, b) and
+//     (b, a) run the same arithmetic: swapping gives bit-identical area, centroid and chord and
+//     exactly the opposite normal. Call the first polygon P (clipped) and the second Q (clipper).
+//  2. Work in coordinates relative to P's first vertex, so round-off scales with the particle
+//     size, not with the distance from the world origin.
+//  3. Early rejection on one separating axis: the line between the vertex means. If P's support
+//     along d = mean(Q) - mean(P) does not pass Q's, they are disjoint or touching.
+//  4. Sutherland-Hodgman: clip P by the half-plane of each edge of Q, starting with the edges at
+//     Q's vertex nearest P (they cut most, and a disjoint pair usually empties there). After a
+//     cut the piece left is small; a later edge whose line has the piece's bounding box strictly
+//     inside cannot cut it and is skipped without visiting the vertices. Every vertex carries a
+//     flag telling whether the overlap edge that starts there lies on Q's boundary (made by a
+//     clip line) or on P's boundary.
+//  5. Area and centroid by the shoelace formula about the first overlap vertex.
+//  6. The crossing points are the vertices where the boundary switches between P and Q. The
+//     chord vector D = sum over P-arcs of (arc end - arc start) is S2 - S1 for the usual single
+//     arc (more arcs arise only from round-off; their sum is the net chord). P's outward normal
+//     integrated over its arc is perp_right(D), so n = (D.y, -D.x) / |D| points out of P into Q:
+//     the orientation comes from the topology of the overlap, not from a dot product with the
+//     centre line that can vanish.
+//  7. No arc (one polygon inside the other) or a chord at round-off level: the normal is along
+//     mean(Q) - mean(P) (+x if the means coincide), the chord the overlap's extent across it.
+#include "core/overlap.hpp"
+
+#include <cmath>
+#include <cstring>
+
+#include "core/shape.hpp"
+
+namespace polydem {
+namespace {
+
+// P has at most 16 vertices and a clip of a convex polygon by a line adds at most one, so a
+// pass gets at most 31 and returns at most 32. Whatever the signs, a pass over m vertices
+// returns at most 3m/2 (kept vertices plus two crossing points per outside run, with no more
+// outside runs than kept vertices); more than kMaxClipInput can only come from round-off on
+// degenerate input, and such a pass reports no contact. One more slot for the wrap copy.
+constexpr int kMaxClipInput = 32;
+constexpr int kCapacity = 3 * kMaxClipInput / 2 + 2;
+
+// An overlap whose doubled area is below this fraction of its squared extent is the round-off
+// sliver of a touching contact (a few ulps thick): no contact. A real contact with that little
+// area has a depth below 1e-14 of its size and a negligible force.
+constexpr double kAreaNoise = 1e-14;
+// A chord shorter than this fraction of the overlap's extent has no reliable direction.
+constexpr double kChordNoise = 1e-14;
+
+constexpr double kInverseCount[kMaxVertices + 1] = {
+    0.0,     1.0,      1.0 / 2,  1.0 / 3,  1.0 / 4,  1.0 / 5,  1.0 / 6,  1.0 / 7, 1.0 / 8,
+    1.0 / 9, 1.0 / 10, 1.0 / 11, 1.0 / 12, 1.0 / 13, 1.0 / 14, 1.0 / 15, 1.0 / 16};
+
+inline double min_of(double a, double b) { return b < a ? b : a; }
+inline double max_of(double a, double b) { return b > a ? b : a; }
+
+// The polygon being clipped, structure of arrays (no constructors: nothing is zeroed per call).
+// on_clipper[i] is 1 when the edge from vertex i to vertex i+1 lies on the clipping polygon's
+// boundary (or on the wall line), 0 when it lies on the clipped polygon's own boundary.
+struct ClipPolygon {
+  int count;
+  double x[kCapacity];
+  double y[kCapacity];
+  unsigned char on_clipper[kCapacity];
+};
+
+enum class ClipResult { kUnchanged, kClipped, kEmpty };
+
+// Keeps the part of `in` with side(x) = cross(edge, x - start) >= 0, i.e. left of the directed
+// line (inside a counter-clockwise polygon). Crossing points are at
+//   t = s_i / (s_i - s_j)  between vertices i (inside) and j (outside) or the reverse;
+// s_i and s_j have opposite signs there, so |s_i - s_j| >= |s_i| and t lies in [0, 1] without a
+// guard. A vertex exactly on the line is kept and never duplicated by a crossing point.
+// `in` is modified only in its slot `count` (a copy of vertex 0, so that no index wraps).
+ClipResult clip_by_line(ClipPolygon& in, ClipPolygon& out, double start_x, double start_y,
+                        double edge_x, double edge_y) {
+  const int m = in.count;
+  double side[kCapacity];
+  double lowest = INFINITY, highest = -INFINITY;
+  for (int i = 0; i < m; ++i) {
+    side[i] = edge_x * (in.y[i] - start_y) - edge_y * (in.x[i] - start_x);
+    lowest = min_of(lowest, side[i]);
+    highest = max_of(highest, side[i]);
+  }
+  if (!(lowest < 0.0)) return ClipResult::kUnchanged;
+  if (!(highest > 0.0) || m > kMaxClipInput) return ClipResult::kEmpty;
+
+  // A copy of vertex 0 after the last one, so that edge i always runs from i to i + 1.
+  side[m] = side[0];
+  in.x[m] = in.x[0];
+  in.y[m] = in.y[0];
+  int n = 0;
+  for (int i = 0; i < m; ++i) {
+    const int j = i + 1;
+    const double si = side[i], sj = side[j];
+    if (si >= 0.0) {
+      out.x[n] = in.x[i];
+      out.y[n] = in.y[i];
+      out.on_clipper[n] = in.on_clipper[i];
+      ++n;
+      if (sj < 0.0) {  // leaving: the edge from here runs along the clip line
+        if (si == 0.0) {
+          out.on_clipper[n - 1] = 1;
+        } else {
+          const double t = si / (si - sj);
+          out.x[n] = in.x[i] + t * (in.x[j] - in.x[i]);
+          out.y[n] = in.y[i] + t * (in.y[j] - in.y[i]);
+          out.on_clipper[n] = 1;
+          ++n;
+        }
+      }
+    } else if (sj > 0.0) {  // entering (sj == 0: vertex j itself is the entry point)
+      const double t = si / (si - sj);
+      out.x[n] = in.x[i] + t * (in.x[j] - in.x[i]);
+      out.y[n] = in.y[i] + t * (in.y[j] - in.y[i]);
+      out.on_clipper[n] = in.on_clipper[i];
+      ++n;
+    }
+  }
+  out.count = n;
+  return n >= 3 ? ClipResult::kClipped : ClipResult::kEmpty;
+}
+
+struct AreaCentroid {
+  double area;
+  Vec2 centroid;
+  double extent2;  // max squared distance of a vertex from the first one
+};
+
+// Shoelace about the first vertex q_0 (terms with q_0 vanish):
+//   2A = sum_{i=1}^{n-2} c_i, c_i = cross(q_i, q_{i+1});  C = q_0 + sum (q_i + q_{i+1}) c_i / (6A).
+// Returns false for a zero-area (round-off) polygon.
+bool area_and_centroid(const ClipPolygon& poly, AreaCentroid& result) {
+  const double x0 = poly.x[0], y0 = poly.y[0];
+  double area2 = 0.0, moment_x = 0.0, moment_y = 0.0, extent2 = 0.0;
+  double xi = poly.x[1] - x0, yi = poly.y[1] - y0;
+  extent2 = xi * xi + yi * yi;
+  for (int i = 2; i < poly.count; ++i) {
+    const double xj = poly.x[i] - x0, yj = poly.y[i] - y0;
+    const double c = xi * yj - xj * yi;
+    area2 += c;
+    moment_x += (xi + xj) * c;
+    moment_y += (yi + yj) * c;
+    extent2 = max_of(extent2, xj * xj + yj * yj);
+    xi = xj;
+    yi = yj;
+  }
+  if (!(area2 > kAreaNoise * extent2)) return false;
+  const double inverse = 1.0 / (3.0 * area2);
+  result.area = 0.5 * area2;
+  result.centroid = {x0 + moment_x * inverse, y0 + moment_y * inverse};
+  result.extent2 = extent2;
+  return true;
+}
+
+// Width of the polygon across `normal`: its extent along the tangent perp(normal).
+double extent_across(const ClipPolygon& poly, Vec2 normal) {
+  const Vec2 tangent = perp(normal);
+  double low = INFINITY, high = -INFINITY;
+  for (int i = 0; i < poly.count; ++i) {
+    const double s = tangent.x * poly.x[i] + tangent.y * poly.y[i];
+    low = min_of(low, s);
+    high = max_of(high, s);
+  }
+  return high - low;
+}
+
+Vec2 unit_or_x(Vec2 v) {
+  const double length = std::hypot(v.x, v.y);  // hypot: no underflow for tiny v
+  return length > 0.0 ? v / length : Vec2{1.0, 0.0};
+}
+
+// Lexicographic order on (vertex list, count): decides which polygon is clipped.
+bool comes_before(const Vec2* a, int na, const Vec2* b, int nb) {
+  const int n = na < nb ? na : nb;
+  for (int i = 0; i < n; ++i) {
+    if (a[i].x != b[i].x) return a[i].x < b[i].x;
+    if (a[i].y != b[i].y) return a[i].y < b[i].y;
+  }
+  return na < nb;
+}
+
+// Centre and half-widths of the axis-aligned bounding box of a polygon.
+void bounding_box(const ClipPolygon& poly, double& centre_x, double& centre_y, double& half_x,
+                  double& half_y) {
+  double low_x = poly.x[0], high_x = poly.x[0], low_y = poly.y[0], high_y = poly.y[0];
+  for (int i = 1; i < poly.count; ++i) {
+    low_x = min_of(low_x, poly.x[i]);
+    high_x = max_of(high_x, poly.x[i]);
+    low_y = min_of(low_y, poly.y[i]);
+    high_y = max_of(high_y, poly.y[i]);
+  }
+  centre_x = 0.5 * (low_x + high_x);
+  centre_y = 0.5 * (low_y + high_y);
+  half_x = 0.5 * (high_x - low_x);
+  half_y = 0.5 * (high_y - low_y);
+}
+
+// Steps 2-7 of the algorithm for the canonical order: P clipped by Q, normal from P to Q.
+bool overlap_in_order(const Vec2* p, int np, const Vec2* q, int nq, Overlap& out) {
+  // Local coordinates about P's first vertex.
+  const Vec2 origin = p[0];
+  ClipPolygon buffers[2];
+  ClipPolygon* current = &buffers[0];
+  ClipPolygon* next = &buffers[1];
+  std::memset(current->on_clipper, 0, kMaxVertices);  // constant size: one store, no call
+  double p_sum_x = 0.0, p_sum_y = 0.0;
+  for (int i = 0; i < np; ++i) {
+    const double x = p[i].x - origin.x, y = p[i].y - origin.y;
+    current->x[i] = x;
+    current->y[i] = y;
+    p_sum_x += x;
+    p_sum_y += y;
+  }
+  current->count = np;
+  double qx[kMaxVertices + 1], qy[kMaxVertices + 1];  // one more: edge k runs from k to k + 1
+  double q_sum_x = 0.0, q_sum_y = 0.0;
+  for (int j = 0; j < nq; ++j) {
+    const double x = q[j].x - origin.x, y = q[j].y - origin.y;
+    qx[j] = x;
+    qy[j] = y;
+    q_sum_x += x;
+    q_sum_y += y;
+  }
+  qx[nq] = qx[0];
+  qy[nq] = qy[0];
+  // mean(Q) - mean(P). The same arithmetic for both means: exactly zero for identical pairs.
+  const Vec2 centre_line = {q_sum_x * kInverseCount[nq] - p_sum_x * kInverseCount[np],
+                            q_sum_y * kInverseCount[nq] - p_sum_y * kInverseCount[np]};
+  double p_high = -INFINITY;
+  for (int i = 0; i < np; ++i) {
+    p_high = max_of(p_high, current->x[i] * centre_line.x + current->y[i] * centre_line.y);
+  }
+  double q_low = INFINITY;
+  int q_nearest = 0;  // Q's vertex farthest towards P along the centre line
+  for (int j = 0; j < nq; ++j) {
+    const double s = qx[j] * centre_line.x + qy[j] * centre_line.y;
+    q_nearest = s < q_low ? j : q_nearest;
+    q_low = min_of(q_low, s);
+  }
+  const bool means_differ = centre_line.x != 0.0 || centre_line.y != 0.0;
+  if (means_differ && p_high <= q_low) return false;
+
+  // Edges of Q in order, starting with the one that ends at q_nearest. After the first pass the
+  // polygon is usually a small piece near the contact: a pass whose line has the piece's
+  // bounding box strictly inside cannot cut it and is skipped.
+  int k = q_nearest == 0 ? nq - 1 : q_nearest - 1;
+  double box_x = 0.0, box_y = 0.0, half_x = INFINITY, half_y = INFINITY;
+  for (int pass = 0; pass < nq; ++pass, k = k + 1 == nq ? 0 : k + 1) {
+    const double edge_x = qx[k + 1] - qx[k], edge_y = qy[k + 1] - qy[k];
+    // min over the box of side(x) = side(centre) - half_x |edge_y| - half_y |edge_x|
+    const double box_side = edge_x * (box_y - qy[k]) - edge_y * (box_x - qx[k]);
+    if (box_side > half_x * std::abs(edge_y) + half_y * std::abs(edge_x)) continue;
+    const ClipResult result = clip_by_line(*current, *next, qx[k], qy[k], edge_x, edge_y);
+    if (result == ClipResult::kEmpty) return false;
+    if (result == ClipResult::kClipped) {
+      ClipPolygon* swap = current;
+      current = next;
+      next = swap;
+      bounding_box(*current, box_x, box_y, half_x, half_y);
+    }
+  }
+
+  AreaCentroid shape;
+  if (!area_and_centroid(*current, shape)) return false;
+
+  // Chord vector D = sum over P-arcs of (end - start); see step 6 above.
+  const ClipPolygon& poly = *current;
+  double chord_x = 0.0, chord_y = 0.0;
+  int clipper_edges = 0;
+  unsigned char before = poly.on_clipper[poly.count - 1];
+  for (int i = 0; i < poly.count; ++i) {
+    const unsigned char here = poly.on_clipper[i];
+    clipper_edges += here;
+    if (before != here) {
+      const double sign = here ? 1.0 : -1.0;  // P-arc ends here / starts here
+      chord_x += sign * poly.x[i];
+      chord_y += sign * poly.y[i];
+    }
+    before = here;
+  }
+  const double chord2 = chord_x * chord_x + chord_y * chord_y;
+  const bool has_arcs = clipper_edges > 0 && clipper_edges < poly.count;
+  if (has_arcs && chord2 > kChordNoise * kChordNoise * shape.extent2) {
+    const double chord = std::sqrt(chord2);
+    out.normal = {chord_y / chord, -chord_x / chord};
+    out.chord = chord;
+  } else {
+    out.normal = unit_or_x(centre_line);
+    out.chord = extent_across(poly, out.normal);
+  }
+  out.area = shape.area;
+  out.centroid = origin + shape.centroid;
+  return true;
+}
+
+}  // namespace
+
+bool polygon_overlap(const Vec2* a, int na, const Vec2* b, int nb, Overlap& out) {
+  if (na < kMinVertices || nb < kMinVertices || na > kMaxVertices || nb > kMaxVertices) {
+    return false;
+  }
+  if (comes_before(b, nb, a, na)) {
+    Overlap result;
+    if (!overlap_in_order(b, nb, a, na, result)) return false;
+    result.normal = -result.normal;
+    out = result;
+    return true;
+  }
+  Overlap result;
+  if (!overlap_in_order(a, na, b, nb, result)) return false;
+  out = result;
+  return true;
+}
+
+// One Sutherland-Hodgman pass of `a` against the solid side of the wall line, in coordinates
+// relative to a's first vertex. The single edge of the result on the wall line (flagged by the
+// clip) runs between the two crossing points: its length is the chord. A polygon wholly behind
+// the wall has no crossing points: then the chord is its extent along the wall, as for a polygon
+// wholly inside another in polygon_overlap.
+bool halfplane_overlap(const Vec2* a, int na, Vec2 point, Vec2 inward, Overlap& out) {
+  if (na < kMinVertices || na > kMaxVertices) return false;
+  // Most polygons near a wall do not reach it: reject those before copying anything.
+  double deepest = -INFINITY;
+  for (int i = 0; i < na; ++i) deepest = max_of(deepest, dot(point - a[i], inward));
+  if (!(deepest > 0.0)) return false;
+
+  const Vec2 origin = a[0];
+  ClipPolygon input, clipped;
+  std::memset(input.on_clipper, 0, kMaxVertices);
+  for (int i = 0; i < na; ++i) {
+    input.x[i] = a[i].x - origin.x;
+    input.y[i] = a[i].y - origin.y;
+  }
+  input.count = na;
+  // Solid side: dot(x - point, inward) < 0, i.e. left of the line directed along perp(inward)
+  // (cross(perp(n), x - point) = -dot(n, x - point)).
+  const Vec2 wall = point - origin;
+  const ClipResult result = clip_by_line(input, clipped, wall.x, wall.y, -inward.y, inward.x);
+  if (result == ClipResult::kEmpty) return false;
+  const ClipPolygon& poly = result == ClipResult::kClipped ? clipped : input;
+
+  AreaCentroid shape;
+  if (!area_and_centroid(poly, shape)) return false;
+  out.normal = -inward;
+  out.chord = -1.0;
+  for (int i = 0; i < poly.count; ++i) {
+    if (poly.on_clipper[i]) {
+      const int j = i + 1 == poly.count ? 0 : i + 1;
+      const double dx = poly.x[j] - poly.x[i], dy = poly.y[j] - poly.y[i];
+      out.chord = std::sqrt(dx * dx + dy * dy);
+      break;
+    }
+  }
+  if (out.chord < 0.0) out.chord = extent_across(poly, out.normal);
+  out.area = shape.area;
+  out.centroid = origin + shape.centroid;
+  return true;
+}
+
+}  // namespace polydem

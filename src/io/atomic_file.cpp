@@ -1,0 +1,44 @@
+#include "io/atomic_file.hpp"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+
+#include "util/error.hpp"
+
+namespace polydem {
+
+std::string temporary_path(const std::string& path) { return path + ".tmp"; }
+
+namespace {
+
+// fsync so that the data are on disk before the rename makes them the file of record; without
+// it a crash of the machine (not just of polydem) could leave an empty file after the rename.
+bool sync_file(const std::string& path) {
+  const int fd = ::open(path.c_str(), O_RDONLY);
+  if (fd < 0) return false;
+  const bool ok = ::fsync(fd) == 0;
+  return ::close(fd) == 0 && ok;
+}
+
+}  // namespace
+
+void commit_temporary(const std::string& temporary, const std::string& path) {
+  if (!sync_file(temporary)) {
+    const std::string reason = std::strerror(errno);
+    discard_temporary(temporary);
+    throw Error("cannot write '" + temporary + "': " + reason);
+  }
+  if (std::rename(temporary.c_str(), path.c_str()) != 0) {
+    const std::string reason = std::strerror(errno);
+    discard_temporary(temporary);
+    throw Error("cannot rename '" + temporary + "' to '" + path + "': " + reason);
+  }
+}
+
+void discard_temporary(const std::string& temporary) { std::remove(temporary.c_str()); }
+
+}  // namespace polydem

@@ -1,0 +1,20 @@
+#pragma once
+// Atomic replacement of output files: write the new content to PATH.tmp, make it durable, then
+// rename it over PATH. rename() within one folder is atomic on POSIX, so a reader (ParaView
+// polling a .pvd, a later read_restart) sees either the old file or the new one, never a half
+// written one, even when polydem is killed in the middle of a write.
+#include <string>
+
+namespace polydem {
+
+// The temporary file a write of `path` goes to.
+std::string temporary_path(const std::string& path);
+
+// Flushes `temporary` to disk (fsync) and renames it over `path`. On failure the temporary is
+// removed and a polydem::Error names both files; `path` is then unchanged.
+void commit_temporary(const std::string& temporary, const std::string& path);
+
+// Removes `temporary` if it exists (after a failed write), ignoring errors.
+void discard_temporary(const std::string& temporary);
+
+}  // namespace polydem

@@ -1,0 +1,72 @@
+// Dump kind `contacts`: the force chains. One line cell per touching particle-particle contact,
+// from the centroid of particle i to the centroid of particle j (the points are the particle
+// centroids), with the contact force of the last force evaluation as cell data.
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkNew.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+
+#include "io/dump_kind.hpp"
+#include "io/vtk_polydata.hpp"
+#include "sim/simulation.hpp"
+
+namespace polydem {
+
+namespace {
+
+class ContactsDump : public DumpKind {
+public:
+  std::string name() const override { return "contacts"; }
+
+  vtkSmartPointer<vtkPolyData> snapshot(const Simulation& sim) const override {
+    const Particles& p = sim.particles;
+    const ContactList& c = sim.contacts;
+    auto data = vtkSmartPointer<vtkPolyData>::New();
+    vtkNew<vtkPoints> points;
+    points->SetDataTypeToDouble();
+    points->SetNumberOfPoints(static_cast<vtkIdType>(p.size()));
+    for (std::size_t i = 0; i < p.size(); ++i)
+      points->SetPoint(static_cast<vtkIdType>(i), p.position[i].x, p.position[i].y, 0.0);
+
+    vtkNew<vtkCellArray> lines;
+    std::vector<int> pair_ids;
+    std::vector<double> normal_force, tangential_force, overlap_area;
+    std::vector<Vec2> force, normal;
+    std::vector<int> sliding;
+    for (std::size_t k = 0; k < c.size() && k < c.touching.size(); ++k) {
+      if (!c.touching[k]) continue;
+      const PairIndex pair = c.pairs[k];
+      const vtkIdType ends[2] = {pair.i, pair.j};
+      lines->InsertNextCell(2, ends);
+      pair_ids.push_back(pair.i + 1);
+      pair_ids.push_back(pair.j + 1);
+      normal_force.push_back(c.normal_force[k]);
+      // The tangential part of the force vector of this evaluation (force = ft t - fn n with
+      // t = perp(n)), so that it matches `force` also at run start, where the stored history
+      // is not advanced.
+      tangential_force.push_back(dot(c.force[k], perp(c.normal[k])));
+      force.push_back(c.force[k]);
+      normal.push_back(c.normal[k]);
+      sliding.push_back(c.sliding[k]);
+      overlap_area.push_back(c.overlap_area[k]);
+    }
+    data->SetPoints(points);
+    data->SetLines(lines);
+    vtkCellData* cells = data->GetCellData();
+    add_integers(cells, "particles", pair_ids, 2);  // ids i + 1, j + 1
+    add_scalars(cells, "normal_force", normal_force);
+    add_scalars(cells, "tangential_force", tangential_force);
+    add_vectors(cells, "force", force);
+    add_vectors(cells, "normal", normal);
+    add_integers(cells, "sliding", sliding);
+    add_scalars(cells, "overlap_area", overlap_area);
+    return data;
+  }
+};
+
+}  // namespace
+
+std::unique_ptr<DumpKind> make_contacts_dump() { return std::make_unique<ContactsDump>(); }
+
+}  // namespace polydem

@@ -1,0 +1,181 @@
+#include "io/restart.hpp"
+
+#include <hdf5.h>
+
+#include <algorithm>
+#include <filesystem>
+
+#include "io/atomic_file.hpp"
+#include "io/files.hpp"
+#include "util/error.hpp"
+
+namespace polydem {
+
+namespace {
+
+// An open HDF5 file, closed on scope exit. H5F_CLOSE_STRONG closes every object still open in
+// the file with it, so that after close() the file is complete on disk and can be renamed.
+class Hdf5File {
+public:
+  Hdf5File(const std::string& path, bool create) {
+    const hid_t access = H5Pcreate(H5P_FILE_ACCESS);
+    // Format of HDF5 1.8 and later: metadata (superblock, object headers) carry checksums,
+    // so a damaged file is detected on open instead of being read as garbage.
+    H5Pset_libver_bounds(access, H5F_LIBVER_V18, H5F_LIBVER_LATEST);
+    H5Pset_fclose_degree(access, H5F_CLOSE_STRONG);
+    id_ = create ? H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, access)
+                 : H5Fopen(path.c_str(), H5F_ACC_RDONLY, access);
+    H5Pclose(access);
+  }
+  ~Hdf5File() { close(); }
+  Hdf5File(const Hdf5File&) = delete;
+  Hdf5File& operator=(const Hdf5File&) = delete;
+
+  bool is_open() const { return id_ >= 0; }
+  hid_t id() const { return id_; }
+  bool close() {
+    if (id_ < 0) return true;
+    const bool ok = H5Fclose(id_) >= 0;
+    id_ = -1;
+    return ok;
+  }
+
+private:
+  hid_t id_ = -1;
+};
+
+std::string with_detail(const std::string& message) {
+  const std::string detail = hdf5_error_detail();
+  return detail.empty() ? message : message + " (HDF5: " + detail + ")";
+}
+
+RestartGroup open_root(const Hdf5File& file, const std::string& path) {
+  const hid_t root = H5Gopen2(file.id(), "/", H5P_DEFAULT);
+  if (root < 0) throw Error(with_detail("restart file '" + path + "': cannot open the root group"));
+  return RestartGroup(root, path, "/");
+}
+
+void write_sections(const Simulation& sim, const Hdf5File& file, const std::string& path,
+                    const std::vector<RestartSection>& sections) {
+  const RestartGroup root = open_root(file, path);
+  root.set_integer("format_version", kRestartFormatVersion);
+  root.set_string("creator", "polydem");
+  for (const RestartSection& section : sections)
+    section.write(sim, root.create_group(section.name));
+}
+
+void check_version(const RestartGroup& root) {
+  if (!root.has_attribute("format_version"))
+    throw Error("restart file '" + root.file() +
+                "' is not a polydem restart file (no format_version attribute)");
+  const std::int64_t version = root.get_integer("format_version");
+  if (version != kRestartFormatVersion)
+    throw Error("restart file '" + root.file() + "' has format version " + std::to_string(version) +
+                "; this polydem reads version " + std::to_string(kRestartFormatVersion));
+}
+
+}  // namespace
+
+void write_restart(const Simulation& sim, const std::string& path) {
+  write_restart(sim, path, restart_sections());
+}
+
+void write_restart(const Simulation& sim, const std::string& path,
+                   const std::vector<RestartSection>& sections) {
+  const QuietHdf5Errors quiet;
+  ensure_parent_directory(path);
+  const std::string temporary = temporary_path(path);
+  {
+    Hdf5File file(temporary, true);
+    if (!file.is_open()) throw Error(with_detail("cannot create restart file '" + temporary + "'"));
+    try {
+      write_sections(sim, file, path, sections);
+    } catch (...) {
+      file.close();
+      discard_temporary(temporary);
+      throw;
+    }
+    // H5Fclose flushes everything; only a complete file is renamed over the old one.
+    if (!file.close()) {
+      discard_temporary(temporary);
+      throw Error(with_detail("cannot write restart file '" + temporary + "'"));
+    }
+  }
+  commit_temporary(temporary, path);
+}
+
+std::vector<std::string> read_restart(Simulation& sim, const std::string& path) {
+  return read_restart(sim, path, restart_sections());
+}
+
+std::vector<std::string> read_restart(Simulation& sim, const std::string& path,
+                                      const std::vector<RestartSection>& sections) {
+  const QuietHdf5Errors quiet;
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec))
+    throw Error("restart file '" + path + "' does not exist");
+  if (H5Fis_hdf5(path.c_str()) <= 0)
+    throw Error(with_detail("restart file '" + path + "' is not an HDF5 file (or is damaged)"));
+  std::vector<RestartInstall> installs;
+  std::vector<std::string> unknown;
+  {
+    Hdf5File file(path, false);
+    if (!file.is_open())
+      throw Error(
+          with_detail("cannot open restart file '" + path + "': it is truncated or damaged"));
+    const RestartGroup root = open_root(file, path);
+    check_version(root);
+    for (const RestartSection& section : sections) {
+      if (root.has(section.name))
+        installs.push_back(section.read(root.group(section.name)));
+      else if (section.required)
+        root.fail(section.name, "missing group (required)");
+      else if (section.absent)
+        installs.push_back(section.absent);
+    }
+    for (const std::string& child : root.children()) {
+      const bool known = std::any_of(sections.begin(), sections.end(),
+                                     [&](const RestartSection& s) { return s.name == child; });
+      if (!known) unknown.push_back(child);
+    }
+  }
+  // Everything was read and checked: install it.
+  for (const RestartInstall& install : installs)
+    if (install) install(sim);
+  return unknown;
+}
+
+std::string restart_file_name(const std::string& pattern, long step) {
+  const std::size_t star = pattern.find('*');
+  if (star == std::string::npos) return pattern;
+  return pattern.substr(0, star) + std::to_string(step) + pattern.substr(star + 1);
+}
+
+std::string latest_restart_file(const std::string& pattern) {
+  namespace fs = std::filesystem;
+  const std::size_t star = pattern.find('*');
+  if (star == std::string::npos) return pattern;
+  const fs::path folder = fs::path(pattern).parent_path();
+  const std::string name = fs::path(pattern).filename().string();
+  const std::size_t name_star = name.find('*');
+  if (name_star == std::string::npos)
+    throw Error("'*' of restart file '" + pattern + "' must be in the file name");
+  const std::string prefix = name.substr(0, name_star), suffix = name.substr(name_star + 1);
+  long best = -1;
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(folder.empty() ? "." : folder, ec)) {
+    const std::string candidate = entry.path().filename().string();
+    if (candidate.size() <= prefix.size() + suffix.size() ||
+        candidate.compare(0, prefix.size(), prefix) != 0 ||
+        candidate.compare(candidate.size() - suffix.size(), suffix.size(), suffix) != 0)
+      continue;
+    const std::string digits =
+        candidate.substr(prefix.size(), candidate.size() - prefix.size() - suffix.size());
+    if (digits.find_first_not_of("0123456789") != std::string::npos || digits.size() > 18) continue;
+    best = std::max(best, std::stol(digits));
+  }
+  if (best < 0) throw Error("no restart file matches '" + pattern + "'");
+  return restart_file_name(pattern, best);
+}
+
+}  // namespace polydem

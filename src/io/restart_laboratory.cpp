@@ -1,0 +1,59 @@
+// Restart section /laboratory: the biaxial lab's memory between commands (sim/laboratory.hpp),
+// so that a deck can `read_restart` a consolidated sample and shear it. Added through the
+// extension API (optional: a file without it gives the lab of a new simulation).
+#include "io/restart_state_sections.hpp"
+#include "sim/simulation.hpp"
+
+namespace polydem {
+
+namespace {
+
+// Every drainage mode, for reading the names back; a new mode adds itself here.
+constexpr Drainage kDrainageModes[] = {Drainage::Drained, Drainage::ConstantVolume};
+
+Drainage read_drainage(const RestartGroup& g, const std::string& name) {
+  const std::string text = g.get_string(name);
+  for (Drainage mode : kDrainageModes)
+    if (text == drainage_name(mode)) return mode;
+  g.fail(name, "unknown drainage mode '" + text + "'");
+}
+
+void write_laboratory(const Simulation& sim, const RestartGroup& g) {
+  const Laboratory& lab = sim.lab;
+  g.set_string("drainage", drainage_name(lab.drainage));
+  g.set_double("consolidation_pressure", lab.consolidation_pressure);
+  g.set_integer("sheared", lab.sheared ? 1 : 0);
+  g.set_integer("shearing", lab.shearing ? 1 : 0);
+  g.set_string("shear_drainage", drainage_name(lab.shear_drainage));
+  g.set_double("shear_rate", lab.shear_rate);
+  g.set_double("sigma3", lab.sigma3);
+  g.set_double("height0", lab.height0);
+  g.set_double("width0", lab.width0);
+  g.set_double("area0", lab.area0);
+  g.set_double("lateral_stress0", lab.lateral_stress0);
+}
+
+RestartInstall read_laboratory(const RestartGroup& g) {
+  Laboratory lab;
+  lab.drainage = read_drainage(g, "drainage");
+  lab.consolidation_pressure = g.get_double("consolidation_pressure");
+  lab.sheared = g.get_integer("sheared") != 0;
+  lab.shearing = g.get_integer("shearing") != 0;
+  lab.shear_drainage = read_drainage(g, "shear_drainage");
+  lab.shear_rate = g.get_double("shear_rate");
+  lab.sigma3 = g.get_double("sigma3");
+  lab.height0 = g.get_double("height0");
+  lab.width0 = g.get_double("width0");
+  lab.area0 = g.get_double("area0");
+  lab.lateral_stress0 = g.get_double("lateral_stress0");
+  return [lab](Simulation& sim) { sim.lab = lab; };
+}
+
+}  // namespace
+
+RestartSection laboratory_restart_section() {
+  return {"laboratory", false, write_laboratory, read_laboratory,
+          [](Simulation& sim) { sim.lab = Laboratory{}; }};
+}
+
+}  // namespace polydem

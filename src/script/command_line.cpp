@@ -1,0 +1,98 @@
+#include "script/command_line.hpp"
+
+#include <cstdio>
+
+#include "util/error.hpp"
+
+#ifndef POLYDEM_VERSION
+#define POLYDEM_VERSION "unknown"
+#endif
+
+namespace polydem::script {
+
+namespace {
+
+// The canonical name of a flag (short forms included), or "" for a word that is not a flag.
+std::string flag_name(const std::string& word) {
+  if (word == "-in" || word == "-i") return "-in";
+  if (word == "-var" || word == "-v") return "-var";
+  if (word == "-log" || word == "-l") return "-log";
+  if (word == "-echo" || word == "-e") return "-echo";
+  if (word == "-screen" || word == "-sc") return "-screen";
+  if (word == "-h" || word == "-help" || word == "--help") return "-h";
+  return "";
+}
+
+class FlagReader {
+public:
+  explicit FlagReader(const std::vector<std::string>& args) : args_(args) {}
+  bool done() const { return pos_ >= args_.size(); }
+  const std::string& take() { return args_[pos_++]; }
+  bool next_is_value() const { return !done() && flag_name(args_[pos_]).empty(); }
+  const std::string& value(const std::string& flag) {
+    if (!next_is_value()) throw Error("command-line flag " + flag + " needs a value");
+    return take();
+  }
+
+private:
+  const std::vector<std::string>& args_;
+  std::size_t pos_ = 0;
+};
+
+void read_variable(FlagReader& reader, CommandLine& line) {
+  std::string name = reader.value("-var");
+  std::vector<std::string> values;
+  while (reader.next_is_value()) values.push_back(reader.take());
+  if (values.empty()) throw Error("command-line flag -var " + name + " needs at least one value");
+  line.variables.emplace_back(name, values);
+}
+
+void read_flag(const std::string& flag, FlagReader& reader, CommandLine& line) {
+  if (flag == "-in") {
+    line.input = reader.value(flag);
+  } else if (flag == "-var") {
+    read_variable(reader, line);
+  } else if (flag == "-log") {
+    line.log_file = reader.value(flag);
+  } else if (flag == "-echo") {
+    const std::string& word = reader.value(flag);
+    std::optional<Echo> echo = echo_from_word(word);
+    if (!echo) throw Error("-echo expects none, screen, log or both, got '" + word + "'");
+    line.echo = *echo;
+  } else if (flag == "-screen") {
+    const std::string& word = reader.value(flag);
+    if (word != "none") throw Error("-screen expects none, got '" + word + "'");
+    line.screen = false;
+  } else {  // -h
+    line.help = true;
+    if (reader.next_is_value()) line.help_command = reader.take();
+  }
+}
+
+}  // namespace
+
+CommandLine parse_command_line(const std::vector<std::string>& args) {
+  CommandLine line;
+  FlagReader reader(args);
+  while (!reader.done()) {
+    const std::string& word = reader.take();
+    std::string flag = flag_name(word);
+    if (flag.empty()) {
+      throw Error("unknown command-line argument '" + word + "' (polydem -h lists the flags)");
+    }
+    read_flag(flag, reader, line);
+  }
+  return line;
+}
+
+std::string banner() { return std::string("polydem (version ") + POLYDEM_VERSION + ")"; }
+
+std::string wall_time_line(double seconds) {
+  long total = seconds > 0 ? static_cast<long>(seconds) : 0;
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "Total wall time: %ld:%02ld:%02ld", total / 3600,
+                total / 60 % 60, total % 60);
+  return buffer;
+}
+
+}  // namespace polydem::script

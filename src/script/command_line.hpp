@@ -1,0 +1,36 @@
+#pragma once
+// The command line of the polydem executable, LAMMPS style:
+//   polydem [-in DECK] [-var NAME VALUE ...]... [-log FILE|none] [-echo none|screen|log|both]
+//           [-screen none] [-h [COMMAND]]
+// Short forms as in LAMMPS: -i -v -l -e -sc, and -help for -h. Without -in the deck is read from
+// standard input (to its end, before it runs). The values of -var run up to the next flag, so a
+// negative number is a value: `-var x -1`.
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "script/interpreter.hpp"
+
+namespace polydem::script {
+
+struct CommandLine {
+  std::string input;                                                        // empty: standard input
+  std::vector<std::pair<std::string, std::vector<std::string>>> variables;  // in order given
+  std::string log_file = "log.polydem";                                     // "none": no log file
+  Echo echo = Echo::log;  // commands are echoed to the log file only
+  bool screen = true;
+  bool help = false;
+  std::string help_command;  // -h NAME: that command's manual page
+};
+
+// Throws polydem::Error for an unknown flag, a missing value or a bad value.
+CommandLine parse_command_line(const std::vector<std::string>& args);
+
+// "polydem (version 0.1.0)".
+std::string banner();
+
+// "Total wall time: h:mm:ss", seconds rounded down.
+std::string wall_time_line(double seconds);
+
+}  // namespace polydem::script

@@ -1,0 +1,72 @@
+// consolidate P [tol T] [friction MU] [max_steps N] [ufr U] [vmax V]
+#include <sstream>
+
+#include "analysis/measure.hpp"
+#include "io/thermo_writer.hpp"
+#include "script/args.hpp"
+#include "sim/laboratory.hpp"
+#include "sim/simulation.hpp"
+#include "util/error.hpp"
+#include "util/log.hpp"
+
+namespace polydem::script {
+
+namespace {
+
+constexpr const char* kUsage =
+    "consolidate P [tol T] [friction MU] [max_steps N] [ufr U] [vmax V]";
+
+// Restores the interparticle friction when consolidation ends, also by an error.
+struct FrictionOverride {
+  Simulation& sim;
+  double saved;
+  FrictionOverride(Simulation& s, double mu) : sim(s), saved(s.contact.friction_override) {
+    if (mu >= 0.0) sim.contact.friction_override = mu;
+  }
+  ~FrictionOverride() {
+    sim.contact.friction_override = saved;
+    sim.walls.velocity.fill(0.0);
+  }
+};
+
+void consolidate_command(Context& ctx, const Args& args) {
+  require_args(args, 1, kUsage);
+  ConsolidationOptions options;
+  options.pressure = parse_number(args[0], "P");
+  const Keywords kw(args, 1,
+                    {{"tol", 1}, {"friction", 1}, {"max_steps", 1}, {"ufr", 1}, {"vmax", 1}});
+  options.tolerance = kw.number("tol", 0.01);
+  options.ufr_limit = kw.number("ufr", 0.01);
+  options.max_speed = kw.number("vmax", -1.0);
+  const double friction = kw.number("friction", -1.0);
+  const long max_steps = kw.integer("max_steps", 2000000);
+  if (kw.has("vmax") && !(options.max_speed > 0.0)) throw Error("vmax must be positive");
+  if (kw.has("friction") && friction < 0.0) throw Error("friction must be non-negative");
+  if (max_steps < 1) throw Error("max_steps must be positive");
+  Simulation& sim = ctx.sim;
+  if (!sim.walls.active) throw Error("no walls: give `walls box ...` first");
+  if (sim.particles.empty()) throw Error("no particles to consolidate");
+
+  ConsolidationStage stage(options, unbalanced_force_ratio);
+  thermo_writer(sim);
+  {
+    FrictionOverride scope(sim, friction);
+    sim.run(max_steps, &stage);
+  }
+  if (!stage.converged()) {
+    std::ostringstream os;
+    os << "not converged in " << max_steps << " steps: " << stage.report(sim)
+       << "; raise max_steps, loosen tol or ufr, or check the stiffness";
+    throw Error(os.str());
+  }
+  sim.lab.consolidation_pressure = options.pressure;
+  ctx.log.line("consolidated: " + stage.report(sim));
+}
+
+}  // namespace
+
+void register_command_consolidate(Registry& registry) {
+  registry.add({"consolidate", "isotropic consolidation by servo walls", consolidate_command});
+}
+
+}  // namespace polydem::script

@@ -1,0 +1,73 @@
+// shear axial rate R strain S [sigma3 P] [vmax V]
+#include <sstream>
+
+#include "io/thermo_writer.hpp"
+#include "script/args.hpp"
+#include "sim/laboratory.hpp"
+#include "sim/simulation.hpp"
+#include "util/error.hpp"
+#include "util/log.hpp"
+
+namespace polydem::script {
+
+namespace {
+
+constexpr const char* kUsage = "shear axial rate R strain S [sigma3 P] [vmax V]";
+
+// Stops the walls and ends the shear state when the run ends, also by an error.
+struct ShearScope {
+  Simulation& sim;
+  ~ShearScope() {
+    sim.walls.velocity.fill(0.0);
+    sim.lab.shearing = false;
+  }
+};
+
+void shear_command(Context& ctx, const Args& args) {
+  require_args(args, 1, kUsage);
+  if (args[0] != "axial") throw Error("expected 'axial', got '" + args[0] + "'");
+  const Keywords kw(args, 1, {{"rate", 1}, {"strain", 1}, {"sigma3", 1}, {"vmax", 1}});
+  if (!kw.has("rate")) throw Error("'rate' is required: " + std::string(kUsage));
+  if (!kw.has("strain")) throw Error("'strain' is required: " + std::string(kUsage));
+  Simulation& sim = ctx.sim;
+  ShearOptions options;
+  options.rate = kw.number("rate", 0.0);
+  options.strain = kw.number("strain", 0.0);
+  options.drainage = sim.lab.drainage;
+  options.max_speed = kw.number("vmax", -1.0);
+  if (kw.has("vmax") && !(options.max_speed > 0.0)) throw Error("vmax must be positive");
+  if (options.drainage == Drainage::Drained) {
+    options.sigma3 = kw.number("sigma3", sim.lab.consolidation_pressure);
+    if (!(options.sigma3 > 0.0))
+      throw Error("a drained shear needs sigma3: give 'sigma3 P' or consolidate first");
+  } else if (kw.has("sigma3")) {
+    ctx.log.warning("shear: sigma3 is ignored by an undrained constant_volume shear");
+  }
+  if (!sim.walls.active) throw Error("no walls: give `walls box ...` first");
+  if (sim.particles.empty()) throw Error("no particles to shear");
+
+  ShearStage stage(options);
+  // The number of steps the strain needs, plus margin; the stage stops at the strain.
+  const double dt = sim.timestep();
+  if (!(dt > 0.0)) throw Error("the time step is zero");
+  const double steps = options.strain / (options.rate * dt);
+  if (steps > 1e12) throw Error("the shear would need more than 1e12 steps: raise the rate");
+  const long max_steps = static_cast<long>(steps * 1.01) + 10;
+  thermo_writer(sim);
+  {
+    ShearScope scope{sim};
+    sim.run(max_steps, &stage);
+  }
+  std::ostringstream os;
+  os << "sheared (" << drainage_name(options.drainage) << ") to axial strain "
+     << (sim.lab.height0 - sim.walls.height()) / sim.lab.height0;
+  ctx.log.line(os.str());
+}
+
+}  // namespace
+
+void register_command_shear(Registry& registry) {
+  registry.add({"shear", "biaxial shear at constant axial strain rate", shear_command});
+}
+
+}  // namespace polydem::script

@@ -1,0 +1,43 @@
+#pragma once
+// Arithmetic expressions of equal-style variables, $(...) and if conditions.
+//
+// Grammar, loosest binding first (all binary operators are left-associative except '^'):
+//   ||        logical or          (1 or 0; both sides are always evaluated)
+//   &&        logical and
+//   == !=     equality
+//   < <= > >= comparison
+//   + -       sum
+//   * /       product
+//   - + !     unary minus, plus, not
+//   ^         power, right-associative and tighter than unary minus: -2^2 = -4, 2^3^2 = 512
+//   primary   number (200e3, .5), (EXPR), FUNCTION(ARGS), v_NAME, NAME
+// Unlike LAMMPS, unary minus binds looser than '^' (the usual mathematical convention).
+// Functions: sqrt exp ln (natural) log (base 10) abs sin cos tan (radians) atan2(y,x) floor ceil
+// and min/max of two or more arguments. v_NAME is a variable; a bare NAME is a thermo keyword.
+//
+// Errors are polydem::Error: "division by zero in expression 'v_a/0'", "sqrt of a negative
+// number", "unbalanced parentheses", "unknown function 'foo'", "unexpected 'x'" (trailing or
+// misplaced text), "empty expression", and any non-finite intermediate result (overflow, NaN).
+// Nesting deeper than kMaxExpressionDepth is an error too, so no input can overflow the stack.
+#include <string>
+
+namespace polydem::script {
+
+constexpr int kMaxExpressionDepth = 200;
+
+// What the names in an expression mean; the interpreter's Evaluator implements it.
+class ExpressionContext {
+public:
+  virtual ~ExpressionContext() = default;
+  // The value of v_NAME; throws polydem::Error (already explained) when it has none.
+  virtual double variable_value(const std::string& name) = 0;
+  // Sets `value` and returns true for a known bare name; false makes the expression report
+  // "unknown name 'NAME'".
+  virtual bool name_value(const std::string& name, double& value) = 0;
+};
+
+// Errors found in the expression itself carry "... in expression 'TEXT'"; errors from the
+// context (a variable's own formula, a thermo keyword) pass through unchanged.
+double evaluate_expression(const std::string& text, ExpressionContext& context);
+
+}  // namespace polydem::script

@@ -1,0 +1,189 @@
+#include "sim/laboratory.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "sim/simulation.hpp"
+#include "util/error.hpp"
+
+namespace polydem {
+
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+
+void require_walls(const Simulation& sim, const char* what) {
+  if (!sim.walls.active) throw Error(std::string(what) + " needs walls: give `walls box ...` first");
+  if (sim.particles.empty()) throw Error(std::string(what) + " needs particles");
+}
+}  // namespace
+
+const char* drainage_name(Drainage d) {
+  switch (d) {
+    case Drainage::Drained: return "drained";
+    case Drainage::ConstantVolume: return "undrained constant_volume";
+  }
+  return "?";
+}
+
+double mean_particle_size(const Simulation& sim) {
+  const Particles& p = sim.particles;
+  if (p.empty()) return 0.0;
+  double sum = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    sum += 2.0 * std::sqrt(sim.shapes[p.shape[i]].area / kPi);
+  return sum / static_cast<double>(p.size());
+}
+
+double servo_stiffness(const Simulation& sim) {
+  double kn = sim.walls.kn;
+  if (!(kn > 0.0)) {
+    kn = 0.0;
+    for (const Material& m : sim.materials) kn = std::max(kn, m.kn);
+  }
+  return effective_normal_stiffness(sim.contact, kn, mean_particle_size(sim));
+}
+
+double servo_max_speed(const Simulation& sim, double max_speed, double dt) {
+  if (max_speed > 0.0) return max_speed;
+  return kDefaultServoStepFraction * mean_particle_size(sim) / dt;
+}
+
+namespace {
+ServoSettings make_servo(const Simulation& sim, double alpha, double max_speed) {
+  ServoSettings s;
+  s.alpha = alpha;
+  s.dt = sim.timestep();
+  s.kn = servo_stiffness(sim);
+  s.max_speed = servo_max_speed(sim, max_speed, s.dt);
+  s.thickness = sim.thickness;
+  return s;
+}
+}  // namespace
+
+// ---------------------------------------------------------------- consolidation
+
+ConsolidationStage::ConsolidationStage(ConsolidationOptions options, Measure unbalanced_force_ratio)
+    : options_(options), ufr_(std::move(unbalanced_force_ratio)) {
+  if (!(options_.pressure > 0.0)) throw Error("the consolidation pressure must be positive");
+  if (!(options_.tolerance > 0.0)) throw Error("tol must be positive");
+  if (options_.check_every < 1) options_.check_every = 1;
+}
+
+void ConsolidationStage::setup(Simulation& sim) {
+  require_walls(sim, "consolidate");
+  servo_ = make_servo(sim, options_.alpha, options_.max_speed);
+  passed_ = 0;
+  converged_ = false;
+}
+
+bool ConsolidationStage::check(const Simulation& sim) const {
+  const double t = sim.thickness;
+  const double p = options_.pressure;
+  for (int pair : {kPairX, kPairY})
+    if (std::fabs(pair_stress(sim.walls, pair, t) - p) > options_.tolerance * p) return false;
+  return true;
+}
+
+void ConsolidationStage::end_of_step(Simulation& sim) {
+  // The wall forces are those of this step's force evaluation.
+  if (sim.step % options_.check_every == 0) {
+    const bool stress_ok = check(sim);
+    last_ufr_ = ufr_ ? ufr_(sim) : 0.0;
+    if (stress_ok && last_ufr_ < options_.ufr_limit) {
+      if (++passed_ >= options_.checks_needed) converged_ = true;
+    } else {
+      passed_ = 0;
+    }
+  }
+  if (converged_) {
+    sim.walls.velocity.fill(0.0);
+    return;
+  }
+  for (int pair : {kPairX, kPairY}) servo_pair(sim.walls, pair, options_.pressure, servo_);
+}
+
+double ConsolidationStage::progress(const Simulation& sim) const {
+  const double t = sim.thickness;
+  const double reached =
+      std::min(pair_stress(sim.walls, kPairX, t), pair_stress(sim.walls, kPairY, t));
+  return std::clamp(reached / options_.pressure, 0.0, 1.0);
+}
+
+std::string ConsolidationStage::report(const Simulation& sim) const {
+  std::ostringstream os;
+  const double t = sim.thickness;
+  os << "wall stresses x " << pair_stress(sim.walls, kPairX, t) << " Pa, y "
+     << pair_stress(sim.walls, kPairY, t) << " Pa (target " << options_.pressure << " Pa +- "
+     << options_.tolerance * 100.0 << "%), unbalanced force ratio ";
+  if (last_ufr_ >= 0.0)
+    os << last_ufr_;
+  else
+    os << "not checked";
+  os << " (limit " << options_.ufr_limit << ")";
+  return os.str();
+}
+
+// ---------------------------------------------------------------- shear
+
+ShearStage::ShearStage(ShearOptions options) : options_(options) {
+  if (!(options_.rate > 0.0)) throw Error("rate must be positive");
+  if (!(options_.strain > 0.0) || options_.strain >= 1.0) throw Error("strain must be in (0, 1)");
+  if (options_.drainage == Drainage::Drained && !(options_.sigma3 > 0.0))
+    throw Error("sigma3 must be positive for a drained shear");
+}
+
+void ShearStage::setup(Simulation& sim) {
+  require_walls(sim, "shear");
+  servo_ = make_servo(sim, options_.alpha, options_.max_speed);
+  Laboratory& lab = sim.lab;
+  lab.sheared = true;
+  lab.shearing = true;
+  lab.shear_drainage = options_.drainage;
+  lab.shear_rate = options_.rate;
+  lab.sigma3 = options_.drainage == Drainage::Drained ? options_.sigma3 : 0.0;
+  lab.height0 = sim.walls.height();
+  lab.width0 = sim.walls.width();
+  lab.area0 = sim.walls.area();
+  lab.lateral_stress0 = pair_stress(sim.walls, kPairX, sim.thickness);
+  axial_speed_ = 0.5 * options_.rate * lab.height0;
+  set_wall_velocities(sim);
+}
+
+void ShearStage::set_wall_velocities(Simulation& sim) const {
+  Walls& w = sim.walls;
+  w.velocity[kBottom] = axial_speed_;
+  w.velocity[kTop] = -axial_speed_;
+  if (options_.drainage == Drainage::Drained) {
+    servo_pair(w, kPairX, options_.sigma3, servo_);
+    return;
+  }
+  // Constant volume: the width of the next step follows from the next height, W' = A0 / H'.
+  const double dt = servo_.dt;
+  const double next_height = (w.position[kTop] + w.velocity[kTop] * dt) -
+                             (w.position[kBottom] + w.velocity[kBottom] * dt);
+  const double next_width = sim.lab.area0 / next_height;
+  const double outward = 0.5 * (next_width - w.width()) / dt;
+  set_pair_outward_speed(w, kPairX, outward);
+}
+
+void ShearStage::end_of_step(Simulation& sim) {
+  if (finished(sim)) {
+    sim.walls.velocity.fill(0.0);
+    return;
+  }
+  set_wall_velocities(sim);
+}
+
+bool ShearStage::finished(const Simulation& sim) const {
+  const double h0 = sim.lab.height0;
+  return h0 > 0.0 && (h0 - sim.walls.height()) / h0 >= options_.strain;
+}
+
+double ShearStage::progress(const Simulation& sim) const {
+  const double h0 = sim.lab.height0;
+  if (!(h0 > 0.0)) return 0.0;
+  return std::clamp((h0 - sim.walls.height()) / h0 / options_.strain, 0.0, 1.0);
+}
+
+}  // namespace polydem

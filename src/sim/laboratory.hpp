@@ -1,0 +1,117 @@
+#pragma once
+// The biaxial laboratory: what the lab remembers between commands (consolidation pressure,
+// drainage mode, the reference state of the current shear) and the two stages that drive the
+// walls, isotropic consolidation and axial shear. The stages do O(1) work per step (walls
+// only); anything over particles or contacts runs only every `check_every` steps.
+#include <functional>
+#include <string>
+
+#include "boundary/servo.hpp"
+#include "sim/component.hpp"
+
+namespace polydem {
+
+class Simulation;
+
+// Drainage mode of a shear. A pore-pressure mode (the cylinder method, PHYSICS.md 4) joins as
+// a third value with its own settings.
+enum class Drainage { Drained, ConstantVolume };
+const char* drainage_name(Drainage d);
+
+// Lab state. Every field is state: a restart must save and restore all of them.
+struct Laboratory {
+  Drainage drainage = Drainage::Drained;  // mode for the next shear (`drained`, `undrained`)
+  double consolidation_pressure = -1.0;   // Pa, of the last `consolidate`; < 0: none yet
+
+  // The current or last shear. Strains are measured from height0/width0/area0.
+  bool sheared = false;                   // a shear has started since the walls were made
+  bool shearing = false;                  // true only while a shear stage runs
+  Drainage shear_drainage = Drainage::Drained;
+  double shear_rate = 0.0;                // axial strain rate R (1/s)
+  double sigma3 = 0.0;                    // lateral target stress of a drained shear (Pa)
+  double height0 = 0.0;                   // H0, W0, A0 at the start of the shear (m, m, m^2)
+  double width0 = 0.0;
+  double area0 = 0.0;
+  double lateral_stress0 = 0.0;           // s3' (lateral wall stress) at the start (Pa)
+};
+
+// Mean particle size d: mean equivalent-disk diameter 2 sqrt(A/pi) of the particles (m);
+// 0 without particles.
+double mean_particle_size(const Simulation& sim);
+
+// Normal stiffness (N/m) the servo assumes per contact: the walls' kn, or the largest material
+// kn, through the normal law's effective stiffness at the mean particle size.
+double servo_stiffness(const Simulation& sim);
+
+// Servo cap: `max_speed` when positive, else kDefaultServoStepFraction * d / dt.
+double servo_max_speed(const Simulation& sim, double max_speed, double dt);
+
+struct ConsolidationOptions {
+  double pressure = 0.0;       // target isotropic stress P (Pa)
+  double tolerance = 0.01;     // |sigma_pair - P| <= tolerance * P on both pairs
+  double ufr_limit = 0.01;     // unbalanced force ratio below this
+  int checks_needed = 3;       // consecutive passing checks
+  long check_every = 100;      // steps between checks
+  double alpha = kDefaultServoAlpha;
+  double max_speed = -1.0;     // m/s; <= 0: the default cap
+};
+
+// Isotropic consolidation: both pairs servo at P until converged (see ConsolidationOptions).
+// The unbalanced force ratio is a measurement of the analysis layer: it is passed in.
+class ConsolidationStage : public Stage {
+public:
+  using Measure = std::function<double(const Simulation&)>;
+  ConsolidationStage(ConsolidationOptions options, Measure unbalanced_force_ratio);
+
+  std::string name() const override { return "consolidate"; }
+  void setup(Simulation& sim) override;
+  void end_of_step(Simulation& sim) override;
+  bool finished(const Simulation&) const override { return converged_; }
+  double progress(const Simulation& sim) const override;
+
+  bool converged() const { return converged_; }
+  // "wall stresses 199.1e3 / 201.3e3 Pa (target 200e3 +- 1%), unbalanced force ratio 0.02"
+  std::string report(const Simulation& sim) const;
+  double max_speed() const { return servo_.max_speed; }
+
+private:
+  bool check(const Simulation& sim) const;
+  ConsolidationOptions options_;
+  Measure ufr_;
+  ServoSettings servo_;
+  int passed_ = 0;
+  bool converged_ = false;
+  double last_ufr_ = -1.0;
+};
+
+struct ShearOptions {
+  double rate = 0.0;           // axial strain rate R (1/s) on the initial height
+  double strain = 0.0;         // final axial strain S
+  Drainage drainage = Drainage::Drained;
+  double sigma3 = 0.0;         // lateral stress of a drained shear (Pa)
+  double alpha = kDefaultServoAlpha;
+  double max_speed = -1.0;     // lateral servo cap (m/s); <= 0: the default cap
+};
+
+// Axial shear: top and bottom walls move towards each other at R * H0 / 2 each (so the axial
+// strain ea = (H0 - H)/H0 grows as R t) until ea >= S. Lateral walls: drained, servo at
+// sigma3; constant volume, moved each step so that W * H stays A0.
+// setup() records the reference state in sim.lab and sets sim.lab.shearing.
+class ShearStage : public Stage {
+public:
+  explicit ShearStage(ShearOptions options);
+
+  std::string name() const override { return "shear"; }
+  void setup(Simulation& sim) override;
+  void end_of_step(Simulation& sim) override;
+  bool finished(const Simulation& sim) const override;
+  double progress(const Simulation& sim) const override;
+
+private:
+  void set_wall_velocities(Simulation& sim) const;
+  ShearOptions options_;
+  ServoSettings servo_;
+  double axial_speed_ = 0.0;
+};
+
+}  // namespace polydem

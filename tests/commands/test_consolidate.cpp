@@ -1,0 +1,40 @@
+#include <cmath>
+
+#include "analysis/thermo.hpp"
+#include "fixture.hpp"
+
+namespace {
+const char* kSample =
+    "clear\n"
+    "units si\n"
+    "shape sq vertices 0 0 2 0 2 2 0 2 scale 1e-3\n"
+    "material m density 2650 kn 1e8 ks 5e7 friction 0.5\n"
+    "contact linear damping local 0.7\n"
+    "walls box 0 0.008 0 0.008\n"
+    "create_particles random 6 shapes sq material m seed 3\n"
+    "timestep auto 0.1\n"
+    "thermo 0\n";
+}
+
+TEST_F(DeckTest, ConsolidateReachesPressureAndRestoresFriction) {
+  run(std::string(kSample) + "consolidate 100e3 friction 0.0\n");
+  EXPECT_DOUBLE_EQ(sim().lab.consolidation_pressure, 100e3);
+  EXPECT_EQ(sim().contact.friction_override, -1.0);
+  double wxx = 0.0;
+  ASSERT_TRUE(polydem::thermo_value(sim(), "wxx", wxx));
+  EXPECT_NEAR(wxx / 100e3, 1.0, 0.01);
+  EXPECT_NE(output().find("consolidated"), std::string::npos);
+}
+
+TEST_F(DeckTest, ConsolidateNotConvergedSaysWhatWasReached) {
+  expect_error(std::string(kSample) + "consolidate 100e3 max_steps 50\n",
+               R"(test\.in:10: consolidate: not converged in 50 steps: wall stresses x .* Pa)");
+  EXPECT_EQ(sim().contact.friction_override, -1.0);
+  EXPECT_LT(sim().lab.consolidation_pressure, 0.0);
+}
+
+TEST_F(DeckTest, ConsolidateRejectsBadInput) {
+  expect_error("consolidate 100e3\n", "no walls");
+  expect_error(std::string(kSample) + "consolidate 100e3 tole 0.1\n", "unknown keyword 'tole'");
+  expect_error(std::string(kSample) + "consolidate -5\n", "must be positive");
+}

@@ -1,0 +1,21 @@
+#include "fixture.hpp"
+
+TEST_F(DeckTest, ContactChoosesLawAndDamping) {
+  run("contact linear damping local 0.7\n");
+  EXPECT_EQ(sim().contact.damping, polydem::Damping::Local);
+  EXPECT_DOUBLE_EQ(sim().contact.local_alpha, 0.7);
+  EXPECT_EQ(sim().contact.normal, polydem::NormalLaw::Depth);
+  run("contact linear normal area damping viscous 0.2\n");
+  EXPECT_EQ(sim().contact.normal, polydem::NormalLaw::Area);
+  EXPECT_EQ(sim().contact.damping, polydem::Damping::Viscous);
+  EXPECT_DOUBLE_EQ(sim().contact.viscous_zeta, 0.2);
+  run("contact linear damping none\n");
+  EXPECT_EQ(sim().contact.damping, polydem::Damping::None);
+}
+
+TEST_F(DeckTest, ContactRejectsUnknownLawsAndDamping) {
+  expect_error("contact hertz\n", "contact law 'hertz' is unknown");
+  expect_error("contact linear damping local\n", "damping must be");
+  expect_error("contact linear damping local 1.5\n", "local damping must be in");
+  expect_error("contact linear normal volume\n", "normal must be 'depth' or 'area'");
+}

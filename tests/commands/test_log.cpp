@@ -1,0 +1,48 @@
+// The log command: switching, appending to and closing the log file.
+#include <fstream>
+#include <sstream>
+
+#include "fixture.hpp"
+
+namespace {
+
+std::string read(const std::string& path) {
+  std::ifstream file(path);
+  std::ostringstream text;
+  text << file.rdbuf();
+  return text.str();
+}
+
+}  // namespace
+
+TEST_F(DeckTest, LogSwitchesTheLogFile) {
+  std::string first = write_file("first.log", "");
+  std::string second = write_file("second.log", "");
+  run("echo none\nlog " + first + "\nprint one\nlog " + second + "\nprint two\n");
+  log().flush();
+  EXPECT_EQ(read(first), "one\n");
+  EXPECT_EQ(read(second), "two\n");
+}
+
+TEST_F(DeckTest, LogAppendKeepsTheOldContent) {
+  std::string path = write_file("append.log", "earlier\n");
+  run("echo none\nlog " + path + " append\nprint later\n");
+  log().flush();
+  EXPECT_EQ(read(path), "earlier\nlater\n");
+}
+
+TEST_F(DeckTest, LogNoneClosesTheLogFile) {
+  std::string path = write_file("closed.log", "");
+  run("echo none\nlog " + path + "\nlog none\nprint only_screen\n");
+  EXPECT_FALSE(log().has_file());
+  EXPECT_EQ(read(path), "");
+  EXPECT_EQ(output(), "only_screen\n");
+}
+
+TEST_F(DeckTest, LogRejectsBadArguments) {
+  expect_error("log\n", R"(test\.in:1: log: expected 1 argument)");
+  expect_error("log x.log sometimes\n", R"(test\.in:1: log: unknown keyword 'sometimes')");
+  expect_error("log none extra\n", R"(unexpected argument 'extra')");
+  expect_error("log /nonexistent_dir_polydem/x.log\n",
+               R"(log: cannot open log file '/nonexistent_dir_polydem/x\.log')");
+}

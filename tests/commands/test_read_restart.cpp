@@ -1,0 +1,46 @@
+#include <filesystem>
+
+#include "fixture.hpp"
+
+namespace {
+
+const char* const kSetup =
+    "shape sq vertices 0 0 2 0 2 2 0 2 scale 1.0e-3\n"
+    "material steel density 7800 kn 1.0e8 ks 5.0e7 friction 0.5\n"
+    "walls box -0.01 0.01 -0.01 0.01\n"
+    "create_particles single sq 0 0\n"
+    "create_particles single sq 0.00199 0\n"
+    "set particle 1 vx 0.5\n";
+
+}  // namespace
+
+TEST_F(DeckTest, ReadRestartContinuesExactlyWhereTheRunWas) {
+  const std::string dir = std::filesystem::path(write_file("x", "")).parent_path().string();
+  run(std::string(kSetup) + "run 30\nwrite_restart " + dir + "/a.h5\nrun 30\n");
+  const std::vector<polydem::Vec2> expected = sim().particles.position;
+  run("clear\nread_restart " + dir + "/a.h5\n");
+  EXPECT_EQ(sim().step, 30);
+  EXPECT_TRUE(sim().walls.active);
+  EXPECT_NE(output().find("Read restart file " + dir + "/a.h5: step 30, 2 particles"),
+            std::string::npos)
+      << output();
+  run("run 30\n");
+  EXPECT_EQ(sim().particles.position, expected);
+}
+
+TEST_F(DeckTest, ReadRestartWithStarTakesTheLatestCheckpoint) {
+  const std::string dir = std::filesystem::path(write_file("x", "")).parent_path().string();
+  run(std::string(kSetup) + "restart 10 " + dir + "/ck.*.h5\nrun 30\nclear\n" + "read_restart " +
+      dir + "/ck.*.h5\n");
+  EXPECT_EQ(sim().step, 30);
+  EXPECT_EQ(sim().particles.size(), 2u);
+}
+
+TEST_F(DeckTest, ReadRestartErrorsNameTheFile) {
+  expect_error("read_restart missing.h5\n",
+               R"(test\.in:1: read_restart: restart file 'missing\.h5' does not exist)");
+  const std::string text = write_file("deck.txt", "run 10\n");
+  expect_error("read_restart " + text + "\n", "restart file '.*deck\\.txt' is not an HDF5 file");
+  expect_error("read_restart nothing/ck.*.h5\n", "no restart file matches 'nothing/ck\\.\\*\\.h5'");
+  expect_error("read_restart\n", "expected 1 argument: read_restart FILE");
+}

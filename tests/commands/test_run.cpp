@@ -1,0 +1,19 @@
+#include "fixture.hpp"
+
+TEST_F(DeckTest, RunAdvancesTheClockAndPrintsTheSummary) {
+  run("shape sq vertices 0 0 2 0 2 2 0 2 scale 1.0e-3\n"
+      "material steel density 7800 kn 1.0e8 ks 5.0e7 friction 0.0\n"
+      "create_particles single sq 0 0\n"
+      "set particle 1 vx 1.0\n"
+      "run 100\n");
+  EXPECT_EQ(sim().step, 100);
+  EXPECT_GT(sim().particles.position[0].x, 0.0);
+  EXPECT_NE(output().find("Loop time of"), std::string::npos);
+  EXPECT_NE(output().find("for 100 steps with 1 particles"), std::string::npos);
+  EXPECT_NE(output().find("Performance:"), std::string::npos);
+}
+
+TEST_F(DeckTest, RunRejectsBadStepCounts) {
+  expect_error("run -5\n", "non-negative");
+  expect_error("run many\n", R"(test\.in:1: run:)");
+}

@@ -1,0 +1,51 @@
+#include <cmath>
+
+#include "analysis/thermo.hpp"
+#include "fixture.hpp"
+
+namespace {
+const char* kSample =
+    "units si\n"
+    "shape sq vertices 0 0 2 0 2 2 0 2 scale 1e-3\n"
+    "material m density 2650 kn 1e8 ks 5e7 friction 0.5\n"
+    "contact linear damping local 0.7\n"
+    "walls box 0 0.008 0 0.008\n"
+    "create_particles random 6 shapes sq material m seed 3\n"
+    "timestep auto 0.1\n"
+    "thermo 0\n";
+}
+
+TEST_F(DeckTest, ShearRejectsMisspelledKeyword) {
+  expect_error("shear axial rate 1.0 strian 0.40\n",
+               R"(test\.in:1: shear: unknown keyword 'strian')");
+}
+
+TEST_F(DeckTest, ShearNeedsSigma3OrConsolidationWhenDrained) {
+  expect_error(std::string(kSample) + "shear axial rate 1.0 strain 0.01\n", "needs sigma3");
+  expect_error("shear axial rate 1.0\n", "'strain' is required");
+  expect_error("shear lateral rate 1 strain 0.1\n", "expected 'axial'");
+}
+
+TEST_F(DeckTest, ShearDrainedAfterConsolidationReachesTheStrain) {
+  run(std::string(kSample) +
+      "consolidate 100e3\n"
+      "shear axial rate 5.0 strain 0.01\n"
+      "variable ea equal ea\n"
+      "print \"ea=${ea}\"\n");
+  double ea = 0.0;
+  ASSERT_TRUE(polydem::thermo_value(sim(), "ea", ea));
+  EXPECT_GE(ea, 0.01);
+  EXPECT_LT(ea, 0.0101);
+  EXPECT_FALSE(sim().lab.shearing);
+  EXPECT_NE(output().find("ea="), std::string::npos);
+}
+
+TEST_F(DeckTest, ShearConstantVolumeKeepsArea) {
+  run(std::string(kSample) +
+      "consolidate 100e3\n"
+      "undrained constant_volume\n"
+      "shear axial rate 5.0 strain 0.01\n");
+  double ev = 1.0;
+  ASSERT_TRUE(polydem::thermo_value(sim(), "ev", ev));
+  EXPECT_LT(std::fabs(ev), 1e-9);
+}

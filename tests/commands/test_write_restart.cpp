@@ -1,0 +1,35 @@
+#include <filesystem>
+
+#include "fixture.hpp"
+#include "io/restart.hpp"
+
+TEST_F(DeckTest, WriteRestartSavesTheStateAndReplacesStarByStep) {
+  const std::string dir = std::filesystem::path(write_file("x", "")).parent_path().string();
+  run("shape sq vertices 0 0 2 0 2 2 0 2 scale 1.0e-3\n"
+      "material steel density 7800 kn 1.0e8 ks 5.0e7 friction 0.5\n"
+      "create_particles single sq 0 0\n"
+      "set particle 1 vx 1.0\n"
+      "run 10\n"
+      "write_restart " +
+      dir + "/sub/state.*.h5\n");
+  const std::string file = dir + "/sub/state.10.h5";
+  ASSERT_TRUE(std::filesystem::exists(file));
+  EXPECT_NE(output().find("Wrote restart file " + file + " at step 10 (1 particles)"),
+            std::string::npos)
+      << output();
+  polydem::Simulation back(log());
+  polydem::read_restart(back, file);
+  EXPECT_EQ(back.step, 10);
+  EXPECT_EQ(back.particles.position, sim().particles.position);
+  EXPECT_EQ(back.particles.velocity, sim().particles.velocity);
+}
+
+TEST_F(DeckTest, WriteRestartErrors) {
+  expect_error("write_restart\n", R"(test\.in:1: write_restart: expected 1 argument)");
+  expect_error("write_restart a.h5 b.h5\n", "unexpected argument 'b.h5'");
+  // A folder in the way of the file: the error names the file.
+  const std::string dir = std::filesystem::path(write_file("x", "")).parent_path().string();
+  std::filesystem::create_directories(dir + "/taken.h5.tmp");
+  expect_error("write_restart " + dir + "/taken.h5\n",
+               "cannot create restart file '.*taken\\.h5\\.tmp'");
+}
