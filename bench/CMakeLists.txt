@@ -1,6 +1,6 @@
 # The engine benchmark (see bench_shear.cpp): build/bench/polydem_bench
 add_executable(polydem_bench bench_shear.cpp)
-target_link_libraries(polydem_bench PRIVATE polydem_analysis)
+target_link_libraries(polydem_bench PRIVATE polydem_io)
 target_compile_options(polydem_bench PRIVATE ${POLYDEM_WARNINGS})
 
 # ---- bench_overlap: narrow-phase micro-benchmark (owned by core geometry) -----------------

@@ -1,8 +1,10 @@
 // polydem benchmark: a dense packing of the study's nine polygon shapes under slow biaxial
 // compression, timed over a measured segment of steps.
 //
-//   build/bench/polydem_bench [--particles N] [--steps S] [--threads T]
+//   build/bench/polydem_bench [--particles N] [--steps S] [--threads T] [--tile FILE]
 //
+// --tile FILE keeps the prepared 1000-particle tile in an HDF5 restart: written when FILE does
+// not exist, read when it does (the preparation takes minutes; profiling runs reuse it).
 // N is rounded to a whole number of 1000-particle tiles. Preparation (not timed): one tile of
 // 1000 polygons is placed at random in a 0.07 m x 0.14 m box and compacted by the walls with
 // the stiffness divided by 100 (a hundred times longer time step) to a wall stress of 2 kPa;
@@ -18,10 +20,12 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <fstream>
 #include <string>
 
 #include "analysis/measure.hpp"
 #include "core/shape.hpp"
+#include "io/restart.hpp"
 #include "sim/sample.hpp"
 #include "sim/simulation.hpp"
 #include "util/log.hpp"
@@ -144,14 +148,16 @@ double peak_rss_bytes() {
 int main(int argc, char** argv) {
   long particles = 1000;
   long steps = 20000;
+  std::string tile_file;
   for (int k = 1; k + 1 < argc; k += 2) {
     if (!std::strcmp(argv[k], "--particles")) particles = std::atol(argv[k + 1]);
     else if (!std::strcmp(argv[k], "--steps")) steps = std::atol(argv[k + 1]);
+    else if (!std::strcmp(argv[k], "--tile")) tile_file = argv[k + 1];
 #ifdef _OPENMP
     else if (!std::strcmp(argv[k], "--threads")) omp_set_num_threads(std::atoi(argv[k + 1]));
 #endif
     else {
-      std::fprintf(stderr, "usage: polydem_bench [--particles N] [--steps S] [--threads T]\n");
+      std::fprintf(stderr, "usage: polydem_bench [--particles N] [--steps S] [--threads T] [--tile FILE]\n");
       return 1;
     }
   }
@@ -165,7 +171,12 @@ int main(int argc, char** argv) {
   log.set_screen(false);
   const double rss_start = peak_rss_bytes();
   Simulation one(log);
-  prepare_tile(one);
+  if (!tile_file.empty() && std::ifstream(tile_file).good()) {
+    read_restart(one, tile_file);
+  } else {
+    prepare_tile(one);
+    if (!tile_file.empty()) write_restart(one, tile_file);
+  }
   Simulation sim(log);
   tile(one, nx, ny, sim);
   // Close the seams between tiles at the soft stiffness, then restore the real one.

@@ -19,10 +19,18 @@ function(polydem_test_layer folder library)
   if(folder STREQUAL "decks" OR folder STREQUAL "io")
     add_dependencies(polydem_tests_${folder} polydem)  # these run the executable
   endif()
+  # Long physics validation runs (suites named *Validation) carry the label `validation`, so that
+  # the default suite (ctest -LE validation) stays fast.
   gtest_discover_tests(polydem_tests_${folder}
     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
     DISCOVERY_TIMEOUT 60
-    PROPERTIES LABELS "${folder}")
+    TEST_FILTER "-*Validation*.*"
+    PROPERTIES LABELS "${folder}" ENVIRONMENT "OMP_NUM_THREADS=1")
+  gtest_discover_tests(polydem_tests_${folder}
+    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
+    DISCOVERY_TIMEOUT 60
+    TEST_FILTER "*Validation*.*"
+    PROPERTIES LABELS "validation;${folder}" ENVIRONMENT "OMP_NUM_THREADS=1" TIMEOUT 3600)
 endfunction()
 
 polydem_test_layer(util polydem_util)

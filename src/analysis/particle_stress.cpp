@@ -42,36 +42,6 @@ namespace {
 // recomputed with the same geometry and law as compute_wall_forces, with the stored tangential
 // force and dt = 0 (no spring increment): the force the wall exerts now, with the history as it
 // stands. At equilibrium this equals the force of the last step; in motion it differs by O(v dt).
-void add_wall_contacts(const Simulation& sim, std::size_t i,
-                       std::vector<ParticleContactForce>& out) {
-  const Particles& p = sim.particles;
-  const Walls& walls = sim.walls;
-  if (!walls.active) return;
-  const Material& m = sim.materials[p.material[i]];
-  PairProperties props;
-  props.kn = walls.kn >= 0.0 ? walls.kn : m.kn;
-  props.ks = walls.ks >= 0.0 ? walls.ks : m.ks;
-  props.friction = walls.friction >= 0.0 ? walls.friction : m.friction;
-  ContactSettings settings = sim.contact;
-  settings.friction_override = -1.0;  // walls keep their own friction, as in the step
-  for (int side = 0; side < kWallCount; ++side) {
-    const Vec2 inward = Walls::inward_normal(side);
-    const Vec2 wall_point = walls.point(side);
-    Overlap ov;
-    if (dot(p.position[i] - wall_point, inward) >= p.radius[i] ||
-        !halfplane_overlap(p.outline(i), p.vertex_count(i), wall_point, inward, ov))
-      continue;
-    const std::size_t slot = 4 * i + side;
-    const double ft = slot < walls.tangential.size() ? walls.tangential[slot] : 0.0;
-    const Vec2 wall_velocity =
-        side <= kRight ? Vec2{walls.velocity[side], 0.0} : Vec2{0.0, walls.velocity[side]};
-    const BodyMotion particle{p.position[i], p.velocity[i], p.omega[i]};
-    const BodyMotion wall{ov.centroid, wall_velocity, 0.0};
-    const ContactResult r = contact_force(ov, particle, wall, props, settings, p.mass[i], ft, 0.0);
-    out.push_back({r.force_on_a, ov.centroid});
-  }
-}
-
 }  // namespace
 
 std::vector<StressTensor> particle_stresses(const Simulation& sim) {
@@ -86,9 +56,9 @@ std::vector<StressTensor> particle_stresses(const Simulation& sim) {
     forces[pair.i].push_back({c.force[k], c.point[k]});
     forces[pair.j].push_back({-c.force[k], c.point[k]});
   }
+  for (const WallContact& w : sim.walls.touching) forces[w.particle].push_back({w.force, w.point});
   std::vector<StressTensor> stress(p.size());
   for (std::size_t i = 0; i < p.size(); ++i) {
-    add_wall_contacts(sim, i, forces[i]);
     const double volume = sim.shapes[p.shape[i]].area * sim.thickness;
     stress[i] = love_weber_stress(p.position[i], volume, forces[i].data(), forces[i].size());
   }

@@ -24,37 +24,10 @@ void add_term(double sum[2][2], Vec2 f, Vec2 r) {
   sum[1][1] -= f.y * r.y;
 }
 
-// The wall contact forces on the particles, as compute_wall_forces evaluates them, without
-// changing anything.
+// The wall contact forces on the particles, as the last force evaluation found them.
 void add_wall_terms(const Simulation& sim, double sum[2][2]) {
-  const Particles& p = sim.particles;
-  const Walls& walls = sim.walls;
-  ContactSettings settings = sim.contact;
-  settings.friction_override = -1.0;
-  const double dt = sim.timestep();
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    const Vec2 x = p.position[i];
-    for (int s = 0; s < kWallCount; ++s) {
-      const Vec2 inward = Walls::inward_normal(s);
-      const Vec2 wall_point = walls.point(s);
-      Overlap ov;
-      if (dot(x - wall_point, inward) >= p.radius[i] ||
-          !halfplane_overlap(p.outline(i), p.vertex_count(i), wall_point, inward, ov))
-        continue;
-      const Material& m = sim.materials[p.material[i]];
-      PairProperties props;
-      props.kn = walls.kn >= 0.0 ? walls.kn : m.kn;
-      props.ks = walls.ks >= 0.0 ? walls.ks : m.ks;
-      props.friction = walls.friction >= 0.0 ? walls.friction : m.friction;
-      const Vec2 wall_velocity =
-          s <= kRight ? Vec2{walls.velocity[s], 0.0} : Vec2{0.0, walls.velocity[s]};
-      const BodyMotion a{x, p.velocity[i], p.omega[i]};
-      const BodyMotion b{ov.centroid, wall_velocity, 0.0};
-      const double ft = 4 * i + s < walls.tangential.size() ? walls.tangential[4 * i + s] : 0.0;
-      const ContactResult res = contact_force(ov, a, b, props, settings, p.mass[i], ft, dt);
-      add_term(sum, res.force_on_a, ov.centroid - x);
-    }
-  }
+  for (const WallContact& c : sim.walls.touching)
+    add_term(sum, c.force, c.point - sim.particles.position[c.particle]);
 }
 
 }  // namespace

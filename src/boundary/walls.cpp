@@ -43,18 +43,28 @@ WallForceStats compute_wall_forces(Particles& p, const std::vector<Material>& ma
   WallForceStats stats;
   walls.force.fill(Vec2{});
   walls.contacts.fill(0);
+  walls.touching.clear();
   if (!walls.active) return stats;
   const std::size_t n = p.size();
   walls.tangential.resize(4 * n, 0.0);
   for (std::size_t i = 0; i < n; ++i) {
     const Vec2 x = p.position[i];
     const double r = p.radius[i];
+    // Distance of the centroid from each wall line, inside positive. Most particles are
+    // further than their bounding radius from every wall: four comparisons and done.
+    const double gap[kWallCount] = {x.x - walls.position[kLeft], walls.position[kRight] - x.x,
+                                    x.y - walls.position[kBottom], walls.position[kTop] - x.y};
+    double* history = walls.tangential.data() + 4 * i;
+    if (gap[0] >= r && gap[1] >= r && gap[2] >= r && gap[3] >= r) {
+      if (update_history) history[0] = history[1] = history[2] = history[3] = 0.0;
+      continue;
+    }
     for (int s = 0; s < kWallCount; ++s) {
-      double& ft = walls.tangential[4 * i + s];
+      double& ft = history[s];
       const Vec2 inward = Walls::inward_normal(s);
       const Vec2 wall_point = walls.point(s);
       Overlap ov;
-      if (dot(x - wall_point, inward) >= r ||
+      if (gap[s] >= r ||
           !halfplane_overlap(p.outline(i), p.vertex_count(i), wall_point, inward, ov)) {
         if (update_history) ft = 0.0;
         continue;
@@ -77,6 +87,7 @@ WallForceStats compute_wall_forces(Particles& p, const std::vector<Material>& ma
       p.torque[i] += cross(ov.centroid - x, res.force_on_a);
       walls.force[s] -= res.force_on_a;
       ++walls.contacts[s];
+      walls.touching.push_back({static_cast<int>(i), s, res.force_on_a, ov.centroid});
       const double ratio = (ov.chord > 0.0 ? ov.area / ov.chord : 0.0) / r;
       if (ratio > stats.max_depth_ratio) {
         stats.max_depth_ratio = ratio;

@@ -16,6 +16,14 @@ enum WallSide : int { kLeft = 0, kRight = 1, kBottom = 2, kTop = 3 };
 constexpr int kWallCount = 4;
 const char* wall_name(int side);
 
+// One particle-wall contact of the last force evaluation, in particle order.
+struct WallContact {
+  int particle = 0;
+  int side = 0;
+  Vec2 force;  // on the particle, N
+  Vec2 point;  // force point (overlap centroid)
+};
+
 struct Walls {
   bool active = false;
   std::array<double, kWallCount> position{};  // x of left/right, y of bottom/top (m)
@@ -28,6 +36,7 @@ struct Walls {
   // Last evaluation: force exerted by the particles on each wall (N) and contacts per wall.
   std::array<Vec2, kWallCount> force{};
   std::array<int, kWallCount> contacts{};
+  std::vector<WallContact> touching;  // the contacts themselves, for measurements and dumps
   // Tangential history per particle and wall: tangential[4 * i + side].
   std::vector<double> tangential;
 

@@ -56,7 +56,11 @@ std::string substitute(const std::string& text, SubstitutionSource& source, Quot
     } else if (text[pos] == '$') {
       pos = append_reference(text, pos, source, out);
     } else {
-      out += text[pos++];
+      // Copy the plain run up to the next character that may start a reference or a quote.
+      std::size_t next = text.find_first_of(quotes == Quotes::respect ? "$'\"" : "$", pos + 1);
+      if (next == std::string::npos) next = text.size();
+      out.append(text, pos, next - pos);
+      pos = next;
     }
     if (out.size() > max_length) {
       throw Error("line longer than " + std::to_string(max_length) +

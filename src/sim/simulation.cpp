@@ -234,30 +234,31 @@ void Simulation::kick_and_drift(double dt) {
     p.omega[i] += t * (dt / p.inertia[i]);
     p.position[i] += p.velocity[i] * dt;
     p.angle[i] += p.omega[i] * dt;
+    p.update_outline(i, shapes[p.shape[i]]);  // in the same loop: one parallel region, not two
   }
   walls.move(dt);
 }
 
 void Simulation::check_motion() const {
-  // A particle crossing more than its own radius in one step means the run has blown up.
+  // A particle crossing more than its own radius in one step means the run has blown up. The
+  // test is on squares (no square roots) and NaN fails every comparison, so it is caught too.
   for (std::size_t i = 0; i < particles.size(); ++i) {
     const Vec2 v = particles.velocity[i];
-    const double travel = norm(v) * dt_ + std::fabs(particles.omega[i]) * dt_ * particles.radius[i];
-    if (!std::isfinite(travel) || !std::isfinite(particles.position[i].x) ||
-        !std::isfinite(particles.position[i].y) || travel > particles.radius[i]) {
-      std::ostringstream os;
-      os << "step " << step << ": particle " << i + 1
-         << " moved too far in one step (velocity " << v.x << " " << v.y << " m/s, spin "
-         << particles.omega[i] << " rad/s): the run is unstable; reduce the time step";
-      throw Error(os.str());
-    }
+    const double r = particles.radius[i];
+    const double spin = particles.omega[i] * r;
+    const double limit = r / dt_;
+    if (norm2(v) + spin * spin <= 0.25 * limit * limit) continue;
+    std::ostringstream os;
+    os << "step " << step << ": particle " << i + 1 << " moved too far in one step (velocity "
+       << v.x << " " << v.y << " m/s, spin " << particles.omega[i]
+       << " rad/s): the run is unstable; reduce the time step";
+    throw Error(os.str());
   }
 }
 
 void Simulation::step_once() {
   compute_forces(dt_, true);
   kick_and_drift(dt_);
-  update_outlines();
   ++step;
   time += dt_;
 }

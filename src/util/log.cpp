@@ -1,5 +1,7 @@
 #include "util/log.hpp"
 
+#include <unistd.h>
+
 #include <iostream>
 
 #include "util/error.hpp"
@@ -49,6 +51,12 @@ void Log::warning(const std::string& text) { line("WARNING: " + text); }
 
 void Log::progress(const std::string& text) {
   if (!screen_) return;
+  // On a terminal the line is rewritten in place; into a file or pipe it is a plain line.
+  static const bool terminal = isatty(STDOUT_FILENO) == 1;
+  if (!terminal) {
+    std::cout << text << '\n' << std::flush;
+    return;
+  }
   std::cout << '\r' << text << "\033[K" << std::flush;
   progress_open_ = true;
 }

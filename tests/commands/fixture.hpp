@@ -7,7 +7,6 @@
 //     run("variable a equal 2.5\n"
 //         "print \"a = ${a}\"\n");
 //     EXPECT_EQ(output(), "a = 2.5\n");
-//     EXPECT_EQ(sim().step, 0);
 //   }
 //   TEST_F(DeckTest, ShearRejectsUnknownKeyword) {
 //     expect_error("shear axial strian 0.4\n", R"(test\.in:1: shear: unknown keyword 'strian')");

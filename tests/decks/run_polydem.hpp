@@ -37,7 +37,8 @@ inline std::vector<std::string> lines_of(const std::string& text) {
   return lines;
 }
 
-// A fresh, empty directory for the current test.
+// A fresh, empty directory named after the current test (one per test: a second call empties
+// the same directory). It is left in the temporary directory; ScratchDirectory removes its own.
 inline std::filesystem::path scratch_directory() {
   const auto* test = ::testing::UnitTest::GetInstance()->current_test_info();
   std::filesystem::path dir =
@@ -47,6 +48,24 @@ inline std::filesystem::path scratch_directory() {
   std::filesystem::create_directories(dir);
   return dir;
 }
+
+// The same directory as scratch_directory(), removed with everything in it at the end of scope.
+class ScratchDirectory {
+public:
+  ScratchDirectory() : path_(scratch_directory()) {}
+  ~ScratchDirectory() {
+    std::error_code ignored;
+    std::filesystem::remove_all(path_, ignored);
+  }
+  ScratchDirectory(const ScratchDirectory&) = delete;
+  ScratchDirectory& operator=(const ScratchDirectory&) = delete;
+
+  operator const std::filesystem::path&() const { return path_; }
+  std::filesystem::path operator/(const std::string& name) const { return path_ / name; }
+
+private:
+  std::filesystem::path path_;
+};
 
 // Copies decks from the repository (paths relative to POLYDEM_SOURCE_DIR) into `dir`.
 inline void copy_from_source(const std::vector<std::string>& files,

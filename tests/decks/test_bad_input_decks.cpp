@@ -10,7 +10,7 @@
 
 using polydem_test::ProcessResult;
 using polydem_test::run_polydem;
-using polydem_test::scratch_directory;
+using polydem_test::ScratchDirectory;
 
 namespace {
 
@@ -27,7 +27,7 @@ void expect_clean_error(const ProcessResult& result, const std::string& message_
 }
 
 ProcessResult run_deck(const std::string& deck) {
-  auto dir = scratch_directory();
+  ScratchDirectory dir;
   std::ofstream(dir / "in.bad") << deck;
   return run_polydem({"-in", "in.bad"}, dir);
 }
@@ -35,7 +35,7 @@ ProcessResult run_deck(const std::string& deck) {
 }  // namespace
 
 TEST(BadInputDecks, TypoInAKeywordStopsAtItsLineNamingTheCommandAndTheWord) {
-  auto dir = scratch_directory();
+  ScratchDirectory dir;
   polydem_test::copy_from_source({"tests/decks/data/in.bad_keyword"}, dir);
   ProcessResult result = run_polydem({"-in", "in.bad_keyword"}, dir);
   // While the shear command does not exist the interpreter rejects the line itself. Once shear
@@ -75,7 +75,7 @@ TEST(BadInputDecks, MissingIncludeFile) {
 }
 
 TEST(BadInputDecks, ErrorInAnIncludedFileShowsTheChain) {
-  auto dir = scratch_directory();
+  ScratchDirectory dir;
   std::ofstream(dir / "in.main") << "print start\ninclude inner.in\n";
   std::ofstream(dir / "inner.in") << "\nprint \"${missing}\"\n";
   expect_clean_error(run_polydem({"-in", "in.main"}, dir),
@@ -87,12 +87,12 @@ TEST(BadInputDecks, UnknownCommand) {
 }
 
 TEST(BadInputDecks, MissingDeckFile) {
-  expect_clean_error(run_polydem({"-in", "nope.in"}, scratch_directory()),
-                     R"(cannot open deck file 'nope\.in')");
+  ScratchDirectory dir;
+  expect_clean_error(run_polydem({"-in", "nope.in"}, dir), R"(cannot open deck file 'nope\.in')");
 }
 
 TEST(BadInputDecks, BadCommandLineFlags) {
-  auto dir = scratch_directory();
+  ScratchDirectory dir;
   expect_clean_error(
       run_polydem({"-frobnicate"}, dir),
       R"(unknown command-line argument '-frobnicate' \(polydem -h lists the flags\))");
@@ -112,7 +112,8 @@ TEST(BadInputDecks, QuitStatusBecomesTheExitStatus) {
 }
 
 TEST(Help, ListsEveryCommandWithItsSummary) {
-  ProcessResult result = run_polydem({"-h"}, scratch_directory());
+  ScratchDirectory dir;
+  ProcessResult result = run_polydem({"-h"}, dir);
   EXPECT_EQ(result.exit_code, 0);
   EXPECT_NE(result.out.find("Usage: polydem"), std::string::npos);
   for (const char* line : {"  variable           define a variable", "  print              print a",
@@ -122,14 +123,16 @@ TEST(Help, ListsEveryCommandWithItsSummary) {
 }
 
 TEST(Help, ShowsACommandsManualPageFromAnyDirectory) {
-  ProcessResult result = run_polydem({"-h", "jump"}, scratch_directory());
+  ScratchDirectory dir;
+  ProcessResult result = run_polydem({"-h", "jump"}, dir);
   EXPECT_EQ(result.exit_code, 0);
   EXPECT_EQ(result.out.rfind("# jump\n", 0), 0u) << result.out;
   EXPECT_NE(result.out.find("## Related commands"), std::string::npos);
-  EXPECT_FALSE(std::filesystem::exists(scratch_directory() / "log.polydem"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "log.polydem")) << "help starts no run";
 }
 
 TEST(Help, UnknownCommandIsAnError) {
-  expect_clean_error(run_polydem({"-h", "shaer"}, scratch_directory()),
+  ScratchDirectory dir;
+  expect_clean_error(run_polydem({"-h", "shaer"}, dir),
                      R"(no manual page for 'shaer' \(polydem -h lists the commands\))");
 }

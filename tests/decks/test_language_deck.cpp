@@ -9,7 +9,7 @@
 using polydem_test::copy_from_source;
 using polydem_test::lines_of;
 using polydem_test::run_polydem;
-using polydem_test::scratch_directory;
+using polydem_test::ScratchDirectory;
 
 namespace {
 
@@ -54,20 +54,20 @@ void expect_language_screen(const polydem_test::ProcessResult& result,
 }  // namespace
 
 TEST(LanguageDeck, PrintsExactlyTheLinesItsCommentsPromise) {
-  auto dir = scratch_directory();
+  ScratchDirectory dir;
   copy_from_source({"tests/decks/data/in.language", "tests/decks/data/language_included.in"}, dir);
   expect_language_screen(run_polydem({"-in", "in.language"}, dir), kLanguageLines);
 }
 
 TEST(LanguageDeck, TheCopyInExamplesPrintsTheSame) {
-  auto dir = scratch_directory();
+  ScratchDirectory dir;
   copy_from_source({"examples/language/in.language", "examples/language/language_included.in"},
                    dir);
   expect_language_screen(run_polydem({"-in", "in.language"}, dir), kLanguageLines);
 }
 
 TEST(LanguageDeck, CommandLineVarWinsOverTheDecksIndexVariable) {
-  auto dir = scratch_directory();
+  ScratchDirectory dir;
   copy_from_source({"tests/decks/data/in.language", "tests/decks/data/language_included.in"}, dir);
   std::vector<std::string> expected = kLanguageLines;
   expected.erase(expected.begin() + 3, expected.begin() + 7);
@@ -77,14 +77,14 @@ TEST(LanguageDeck, CommandLineVarWinsOverTheDecksIndexVariable) {
 }
 
 TEST(LanguageDeck, DeckOnStandardInputRunsTheSame) {
-  auto dir = scratch_directory();
+  ScratchDirectory dir;
   copy_from_source({"tests/decks/data/in.language", "tests/decks/data/language_included.in"}, dir);
   std::string deck = polydem_test::read_text(dir / "in.language");
   expect_language_screen(run_polydem({}, dir, deck), kLanguageLines);
 }
 
 TEST(LanguageDeck, LogFileHoldsTheEchoedCommandsAndTheOutput) {
-  auto dir = scratch_directory();
+  ScratchDirectory dir;
   copy_from_source({"tests/decks/data/in.language", "tests/decks/data/language_included.in"}, dir);
   auto result = run_polydem({"-in", "in.language"}, dir);
   ASSERT_EQ(result.exit_code, 0) << result.err;
@@ -99,7 +99,7 @@ TEST(LanguageDeck, LogFileHoldsTheEchoedCommandsAndTheOutput) {
 }
 
 TEST(LanguageDeck, EchoScreenShowsTheCommandsAndScreenNoneHidesEverything) {
-  auto dir = scratch_directory();
+  ScratchDirectory dir;
   copy_from_source({"tests/decks/data/in.language", "tests/decks/data/language_included.in"}, dir);
   auto echoed = run_polydem({"-in", "in.language", "-echo", "screen", "-log", "none"}, dir);
   EXPECT_EQ(echoed.exit_code, 0);
@@ -113,7 +113,7 @@ TEST(LanguageDeck, EchoScreenShowsTheCommandsAndScreenNoneHidesEverything) {
 }
 
 TEST(LanguageDeck, QuickstartExampleRuns) {
-  auto dir = scratch_directory();
+  ScratchDirectory dir;
   copy_from_source({"examples/quickstart/in.quickstart"}, dir);
   auto result = run_polydem({"-in", "in.quickstart"}, dir);
   EXPECT_FALSE(result.signaled);

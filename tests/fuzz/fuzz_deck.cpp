@@ -24,9 +24,11 @@ namespace {
 polydem::script::InterpreterOptions fuzz_options() {
   polydem::script::InterpreterOptions options;
   options.allow_file_access = false;
-  options.max_commands = 2000;
-  options.max_line_length = 64 * 1024;
-  options.max_references = 20000;
+  // Small limits: they keep each input fast (a string growing in a loop is quadratic in the
+  // line length) while still far beyond what the fuzzer's short inputs need to reach any code.
+  options.max_commands = 1000;
+  options.max_line_length = 16 * 1024;
+  options.max_references = 10000;
   return options;
 }
 

@@ -14,21 +14,38 @@ using namespace polydem::test;
 
 namespace {
 
+// How the sample is consolidated before the shear (150 polygons placed at 40% solid fraction,
+// seed 7; void ratios at 200 kPa measured when the tests were written):
+//   Dense: friction 0 during consolidation (e = 0.207).
+//   Deck:  the material friction 0.5 throughout, as the study's in.loose_drained (e = 0.317).
+//          Not loose at this size: the sample contracts by 0.8% to ea = 2% and then
+//          dilates (ev = -0.02 at 10%; u = -2.6 kPa at 6% in constant volume).
+//   Loose: friction 1.0 during consolidation (e = 0.362), then the material friction 0.5 at the
+//          same pressure (consolidate_loose; e = 0.332). The friction 1.0 is a test device to get
+//          a loose state with 150 particles, not the study's value.
+enum class Prep { Dense, Deck, Loose };
+
 struct Curve {
-  std::vector<double> ea, ev, q, u;
+  double e0 = 0.0;  // void ratio at the start of the shear
+  std::vector<double> ea, ev, q, u, inertial;
 };
 
-Curve shear_curve(double pressure, bool dense, Drainage drainage, double strain = 0.10) {
+Curve shear_curve(double pressure, Prep prep, Drainage drainage, double strain = 0.10) {
   LabSample lab;
   Simulation& sim = lab.sim;
   make_study_sample(sim, 150, 7);
-  EXPECT_TRUE(consolidate(sim, pressure, dense ? 0.0 : -1.0));
+  switch (prep) {
+    case Prep::Dense: EXPECT_TRUE(consolidate(sim, pressure, 0.0)); break;
+    case Prep::Deck: EXPECT_TRUE(consolidate(sim, pressure)); break;
+    case Prep::Loose: EXPECT_TRUE(consolidate_loose(sim, pressure, 1.0)); break;
+  }
   ShearOptions options;
-  options.rate = 2.0;
+  options.rate = 2.0;  // I ~ 4e-4 at 200 kPa
   options.strain = strain;
   options.drainage = drainage;
   options.sigma3 = pressure;
   Curve c;
+  c.e0 = void_ratio(sim);
   long steps = 0;
   sim.add_writer(std::make_unique<StepWatcher>([&](const Simulation& s) {
     if (++steps % 500 != 0) return;
@@ -38,6 +55,7 @@ Curve shear_curve(double pressure, bool dense, Drainage drainage, double strain 
     c.ev.push_back(e.volumetric);
     c.q.push_back(ps.s1 - ps.s3);
     c.u.push_back(excess_pore_pressure(s));
+    c.inertial.push_back(inertial_number(s));
   }));
   shear(sim, options);
   return c;
@@ -50,10 +68,28 @@ double mean_tail(const std::vector<double>& v, double fraction = 0.2) {
   return s / static_cast<double>(n);
 }
 
+// Value of `v` at the first sample with axial strain >= ea (the last sample if none).
+double at_strain(const Curve& c, const std::vector<double>& v, double ea) {
+  for (std::size_t k = 0; k < c.ea.size(); ++k)
+    if (c.ea[k] >= ea) return v[k];
+  return v.back();
+}
+
+// Largest drop of v below its running maximum (a dilation phase shows up here for ev).
+double max_drawdown(const std::vector<double>& v) {
+  double peak = v.empty() ? 0.0 : v.front();
+  double drop = 0.0;
+  for (double x : v) {
+    peak = std::max(peak, x);
+    drop = std::max(drop, peak - x);
+  }
+  return drop;
+}
+
 }  // namespace
 
 TEST(LabValidation, DenseSampleContractsThenDilatesWithPeakDeviator) {
-  const Curve c = shear_curve(200e3, true, Drainage::Drained);
+  const Curve c = shear_curve(200e3, Prep::Dense, Drainage::Drained);
   ASSERT_FALSE(c.ev.empty());
   const double max_contraction = *std::max_element(c.ev.begin(), c.ev.end());
   EXPECT_GT(max_contraction, 0.0) << "initial contraction";
@@ -63,24 +99,47 @@ TEST(LabValidation, DenseSampleContractsThenDilatesWithPeakDeviator) {
   EXPECT_GT(peak, 1.05 * mean_tail(c.q)) << "peak above the late deviator";
 }
 
-// DISABLED: with 150 polygons placed at 40% and consolidated with friction 0.5 the sample is
-// not loose enough: it dilates (ev = -0.02 at 10%). Needs a looser preparation (e.g. more
-// particles or consolidation from a sparser box).
-TEST(LabValidation, DISABLED_LooseSampleContracts) {
-  const Curve c = shear_curve(200e3, false, Drainage::Drained);
+// Loose preparation (see Prep::Loose). Measured: e0 = 0.332 (dense 0.207); ev = +0.009, +0.017,
+// +0.027, +0.036 at ea = 1, 2, 5, 10% (mean of the last 20%: 0.0355); largest dip of ev below its
+// running maximum 0.0035 (stick-slip of 150 grains), against 0.05 for the dense sample;
+// q = 63, 89, 116, 354 kPa; I < 5e-4. Other seeds (1-4) also contract by 0.017-0.037 at 10%,
+// but one (seed 4) dilates by 0.012 after 5%: with 150 grains the late curve depends on the
+// seed; 300 grains (seed 7, e0 = 0.314) did no better and take 19 s.
+TEST(LabValidation, LooseSampleContracts) {
+  const Curve c = shear_curve(200e3, Prep::Loose, Drainage::Drained);
   ASSERT_FALSE(c.ev.empty());
-  EXPECT_GT(mean_tail(c.ev), 0.0);
+  EXPECT_GT(c.e0, 0.30) << "a loose sample (the dense one is at e = 0.21)";
+  EXPECT_GT(at_strain(c, c.ev, 0.02), 0.005) << "contraction from the start";
+  EXPECT_GT(mean_tail(c.ev), 0.02) << "net contraction at 8-10%";
+  EXPECT_GT(mean_tail(c.ev), at_strain(c, c.ev, 0.02)) << "still contracting after 2%";
+  EXPECT_LT(max_drawdown(c.ev), 0.006) << "no dilation phase beyond stick-slip noise";
+  EXPECT_LT(*std::max_element(c.inertial.begin(), c.inertial.end()), 1e-3) << "quasi-static";
 }
 
 TEST(LabValidation, DeviatorGrowsWithConfiningPressure) {
-  const Curve low = shear_curve(200e3, false, Drainage::Drained, 0.06);
-  const Curve high = shear_curve(800e3, false, Drainage::Drained, 0.06);
+  const Curve low = shear_curve(200e3, Prep::Deck, Drainage::Drained, 0.06);
+  const Curve high = shear_curve(800e3, Prep::Deck, Drainage::Drained, 0.06);
   EXPECT_GT(mean_tail(high.q), 1.3 * mean_tail(low.q));
 }
 
-// DISABLED for the same reason: u = -2.6 kPa at 6% for this "loose" sample.
-TEST(LabValidation, DISABLED_ConstantVolumeLooseSampleBuildsPositivePorePressure) {
-  const Curve c = shear_curve(200e3, false, Drainage::ConstantVolume, 0.06);
+// Loose preparation (see Prep::Loose), constant volume. Measured: u = 71, 158, 199 kPa at
+// ea = 0.5, 1, 2%, then u stays at about 199 kPa = s3'(start) to 6%: p' and q fall to a few kPa,
+// the static liquefaction of a very loose sample. (Once p' is near 0 the inertial number is no
+// longer small; only the build-up of u is checked.)
+TEST(LabValidation, ConstantVolumeLooseSampleBuildsPositivePorePressure) {
+  const double pc = 200e3;
+  const Curve c = shear_curve(pc, Prep::Loose, Drainage::ConstantVolume, 0.06);
   ASSERT_FALSE(c.u.empty());
-  EXPECT_GT(mean_tail(c.u), 0.0);
+  const double u05 = at_strain(c, c.u, 0.005);
+  const double u1 = at_strain(c, c.u, 0.01);
+  const double u2 = at_strain(c, c.u, 0.02);
+  EXPECT_GT(u05, 0.05 * pc) << "positive from the start";
+  EXPECT_GT(u1, u05) << "growing";
+  EXPECT_GT(u2, u1) << "growing";
+  for (std::size_t k = 0; k < c.u.size(); ++k)
+    if (c.ea[k] >= 0.005) EXPECT_GT(c.u[k], 0.0) << "at ea = " << c.ea[k];
+  EXPECT_GT(mean_tail(c.u), 0.5 * pc) << "large: most of the effective stress is lost";
+  EXPECT_LE(mean_tail(c.u), 1.01 * pc) << "u cannot exceed s3'(start)";
+  EXPECT_LT(c.inertial.front(), 1e-3) << "quasi-static at the start";
 }
+
