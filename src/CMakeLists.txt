@@ -14,7 +14,9 @@ polydem_layer(core DEPS polydem_util Eigen3::Eigen)
 polydem_layer(physics DEPS polydem_core OpenMP::OpenMP_CXX)
 polydem_layer(boundary DEPS polydem_physics)
 # The fluid layer is the only one that includes CGAL (slow to compile: keep it to few files).
-polydem_layer(fluid DEPS polydem_boundary CGAL::CGAL)
+# CGAL is linked privately so that its compile options (-frounding-math) stay in this layer.
+polydem_layer(fluid DEPS polydem_boundary)
+target_link_libraries(polydem_fluid PRIVATE CGAL::CGAL)
 polydem_layer(sim DEPS polydem_fluid)
 polydem_layer(analysis DEPS polydem_sim)
 polydem_layer(io DEPS polydem_analysis hdf5::hdf5 hdf5::hdf5_cpp VTK::CommonCore VTK::CommonDataModel VTK::IOXML)

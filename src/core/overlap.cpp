@@ -8,12 +8,12 @@
 //     size, not with the distance from the world origin.
 //  3. Early rejection on one separating axis: the line between the vertex means. If P's support
 //     along d = mean(Q) - mean(P) does not pass Q's, they are disjoint or touching.
-//  4. Sutherland-Hodgman: clip P by the half-plane of each edge of Q, starting with the edges at
-//     Q's vertex nearest P (they cut most, and a disjoint pair usually empties there). After a
-//     cut the piece left is small; a later edge whose line has the piece's bounding box strictly
-//     inside cannot cut it and is skipped without visiting the vertices. Every vertex carries a
-//     flag telling whether the overlap edge that starts there lies on Q's boundary (made by a
-//     clip line) or on P's boundary.
+//  4. Sutherland-Hodgman: clip P by the half-plane of each edge of Q that has an end below P's
+//     support along d (the others cannot cut P: see overlap_in_order), starting with the edges
+//     at Q's vertex nearest P (they cut most, and a disjoint pair usually empties there). For a
+//     shallow contact that leaves two or three passes. Every vertex carries a flag telling
+//     whether the overlap edge that starts there lies on Q's boundary (made by a clip line) or
+//     on P's boundary.
 //  5. Area and centroid by the shoelace formula about the first overlap vertex.
 //  6. The crossing points are the vertices where the boundary switches between P and Q. The
 //     chord vector D = sum over P-arcs of (arc end - arc start) is S2 - S1 for the usual single
@@ -181,22 +181,6 @@ bool comes_before(const Vec2* a, int na, const Vec2* b, int nb) {
   return na < nb;
 }
 
-// Centre and half-widths of the axis-aligned bounding box of a polygon.
-void bounding_box(const ClipPolygon& poly, double& centre_x, double& centre_y, double& half_x,
-                  double& half_y) {
-  double low_x = poly.x[0], high_x = poly.x[0], low_y = poly.y[0], high_y = poly.y[0];
-  for (int i = 1; i < poly.count; ++i) {
-    low_x = min_of(low_x, poly.x[i]);
-    high_x = max_of(high_x, poly.x[i]);
-    low_y = min_of(low_y, poly.y[i]);
-    high_y = max_of(high_y, poly.y[i]);
-  }
-  centre_x = 0.5 * (low_x + high_x);
-  centre_y = 0.5 * (low_y + high_y);
-  half_x = 0.5 * (high_x - low_x);
-  half_y = 0.5 * (high_y - low_y);
-}
-
 // Steps 2-7 of the algorithm for the canonical order: P clipped by Q, normal from P to Q.
 bool overlap_in_order(const Vec2* p, int np, const Vec2* q, int nq, Overlap& out) {
   // Local coordinates about P's first vertex.
@@ -233,32 +217,41 @@ bool overlap_in_order(const Vec2* p, int np, const Vec2* q, int nq, Overlap& out
     p_high = max_of(p_high, current->x[i] * centre_line.x + current->y[i] * centre_line.y);
   }
   double q_low = INFINITY;
-  int q_nearest = 0;  // Q's vertex farthest towards P along the centre line
+  int q_nearest = 0;    // Q's vertex farthest towards P along the centre line
+  unsigned q_below = 0;  // bit j: Q's vertex j lies below P's support along the centre line
   for (int j = 0; j < nq; ++j) {
     const double s = qx[j] * centre_line.x + qy[j] * centre_line.y;
     q_nearest = s < q_low ? j : q_nearest;
     q_low = min_of(q_low, s);
+    q_below |= unsigned(s < p_high) << j;
   }
   const bool means_differ = centre_line.x != 0.0 || centre_line.y != 0.0;
   if (means_differ && p_high <= q_low) return false;
 
-  // Edges of Q in order, starting with the one that ends at q_nearest. After the first pass the
-  // polygon is usually a small piece near the contact: a pass whose line has the piece's
-  // bounding box strictly inside cannot cut it and is skipped.
-  int k = q_nearest == 0 ? nq - 1 : q_nearest - 1;
-  double box_x = 0.0, box_y = 0.0, half_x = INFINITY, half_y = INFINITY;
-  for (int pass = 0; pass < nq; ++pass, k = k + 1 == nq ? 0 : k + 1) {
+  // P lies in the half-plane H = {x.d <= p_high} (d the centre line), and Q n H is the
+  // intersection of H with the half-planes of those edges of Q that have an end inside H (the
+  // edges of the convex polygon Q n H are pieces of these and a piece of the line bounding H).
+  // So P n Q is P clipped by these edges only: usually the two or three at Q's vertex nearest P.
+  // Equal means (d = 0) give no such half-plane: then every edge clips.
+  const unsigned all = (2u << (nq - 1)) - 1;  // nq <= 16 bits
+  unsigned edges = all;                       // bit k: clip by the edge from vertex k to k + 1
+  if (means_differ) edges = (q_below | (q_below >> 1) | (q_below << (nq - 1))) & all;
+
+  // Those edges in order, starting with the one that ends at q_nearest (it cuts most, and a
+  // disjoint pair usually empties there).
+  const int first = q_nearest == 0 ? nq - 1 : q_nearest - 1;
+  edges = ((edges >> first) | (edges << (nq - first))) & all;  // bit b: edge first + b
+  while (edges != 0) {
+    int k = first + __builtin_ctz(edges);
+    edges &= edges - 1;
+    k = k >= nq ? k - nq : k;
     const double edge_x = qx[k + 1] - qx[k], edge_y = qy[k + 1] - qy[k];
-    // min over the box of side(x) = side(centre) - half_x |edge_y| - half_y |edge_x|
-    const double box_side = edge_x * (box_y - qy[k]) - edge_y * (box_x - qx[k]);
-    if (box_side > half_x * std::abs(edge_y) + half_y * std::abs(edge_x)) continue;
     const ClipResult result = clip_by_line(*current, *next, qx[k], qy[k], edge_x, edge_y);
     if (result == ClipResult::kEmpty) return false;
     if (result == ClipResult::kClipped) {
       ClipPolygon* swap = current;
       current = next;
       next = swap;
-      bounding_box(*current, box_x, box_y, half_x, half_y);
     }
   }
 
