@@ -26,6 +26,8 @@ void write_laboratory(const Simulation& sim, const RestartGroup& g) {
   g.set_integer("shearing", lab.shearing ? 1 : 0);
   g.set_string("shear_drainage", drainage_name(lab.shear_drainage));
   g.set_double("shear_rate", lab.shear_rate);
+  g.set_double("shear_strain", lab.shear_strain);
+  g.set_double("shear_max_speed", lab.shear_max_speed);
   g.set_double("sigma3", lab.sigma3);
   g.set_double("height0", lab.height0);
   g.set_double("width0", lab.width0);
@@ -41,6 +43,8 @@ RestartInstall read_laboratory(const RestartGroup& g) {
   lab.shearing = g.get_integer("shearing") != 0;
   lab.shear_drainage = read_drainage(g, "shear_drainage");
   lab.shear_rate = g.get_double("shear_rate");
+  lab.shear_strain = g.get_double("shear_strain");
+  lab.shear_max_speed = g.get_double("shear_max_speed");
   lab.sigma3 = g.get_double("sigma3");
   lab.height0 = g.get_double("height0");
   lab.width0 = g.get_double("width0");

@@ -133,14 +133,38 @@ ShearStage::ShearStage(ShearOptions options) : options_(options) {
     throw Error("sigma3 must be positive for a drained shear");
 }
 
+ShearOptions resume_options(const Simulation& sim) {
+  const Laboratory& lab = sim.lab;
+  if (!lab.shearing)
+    throw Error("no shear to resume: the state was not saved during a shear (write it with "
+                "`restart N FILE` while `shear` runs)");
+  ShearOptions options;
+  options.rate = lab.shear_rate;
+  options.strain = lab.shear_strain;
+  options.drainage = lab.shear_drainage;
+  options.sigma3 = lab.sigma3;
+  options.max_speed = lab.shear_max_speed;
+  options.resume = true;
+  return options;
+}
+
 void ShearStage::setup(Simulation& sim) {
   require_walls(sim, "shear");
   servo_ = make_servo(sim, options_.alpha, options_.max_speed);
   Laboratory& lab = sim.lab;
+  if (options_.resume) {
+    // The saved wall velocities are the ones the interrupted run set at the end of its last
+    // step: keep them, so that the continuation is bit-identical.
+    lab.shearing = true;
+    axial_speed_ = 0.5 * options_.rate * lab.height0;
+    return;
+  }
   lab.sheared = true;
   lab.shearing = true;
   lab.shear_drainage = options_.drainage;
   lab.shear_rate = options_.rate;
+  lab.shear_strain = options_.strain;
+  lab.shear_max_speed = options_.max_speed;
   lab.sigma3 = options_.drainage == Drainage::Drained ? options_.sigma3 : 0.0;
   lab.height0 = sim.walls.height();
   lab.width0 = sim.walls.width();

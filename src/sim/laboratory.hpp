@@ -28,6 +28,8 @@ struct Laboratory {
   bool shearing = false;                  // true only while a shear stage runs
   Drainage shear_drainage = Drainage::Drained;
   double shear_rate = 0.0;                // axial strain rate R (1/s)
+  double shear_strain = 0.0;              // target axial strain S of the shear
+  double shear_max_speed = -1.0;          // `vmax` of the shear (m/s); <= 0: the default cap
   double sigma3 = 0.0;                    // lateral target stress of a drained shear (Pa)
   double height0 = 0.0;                   // H0, W0, A0 at the start of the shear (m, m, m^2)
   double width0 = 0.0;
@@ -91,7 +93,14 @@ struct ShearOptions {
   double sigma3 = 0.0;         // lateral stress of a drained shear (Pa)
   double alpha = kDefaultServoAlpha;
   double max_speed = -1.0;     // lateral servo cap (m/s); <= 0: the default cap
+  // Continue the shear recorded in sim.lab (from a checkpoint written during it) to its target:
+  // the reference state and the wall velocities are those saved, not new ones.
+  bool resume = false;
 };
+
+// The options of the shear recorded in sim.lab, for `shear resume`. Throws polydem::Error when
+// no shear was running when the state was saved.
+ShearOptions resume_options(const Simulation& sim);
 
 // Axial shear: top and bottom walls move towards each other at R * H0 / 2 each (so the axial
 // strain ea = (H0 - H)/H0 grows as R t) until ea >= S. Lateral walls: drained, servo at

@@ -49,3 +49,37 @@ TEST_F(DeckTest, ShearConstantVolumeKeepsArea) {
   ASSERT_TRUE(polydem::thermo_value(sim(), "ev", ev));
   EXPECT_LT(std::fabs(ev), 1e-9);
 }
+
+namespace {
+std::vector<double> kinematics(const polydem::Simulation& s) {
+  std::vector<double> out;
+  for (std::size_t i = 0; i < s.particles.size(); ++i) {
+    out.push_back(s.particles.position[i].x);
+    out.push_back(s.particles.position[i].y);
+    out.push_back(s.particles.angle[i]);
+    out.push_back(s.particles.velocity[i].x);
+    out.push_back(s.particles.omega[i]);
+  }
+  for (double w : s.walls.position) out.push_back(w);
+  return out;
+}
+}  // namespace
+
+TEST_F(DeckTest, ShearResumedFromACheckpointEndsBitIdenticalToTheUninterruptedShear) {
+  for (const char* mode : {"drained", "undrained constant_volume"}) {
+    const std::string checkpoint = write_file("placeholder", "") + ".h5";
+    run("clear\n" + std::string(kSample) + "consolidate 100e3\n" + mode + "\n" +
+        "restart 300 " + checkpoint + "\n"
+        "shear axial rate 5.0 strain 0.01\n");
+    const std::vector<double> uninterrupted = kinematics(sim());
+    const long end_step = sim().step;
+    // A new engine state from the last checkpoint (written during the shear), then resume.
+    run("clear\nread_restart " + checkpoint + "\n");
+    ASSERT_TRUE(sim().lab.shearing) << mode;
+    ASSERT_LT(sim().step, end_step) << mode;
+    run("shear resume\n");
+    EXPECT_EQ(sim().step, end_step) << mode;
+    EXPECT_EQ(kinematics(sim()), uninterrupted) << mode;
+  }
+  expect_error("clear\n" + std::string(kSample) + "shear resume\n", "no shear to resume");
+}

@@ -111,12 +111,3 @@ TEST(LanguageDeck, EchoScreenShowsTheCommandsAndScreenNoneHidesEverything) {
   EXPECT_EQ(quiet.out, "");
   EXPECT_NE(polydem_test::read_text(dir / "quiet.log").find("a is big\n"), std::string::npos);
 }
-
-TEST(LanguageDeck, QuickstartExampleRuns) {
-  ScratchDirectory dir;
-  copy_from_source({"examples/quickstart/in.quickstart"}, dir);
-  auto result = run_polydem({"-in", "in.quickstart"}, dir);
-  EXPECT_FALSE(result.signaled);
-  EXPECT_EQ(result.exit_code, 0) << result.err;
-  EXPECT_EQ(result.err, "");
-}

@@ -1,4 +1,5 @@
-// shear axial rate R strain S [sigma3 P] [vmax V]
+// shear axial rate R strain S [sigma3 P] [vmax V] | shear resume
+#include <algorithm>
 #include <sstream>
 
 #include "io/thermo_writer.hpp"
@@ -12,7 +13,7 @@ namespace polydem::script {
 
 namespace {
 
-constexpr const char* kUsage = "shear axial rate R strain S [sigma3 P] [vmax V]";
+constexpr const char* kUsage = "shear axial rate R strain S [sigma3 P] [vmax V] | shear resume";
 
 // Stops the walls and ends the shear state when the run ends, also by an error.
 struct ShearScope {
@@ -23,9 +24,12 @@ struct ShearScope {
   }
 };
 
-void shear_command(Context& ctx, const Args& args) {
-  require_args(args, 1, kUsage);
-  if (args[0] != "axial") throw Error("expected 'axial', got '" + args[0] + "'");
+ShearOptions parse_shear(Context& ctx, const Args& args) {
+  if (args[0] == "resume") {
+    if (args.size() > 1) throw Error("shear resume takes no other words");
+    return resume_options(ctx.sim);
+  }
+  if (args[0] != "axial") throw Error("expected 'axial' or 'resume', got '" + args[0] + "'");
   const Keywords kw(args, 1, {{"rate", 1}, {"strain", 1}, {"sigma3", 1}, {"vmax", 1}});
   if (!kw.has("rate")) throw Error("'rate' is required: " + std::string(kUsage));
   if (!kw.has("strain")) throw Error("'strain' is required: " + std::string(kUsage));
@@ -43,6 +47,13 @@ void shear_command(Context& ctx, const Args& args) {
   } else if (kw.has("sigma3")) {
     ctx.log.warning("shear: sigma3 is ignored by an undrained constant_volume shear");
   }
+  return options;
+}
+
+void shear_command(Context& ctx, const Args& args) {
+  require_args(args, 1, kUsage);
+  Simulation& sim = ctx.sim;
+  const ShearOptions options = parse_shear(ctx, args);
   if (!sim.walls.active) throw Error("no walls: give `walls box ...` first");
   if (sim.particles.empty()) throw Error("no particles to shear");
 
@@ -50,7 +61,8 @@ void shear_command(Context& ctx, const Args& args) {
   // The number of steps the strain needs, plus margin; the stage stops at the strain.
   const double dt = sim.timestep();
   if (!(dt > 0.0)) throw Error("the time step is zero");
-  const double steps = options.strain / (options.rate * dt);
+  const double done = options.resume ? (sim.lab.height0 - sim.walls.height()) / sim.lab.height0 : 0.0;
+  const double steps = std::max(0.0, options.strain - done) / (options.rate * dt);
   if (steps > 1e12) throw Error("the shear would need more than 1e12 steps: raise the rate");
   const long max_steps = static_cast<long>(steps * 1.01) + 10;
   thermo_writer(sim);
