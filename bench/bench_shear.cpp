@@ -80,7 +80,8 @@ void compact(Simulation& sim, double target, double speed) {
   for (int k = 0; k < 20000 && settled < 10; ++k) {
     for (int pair = 0; pair < 2; ++pair) {
       const int a = 2 * pair;
-      const double s = 0.5 * (sim.walls.stress(a, sim.thickness) + sim.walls.stress(a + 1, sim.thickness));
+      const double s =
+          0.5 * (sim.walls.stress(a, sim.thickness) + sim.walls.stress(a + 1, sim.thickness));
       const double nc = std::max(1, sim.walls.contacts[a] + sim.walls.contacts[a + 1]) * 0.5;
       const double gain = 0.5 / chunk * sim.walls.length(a) * sim.thickness / (kn * nc * dt);
       const double v = std::clamp(gain * (target - s), -speed, speed);
@@ -150,14 +151,19 @@ int main(int argc, char** argv) {
   long steps = 20000;
   std::string tile_file;
   for (int k = 1; k + 1 < argc; k += 2) {
-    if (!std::strcmp(argv[k], "--particles")) particles = std::atol(argv[k + 1]);
-    else if (!std::strcmp(argv[k], "--steps")) steps = std::atol(argv[k + 1]);
-    else if (!std::strcmp(argv[k], "--tile")) tile_file = argv[k + 1];
+    if (!std::strcmp(argv[k], "--particles"))
+      particles = std::atol(argv[k + 1]);
+    else if (!std::strcmp(argv[k], "--steps"))
+      steps = std::atol(argv[k + 1]);
+    else if (!std::strcmp(argv[k], "--tile"))
+      tile_file = argv[k + 1];
 #ifdef _OPENMP
-    else if (!std::strcmp(argv[k], "--threads")) omp_set_num_threads(std::atoi(argv[k + 1]));
+    else if (!std::strcmp(argv[k], "--threads"))
+      omp_set_num_threads(std::atoi(argv[k + 1]));
 #endif
     else {
-      std::fprintf(stderr, "usage: polydem_bench [--particles N] [--steps S] [--threads T] [--tile FILE]\n");
+      std::fprintf(
+          stderr, "usage: polydem_bench [--particles N] [--steps S] [--threads T] [--tile FILE]\n");
       return 1;
     }
   }
@@ -194,7 +200,8 @@ int main(int argc, char** argv) {
   const long builds_before = sim.grid.builds();
   const auto t0 = std::chrono::steady_clock::now();
   sim.run(steps);
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const double n = static_cast<double>(sim.particles.size());
   int threads = 1;
 #ifdef _OPENMP

@@ -45,17 +45,21 @@ const std::map<std::string, Getter>& getters() {
       {"sxy", [](const Simulation& s) { return love_weber_stress(s).xy; }},
       {"s1", [](const Simulation& s) { return principal_stresses(love_weber_stress(s)).s1; }},
       {"s3", [](const Simulation& s) { return principal_stresses(love_weber_stress(s)).s3; }},
-      {"p", [](const Simulation& s) {
+      {"p",
+       [](const Simulation& s) {
          const PrincipalStresses ps = principal_stresses(love_weber_stress(s));
          return 0.5 * (ps.s1 + ps.s3);
        }},
-      {"q", [](const Simulation& s) {
+      {"q",
+       [](const Simulation& s) {
          const PrincipalStresses ps = principal_stresses(love_weber_stress(s));
          return ps.s1 - ps.s3;
        }},
       {"u", [](const Simulation& s) { return excess_pore_pressure(s); }},
-      {"wxx", [](const Simulation& s) { return pair_stress(active_walls(s), kPairX, s.thickness); }},
-      {"wyy", [](const Simulation& s) { return pair_stress(active_walls(s), kPairY, s.thickness); }},
+      {"wxx",
+       [](const Simulation& s) { return pair_stress(active_walls(s), kPairX, s.thickness); }},
+      {"wyy",
+       [](const Simulation& s) { return pair_stress(active_walls(s), kPairY, s.thickness); }},
       {"inertial", [](const Simulation& s) { return inertial_number(s); }},
       {"ac", [](const Simulation& s) { return contact_fabric_anisotropy(s); }},
       {"width", [](const Simulation& s) { return active_walls(s).width(); }},

@@ -44,7 +44,8 @@ void set_pair_outward_speed(Walls& walls, int pair, double outward_speed) {
 
 double servo_pair(Walls& walls, int pair, double target, const ServoSettings& s) {
   const int per_wall = (pair_contacts(walls, pair) + 1) / 2;
-  const double gain = servo_gain(s.alpha, pair_length(walls, pair), s.thickness, s.kn, per_wall, s.dt);
+  const double gain =
+      servo_gain(s.alpha, pair_length(walls, pair), s.thickness, s.kn, per_wall, s.dt);
   const double v = servo_speed(gain, pair_stress(walls, pair, s.thickness), target, s.max_speed);
   set_pair_outward_speed(walls, pair, v);
   return v;

@@ -14,10 +14,14 @@ const char* wall_name(int side) {
 
 Vec2 Walls::inward_normal(int side) {
   switch (side) {
-    case kLeft: return {1.0, 0.0};
-    case kRight: return {-1.0, 0.0};
-    case kBottom: return {0.0, 1.0};
-    default: return {0.0, -1.0};
+    case kLeft:
+      return {1.0, 0.0};
+    case kRight:
+      return {-1.0, 0.0};
+    case kBottom:
+      return {0.0, 1.0};
+    default:
+      return {0.0, -1.0};
   }
 }
 
@@ -38,8 +42,8 @@ void Walls::move(double dt) {
 }
 
 WallForceStats compute_wall_forces(Particles& p, const std::vector<Material>& materials,
-                                   const ContactSettings& settings, double dt,
-                                   bool update_history, Walls& walls) {
+                                   const ContactSettings& settings, double dt, bool update_history,
+                                   Walls& walls) {
   WallForceStats stats;
   walls.force.fill(Vec2{});
   walls.contacts.fill(0);
@@ -80,8 +84,7 @@ WallForceStats compute_wall_forces(Particles& p, const std::vector<Material>& ma
           s <= kRight ? Vec2{walls.velocity[s], 0.0} : Vec2{0.0, walls.velocity[s]};
       const BodyMotion a{x, p.velocity[i], p.omega[i]};
       const BodyMotion b{ov.centroid, wall_velocity, 0.0};
-      const ContactResult res =
-          contact_force(ov, a, b, props, wall_settings, p.mass[i], ft, dt);
+      const ContactResult res = contact_force(ov, a, b, props, wall_settings, p.mass[i], ft, dt);
       if (update_history) ft = res.tangential_force;
       p.force[i] += res.force_on_a;
       p.torque[i] += cross(ov.centroid - x, res.force_on_a);

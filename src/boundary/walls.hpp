@@ -41,8 +41,8 @@ struct Walls {
   std::vector<double> tangential;
 
   static Vec2 inward_normal(int side);
-  Vec2 point(int side) const;          // a point on the wall line
-  double length(int side) const;       // length of the wall between its neighbours (m)
+  Vec2 point(int side) const;     // a point on the wall line
+  double length(int side) const;  // length of the wall between its neighbours (m)
   double width() const { return position[kRight] - position[kLeft]; }
   double height() const { return position[kTop] - position[kBottom]; }
   double area() const { return width() * height(); }
@@ -59,7 +59,7 @@ struct WallForceStats {
 
 // Adds wall contact forces to the particles (in particle order) and records the wall forces.
 WallForceStats compute_wall_forces(Particles& p, const std::vector<Material>& materials,
-                                   const ContactSettings& settings, double dt,
-                                   bool update_history, Walls& walls);
+                                   const ContactSettings& settings, double dt, bool update_history,
+                                   Walls& walls);
 
 }  // namespace polydem

@@ -217,7 +217,7 @@ bool overlap_in_order(const Vec2* p, int np, const Vec2* q, int nq, Overlap& out
     p_high = max_of(p_high, current->x[i] * centre_line.x + current->y[i] * centre_line.y);
   }
   double q_low = INFINITY;
-  int q_nearest = 0;    // Q's vertex farthest towards P along the centre line
+  int q_nearest = 0;     // Q's vertex farthest towards P along the centre line
   unsigned q_below = 0;  // bit j: Q's vertex j lies below P's support along the centre line
   for (int j = 0; j < nq; ++j) {
     const double s = qx[j] * centre_line.x + qy[j] * centre_line.y;

@@ -15,11 +15,11 @@ struct Shape {
   std::string name;
   // Counter-clockwise, re-centred so that the area centroid is the origin (body frame).
   std::vector<Vec2> vertices;
-  double area = 0.0;           // m^2
-  double polar_moment = 0.0;   // second polar moment of area about the centroid, m^4:
-                               // the moment of inertia is density * thickness * polar_moment
-  double radius = 0.0;         // bounding radius: max |vertex| (m)
-  double min_width = 0.0;      // smallest width over all directions (m), for depth guards
+  double area = 0.0;          // m^2
+  double polar_moment = 0.0;  // second polar moment of area about the centroid, m^4:
+                              // the moment of inertia is density * thickness * polar_moment
+  double radius = 0.0;        // bounding radius: max |vertex| (m)
+  double min_width = 0.0;     // smallest width over all directions (m), for depth guards
 };
 
 // Builds a shape from vertices given in any order of orientation. Clockwise input is reversed

@@ -29,8 +29,8 @@ struct BodyMotion {
 };
 
 struct ContactResult {
-  Vec2 force_on_a;         // force on body a (the force on b is its opposite), N
-  double normal_force = 0; // normal force, N (compressive > 0; the dashpot may pull)
+  Vec2 force_on_a;              // force on body a (the force on b is its opposite), N
+  double normal_force = 0;      // normal force, N (compressive > 0; the dashpot may pull)
   double tangential_force = 0;  // new stored tangential force along perp(normal), on a
   bool sliding = false;
 };

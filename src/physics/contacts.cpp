@@ -1,8 +1,8 @@
 #include "physics/contacts.hpp"
 
-#include "util/parallel.hpp"
-
 #include <algorithm>
+
+#include "util/parallel.hpp"
 
 namespace polydem {
 
@@ -42,8 +42,8 @@ void PairTable::build(const std::vector<Material>& materials) {
 }
 
 PairForceStats compute_pair_forces(Particles& p, const PairTable& props,
-                                   const ContactSettings& settings, double dt,
-                                   bool update_history, ContactList& c) {
+                                   const ContactSettings& settings, double dt, bool update_history,
+                                   ContactList& c) {
   const long n = static_cast<long>(c.size());
 #pragma omp parallel for schedule(static) if (n > kParallelThreshold)
   for (long k = 0; k < n; ++k) {

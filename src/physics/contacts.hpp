@@ -56,7 +56,7 @@ struct PairForceStats {
 // depend on the number of threads).
 // With update_history false the stored tangential forces are left as they are.
 PairForceStats compute_pair_forces(Particles& p, const PairTable& props,
-                                   const ContactSettings& settings, double dt,
-                                   bool update_history, ContactList& contacts);
+                                   const ContactSettings& settings, double dt, bool update_history,
+                                   ContactList& contacts);
 
 }  // namespace polydem

@@ -23,7 +23,9 @@ struct PairProperties {
   double friction = 0.0;
 };
 
-inline double harmonic_mean(double a, double b) { return a + b > 0.0 ? 2.0 * a * b / (a + b) : 0.0; }
+inline double harmonic_mean(double a, double b) {
+  return a + b > 0.0 ? 2.0 * a * b / (a + b) : 0.0;
+}
 
 inline PairProperties pair_properties(const Material& a, const Material& b) {
   return {harmonic_mean(a.kn, b.kn), harmonic_mean(a.ks, b.ks),

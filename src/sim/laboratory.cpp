@@ -13,15 +13,18 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 
 void require_walls(const Simulation& sim, const char* what) {
-  if (!sim.walls.active) throw Error(std::string(what) + " needs walls: give `walls box ...` first");
+  if (!sim.walls.active)
+    throw Error(std::string(what) + " needs walls: give `walls box ...` first");
   if (sim.particles.empty()) throw Error(std::string(what) + " needs particles");
 }
 }  // namespace
 
 const char* drainage_name(Drainage d) {
   switch (d) {
-    case Drainage::Drained: return "drained";
-    case Drainage::ConstantVolume: return "undrained constant_volume";
+    case Drainage::Drained:
+      return "drained";
+    case Drainage::ConstantVolume:
+      return "undrained constant_volume";
   }
   return "?";
 }
@@ -136,8 +139,9 @@ ShearStage::ShearStage(ShearOptions options) : options_(options) {
 ShearOptions resume_options(const Simulation& sim) {
   const Laboratory& lab = sim.lab;
   if (!lab.shearing)
-    throw Error("no shear to resume: the state was not saved during a shear (write it with "
-                "`restart N FILE` while `shear` runs)");
+    throw Error(
+        "no shear to resume: the state was not saved during a shear (write it with "
+        "`restart N FILE` while `shear` runs)");
   ShearOptions options;
   options.rate = lab.shear_rate;
   options.strain = lab.shear_strain;
@@ -184,8 +188,8 @@ void ShearStage::set_wall_velocities(Simulation& sim) const {
   }
   // Constant volume: the width of the next step follows from the next height, W' = A0 / H'.
   const double dt = servo_.dt;
-  const double next_height = (w.position[kTop] + w.velocity[kTop] * dt) -
-                             (w.position[kBottom] + w.velocity[kBottom] * dt);
+  const double next_height =
+      (w.position[kTop] + w.velocity[kTop] * dt) - (w.position[kBottom] + w.velocity[kBottom] * dt);
   const double next_width = sim.lab.area0 / next_height;
   const double outward = 0.5 * (next_width - w.width()) / dt;
   set_pair_outward_speed(w, kPairX, outward);

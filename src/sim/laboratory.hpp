@@ -24,17 +24,17 @@ struct Laboratory {
   double consolidation_pressure = -1.0;   // Pa, of the last `consolidate`; < 0: none yet
 
   // The current or last shear. Strains are measured from height0/width0/area0.
-  bool sheared = false;                   // a shear has started since the walls were made
-  bool shearing = false;                  // true only while a shear stage runs
+  bool sheared = false;   // a shear has started since the walls were made
+  bool shearing = false;  // true only while a shear stage runs
   Drainage shear_drainage = Drainage::Drained;
-  double shear_rate = 0.0;                // axial strain rate R (1/s)
-  double shear_strain = 0.0;              // target axial strain S of the shear
-  double shear_max_speed = -1.0;          // `vmax` of the shear (m/s); <= 0: the default cap
-  double sigma3 = 0.0;                    // lateral target stress of a drained shear (Pa)
-  double height0 = 0.0;                   // H0, W0, A0 at the start of the shear (m, m, m^2)
+  double shear_rate = 0.0;        // axial strain rate R (1/s)
+  double shear_strain = 0.0;      // target axial strain S of the shear
+  double shear_max_speed = -1.0;  // `vmax` of the shear (m/s); <= 0: the default cap
+  double sigma3 = 0.0;            // lateral target stress of a drained shear (Pa)
+  double height0 = 0.0;           // H0, W0, A0 at the start of the shear (m, m, m^2)
   double width0 = 0.0;
   double area0 = 0.0;
-  double lateral_stress0 = 0.0;           // s3' (lateral wall stress) at the start (Pa)
+  double lateral_stress0 = 0.0;  // s3' (lateral wall stress) at the start (Pa)
 };
 
 // Mean particle size d: mean equivalent-disk diameter 2 sqrt(A/pi) of the particles (m);
@@ -49,13 +49,13 @@ double servo_stiffness(const Simulation& sim);
 double servo_max_speed(const Simulation& sim, double max_speed, double dt);
 
 struct ConsolidationOptions {
-  double pressure = 0.0;       // target isotropic stress P (Pa)
-  double tolerance = 0.01;     // |sigma_pair - P| <= tolerance * P on both pairs
-  double ufr_limit = 0.01;     // unbalanced force ratio below this
-  int checks_needed = 3;       // consecutive passing checks
-  long check_every = 100;      // steps between checks
+  double pressure = 0.0;    // target isotropic stress P (Pa)
+  double tolerance = 0.01;  // |sigma_pair - P| <= tolerance * P on both pairs
+  double ufr_limit = 0.01;  // unbalanced force ratio below this
+  int checks_needed = 3;    // consecutive passing checks
+  long check_every = 100;   // steps between checks
   double alpha = kDefaultServoAlpha;
-  double max_speed = -1.0;     // m/s; <= 0: the default cap
+  double max_speed = -1.0;  // m/s; <= 0: the default cap
 };
 
 // Isotropic consolidation: both pairs servo at P until converged (see ConsolidationOptions).
@@ -87,12 +87,12 @@ private:
 };
 
 struct ShearOptions {
-  double rate = 0.0;           // axial strain rate R (1/s) on the initial height
-  double strain = 0.0;         // final axial strain S
+  double rate = 0.0;    // axial strain rate R (1/s) on the initial height
+  double strain = 0.0;  // final axial strain S
   Drainage drainage = Drainage::Drained;
-  double sigma3 = 0.0;         // lateral stress of a drained shear (Pa)
+  double sigma3 = 0.0;  // lateral stress of a drained shear (Pa)
   double alpha = kDefaultServoAlpha;
-  double max_speed = -1.0;     // lateral servo cap (m/s); <= 0: the default cap
+  double max_speed = -1.0;  // lateral servo cap (m/s); <= 0: the default cap
   // Continue the shear recorded in sim.lab (from a checkpoint written during it) to its target:
   // the reference state and the wall velocities are those saved, not new ones.
   bool resume = false;

@@ -19,7 +19,9 @@ constexpr double kPi = 3.14159265358979323846;
 class PlacementGrid {
 public:
   PlacementGrid(double x0, double y0, double x1, double y1, double cell)
-      : x0_(x0), y0_(y0), cell_(cell),
+      : x0_(x0),
+        y0_(y0),
+        cell_(cell),
         nx_(std::max(1, static_cast<int>((x1 - x0) / cell) + 1)),
         ny_(std::max(1, static_cast<int>((y1 - y0) / cell) + 1)),
         cells_(static_cast<std::size_t>(nx_) * ny_) {}
@@ -38,8 +40,12 @@ public:
   }
 
 private:
-  int clamp_x(double x) const { return std::clamp(static_cast<int>((x - x0_) / cell_), 0, nx_ - 1); }
-  int clamp_y(double y) const { return std::clamp(static_cast<int>((y - y0_) / cell_), 0, ny_ - 1); }
+  int clamp_x(double x) const {
+    return std::clamp(static_cast<int>((x - x0_) / cell_), 0, nx_ - 1);
+  }
+  int clamp_y(double y) const {
+    return std::clamp(static_cast<int>((y - y0_) / cell_), 0, ny_ - 1);
+  }
   std::size_t cell_of(Vec2 x) const { return clamp_y(x.y) * nx_ + clamp_x(x.x); }
   double x0_, y0_, cell_;
   int nx_, ny_;

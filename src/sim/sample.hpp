@@ -9,8 +9,8 @@ class Simulation;
 
 struct RandomSampleSpec {
   long count = 0;
-  std::vector<int> shapes;         // shape indices
-  std::vector<double> fractions;   // number fractions, same size as shapes (normalised here)
+  std::vector<int> shapes;        // shape indices
+  std::vector<double> fractions;  // number fractions, same size as shapes (normalised here)
   int material = -1;
   unsigned long long seed = 0;
   double x0 = 0, x1 = 0, y0 = 0, y1 = 0;  // region

@@ -157,8 +157,8 @@ void Simulation::add_writer(std::unique_ptr<Writer> writer) {
 }
 
 bool Simulation::remove_writer(const std::string& id) {
-  const auto it = std::find_if(writers_.begin(), writers_.end(),
-                               [&](const auto& w) { return w->id() == id; });
+  const auto it =
+      std::find_if(writers_.begin(), writers_.end(), [&](const auto& w) { return w->id() == id; });
   if (it == writers_.end()) return false;
   writers_.erase(it);
   return true;
@@ -313,7 +313,8 @@ RunSummary Simulation::run(long steps, Stage* stage) {
         std::ostringstream os;
         os << (stage ? stage->name() : std::string("run")) << ": step " << step << ", "
            << static_cast<int>(100.0 * fraction) << "% done";
-        if (fraction > 0.0) os << ", about " << format_duration(elapsed * (1.0 - fraction) / fraction) << " left";
+        if (fraction > 0.0)
+          os << ", about " << format_duration(elapsed * (1.0 - fraction) / fraction) << " left";
         log_->progress(os.str());
       }
     }
@@ -327,12 +328,12 @@ RunSummary Simulation::run(long steps, Stage* stage) {
   summary.wall_seconds = std::chrono::duration<double>(clock::now() - start).count();
   summary.threads = thread_count();
   std::ostringstream os;
-  os << "Loop time of " << summary.wall_seconds << " on " << summary.threads
-     << " threads for " << summary.steps << " steps with " << particles.size() << " particles";
+  os << "Loop time of " << summary.wall_seconds << " on " << summary.threads << " threads for "
+     << summary.steps << " steps with " << particles.size() << " particles";
   log_->line(os.str());
-  const double rate = summary.wall_seconds > 0.0
-                          ? static_cast<double>(summary.steps) * particles.size() / summary.wall_seconds
-                          : 0.0;
+  const double rate = summary.wall_seconds > 0.0 ? static_cast<double>(summary.steps) *
+                                                       particles.size() / summary.wall_seconds
+                                                 : 0.0;
   std::ostringstream perf;
   perf.precision(4);
   perf << "Performance: " << rate << " particle-steps/s";

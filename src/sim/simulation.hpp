@@ -46,7 +46,7 @@ public:
   std::vector<Material> materials;
   int find_shape(const std::string& name) const;     // -1 when absent
   int find_material(const std::string& name) const;  // -1 when absent
-  void add_shape(Shape shape);        // replaces a shape of the same name if no particle uses it
+  void add_shape(Shape shape);           // replaces a shape of the same name if no particle uses it
   void add_material(Material material);  // replaces a material of the same name
 
   // ---- state ----

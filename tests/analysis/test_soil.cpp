@@ -17,7 +17,9 @@ constexpr double kPi = 3.14159265358979323846;
 // N normals at the quantiles of E(theta) = (1 + a cos 2(theta - tc)) / (2 pi) on [0, 2 pi).
 std::vector<Vec2> synthetic_normals(int n, double a, double tc) {
   std::vector<Vec2> out;
-  auto cdf = [&](double t) { return (t + 0.5 * a * (std::sin(2 * (t - tc)) + std::sin(2 * tc))) / (2 * kPi); };
+  auto cdf = [&](double t) {
+    return (t + 0.5 * a * (std::sin(2 * (t - tc)) + std::sin(2 * tc))) / (2 * kPi);
+  };
   for (int k = 0; k < n; ++k) {
     const double target = (k + 0.5) / n;
     double lo = 0.0, hi = 2 * kPi;

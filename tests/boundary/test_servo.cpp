@@ -15,7 +15,8 @@ TEST(Servo, GainIsAlphaLengthThicknessOverStiffnessContactsStep) {
 }
 
 TEST(Servo, GainCountsAtLeastOneContact) {
-  EXPECT_DOUBLE_EQ(servo_gain(0.5, 0.1, 1.0, 2e8, 0, 1e-6), servo_gain(0.5, 0.1, 1.0, 2e8, 1, 1e-6));
+  EXPECT_DOUBLE_EQ(servo_gain(0.5, 0.1, 1.0, 2e8, 0, 1e-6),
+                   servo_gain(0.5, 0.1, 1.0, 2e8, 1, 1e-6));
 }
 
 TEST(Servo, GainRejectsNonPositiveInputs) {

@@ -1,11 +1,10 @@
+#include "core/overlap.hpp"
 #include "fixture.hpp"
 
-#include "core/overlap.hpp"
-
 namespace {
-const char* kSetup =
-    "include " POLYDEM_SOURCE_DIR "/examples/biaxial/shapes.in\n"
-    "material sand density 2650 kn 2.0e8 ks 1.0e8 friction 0.5\n";
+const char* kSetup = "include " POLYDEM_SOURCE_DIR
+                     "/examples/biaxial/shapes.in\n"
+                     "material sand density 2650 kn 2.0e8 ks 1.0e8 friction 0.5\n";
 }
 
 TEST_F(DeckTest, RandomParticlesDoNotOverlapAndStayInTheRegion) {
@@ -37,9 +36,10 @@ TEST_F(DeckTest, RandomParticlesFollowFractionsAndSeed) {
 }
 
 TEST_F(DeckTest, TooManyParticlesForTheRegionIsAClearError) {
-  expect_error(std::string(kSetup) +
-                   "create_particles random 500 shapes A10 material sand seed 1 region 0 0.02 0 0.02\n",
-               R"(placed only \d+ of 500 particles)");
+  expect_error(
+      std::string(kSetup) +
+          "create_particles random 500 shapes A10 material sand seed 1 region 0 0.02 0 0.02\n",
+      R"(placed only \d+ of 500 particles)");
 }
 
 TEST_F(DeckTest, SingleParticleAtAPointWithAngle) {

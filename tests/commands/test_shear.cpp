@@ -68,8 +68,9 @@ std::vector<double> kinematics(const polydem::Simulation& s) {
 TEST_F(DeckTest, ShearResumedFromACheckpointEndsBitIdenticalToTheUninterruptedShear) {
   for (const char* mode : {"drained", "undrained constant_volume"}) {
     const std::string checkpoint = write_file("placeholder", "") + ".h5";
-    run("clear\n" + std::string(kSample) + "consolidate 100e3\n" + mode + "\n" +
-        "restart 300 " + checkpoint + "\n"
+    run("clear\n" + std::string(kSample) + "consolidate 100e3\n" + mode + "\n" + "restart 300 " +
+        checkpoint +
+        "\n"
         "shear axial rate 5.0 strain 0.01\n");
     const std::vector<double> uninterrupted = kinematics(sim());
     const long end_step = sim().step;

@@ -1,6 +1,6 @@
-#include "fixture.hpp"
-
 #include <sstream>
+
+#include "fixture.hpp"
 
 TEST_F(DeckTest, ThermoPrintsRowsEveryNStepsAndTheLast) {
   run("shape sq vertices 0 0 2 0 2 2 0 2 scale 1.0e-3\n"

@@ -1,12 +1,14 @@
-#include "fixture.hpp"
-
 #include <fstream>
+
+#include "fixture.hpp"
 
 TEST_F(DeckTest, ThermoModifyTableWritesHeaderAndRows) {
   const std::string path = write_file("placeholder", "") + ".table";
   run("thermo 5\n"
       "thermo_style custom step time\n"
-      "thermo_modify table " + path + "\n"
+      "thermo_modify table " +
+      path +
+      "\n"
       "run 10\n");
   std::ifstream in(path);
   std::string header, row;

@@ -12,9 +12,10 @@ TEST_F(DeckTest, ThicknessSetsTheSlabThicknessAndScalesMass) {
 TEST_F(DeckTest, ThicknessMustBePositiveAndComeBeforeParticles) {
   expect_error("thickness -1\n", "thickness must be positive");
   expect_error("thickness abc\n", "expected a number");
-  expect_error("shape sq vertices 0 0 1 0 1 1 0 1\n"
-               "material m density 1 kn 1 ks 1 friction 0\n"
-               "create_particles single sq 0 0\n"
-               "thickness 2\n",
-               R"(test\.in:4: thickness: thickness must be set before particles)");
+  expect_error(
+      "shape sq vertices 0 0 1 0 1 1 0 1\n"
+      "material m density 1 kn 1 ks 1 friction 0\n"
+      "create_particles single sq 0 0\n"
+      "thickness 2\n",
+      R"(test\.in:4: thickness: thickness must be set before particles)");
 }

@@ -22,9 +22,10 @@ TEST_F(DeckTest, WallsRejectsBadInput) {
 }
 
 TEST_F(DeckTest, WallsAfterParticlesOutsideTheBoxIsAnError) {
-  expect_error("shape sq vertices 0 0 1 0 1 1 0 1 scale 1e-3\n"
-               "material m density 2650 kn 1e8 ks 5e7 friction 0.5\n"
-               "create_particles single sq 0.5 0.5\n"
-               "walls box 0 0.1 0 0.1\n",
-               "outside the box");
+  expect_error(
+      "shape sq vertices 0 0 1 0 1 1 0 1 scale 1e-3\n"
+      "material m density 2650 kn 1e8 ks 5e7 friction 0.5\n"
+      "create_particles single sq 0.5 0.5\n"
+      "walls box 0 0.1 0 0.1\n",
+      "outside the box");
 }

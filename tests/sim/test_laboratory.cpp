@@ -81,7 +81,8 @@ TEST_P(LaboratoryConsolidationAt, ReachesPressureWithinToleranceOnBothPairs) {
   EXPECT_LT(std::fabs(lw.xy) / p, 0.03);
 }
 
-INSTANTIATE_TEST_SUITE_P(StudyPressures, LaboratoryConsolidationAt, ::testing::Values(200e3, 1600e3),
+INSTANTIATE_TEST_SUITE_P(StudyPressures, LaboratoryConsolidationAt,
+                         ::testing::Values(200e3, 1600e3),
                          [](const auto& info) { return info.param < 1e6 ? "kPa200" : "kPa1600"; });
 
 TEST(LaboratoryConsolidation, StopsUnconvergedAtMaxStepsAndReportsStresses) {
@@ -126,8 +127,7 @@ TEST(LaboratoryShear, DrainedKeepsSigma3WithinTwoPercentAndStopsAtTheStrain) {
   double worst = 0.0;
   long steps = 0;
   sim.add_writer(std::make_unique<StepWatcher>([&](const Simulation& s) {
-    if (++steps % 50 == 0)
-      worst = std::max(worst, std::fabs(wall_stress(s, kPairX) / 200e3 - 1.0));
+    if (++steps % 50 == 0) worst = std::max(worst, std::fabs(wall_stress(s, kPairX) / 200e3 - 1.0));
   }));
   shear(sim, options);
   EXPECT_LT(worst, 0.02);

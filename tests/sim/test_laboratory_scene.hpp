@@ -90,7 +90,8 @@ inline bool consolidate(Simulation& sim, double pressure, double consolidation_f
 // equilibrium before the shear (without this second stage that collapse, of about 1.5% volumetric
 // strain, happens in the first steps of the shear and is mistaken for the shear's contraction).
 // Returns true when both stages converged.
-inline bool consolidate_loose(Simulation& sim, double pressure, double consolidation_friction = 1.0) {
+inline bool consolidate_loose(Simulation& sim, double pressure,
+                              double consolidation_friction = 1.0) {
   if (!consolidate(sim, pressure, consolidation_friction)) return false;
   return consolidate(sim, pressure);
 }

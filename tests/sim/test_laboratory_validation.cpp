@@ -35,9 +35,15 @@ Curve shear_curve(double pressure, Prep prep, Drainage drainage, double strain =
   Simulation& sim = lab.sim;
   make_study_sample(sim, 150, 7);
   switch (prep) {
-    case Prep::Dense: EXPECT_TRUE(consolidate(sim, pressure, 0.0)); break;
-    case Prep::Deck: EXPECT_TRUE(consolidate(sim, pressure)); break;
-    case Prep::Loose: EXPECT_TRUE(consolidate_loose(sim, pressure, 1.0)); break;
+    case Prep::Dense:
+      EXPECT_TRUE(consolidate(sim, pressure, 0.0));
+      break;
+    case Prep::Deck:
+      EXPECT_TRUE(consolidate(sim, pressure));
+      break;
+    case Prep::Loose:
+      EXPECT_TRUE(consolidate_loose(sim, pressure, 1.0));
+      break;
   }
   ShearOptions options;
   options.rate = 2.0;  // I ~ 4e-4 at 200 kPa
@@ -142,4 +148,3 @@ TEST(LabValidation, ConstantVolumeLooseSampleBuildsPositivePorePressure) {
   EXPECT_LE(mean_tail(c.u), 1.01 * pc) << "u cannot exceed s3'(start)";
   EXPECT_LT(c.inertial.front(), 1e-3) << "quasi-static at the start";
 }
-

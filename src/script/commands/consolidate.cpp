@@ -13,8 +13,7 @@ namespace polydem::script {
 
 namespace {
 
-constexpr const char* kUsage =
-    "consolidate P [tol T] [friction MU] [max_steps N] [ufr U] [vmax V]";
+constexpr const char* kUsage = "consolidate P [tol T] [friction MU] [max_steps N] [ufr U] [vmax V]";
 
 // Restores the interparticle friction when consolidation ends, also by an error.
 struct FrictionOverride {

@@ -1,6 +1,5 @@
 // contact linear [normal depth|area] [damping none|local A|viscous Z]
 #include "physics/contact_law.hpp"
-
 #include "script/args.hpp"
 #include "sim/simulation.hpp"
 #include "util/error.hpp"

@@ -48,15 +48,18 @@ void create_random(Context& ctx, const Args& args) {
   RandomSampleSpec spec;
   spec.count = parse_integer(args[1], "N");
   const Keywords kw(args, 2,
-                    {{"shapes", kVariadic}, {"fractions", kVariadic}, {"material", 1},
-                     {"seed", 1}, {"region", 4}});
+                    {{"shapes", kVariadic},
+                     {"fractions", kVariadic},
+                     {"material", 1},
+                     {"seed", 1},
+                     {"region", 4}});
   if (!kw.has("shapes")) throw Error("'shapes' is required");
   if (!kw.has("seed")) throw Error("'seed' is required");
   for (const auto& name : kw.values("shapes")) spec.shapes.push_back(shape_index(sim, name));
   if (kw.has("fractions")) {
-    for (const auto& f : kw.values("fractions")) spec.fractions.push_back(parse_number(f, "fraction"));
-    if (spec.fractions.size() != spec.shapes.size())
-      throw Error("give one fraction per shape");
+    for (const auto& f : kw.values("fractions"))
+      spec.fractions.push_back(parse_number(f, "fraction"));
+    if (spec.fractions.size() != spec.shapes.size()) throw Error("give one fraction per shape");
   } else {
     spec.fractions.assign(spec.shapes.size(), 1.0);
   }

@@ -14,7 +14,8 @@ void material_command(Context& ctx, const Args& args) {
   require_args(args, 1, "material NAME density RHO kn KN ks KS friction MU");
   const Keywords kw(args, 1, {{"density", 1}, {"kn", 1}, {"ks", 1}, {"friction", 1}});
   for (const char* key : {"density", "kn", "ks", "friction"})
-    if (!kw.has(key)) throw Error(std::string("material ") + args[0] + ": '" + key + "' is required");
+    if (!kw.has(key))
+      throw Error(std::string("material ") + args[0] + ": '" + key + "' is required");
   Material m;
   m.name = args[0];
   m.density = kw.number("density", 0.0);
@@ -32,8 +33,8 @@ void material_command(Context& ctx, const Args& args) {
 }  // namespace
 
 void register_command_material(Registry& registry) {
-  registry.add({"material", "define a material: density, contact stiffnesses, friction",
-                material_command});
+  registry.add(
+      {"material", "define a material: density, contact stiffnesses, friction", material_command});
 }
 
 }  // namespace polydem::script

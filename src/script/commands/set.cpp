@@ -23,7 +23,8 @@ void set_command(Context& ctx, const Args& args) {
     first = static_cast<std::size_t>(id - 1);
     last = first + 1;
   }
-  const Keywords kw(args, 2, {{"vx", 1}, {"vy", 1}, {"omega", 1}, {"x", 1}, {"y", 1}, {"angle", 1}});
+  const Keywords kw(args, 2,
+                    {{"vx", 1}, {"vy", 1}, {"omega", 1}, {"x", 1}, {"y", 1}, {"angle", 1}});
   for (std::size_t i = first; i < last; ++i) {
     p.velocity[i].x = kw.number("vx", p.velocity[i].x);
     p.velocity[i].y = kw.number("vy", p.velocity[i].y);

@@ -61,7 +61,8 @@ void shear_command(Context& ctx, const Args& args) {
   // The number of steps the strain needs, plus margin; the stage stops at the strain.
   const double dt = sim.timestep();
   if (!(dt > 0.0)) throw Error("the time step is zero");
-  const double done = options.resume ? (sim.lab.height0 - sim.walls.height()) / sim.lab.height0 : 0.0;
+  const double done =
+      options.resume ? (sim.lab.height0 - sim.walls.height()) / sim.lab.height0 : 0.0;
   const double steps = std::max(0.0, options.strain - done) / (options.rate * dt);
   if (steps > 1e12) throw Error("the shear would need more than 1e12 steps: raise the rate");
   const long max_steps = static_cast<long>(steps * 1.01) + 10;

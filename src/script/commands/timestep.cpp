@@ -20,8 +20,8 @@ void timestep_command(Context& ctx, const Args& args) {
     ctx.sim.set_timestep(parse_number(args[0], "time step"));
   }
   std::ostringstream os;
-  os << "time step " << ctx.sim.timestep() << " s (critical estimate " << ctx.sim.critical_timestep()
-     << " s)";
+  os << "time step " << ctx.sim.timestep() << " s (critical estimate "
+     << ctx.sim.critical_timestep() << " s)";
   ctx.log.line(os.str());
 }
 }  // namespace

@@ -15,8 +15,9 @@ void undrained_command(Context& ctx, const Args& args) {
     require_at_most_args(args, 1, kUsage);
     ctx.sim.lab.drainage = Drainage::ConstantVolume;
   } else if (args[0] == "cylinder") {
-    throw Error("the cylinder (pore network) method is not available yet: use "
-                "'undrained constant_volume'");
+    throw Error(
+        "the cylinder (pore network) method is not available yet: use "
+        "'undrained constant_volume'");
   } else {
     throw Error("expected 'constant_volume' or 'cylinder', got '" + args[0] + "'");
   }

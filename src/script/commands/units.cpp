@@ -10,7 +10,8 @@ void register_command_units(Registry& registry) {
                   require_args(args, 1, "units si");
                   if (args.size() > 1) throw Error("units takes one word");
                   if (args[0] != "si")
-                    throw Error("unit style '" + args[0] + "' is not supported: polydem works in si");
+                    throw Error("unit style '" + args[0] +
+                                "' is not supported: polydem works in si");
                 }});
 }
 
