@@ -1,7 +1,9 @@
 // The example decks, run unchanged by the built executable from a copy of examples/.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <sstream>
 
 #include "run_polydem.hpp"
@@ -54,13 +56,28 @@ TEST(ExampleDecks, CollisionConservesKineticEnergyAndMomentum) {
   EXPECT_NEAR(ke0, 2 * 0.5 * 7800 * 4e-6 * 1.0, 1e-9);  // two 2 mm squares at 1 m/s
   EXPECT_NEAR(rows.back()[2] / ke0, 1.0, 0.01);
   EXPECT_EQ(rows.back()[5], 0.0) << "the squares must have separated";
-  bool touched = false;
   for (const auto& row : rows) {
     EXPECT_LT(std::fabs(row[3]), 1e-12);
     EXPECT_LT(std::fabs(row[4]), 1e-12);
+  }
+  // The deck's rows (every 200 steps) are too far apart to catch the 40-step contact: the same
+  // deck with a row every 5 steps must show the squares touching, with kinetic energy stored
+  // in the springs during the contact.
+  std::string deck = read_text(dir / "collision" / "in.collision");
+  const auto at = deck.find("thermo       200");
+  ASSERT_NE(at, std::string::npos);
+  deck.replace(at, 16, "thermo 5");
+  std::ofstream(dir / "collision" / "in.fine") << deck;
+  const auto fine = run_polydem({"-in", "in.fine", "-log", "none"}, dir / "collision");
+  expect_clean_exit(fine);
+  double ke_min = ke0;
+  bool touched = false;
+  for (const auto& row : thermo_rows(fine.out, 6)) {
     touched = touched || row[5] > 0;
+    ke_min = std::min(ke_min, row[2]);
   }
   EXPECT_TRUE(touched) << "the squares must have met";
+  EXPECT_LT(ke_min, 0.5 * ke0);
 }
 
 TEST(ExampleDecks, BadKeywordStopsWithFileLineCommandAndWord) {
