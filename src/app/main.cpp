@@ -2,10 +2,8 @@
 // interpreter run, and any error into one line "ERROR: <message>" on stderr (and in the log)
 // with exit status 1 -- never a stack trace or an abort.
 #include <chrono>
-#include <cstdio>
 #include <iomanip>
 #include <iostream>
-#include <iterator>
 #include <sstream>
 #include <string>
 #include <vector>

@@ -38,9 +38,8 @@ TEST(BadInputDecks, TypoInAKeywordStopsAtItsLineNamingTheCommandAndTheWord) {
   ScratchDirectory dir;
   polydem_test::copy_from_source({"tests/decks/data/in.bad_keyword"}, dir);
   ProcessResult result = run_polydem({"-in", "in.bad_keyword"}, dir);
-  // While the shear command does not exist the interpreter rejects the line itself. Once shear
-  // exists, only the keyword message is right: the lead will then drop the first alternative.
-  expect_clean_error(result, R"(in\.bad_keyword:6: (unknown command 'shear'|shear: .*'strian'.*))");
+  // The shared keyword parser names the command and the misspelt word.
+  expect_clean_error(result, R"(in\.bad_keyword:6: shear: unknown keyword 'strian')");
   EXPECT_NE(result.out.find("starting\n"), std::string::npos);
   EXPECT_EQ(result.out.find("never reached"), std::string::npos);
   EXPECT_NE(polydem_test::read_text(dir / "log.polydem").find("ERROR: in.bad_keyword:6: "),
