@@ -8,8 +8,8 @@
 // N is rounded to a whole number of 1000-particle tiles. Preparation (not timed): one tile of
 // 1000 polygons is placed at random in a 0.07 m x 0.14 m box and compacted by the walls with
 // the stiffness divided by 100 (a hundred times longer time step) to a wall stress of 2 kPa;
-// the tiles are copied side by side for larger N; then the real stiffness is restored, which
-// puts the packing near 200 kPa. Measured: S steps with the top and bottom walls closing at an
+// the tiles are copied side by side for larger N (seams not re-compacted); then the real
+// stiffness is restored, which puts the packing near 200 kPa. Measured: S steps with the top and bottom walls closing at an
 // axial strain rate of 0.1/s (slow shearing). Printed: particle-steps/s, contacts per particle,
 // neighbour-list builds, peak resident memory per particle.
 #include <sys/resource.h>
@@ -185,8 +185,9 @@ int main(int argc, char** argv) {
   }
   Simulation sim(log);
   tile(one, nx, ny, sim);
-  // Close the seams between tiles at the soft stiffness, then restore the real one.
-  if (tiles > 1) compact(sim, 2.0e3, 0.2);
+  // The tiles abut along straight seams (the walls of the tile); the seams stay a little
+  // looser than the tiles, which the benchmark accepts: a compaction of 100 tiles at the soft
+  // stiffness would take far longer than the measurement.
   sim.materials[0].kn = 2.0e8;
   sim.materials[0].ks = 1.0e8;
   sim.materials[0].friction = 0.5;

@@ -43,8 +43,9 @@ RestartInstall read_laboratory(const RestartGroup& g) {
   lab.shearing = g.get_integer("shearing") != 0;
   lab.shear_drainage = read_drainage(g, "shear_drainage");
   lab.shear_rate = g.get_double("shear_rate");
-  lab.shear_strain = g.get_double("shear_strain");
-  lab.shear_max_speed = g.get_double("shear_max_speed");
+  // Added after the first files were written: absent means no resumable shear target.
+  if (g.has_attribute("shear_strain")) lab.shear_strain = g.get_double("shear_strain");
+  if (g.has_attribute("shear_max_speed")) lab.shear_max_speed = g.get_double("shear_max_speed");
   lab.sigma3 = g.get_double("sigma3");
   lab.height0 = g.get_double("height0");
   lab.width0 = g.get_double("width0");
