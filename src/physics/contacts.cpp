@@ -33,6 +33,21 @@ void ContactList::replace_pairs(std::vector<PairIndex>& fresh) {
 
 void ContactList::clear() { *this = ContactList{}; }
 
+void ContactList::index_by_particle(std::size_t particle_count) {
+  particle_begin.assign(particle_count + 1, 0);
+  for (const PairIndex& pair : pairs) {
+    ++particle_begin[pair.i + 1];
+    ++particle_begin[pair.j + 1];
+  }
+  for (std::size_t i = 0; i < particle_count; ++i) particle_begin[i + 1] += particle_begin[i];
+  particle_pairs.resize(2 * pairs.size());
+  std::vector<int> fill(particle_begin.begin(), particle_begin.end() - 1);
+  for (std::size_t k = 0; k < pairs.size(); ++k) {
+    particle_pairs[fill[pairs[k].i]++] = static_cast<int>(2 * k);
+    particle_pairs[fill[pairs[k].j]++] = static_cast<int>(2 * k + 1);
+  }
+}
+
 void PairTable::build(const std::vector<Material>& materials) {
   count_ = static_cast<int>(materials.size());
   table_.resize(static_cast<std::size_t>(count_) * count_);
@@ -78,17 +93,37 @@ PairForceStats compute_pair_forces(Particles& p, const PairTable& props,
     c.depth[k] = ov.chord > 0.0 ? ov.area / ov.chord : 0.0;
   }
 
+  // Sum per particle, in parallel: each particle adds its pairs' forces in ascending pair
+  // order, exactly the operations and order of a serial loop over the pairs, so the result does
+  // not depend on the number of threads.
+  const long np = static_cast<long>(p.size());
+  if (c.particle_begin.size() != p.size() + 1) c.index_by_particle(p.size());
+#pragma omp parallel for schedule(static) if (np > kParallelThreshold)
+  for (long i = 0; i < np; ++i) {
+    Vec2 force = p.force[i];
+    double torque = p.torque[i];
+    const Vec2 x = p.position[i];
+    for (int e = c.particle_begin[i]; e < c.particle_begin[i + 1]; ++e) {
+      const int k = c.particle_pairs[e] >> 1;
+      if (!c.touching[k]) continue;
+      const Vec2 f = c.force[k];
+      if (c.particle_pairs[e] & 1) {
+        force -= f;
+        torque -= cross(c.point[k] - x, f);
+      } else {
+        force += f;
+        torque += cross(c.point[k] - x, f);
+      }
+    }
+    p.force[i] = force;
+    p.torque[i] = torque;
+  }
+
   PairForceStats stats;
   for (long k = 0; k < n; ++k) {
     if (!c.touching[k]) continue;
-    const int i = c.pairs[k].i;
-    const int j = c.pairs[k].j;
-    const Vec2 f = c.force[k];
-    p.force[i] += f;
-    p.force[j] -= f;
-    p.torque[i] += cross(c.point[k] - p.position[i], f);
-    p.torque[j] -= cross(c.point[k] - p.position[j], f);
-    const double ratio = c.depth[k] / std::min(p.radius[i], p.radius[j]);
+    const double ratio =
+        c.depth[k] / std::min(p.radius[c.pairs[k].i], p.radius[c.pairs[k].j]);
     if (ratio > stats.max_depth_ratio) {
       stats.max_depth_ratio = ratio;
       stats.worst_pair = static_cast<int>(k);

@@ -26,6 +26,13 @@ struct ContactList {
   std::vector<double> overlap_area;
   std::vector<double> depth;  // mean penetration depth area / chord (m)
 
+  // The pairs of each particle, for summing forces per particle in parallel: entries
+  // particle_pairs[particle_begin[i] .. particle_begin[i+1]) are 2 k + (1 if i is the pair's j),
+  // in ascending k, so each particle's sum runs in the same order as a serial loop over pairs.
+  std::vector<int> particle_begin;
+  std::vector<int> particle_pairs;
+  void index_by_particle(std::size_t particle_count);
+
   std::size_t size() const { return pairs.size(); }
   std::size_t touching_count() const;
 

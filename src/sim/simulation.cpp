@@ -182,6 +182,7 @@ void Simulation::compute_forces(double dt, bool update_history) {
   if (grid.needs_rebuild(particles)) {
     grid.build(particles, fresh_pairs_);
     contacts.replace_pairs(fresh_pairs_);
+    contacts.index_by_particle(particles.size());
   }
   std::fill(particles.force.begin(), particles.force.end(), Vec2{});
   std::fill(particles.torque.begin(), particles.torque.end(), 0.0);
