@@ -1,6 +1,7 @@
 # The engine benchmark (see bench_shear.cpp): build/bench/polydem_bench
 add_executable(polydem_bench bench_shear.cpp)
 target_link_libraries(polydem_bench PRIVATE polydem_io)
+target_include_directories(polydem_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_compile_options(polydem_bench PRIVATE ${POLYDEM_WARNINGS})
 
 # ---- bench_overlap: narrow-phase micro-benchmark (owned by core geometry) -----------------

@@ -25,6 +25,7 @@
 
 #include "analysis/measure.hpp"
 #include "core/shape.hpp"
+#include "sim/scene.hpp"  // tests/sim: the study's nine shapes
 #include "io/restart.hpp"
 #include "sim/sample.hpp"
 #include "sim/simulation.hpp"
@@ -42,15 +43,7 @@ constexpr double kWidth = 0.07;
 constexpr double kHeight = 0.14;
 
 void add_study_shapes(Simulation& sim) {
-  const std::vector<Vec2> a{{0, 0}, {2.4, -0.3}, {3.2, 1.2}, {1.8, 2.6}, {-0.2, 1.6}};
-  const std::vector<Vec2> b{{0, 0}, {2.0, -0.4}, {3.4, 0.4}, {3.6, 1.6}, {1.6, 2.2}, {0.2, 1.4}};
-  const std::vector<Vec2> c{{0, 0}, {2.6, 0.2}, {2.2, 2.4}, {-0.2, 1.8}};
-  const std::vector<Vec2>* types[3] = {&a, &b, &c};
-  const char* names[3] = {"A", "B", "C"};
-  const double scales[3] = {1.0e-3, 0.8e-3, 0.6e-3};
-  for (int t = 0; t < 3; ++t)
-    for (int s = 0; s < 3; ++s)
-      sim.add_shape(make_shape(std::string(names[t]) + std::to_string(s), *types[t], scales[s]));
+  for (Shape& s : test::study_shapes()) sim.add_shape(std::move(s));
 }
 
 double mean_wall_stress(const Simulation& sim) {

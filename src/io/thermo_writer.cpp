@@ -25,14 +25,12 @@ void ThermoWriter::set_keywords(std::vector<std::string> keywords) {
 
 void ThermoWriter::set_table(const std::string& path) {
   table_.reset();
-  table_path_.clear();
   table_header_written_ = false;
   if (path == "none") return;
   ensure_parent_directory(path);
   auto file = std::make_unique<std::ofstream>(path, std::ios::trunc);
   if (!*file) throw Error("cannot open thermo table '" + path + "'");
   table_ = std::move(file);
-  table_path_ = path;
 }
 
 std::string ThermoWriter::header() const {

@@ -21,8 +21,8 @@ public:
   // Throws polydem::Error naming an unknown keyword.
   void set_keywords(std::vector<std::string> keywords);
   const std::vector<std::string>& keywords() const { return keywords_; }
-  // Plain-table copy of the rows; "none" stops it. Appends when the file exists already and
-  // was opened by this run of polydem (one header per file).
+  // Plain-table copy of the rows; "none" stops it. The file is truncated here; its header is
+  // written once, then the rows of every following run.
   void set_table(const std::string& path);
 
   std::string header() const;
@@ -36,7 +36,6 @@ private:
   long every_ = 0;
   long last_written_ = -1;
   std::vector<std::string> keywords_;
-  std::string table_path_;
   std::unique_ptr<std::ofstream> table_;
   bool table_header_written_ = false;
 };

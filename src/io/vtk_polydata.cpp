@@ -65,6 +65,21 @@ void write_vtp(vtkPolyData* data, const std::string& path) {
   }
 }
 
+namespace {
+// A named VTK array of `components` per tuple, filled from a flat list of values.
+template <class VtkArray, class Value>
+void add_array(vtkDataSetAttributes* attributes, const char* name,
+               const std::vector<Value>& values, int components) {
+  vtkNew<VtkArray> array;
+  array->SetName(name);
+  array->SetNumberOfComponents(components);
+  array->SetNumberOfTuples(static_cast<vtkIdType>(values.size() / components));
+  for (std::size_t k = 0; k < values.size(); ++k)
+    array->SetValue(static_cast<vtkIdType>(k), values[k]);
+  attributes->AddArray(array);
+}
+}  // namespace
+
 void add_scalars(vtkDataSetAttributes* attributes, const char* name,
                  const std::vector<double>& values) {
   add_tuples(attributes, name, values, 1);
@@ -72,13 +87,7 @@ void add_scalars(vtkDataSetAttributes* attributes, const char* name,
 
 void add_integers(vtkDataSetAttributes* attributes, const char* name,
                   const std::vector<int>& values, int components) {
-  vtkNew<vtkIntArray> array;
-  array->SetName(name);
-  array->SetNumberOfComponents(components);
-  array->SetNumberOfTuples(static_cast<vtkIdType>(values.size() / components));
-  for (std::size_t k = 0; k < values.size(); ++k)
-    array->SetValue(static_cast<vtkIdType>(k), values[k]);
-  attributes->AddArray(array);
+  add_array<vtkIntArray>(attributes, name, values, components);
 }
 
 void add_vectors(vtkDataSetAttributes* attributes, const char* name,
@@ -95,13 +104,7 @@ void add_vectors(vtkDataSetAttributes* attributes, const char* name,
 
 void add_tuples(vtkDataSetAttributes* attributes, const char* name,
                 const std::vector<double>& values, int components) {
-  vtkNew<vtkDoubleArray> array;
-  array->SetName(name);
-  array->SetNumberOfComponents(components);
-  array->SetNumberOfTuples(static_cast<vtkIdType>(values.size() / components));
-  for (std::size_t k = 0; k < values.size(); ++k)
-    array->SetValue(static_cast<vtkIdType>(k), values[k]);
-  attributes->AddArray(array);
+  add_array<vtkDoubleArray>(attributes, name, values, components);
 }
 
 void add_time(vtkPolyData* data, double time, long step) {
