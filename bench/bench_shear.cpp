@@ -9,9 +9,9 @@
 // 1000 polygons is placed at random in a 0.07 m x 0.14 m box and compacted by the walls with
 // the stiffness divided by 100 (a hundred times longer time step) to a wall stress of 2 kPa;
 // the tiles are copied side by side for larger N (seams not re-compacted); then the real
-// stiffness is restored, which puts the packing near 200 kPa. Measured: S steps with the top and bottom walls closing at an
-// axial strain rate of 0.1/s (slow shearing). Printed: particle-steps/s, contacts per particle,
-// neighbour-list builds, peak resident memory per particle.
+// stiffness is restored, which puts the packing near 200 kPa. Measured: S steps with the top and
+// bottom walls closing at an axial strain rate of 0.1/s (slow shearing). Printed: particle-steps/s,
+// contacts per particle, neighbour-list builds, peak resident memory per particle.
 #include <sys/resource.h>
 
 #include <algorithm>
@@ -25,9 +25,9 @@
 
 #include "analysis/measure.hpp"
 #include "core/shape.hpp"
-#include "sim/scene.hpp"  // tests/sim: the study's nine shapes
 #include "io/restart.hpp"
 #include "sim/sample.hpp"
+#include "sim/scene.hpp"  // tests/sim: the study's nine shapes
 #include "sim/simulation.hpp"
 #include "util/log.hpp"
 
@@ -193,7 +193,7 @@ int main(int argc, char** argv) {
   sim.walls.velocity = {0.0, 0.0, v, -v};
   const long builds_before = sim.grid.builds();
   const auto t0 = std::chrono::steady_clock::now();
-  sim.run(steps);
+  const RunSummary summary = sim.run(steps);
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const double n = static_cast<double>(sim.particles.size());
@@ -212,5 +212,7 @@ int main(int argc, char** argv) {
   std::printf("seconds              %.3f\n", seconds);
   std::printf("particle-steps/s     %.4g\n", n * static_cast<double>(steps) / seconds);
   std::printf("peak memory/particle %.0f bytes\n", (peak_rss_bytes() - rss_start) / n);
+  for (std::size_t k = 0; k < kSectionCount; ++k)
+    std::printf("  %-7s            %.3f s\n", kSectionNames[k], summary.section_seconds[k]);
   return 0;
 }

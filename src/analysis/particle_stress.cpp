@@ -35,15 +35,6 @@ StressTensor love_weber_stress(Vec2 centroid, double volume, const ParticleConta
   return s;
 }
 
-namespace {
-
-// The wall contacts of particle i at the current configuration. The walls keep no per-contact
-// record of the last evaluation (only the total per wall), so the overlap with each wall is
-// recomputed with the same geometry and law as compute_wall_forces, with the stored tangential
-// force and dt = 0 (no spring increment): the force the wall exerts now, with the history as it
-// stands. At equilibrium this equals the force of the last step; in motion it differs by O(v dt).
-}  // namespace
-
 std::vector<StressTensor> particle_stresses(const Simulation& sim) {
   const Particles& p = sim.particles;
   const ContactList& c = sim.contacts;

@@ -41,65 +41,63 @@ void Walls::move(double dt) {
   for (int s = 0; s < kWallCount; ++s) position[s] += velocity[s] * dt;
 }
 
-WallForceStats compute_wall_forces(Particles& p, const std::vector<Material>& materials,
-                                   const ContactSettings& settings, double dt, bool update_history,
-                                   Walls& walls) {
-  WallForceStats stats;
-  walls.force.fill(Vec2{});
-  walls.contacts.fill(0);
-  walls.touching.clear();
-  if (!walls.active) return stats;
-  const std::size_t n = p.size();
-  walls.tangential.resize(4 * n, 0.0);
-  for (std::size_t i = 0; i < n; ++i) {
-    const Vec2 x = p.position[i];
-    const double r = p.radius[i];
-    // Distance of the centroid from each wall line, inside positive. Most particles are
-    // further than their bounding radius from every wall: four comparisons and done.
-    const double gap[kWallCount] = {x.x - walls.position[kLeft], walls.position[kRight] - x.x,
-                                    x.y - walls.position[kBottom], walls.position[kTop] - x.y};
-    double* history = walls.tangential.data() + 4 * i;
-    if (gap[0] >= r && gap[1] >= r && gap[2] >= r && gap[3] >= r) {
-      if (update_history) history[0] = history[1] = history[2] = history[3] = 0.0;
+void particle_wall_contacts(const Particles& p, std::size_t i,
+                            const std::vector<Material>& materials, const ContactSettings& settings,
+                            double dt, bool update_history, const Walls& walls, double* history,
+                            Vec2& force, double& torque, std::vector<WallContact>& out,
+                            WallForceStats& stats) {
+  const Vec2 x = p.position[i];
+  const double r = p.radius[i];
+  // Distance of the centroid from each wall line, inside positive. Most particles are
+  // further than their bounding radius from every wall: four comparisons and done.
+  const double gap[kWallCount] = {x.x - walls.position[kLeft], walls.position[kRight] - x.x,
+                                  x.y - walls.position[kBottom], walls.position[kTop] - x.y};
+  if (gap[0] >= r && gap[1] >= r && gap[2] >= r && gap[3] >= r) {
+    if (update_history) history[0] = history[1] = history[2] = history[3] = 0.0;
+    return;
+  }
+  for (int s = 0; s < kWallCount; ++s) {
+    double& ft = history[s];
+    const Vec2 inward = Walls::inward_normal(s);
+    const Vec2 wall_point = walls.point(s);
+    Overlap ov;
+    if (gap[s] >= r ||
+        !halfplane_overlap(p.outline(i), p.vertex_count(i), wall_point, inward, ov)) {
+      if (update_history) ft = 0.0;
       continue;
     }
-    for (int s = 0; s < kWallCount; ++s) {
-      double& ft = history[s];
-      const Vec2 inward = Walls::inward_normal(s);
-      const Vec2 wall_point = walls.point(s);
-      Overlap ov;
-      if (gap[s] >= r ||
-          !halfplane_overlap(p.outline(i), p.vertex_count(i), wall_point, inward, ov)) {
-        if (update_history) ft = 0.0;
-        continue;
-      }
-      const Material& m = materials[p.material[i]];
-      PairProperties props;
-      props.kn = walls.kn >= 0.0 ? walls.kn : m.kn;
-      props.ks = walls.ks >= 0.0 ? walls.ks : m.ks;
-      props.friction = walls.friction >= 0.0 ? walls.friction : m.friction;
-      ContactSettings wall_settings = settings;
-      wall_settings.friction_override = -1.0;  // the wall keeps its own friction
-      const Vec2 wall_velocity =
-          s <= kRight ? Vec2{walls.velocity[s], 0.0} : Vec2{0.0, walls.velocity[s]};
-      const BodyMotion a{x, p.velocity[i], p.omega[i]};
-      const BodyMotion b{ov.centroid, wall_velocity, 0.0};
-      const ContactResult res = contact_force(ov, a, b, props, wall_settings, p.mass[i], ft, dt);
-      if (update_history) ft = res.tangential_force;
-      p.force[i] += res.force_on_a;
-      p.torque[i] += cross(ov.centroid - x, res.force_on_a);
-      walls.force[s] -= res.force_on_a;
-      ++walls.contacts[s];
-      walls.touching.push_back({static_cast<int>(i), s, res.force_on_a, ov.centroid});
-      const double ratio = (ov.chord > 0.0 ? ov.area / ov.chord : 0.0) / r;
-      if (ratio > stats.max_depth_ratio) {
-        stats.max_depth_ratio = ratio;
-        stats.worst_particle = static_cast<int>(i);
-        stats.worst_wall = s;
-      }
+    const Material& m = materials[p.material[i]];
+    PairProperties props;
+    props.kn = walls.kn >= 0.0 ? walls.kn : m.kn;
+    props.ks = walls.ks >= 0.0 ? walls.ks : m.ks;
+    props.friction = walls.friction >= 0.0 ? walls.friction : m.friction;
+    ContactSettings wall_settings = settings;
+    wall_settings.friction_override = -1.0;  // the wall keeps its own friction
+    const Vec2 wall_velocity =
+        s <= kRight ? Vec2{walls.velocity[s], 0.0} : Vec2{0.0, walls.velocity[s]};
+    const BodyMotion a{x, p.velocity[i], p.omega[i]};
+    const BodyMotion b{ov.centroid, wall_velocity, 0.0};
+    const ContactResult res = contact_force(ov, a, b, props, wall_settings, p.mass[i], ft, dt);
+    if (update_history) ft = res.tangential_force;
+    force += res.force_on_a;
+    torque += cross(ov.centroid - x, res.force_on_a);
+    out.push_back({static_cast<int>(i), s, res.force_on_a, ov.centroid});
+    const double ratio = (ov.chord > 0.0 ? ov.area / ov.chord : 0.0) / r;
+    if (ratio > stats.max_depth_ratio) {
+      stats.max_depth_ratio = ratio;
+      stats.worst_particle = static_cast<int>(i);
+      stats.worst_wall = s;
     }
   }
-  return stats;
+}
+
+void collect_wall_forces(Walls& walls) {
+  walls.force.fill(Vec2{});
+  walls.contacts.fill(0);
+  for (const WallContact& c : walls.touching) {
+    walls.force[c.side] -= c.force;
+    ++walls.contacts[c.side];
+  }
 }
 
 }  // namespace polydem

@@ -57,9 +57,18 @@ struct WallForceStats {
   int worst_wall = -1;
 };
 
-// Adds wall contact forces to the particles (in particle order) and records the wall forces.
-WallForceStats compute_wall_forces(Particles& p, const std::vector<Material>& materials,
-                                   const ContactSettings& settings, double dt, bool update_history,
-                                   Walls& walls);
+// The contacts of particle i with the walls, at the walls' current positions: adds their
+// forces to (force, torque), advances the particle's four histories history[0..3] (when
+// update_history; a wall it does not touch gets 0), appends one WallContact per touching wall,
+// in side order, to `out`, and updates `stats` (the first deepest, as a serial loop would).
+// Reads the walls only, so different particles can be done on different threads.
+void particle_wall_contacts(const Particles& p, std::size_t i,
+                            const std::vector<Material>& materials, const ContactSettings& settings,
+                            double dt, bool update_history, const Walls& walls, double* history,
+                            Vec2& force, double& torque, std::vector<WallContact>& out,
+                            WallForceStats& stats);
+
+// Sets the wall forces and contact counts from walls.touching, summed in its order.
+void collect_wall_forces(Walls& walls);
 
 }  // namespace polydem

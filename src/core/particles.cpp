@@ -1,5 +1,6 @@
 #include "core/particles.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace polydem {
@@ -7,6 +8,7 @@ namespace polydem {
 std::size_t Particles::add(const Shape& s, int shape_index, int material_index, double density,
                            double thickness, Vec2 pos, double angle_rad) {
   const std::size_t i = size();
+  id.push_back(static_cast<int>(i) + 1);
   shape.push_back(shape_index);
   material.push_back(material_index);
   mass.push_back(density * s.area * thickness);
@@ -31,6 +33,50 @@ void Particles::update_outline(std::size_t i, const Shape& s) {
   Vec2* out = world_vertices.data() + vertex_begin[i];
   const int n = static_cast<int>(s.vertices.size());
   for (int k = 0; k < n; ++k) out[k] = x + rotate(s.vertices[k], c, sn);
+}
+
+std::vector<int> Particles::index_of_id() const {
+  std::vector<int> index(size());
+  for (std::size_t i = 0; i < size(); ++i)
+    index[static_cast<std::size_t>(id[i] - 1)] = static_cast<int>(i);
+  return index;
+}
+
+namespace {
+template <class T>
+void reorder(std::vector<T>& values, const std::vector<int>& order) {
+  std::vector<T> out(values.size());
+  for (std::size_t k = 0; k < order.size(); ++k)
+    out[k] = values[static_cast<std::size_t>(order[k])];
+  values.swap(out);
+}
+}  // namespace
+
+void Particles::permute(const std::vector<int>& order) {
+  std::vector<int> begin(vertex_begin.size());
+  std::vector<Vec2> vertices(world_vertices.size());
+  begin[0] = 0;
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    const std::size_t from = static_cast<std::size_t>(order[k]);
+    const int count = vertex_count(from);
+    std::copy(world_vertices.begin() + vertex_begin[from],
+              world_vertices.begin() + vertex_begin[from] + count, vertices.begin() + begin[k]);
+    begin[k + 1] = begin[k] + count;
+  }
+  vertex_begin.swap(begin);
+  world_vertices.swap(vertices);
+  reorder(id, order);
+  reorder(shape, order);
+  reorder(material, order);
+  reorder(mass, order);
+  reorder(inertia, order);
+  reorder(radius, order);
+  reorder(position, order);
+  reorder(angle, order);
+  reorder(velocity, order);
+  reorder(omega, order);
+  reorder(force, order);
+  reorder(torque, order);
 }
 
 void Particles::clear() { *this = Particles{}; }

@@ -25,9 +25,10 @@ public:
     auto data = vtkSmartPointer<vtkPolyData>::New();
     vtkNew<vtkPoints> points;
     points->SetDataTypeToDouble();
+    // Point k is the centroid of particle k + 1 (id order, as the particles dump).
     points->SetNumberOfPoints(static_cast<vtkIdType>(p.size()));
     for (std::size_t i = 0; i < p.size(); ++i)
-      points->SetPoint(static_cast<vtkIdType>(i), p.position[i].x, p.position[i].y, 0.0);
+      points->SetPoint(static_cast<vtkIdType>(p.id[i] - 1), p.position[i].x, p.position[i].y, 0.0);
 
     vtkNew<vtkCellArray> lines;
     std::vector<int> pair_ids;
@@ -37,10 +38,10 @@ public:
     for (std::size_t k = 0; k < c.size() && k < c.touching.size(); ++k) {
       if (!c.touching[k]) continue;
       const PairIndex pair = c.pairs[k];
-      const vtkIdType ends[2] = {pair.i, pair.j};
+      const vtkIdType ends[2] = {p.id[pair.i] - 1, p.id[pair.j] - 1};
       lines->InsertNextCell(2, ends);
-      pair_ids.push_back(pair.i + 1);
-      pair_ids.push_back(pair.j + 1);
+      pair_ids.push_back(p.id[pair.i]);
+      pair_ids.push_back(p.id[pair.j]);
       normal_force.push_back(c.normal_force[k]);
       // The tangential part of the force vector of this evaluation (force = ft t - fn n with
       // t = perp(n)), so that it matches `force` also at run start, where the stored history
@@ -54,7 +55,7 @@ public:
     data->SetPoints(points);
     data->SetLines(lines);
     vtkCellData* cells = data->GetCellData();
-    add_integers(cells, "particles", pair_ids, 2);  // ids i + 1, j + 1
+    add_integers(cells, "particles", pair_ids, 2);  // the two particle ids
     add_scalars(cells, "normal_force", normal_force);
     add_scalars(cells, "tangential_force", tangential_force);
     add_vectors(cells, "force", force);

@@ -1,5 +1,7 @@
 // Dump kind `particles`: every particle as its true polygon outline (world coordinates), one
-// polygon cell per particle, with the particle's state as cell data.
+// polygon cell per particle, with the particle's state as cell data. Cells are in id order
+// (cell k is particle k + 1), whatever the storage order of the moment, so that snapshots
+// compare row by row.
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkFieldData.h>
@@ -7,6 +9,8 @@
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkStringArray.h>
+
+#include <type_traits>
 
 #include "analysis/particle_stress.hpp"
 #include "io/dump_kind.hpp"
@@ -33,7 +37,6 @@ public:
 
   vtkSmartPointer<vtkPolyData> snapshot(const Simulation& sim) const override {
     const Particles& p = sim.particles;
-    const std::size_t n = p.size();
     auto data = vtkSmartPointer<vtkPolyData>::New();
     vtkNew<vtkPoints> points;
     points->SetDataTypeToDouble();
@@ -42,7 +45,7 @@ public:
       points->SetPoint(static_cast<vtkIdType>(v), p.world_vertices[v].x, p.world_vertices[v].y,
                        0.0);
     vtkNew<vtkCellArray> polygons;
-    for (std::size_t i = 0; i < n; ++i) {
+    for (const int i : p.index_of_id()) {
       polygons->InsertNextCell(p.vertex_count(i));
       for (int v = p.vertex_begin[i]; v < p.vertex_begin[i + 1]; ++v) polygons->InsertCellPoint(v);
     }
@@ -58,21 +61,25 @@ private:
   static void add_cell_data(const Simulation& sim, vtkCellData* cells) {
     const Particles& p = sim.particles;
     const std::size_t n = p.size();
-    std::vector<int> id(n);
-    for (std::size_t i = 0; i < n; ++i) id[i] = static_cast<int>(i + 1);
-    add_integers(cells, "id", id);
-    add_integers(cells, "shape", p.shape);
-    add_integers(cells, "material", p.material);
-    add_scalars(cells, "angle", p.angle);
-    add_vectors(cells, "velocity", p.velocity);
-    add_scalars(cells, "angular_velocity", p.omega);
-    add_vectors(cells, "force", p.force);
-    add_scalars(cells, "torque", p.torque);
-    add_integers(cells, "coordination", particle_coordination(sim));
+    const std::vector<int> index = p.index_of_id();
+    const auto by_id = [&index](const auto& values) {
+      std::remove_cv_t<std::remove_reference_t<decltype(values)>> out(values.size());
+      for (std::size_t k = 0; k < index.size(); ++k) out[k] = values[index[k]];
+      return out;
+    };
+    add_integers(cells, "id", by_id(p.id));
+    add_integers(cells, "shape", by_id(p.shape));
+    add_integers(cells, "material", by_id(p.material));
+    add_scalars(cells, "angle", by_id(p.angle));
+    add_vectors(cells, "velocity", by_id(p.velocity));
+    add_scalars(cells, "angular_velocity", by_id(p.omega));
+    add_vectors(cells, "force", by_id(p.force));
+    add_scalars(cells, "torque", by_id(p.torque));
+    add_integers(cells, "coordination", by_id(particle_coordination(sim)));
 
     // Stress as a 3x3 tensor (row-major, z row and column zero: ParaView's tensor layout), with
     // its 2D invariants p and q for colouring.
-    const std::vector<StressTensor> stress = particle_stresses(sim);
+    const std::vector<StressTensor> stress = by_id(particle_stresses(sim));
     std::vector<double> tensor;
     std::vector<double> mean, deviator;
     tensor.reserve(9 * n);

@@ -44,6 +44,8 @@ std::size_t particle_count(const RestartGroup& g) {
 
 void write_particles(const Simulation& sim, const RestartGroup& g) {
   const Particles& p = sim.particles;
+  // Rows in storage order (which the contacts' i and j refer to), with each particle's id.
+  g.write_integers("id", widen(p.id));
   g.write_integers("shape", widen(p.shape));
   g.write_integers("material", widen(p.material));
   g.write_doubles("mass", p.mass, 1, "kg");
@@ -56,7 +58,7 @@ void write_particles(const Simulation& sim, const RestartGroup& g) {
 }
 
 struct ParticleRecord {
-  std::vector<std::int64_t> shape, material;
+  std::vector<std::int64_t> id, shape, material;
   std::vector<double> mass, inertia, radius, angle, omega;
   std::vector<Vec2> position, velocity;
 };
@@ -64,6 +66,21 @@ struct ParticleRecord {
 RestartInstall read_particles(const RestartGroup& g) {
   const std::size_t n = g.rows("position");
   auto r = std::make_shared<ParticleRecord>();
+  // Files written before particles were sorted in storage have no ids: row i is id i + 1.
+  if (g.has("id")) {
+    r->id = g.read_integers("id", 1, n);
+  } else {
+    r->id.resize(n);
+    for (std::size_t i = 0; i < n; ++i) r->id[i] = static_cast<std::int64_t>(i) + 1;
+  }
+  std::vector<std::uint8_t> seen(n, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::int64_t id = r->id[i];
+    if (id < 1 || id > static_cast<std::int64_t>(n) || seen[static_cast<std::size_t>(id - 1)])
+      g.fail("id", "row " + std::to_string(i + 1) + ": the ids are not a permutation of 1 to " +
+                       std::to_string(n));
+    seen[static_cast<std::size_t>(id - 1)] = 1;
+  }
   r->shape = g.read_integers("shape", 1, n);
   r->material = g.read_integers("material", 1, n);
   r->mass = g.read_doubles("mass", 1, n);
@@ -77,11 +94,11 @@ RestartInstall read_particles(const RestartGroup& g) {
   const auto materials = static_cast<std::int64_t>(g.root().group("materials").rows("name"));
   for (std::size_t i = 0; i < n; ++i) {
     if (r->shape[i] < 0 || r->shape[i] >= shapes)
-      g.fail("shape", "particle " + std::to_string(i + 1) + " has no valid shape");
+      g.fail("shape", "particle " + std::to_string(r->id[i]) + " has no valid shape");
     if (r->material[i] < 0 || r->material[i] >= materials)
-      g.fail("material", "particle " + std::to_string(i + 1) + " has no valid material");
+      g.fail("material", "particle " + std::to_string(r->id[i]) + " has no valid material");
     if (!(r->mass[i] > 0.0) || !(r->inertia[i] > 0.0))
-      g.fail("mass", "particle " + std::to_string(i + 1) + " has no positive mass or inertia");
+      g.fail("mass", "particle " + std::to_string(r->id[i]) + " has no positive mass or inertia");
   }
   return [r](Simulation& sim) {
     // Through Particles::add (so that every array, present and future, gets its size and
@@ -93,6 +110,7 @@ RestartInstall read_particles(const RestartGroup& g) {
       const int material = static_cast<int>(r->material[i]);
       p.add(sim.shapes[shape], shape, material, sim.materials[material].density, sim.thickness,
             r->position[i], r->angle[i]);
+      p.id[i] = static_cast<int>(r->id[i]);
       p.mass[i] = r->mass[i];
       p.inertia[i] = r->inertia[i];
       p.radius[i] = r->radius[i];
@@ -185,6 +203,9 @@ void write_clock(const Simulation& sim, const RestartGroup& g) {
   g.set_integer("timestep_is_auto", sim.timestep_is_auto() ? 1 : 0);
   g.set_double("timestep_safety", sim.timestep_safety());
   g.set_double("timestep_fixed", sim.timestep_fixed());
+  // The storage sort happens at fixed steps: part of the clock, for bit-identical continuation.
+  g.set_integer("sort_every", sim.sort_every);
+  g.set_double("sort_bin", sim.sort_bin);
 }
 
 RestartInstall read_clock(const RestartGroup& g) {
@@ -194,10 +215,17 @@ RestartInstall read_clock(const RestartGroup& g) {
   const bool automatic = g.get_integer("timestep_is_auto") != 0;
   const double safety = g.get_double("timestep_safety");
   const double fixed = g.get_double("timestep_fixed");
+  // Absent from files written before the storage sort: the defaults.
+  const std::int64_t sort_every =
+      g.has_attribute("sort_every") ? g.get_integer("sort_every") : kDefaultSortEvery;
+  const double sort_bin = g.has_attribute("sort_bin") ? g.get_double("sort_bin") : 0.0;
+  if (sort_every < 0) g.fail("sort_every", "negative sort interval");
   return [=](Simulation& sim) {
     sim.step = static_cast<long>(step);
     sim.time = time;
     sim.restore_timestep(automatic, safety, fixed);
+    sim.sort_every = static_cast<long>(sort_every);
+    sim.sort_bin = sort_bin;
   };
 }
 

@@ -68,8 +68,8 @@ void write_vtp(vtkPolyData* data, const std::string& path) {
 namespace {
 // A named VTK array of `components` per tuple, filled from a flat list of values.
 template <class VtkArray, class Value>
-void add_array(vtkDataSetAttributes* attributes, const char* name,
-               const std::vector<Value>& values, int components) {
+void add_array(vtkDataSetAttributes* attributes, const char* name, const std::vector<Value>& values,
+               int components) {
   vtkNew<VtkArray> array;
   array->SetName(name);
   array->SetNumberOfComponents(components);

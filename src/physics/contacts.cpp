@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "util/parallel.hpp"
+#include "core/overlap.hpp"
 
 namespace polydem {
 
@@ -29,6 +29,31 @@ void ContactList::replace_pairs(std::vector<PairIndex>& fresh) {
   normal_force.assign(n, 0.0);
   overlap_area.assign(n, 0.0);
   depth.assign(n, 0.0);
+  cost.assign(n, 0);
+}
+
+void ContactList::renumber(const std::vector<int>& new_index) {
+  struct Entry {
+    PairIndex pair;
+    double tangential;
+  };
+  std::vector<Entry> entries(pairs.size());
+  for (std::size_t k = 0; k < pairs.size(); ++k) {
+    int a = new_index[static_cast<std::size_t>(pairs[k].i)];
+    int b = new_index[static_cast<std::size_t>(pairs[k].j)];
+    if (a > b) std::swap(a, b);
+    entries[k] = {{a, b}, tangential[k]};
+  }
+  std::sort(entries.begin(), entries.end(),
+            [](const Entry& x, const Entry& y) { return x.pair < y.pair; });
+  std::vector<PairIndex> renamed(entries.size());
+  for (std::size_t k = 0; k < entries.size(); ++k) renamed[k] = entries[k].pair;
+  pairs.clear();
+  tangential.clear();
+  replace_pairs(renamed);  // sizes and clears the evaluation arrays
+  for (std::size_t k = 0; k < entries.size(); ++k) tangential[k] = entries[k].tangential;
+  particle_begin.clear();
+  particle_pairs.clear();
 }
 
 void ContactList::clear() { *this = ContactList{}; }
@@ -56,18 +81,38 @@ void PairTable::build(const std::vector<Material>& materials) {
       table_[a * count_ + b] = pair_properties(materials[a], materials[b]);
 }
 
-PairForceStats compute_pair_forces(Particles& p, const PairTable& props,
-                                   const ContactSettings& settings, double dt, bool update_history,
-                                   ContactList& c) {
+std::vector<long> balanced_pair_ranges(const ContactList& c, int parts) {
+  // Relative costs of a far pair (a distance test), a near miss (clipping that finds no
+  // overlap, about 500 instructions) and an overlap (about 1,300 with the contact law).
+  constexpr long kCost[3] = {1, 20, 50};
   const long n = static_cast<long>(c.size());
-#pragma omp parallel for schedule(static) if (n > kParallelThreshold)
-  for (long k = 0; k < n; ++k) {
+  const bool known = c.cost.size() == c.size();
+  long total = 0;
+  for (long k = 0; k < n; ++k) total += known ? kCost[c.cost[k]] : 1;
+  std::vector<long> bounds(static_cast<std::size_t>(parts) + 1, n);
+  bounds[0] = 0;
+  long cost = 0;
+  int part = 1;
+  for (long k = 0; k < n && part < parts; ++k) {
+    cost += known ? kCost[c.cost[k]] : 1;
+    while (part < parts && cost * parts >= total * part)
+      bounds[static_cast<std::size_t>(part++)] = k + 1;
+  }
+  return bounds;
+}
+
+void evaluate_pairs(const Particles& p, const PairTable& props, const ContactSettings& settings,
+                    double dt, bool update_history, ContactList& c, long first, long last,
+                    PairForceStats& stats) {
+  for (long k = first; k < last; ++k) {
     const int i = c.pairs[k].i;
     const int j = c.pairs[k].j;
     const double reach = p.radius[i] + p.radius[j];
     Overlap ov;
-    if (norm2(p.position[j] - p.position[i]) >= reach * reach ||
+    const bool near = norm2(p.position[j] - p.position[i]) < reach * reach;
+    if (!near ||
         !polygon_overlap(p.outline(i), p.vertex_count(i), p.outline(j), p.vertex_count(j), ov)) {
+      c.cost[k] = near ? 1 : 0;
       c.touching[k] = 0;
       c.sliding[k] = 0;
       if (update_history) c.tangential[k] = 0.0;  // history ends when the contact opens
@@ -82,6 +127,8 @@ PairForceStats compute_pair_forces(Particles& p, const PairTable& props,
     const double m_eff = p.mass[i] * p.mass[j] / (p.mass[i] + p.mass[j]);
     const ContactResult r = contact_force(ov, a, b, props.get(p.material[i], p.material[j]),
                                           settings, m_eff, c.tangential[k], dt);
+    const double depth = ov.chord > 0.0 ? ov.area / ov.chord : 0.0;
+    c.cost[k] = 2;
     c.touching[k] = 1;
     c.sliding[k] = r.sliding ? 1 : 0;
     if (update_history) c.tangential[k] = r.tangential_force;
@@ -90,46 +137,13 @@ PairForceStats compute_pair_forces(Particles& p, const PairTable& props,
     c.normal[k] = ov.normal;
     c.normal_force[k] = r.normal_force;
     c.overlap_area[k] = ov.area;
-    c.depth[k] = ov.chord > 0.0 ? ov.area / ov.chord : 0.0;
-  }
-
-  // Sum per particle, in parallel: each particle adds its pairs' forces in ascending pair
-  // order, exactly the operations and order of a serial loop over the pairs, so the result does
-  // not depend on the number of threads.
-  const long np = static_cast<long>(p.size());
-  if (c.particle_begin.size() != p.size() + 1) c.index_by_particle(p.size());
-#pragma omp parallel for schedule(static) if (np > kParallelThreshold)
-  for (long i = 0; i < np; ++i) {
-    Vec2 force = p.force[i];
-    double torque = p.torque[i];
-    const Vec2 x = p.position[i];
-    for (int e = c.particle_begin[i]; e < c.particle_begin[i + 1]; ++e) {
-      const int k = c.particle_pairs[e] >> 1;
-      if (!c.touching[k]) continue;
-      const Vec2 f = c.force[k];
-      if (c.particle_pairs[e] & 1) {
-        force -= f;
-        torque -= cross(c.point[k] - x, f);
-      } else {
-        force += f;
-        torque += cross(c.point[k] - x, f);
-      }
-    }
-    p.force[i] = force;
-    p.torque[i] = torque;
-  }
-
-  PairForceStats stats;
-  for (long k = 0; k < n; ++k) {
-    if (!c.touching[k]) continue;
-    const double ratio =
-        c.depth[k] / std::min(p.radius[c.pairs[k].i], p.radius[c.pairs[k].j]);
+    c.depth[k] = depth;
+    const double ratio = depth / std::min(p.radius[i], p.radius[j]);
     if (ratio > stats.max_depth_ratio) {
       stats.max_depth_ratio = ratio;
       stats.worst_pair = static_cast<int>(k);
     }
   }
-  return stats;
 }
 
 }  // namespace polydem

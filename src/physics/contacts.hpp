@@ -25,6 +25,9 @@ struct ContactList {
   std::vector<double> normal_force;
   std::vector<double> overlap_area;
   std::vector<double> depth;  // mean penetration depth area / chord (m)
+  // What the pair cost to evaluate: 0 bounding circles apart, 1 near miss, 2 overlap. Only for
+  // sharing the work between threads (balanced_pair_ranges).
+  std::vector<std::uint8_t> cost;
 
   // The pairs of each particle, for summing forces per particle in parallel: entries
   // particle_pairs[particle_begin[i] .. particle_begin[i+1]) are 2 k + (1 if i is the pair's j),
@@ -39,6 +42,11 @@ struct ContactList {
   // Replaces the candidate pairs by `fresh` (sorted), keeping the tangential history of pairs
   // present in both lists and the evaluation results sized to match.
   void replace_pairs(std::vector<PairIndex>& fresh);
+  // After particles moved in storage (particle i is now new_index[i]): renames the pairs, keeps
+  // each pair's history (the stored scalar is the same seen from either particle: the force on
+  // j along perp(n_ji) equals the force on i along perp(n_ij)), sorts again by (i, j) and
+  // clears the results of the last evaluation (the next force evaluation fills them).
+  void renumber(const std::vector<int>& new_index);
   void clear();
 };
 
@@ -58,12 +66,36 @@ struct PairForceStats {
   int worst_pair = -1;
 };
 
-// Evaluates every candidate pair (in parallel; each pair writes only its own slots) and then
-// adds the forces and torques to the particles in pair order (serial, so the sums do not
-// depend on the number of threads).
-// With update_history false the stored tangential forces are left as they are.
-PairForceStats compute_pair_forces(Particles& p, const PairTable& props,
-                                   const ContactSettings& settings, double dt, bool update_history,
-                                   ContactList& contacts);
+// Evaluates the candidate pairs first <= k < last: overlap, force and flags into each pair's own
+// slots, so disjoint ranges can run on different threads. `stats` takes the deepest overlap of
+// the range (the first pair on a tie, as a serial loop would). With update_history false the
+// stored tangential forces are left as they are.
+void evaluate_pairs(const Particles& p, const PairTable& props, const ContactSettings& settings,
+                    double dt, bool update_history, ContactList& contacts, long first, long last,
+                    PairForceStats& stats);
+
+// Adds to (force, torque) the forces of particle i's touching pairs of the last evaluation, in
+// ascending pair order: the same operations in the same order as a serial loop over the pairs,
+// for any number of threads. Needs contacts.index_by_particle.
+inline void add_pair_forces(const ContactList& c, Vec2 x, std::size_t i, Vec2& force,
+                            double& torque) {
+  for (int e = c.particle_begin[i]; e < c.particle_begin[i + 1]; ++e) {
+    const int k = c.particle_pairs[e] >> 1;
+    if (!c.touching[k]) continue;
+    const Vec2 f = c.force[k];
+    if (c.particle_pairs[e] & 1) {
+      force -= f;
+      torque -= cross(c.point[k] - x, f);
+    } else {
+      force += f;
+      torque += cross(c.point[k] - x, f);
+    }
+  }
+}
+
+// Splits the pairs into `parts` consecutive ranges of about equal cost (from the costs of the
+// last evaluation): bounds[t] .. bounds[t + 1] is part t. Consecutive ranges keep each thread
+// on its own band of a sorted sample. The split decides only who computes what.
+std::vector<long> balanced_pair_ranges(const ContactList& contacts, int parts);
 
 }  // namespace polydem

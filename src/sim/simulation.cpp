@@ -33,6 +33,20 @@ std::string format_duration(double seconds) {
 }
 }  // namespace
 
+// The LAMMPS-style breakdown of the loop time: what each part of the step cost.
+void Simulation::log_section_table(const RunSummary& summary) const {
+  double total = 0.0;
+  for (double t : summary.section_seconds) total += t;
+  log_->line("Section |  time (s)  | %total");
+  for (std::size_t k = 0; k < kSectionCount; ++k) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%-7s | %10.4g | %6.2f", kSectionNames[k],
+                  summary.section_seconds[k],
+                  total > 0.0 ? 100.0 * summary.section_seconds[k] / total : 0.0);
+    log_->line(buf);
+  }
+}
+
 Simulation::Simulation(Log& log) : log_(&log) {}
 Simulation::~Simulation() = default;
 
@@ -178,33 +192,100 @@ void Simulation::update_outlines() {
   for (long i = 0; i < n; ++i) particles.update_outline(i, shapes[particles.shape[i]]);
 }
 
+// One part per thread when there is enough work to share, else one part. Re-made at every
+// neighbour rebuild and every kSplitInterval evaluations, from the costs of the last one.
+void Simulation::update_work_split() {
+  constexpr long kSplitInterval = 50;
+  const long np = static_cast<long>(particles.size());
+  const long npairs = static_cast<long>(contacts.size());
+  const int parts = (np > kParallelThreshold || npairs > kParallelThreshold) ? max_threads() : 1;
+  if (!split_stale_ && static_cast<int>(split_.pairs.size()) == parts + 1 &&
+      split_.particles.back() == np && split_.pairs.back() == npairs &&
+      ++split_.age < kSplitInterval)
+    return;
+  split_stale_ = false;
+  split_.age = 0;
+  split_.pairs = balanced_pair_ranges(contacts, parts);
+  split_.particles.assign(static_cast<std::size_t>(parts) + 1, np);
+  split_.particles[0] = 0;
+  for (int t = 1; t < parts; ++t) {
+    const long k = split_.pairs[t];
+    const long i = k < npairs ? contacts.pairs[k].i : np;
+    split_.particles[t] = std::clamp(i, split_.particles[t - 1], np);
+  }
+  wall_records_.resize(static_cast<std::size_t>(parts));
+}
+
 void Simulation::compute_forces(double dt, bool update_history) {
   if (grid.needs_rebuild(particles)) {
     grid.build(particles, fresh_pairs_);
     contacts.replace_pairs(fresh_pairs_);
     contacts.index_by_particle(particles.size());
+    split_stale_ = true;
   }
-  std::fill(particles.force.begin(), particles.force.end(), Vec2{});
-  std::fill(particles.torque.begin(), particles.torque.end(), 0.0);
-  if (gravity != Vec2{}) {
-    for (std::size_t i = 0; i < particles.size(); ++i)
-      particles.force[i] += gravity * particles.mass[i];
+  if (contacts.particle_begin.size() != particles.size() + 1)
+    contacts.index_by_particle(particles.size());
+  update_work_split();
+  timer_.lap(Section::Neigh);
+
+  const int parts = static_cast<int>(split_.pairs.size()) - 1;
+  std::vector<PairForceStats> pair_stats(static_cast<std::size_t>(parts));
+  std::vector<WallForceStats> wall_stats(static_cast<std::size_t>(parts));
+  if (walls.active) walls.tangential.resize(kWallCount * particles.size(), 0.0);
+    // One parallel region: the pairs, then (after the barrier) each particle's sum of its pair
+    // forces, gravity and wall contacts. Every part writes its own slots; the sums run in a fixed
+    // order (add_pair_forces), so the result does not depend on the number of threads.
+#pragma omp parallel num_threads(parts) if (parts > 1)
+  {
+    // One part per thread; should the runtime give fewer threads, they share the parts.
+    for (int t = thread_index(); t < parts; t += team_size())
+      evaluate_pairs(particles, pair_table_, contact, dt, update_history, contacts, split_.pairs[t],
+                     split_.pairs[t + 1], pair_stats[t]);
+#pragma omp barrier
+    for (int t = thread_index(); t < parts; t += team_size()) {
+      std::vector<WallContact>& records = wall_records_[t];
+      records.clear();
+      const long first = split_.particles[t];
+      const long last = split_.particles[t + 1];
+      for (long i = first; i < last; ++i) {
+        Vec2 force = gravity * particles.mass[i];
+        double torque = 0.0;
+        add_pair_forces(contacts, particles.position[i], i, force, torque);
+        if (walls.active)
+          particle_wall_contacts(particles, i, materials, contact, dt, update_history, walls,
+                                 walls.tangential.data() + kWallCount * i, force, torque, records,
+                                 wall_stats[t]);
+        particles.force[i] = force;
+        particles.torque[i] = torque;
+      }
+    }
   }
-  const PairForceStats pair_stats =
-      compute_pair_forces(particles, pair_table_, contact, dt, update_history, contacts);
-  const WallForceStats wall_stats =
-      compute_wall_forces(particles, materials, contact, dt, update_history, walls);
-  max_depth_ratio_ = std::max(pair_stats.max_depth_ratio, wall_stats.max_depth_ratio);
+  timer_.lap(Section::Pair);
+
+  // Serial: the few wall contacts in particle order (parts are consecutive ranges), and the
+  // deepest overlaps, the first on a tie.
+  walls.touching.clear();
+  for (const auto& records : wall_records_)
+    walls.touching.insert(walls.touching.end(), records.begin(), records.end());
+  collect_wall_forces(walls);
+  PairForceStats pair_worst;
+  WallForceStats wall_worst;
+  for (int t = 0; t < parts; ++t) {
+    if (pair_stats[t].max_depth_ratio > pair_worst.max_depth_ratio) pair_worst = pair_stats[t];
+    if (wall_stats[t].max_depth_ratio > wall_worst.max_depth_ratio) wall_worst = wall_stats[t];
+  }
+  timer_.lap(Section::Wall);
+  max_depth_ratio_ = std::max(pair_worst.max_depth_ratio, wall_worst.max_depth_ratio);
   if (max_depth_ratio_ > max_depth_ratio_allowed) {
     std::ostringstream os;
     os << "step " << step << ": overlap too deep (depth " << max_depth_ratio_
        << " of the particle radius) between ";
-    if (pair_stats.max_depth_ratio >= wall_stats.max_depth_ratio) {
-      const PairIndex pr = contacts.pairs[pair_stats.worst_pair];
-      os << "particles " << pr.i + 1 << " and " << pr.j + 1;
+    if (pair_worst.max_depth_ratio >= wall_worst.max_depth_ratio) {
+      const PairIndex pr = contacts.pairs[pair_worst.worst_pair];
+      os << "particles " << particles.id[pr.i] << " and " << particles.id[pr.j];
     } else {
-      os << "particle " << wall_stats.worst_particle + 1 << " and the "
-         << wall_name(wall_stats.worst_wall) << " wall";
+      os << "particle " << particles.id[wall_worst.worst_particle] << " and the "
+         << wall_name(wall_worst.worst_wall) << " wall";
     }
     os << ": the time step is too large, the stiffness too low for the load, or a wall moves "
           "too fast";
@@ -221,23 +302,32 @@ void Simulation::kick_and_drift(double dt) {
   const bool local = contact.damping == Damping::Local;
   const double alpha = contact.local_alpha;
   Particles& p = particles;
-#pragma omp parallel for schedule(static) if (n > kParallelThreshold)
-  for (long i = 0; i < n; ++i) {
-    Vec2 f = p.force[i];
-    double t = p.torque[i];
-    if (local) {
-      // Cundall's local non-viscous damping: -alpha |F| sign(v) per degree of freedom.
-      f.x -= alpha * std::fabs(f.x) * ((p.velocity[i].x > 0) - (p.velocity[i].x < 0));
-      f.y -= alpha * std::fabs(f.y) * ((p.velocity[i].y > 0) - (p.velocity[i].y < 0));
-      t -= alpha * std::fabs(t) * ((p.omega[i] > 0) - (p.omega[i] < 0));
+  // The parts of the force evaluation just made (step_once): each thread moves the particles
+  // whose forces it summed, and will read them first in the next contact loop.
+  const int parts = static_cast<int>(split_.particles.size()) - 1;
+  if (split_.particles.back() != n) throw Error("internal: work split out of date");
+#pragma omp parallel num_threads(parts) if (parts > 1)
+  for (int part = thread_index(); part < parts; part += team_size()) {
+    const long first = split_.particles[part];
+    const long last = split_.particles[part + 1];
+    for (long i = first; i < last; ++i) {
+      Vec2 f = p.force[i];
+      double t = p.torque[i];
+      if (local) {
+        // Cundall's local non-viscous damping: -alpha |F| sign(v) per degree of freedom.
+        f.x -= alpha * std::fabs(f.x) * ((p.velocity[i].x > 0) - (p.velocity[i].x < 0));
+        f.y -= alpha * std::fabs(f.y) * ((p.velocity[i].y > 0) - (p.velocity[i].y < 0));
+        t -= alpha * std::fabs(t) * ((p.omega[i] > 0) - (p.omega[i] < 0));
+      }
+      p.velocity[i] += f * (dt / p.mass[i]);
+      p.omega[i] += t * (dt / p.inertia[i]);
+      p.position[i] += p.velocity[i] * dt;
+      p.angle[i] += p.omega[i] * dt;
+      p.update_outline(i, shapes[p.shape[i]]);  // in the same loop: one parallel region, not two
     }
-    p.velocity[i] += f * (dt / p.mass[i]);
-    p.omega[i] += t * (dt / p.inertia[i]);
-    p.position[i] += p.velocity[i] * dt;
-    p.angle[i] += p.omega[i] * dt;
-    p.update_outline(i, shapes[p.shape[i]]);  // in the same loop: one parallel region, not two
   }
   walls.move(dt);
+  timer_.lap(Section::Update);
 }
 
 void Simulation::check_motion() const {
@@ -250,14 +340,68 @@ void Simulation::check_motion() const {
     const double limit = r / dt_;
     if (norm2(v) + spin * spin <= 0.25 * limit * limit) continue;
     std::ostringstream os;
-    os << "step " << step << ": particle " << i + 1 << " moved too far in one step (velocity "
-       << v.x << " " << v.y << " m/s, spin " << particles.omega[i]
-       << " rad/s): the run is unstable; reduce the time step";
+    os << "step " << step << ": particle " << particles.id[i]
+       << " moved too far in one step (velocity " << v.x << " " << v.y << " m/s, spin "
+       << particles.omega[i] << " rad/s): the run is unstable; reduce the time step";
     throw Error(os.str());
   }
 }
 
+// The storage order follows rows of bins along the longer side of the particles' bounding box,
+// so that a static split of the particle range gives each thread a band of the sample, and the
+// data it writes in the update is the data it reads in the contact loop. Ties go by id: the
+// order is a function of the state alone.
+void Simulation::sort_particles() {
+  const std::size_t n = particles.size();
+  if (n < 2) return;
+  Vec2 lo = particles.position[0], hi = lo;
+  double rmax = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2 x = particles.position[i];
+    lo = {std::min(lo.x, x.x), std::min(lo.y, x.y)};
+    hi = {std::max(hi.x, x.x), std::max(hi.y, x.y)};
+    rmax = std::max(rmax, particles.radius[i]);
+  }
+  const double bin = sort_bin > 0.0 ? sort_bin : 2.0 * rmax;
+  if (!(bin > 0.0)) return;
+  const bool rows_along_x = (hi.y - lo.y) >= (hi.x - lo.x);  // rows across the longer side
+  const auto cell = [&](double v, double origin) {
+    return static_cast<long>(std::floor((v - origin) / bin));
+  };
+  const long per_row = (rows_along_x ? cell(hi.x, lo.x) : cell(hi.y, lo.y)) + 1;
+  std::vector<long> key(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2 x = particles.position[i];
+    key[i] = rows_along_x ? cell(x.y, lo.y) * per_row + cell(x.x, lo.x)
+                          : cell(x.x, lo.x) * per_row + cell(x.y, lo.y);
+  }
+  std::vector<int> order(n);
+  for (std::size_t k = 0; k < n; ++k) order[k] = static_cast<int>(k);
+  const std::vector<int>& id = particles.id;
+  std::sort(order.begin(), order.end(),
+            [&](int a, int b) { return key[a] < key[b] || (key[a] == key[b] && id[a] < id[b]); });
+  bool identity = true;
+  for (std::size_t k = 0; k < n && identity; ++k) identity = order[k] == static_cast<int>(k);
+  if (identity) return;
+
+  std::vector<int> new_index(n);
+  for (std::size_t k = 0; k < n; ++k)
+    new_index[static_cast<std::size_t>(order[k])] = static_cast<int>(k);
+  particles.permute(order);
+  if (!walls.tangential.empty()) {
+    walls.tangential.resize(kWallCount * n, 0.0);
+    std::vector<double> moved(walls.tangential.size());
+    for (std::size_t k = 0; k < n; ++k)
+      for (int s = 0; s < kWallCount; ++s)
+        moved[kWallCount * k + s] = walls.tangential[kWallCount * order[k] + s];
+    walls.tangential.swap(moved);
+  }
+  contacts.renumber(new_index);
+  grid.invalidate();
+}
+
 void Simulation::step_once() {
+  if (sort_every > 0 && step % sort_every == 0) sort_particles();
   compute_forces(dt_, true);
   kick_and_drift(dt_);
   ++step;
@@ -295,14 +439,18 @@ RunSummary Simulation::run(long steps, Stage* stage) {
   auto last_progress = start;
   const long first_step = step;
   long done = 0;
+  timer_.start();
   while (done < steps && !(stage && stage->finished(*this))) {
     step_once();
     ++done;
     if (stage) stage->end_of_step(*this);
+    timer_.lap(Section::Stage);
     // Checked on every step: cheap next to the contacts, and a blown-up run must stop at once.
     check_motion();
     const bool last = done == steps || (stage && stage->finished(*this));
+    timer_.lap(Section::Other);
     for (auto& w : writers_) w->after_step(*this, last);
+    timer_.lap(Section::Output);
     if ((done & 255) == 0) {
       const auto now = clock::now();
       const double since = std::chrono::duration<double>(now - last_progress).count();
@@ -319,11 +467,13 @@ RunSummary Simulation::run(long steps, Stage* stage) {
         log_->progress(os.str());
       }
     }
+    timer_.lap(Section::Other);
   }
   if (done == 0) {
     for (auto& w : writers_) w->after_step(*this, true);
   }
   for (auto& w : writers_) w->end_of_run(*this);
+  timer_.lap(Section::Output);
   RunSummary summary;
   summary.steps = step - first_step;
   summary.wall_seconds = std::chrono::duration<double>(clock::now() - start).count();
@@ -339,6 +489,8 @@ RunSummary Simulation::run(long steps, Stage* stage) {
   perf.precision(4);
   perf << "Performance: " << rate << " particle-steps/s";
   log_->line(perf.str());
+  summary.section_seconds = timer_.seconds();
+  if (summary.steps > 0) log_section_table(summary);
   return summary;
 }
 

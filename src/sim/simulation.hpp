@@ -2,6 +2,7 @@
 // The Simulation owns the model (shapes, materials, contact law), the state (particles, walls,
 // contacts, clock), and the components that act on it (the running stage and the writers), and
 // runs the step loop. Commands call its API; it knows nothing of decks.
+#include <array>
 #include <memory>
 #include <string>
 #include <vector>
@@ -16,15 +17,19 @@
 #include "sim/component.hpp"
 #include "sim/laboratory.hpp"
 #include "util/random.hpp"
+#include "util/section_timer.hpp"
 
 namespace polydem {
 
 class Log;
 
+constexpr long kDefaultSortEvery = 1000;  // steps between storage sorts (LAMMPS's default)
+
 struct RunSummary {
   long steps = 0;
   double wall_seconds = 0.0;
   int threads = 1;
+  std::array<double, kSectionCount> section_seconds{};  // time per section of the loop
 };
 
 class Simulation {
@@ -87,7 +92,7 @@ public:
 
   // ---- running ----
   // Runs `steps` steps, or fewer when the stage says it is finished (stage may be null).
-  // Writes the LAMMPS-style Loop time / Performance summary to the log.
+  // Writes the LAMMPS-style Loop time / Performance summary and the time per section to the log.
   RunSummary run(long steps, Stage* stage = nullptr);
   // Evaluates forces for the current state without changing it (for output at run start).
   void setup_forces();
@@ -96,6 +101,14 @@ public:
 
   // Lower bound of the stop-the-run guard on depth / radius (blow-up detection).
   double max_depth_ratio_allowed = 0.5;
+  // Storage sort (`atom_modify sort`): every `sort_every` steps (0: never), at the start of the
+  // step, the particles are reordered in memory along rows of square bins of side `sort_bin`
+  // (0: the largest bounding diameter), so that neighbours sit near each other in memory and
+  // each thread works on its own region of the sample. Ids do not change.
+  long sort_every = kDefaultSortEvery;
+  double sort_bin = 0.0;
+  void sort_particles();
+
   // Seconds between progress lines on the screen during long runs.
   double progress_interval = 5.0;
 
@@ -108,6 +121,8 @@ private:
   void check_motion() const;
   void update_outlines();
   void prepare_run();
+  void log_section_table(const RunSummary& summary) const;
+  void update_work_split();
 
   Log* log_;
   double dt_fixed_ = 0.0;
@@ -118,6 +133,18 @@ private:
   PairTable pair_table_;
   std::vector<PairIndex> fresh_pairs_;
   std::vector<std::unique_ptr<Writer>> writers_;
+  SectionTimer timer_;
+  // Who computes what: part t of the step does pairs [pairs[t], pairs[t + 1]) and particles
+  // [particles[t], particles[t + 1]); one part per thread. The particle ranges follow the pair
+  // bands, so a thread updates the particles it reads next. Results do not depend on it.
+  struct WorkSplit {
+    std::vector<long> pairs{0, 0};
+    std::vector<long> particles{0, 0};
+    long age = 0;  // force evaluations since it was made
+  };
+  WorkSplit split_;
+  bool split_stale_ = true;
+  std::vector<std::vector<WallContact>> wall_records_;  // per part, scratch
 };
 
 }  // namespace polydem

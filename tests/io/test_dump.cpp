@@ -76,9 +76,15 @@ TEST_F(DumpTest, ParticlesSnapshotHasTheOutlinesAndTheState) {
   const std::vector<StressTensor> expected_stress = particle_stresses(sim_);
   const std::vector<int> expected_coordination = particle_coordination(sim_);
   int touching_particles = 0;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    const auto cell = static_cast<vtkIdType>(i);
-    EXPECT_EQ(id->GetTuple1(cell), static_cast<double>(i + 1));
+  // Cells are in id order (cell k is particle k + 1) whatever the storage order; the run has
+  // sorted the storage (at step 0), so the two orders differ.
+  const std::vector<int> index = p.index_of_id();
+  bool reordered = false;
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    const auto cell = static_cast<vtkIdType>(k);
+    const auto i = static_cast<std::size_t>(index[k]);
+    reordered = reordered || i != k;
+    EXPECT_EQ(id->GetTuple1(cell), static_cast<double>(k + 1));
     EXPECT_EQ(velocity->GetComponent(cell, 0), p.velocity[i].x);
     EXPECT_EQ(velocity->GetComponent(cell, 1), p.velocity[i].y);
     EXPECT_EQ(omega->GetTuple1(cell), p.omega[i]);
@@ -100,6 +106,7 @@ TEST_F(DumpTest, ParticlesSnapshotHasTheOutlinesAndTheState) {
     }
   }
   EXPECT_GT(touching_particles, 0);
+  EXPECT_TRUE(reordered);
   EXPECT_EQ(data->GetFieldData()->GetArray("TimeValue")->GetTuple1(0), sim_.time);
 }
 
@@ -119,8 +126,9 @@ TEST_F(DumpTest, ContactsSnapshotHasOneLinePerTouchingContact) {
   vtkIdType cell = 0;
   for (std::size_t k = 0; k < c.size(); ++k) {
     if (!c.touching[k]) continue;
-    EXPECT_EQ(pair->GetComponent(cell, 0), c.pairs[k].i + 1);
-    EXPECT_EQ(pair->GetComponent(cell, 1), c.pairs[k].j + 1);
+    const Particles& p = sim_.particles;
+    EXPECT_EQ(pair->GetComponent(cell, 0), p.id[c.pairs[k].i]);
+    EXPECT_EQ(pair->GetComponent(cell, 1), p.id[c.pairs[k].j]);
     EXPECT_EQ(normal_force->GetTuple1(cell), c.normal_force[k]);
     EXPECT_NEAR(tangential->GetTuple1(cell), c.tangential[k], 1e-9 * c.normal_force[k] + 1e-300);
     EXPECT_EQ(force->GetComponent(cell, 0), c.force[k].x);
@@ -128,9 +136,11 @@ TEST_F(DumpTest, ContactsSnapshotHasOneLinePerTouchingContact) {
     // The line joins the two centroids.
     vtkNew<vtkIdList> ends;
     data->GetCellPoints(cell, ends);
-    double a[3];
+    double a[3], b[3];
     data->GetPoint(ends->GetId(0), a);
-    EXPECT_EQ(a[0], sim_.particles.position[c.pairs[k].i].x);
+    data->GetPoint(ends->GetId(1), b);
+    EXPECT_EQ(a[0], p.position[c.pairs[k].i].x);
+    EXPECT_EQ(b[1], p.position[c.pairs[k].j].y);
     ++cell;
   }
 }

@@ -18,9 +18,10 @@ using namespace polydem::test;
 
 namespace {
 
-// Tangential history of the pairs that carry one, keyed by (i, j): the candidate lists of two
-// runs differ (they are rebuilt at different steps, and a pair without history is the same
-// whether listed or not), the histories must not.
+// Tangential history of the pairs that carry one, keyed by (i, j) (storage indices: the
+// storage order is compared too): the candidate lists of two runs differ (they are rebuilt at
+// different steps, and a pair without history is the same whether listed or not), the
+// histories must not.
 std::map<std::pair<int, int>, double> histories(const Simulation& sim) {
   std::map<std::pair<int, int>, double> out;
   const ContactList& c = sim.contacts;
@@ -31,6 +32,7 @@ std::map<std::pair<int, int>, double> histories(const Simulation& sim) {
 
 void expect_identical_state(const Simulation& a, const Simulation& b) {
   ASSERT_EQ(a.particles.size(), b.particles.size());
+  EXPECT_EQ(a.particles.id, b.particles.id);
   EXPECT_EQ(a.step, b.step);
   EXPECT_EQ(a.time, b.time);
   for (std::size_t i = 0; i < a.particles.size(); ++i) {
@@ -55,13 +57,17 @@ protected:
 }  // namespace
 
 TEST_F(RestartTest, ContinuationFromRestartIsBitIdentical) {
+  // Storage sorts at steps 0, 150, 300 | 450, 600, 750: the restart carries a sorted storage
+  // order and the sort interval (`continued` does not set it).
   constexpr long kHalf = 400;
   Simulation whole(log_);
   jostled_pack(whole);
+  whole.sort_every = 150;
   whole.run(2 * kHalf);
 
   Simulation first(log_);
   jostled_pack(first);
+  first.sort_every = 150;
   first.run(kHalf);
   // The test means something only if the restart carries contact and wall histories.
   ASSERT_GT(first.contacts.touching_count(), 10u);
@@ -94,6 +100,8 @@ TEST_F(RestartTest, RoundTripRestoresModelAndStateExactly) {
   sim.walls.friction = 0.25;
   sim.set_timestep(1.25e-7);
   sim.materials[0].kn = 1e11;  // area law: N/m^2
+  sim.sort_every = 7;
+  sim.sort_bin = 2.5e-3;
   sim.run(50);
   sim.rng.seed_with(99);
   sim.lab.drainage = Drainage::ConstantVolume;
@@ -113,6 +121,8 @@ TEST_F(RestartTest, RoundTripRestoresModelAndStateExactly) {
   EXPECT_EQ(back.contact.viscous_zeta, 0.3);
   EXPECT_EQ(back.contact.friction_override, 0.1);
   EXPECT_EQ(back.grid.skin(), sim.grid.skin());
+  EXPECT_EQ(back.sort_every, 7);
+  EXPECT_EQ(back.sort_bin, 2.5e-3);
   ASSERT_EQ(back.shapes.size(), sim.shapes.size());
   for (std::size_t k = 0; k < sim.shapes.size(); ++k) {
     EXPECT_EQ(back.shapes[k].name, sim.shapes[k].name);

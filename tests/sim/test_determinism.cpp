@@ -1,5 +1,7 @@
 // Same input, same output: the state after a run does not depend on the thread count, and a
-// run split in two gives the same state as one run.
+// run split in two gives the same state as one run. The sample is large enough (300 polygons)
+// for every loop to be shared between threads, and the storage is sorted every 250 steps, so
+// the runs reorder the particles several times, also between the parts of a split run.
 #include <gtest/gtest.h>
 
 #include <cstdint>
@@ -26,6 +28,7 @@ std::uint64_t hash_state(const Simulation& sim) {
   };
   const Particles& p = sim.particles;
   for (std::size_t i = 0; i < p.size(); ++i) {
+    mix(static_cast<double>(p.id[i]));  // the storage order too
     mix(p.position[i].x);
     mix(p.position[i].y);
     mix(p.angle[i]);
@@ -43,16 +46,17 @@ void packed_box(Simulation& sim) {
   sim.contact.damping = Damping::Local;
   sim.contact.local_alpha = 0.7;
   sim.walls.active = true;
-  sim.walls.position = {0.0, 0.04, 0.0, 0.04};
+  sim.walls.position = {0.0, 0.05, 0.0, 0.06};
+  sim.sort_every = 250;
   sim.gravity = {0.0, -9.81};
   RandomSampleSpec spec;
-  spec.count = 150;
+  spec.count = 300;
   for (int s = 0; s < 9; ++s) spec.shapes.push_back(s);
   spec.fractions.assign(9, 1.0);
   spec.material = 0;
   spec.seed = 42;
-  spec.x1 = 0.04;
-  spec.y1 = 0.04;
+  spec.x1 = 0.05;
+  spec.y1 = 0.06;
   create_random_sample(sim, spec);
   sim.set_timestep_auto(0.1);
 }
@@ -94,6 +98,11 @@ TEST(Determinism, SplitRunEqualsSingleRun) {
   two.run(1234);
   two.run(766);
   EXPECT_EQ(hash_state(one), hash_state(two));
+  // The storage was reordered (else the test would not test the sort).
+  bool reordered = false;
+  for (std::size_t i = 0; i < one.particles.size(); ++i)
+    reordered = reordered || one.particles.id[i] != static_cast<int>(i) + 1;
+  EXPECT_TRUE(reordered);
 }
 
 TEST(Determinism, SameSeedSameSample) {
@@ -104,5 +113,5 @@ TEST(Determinism, SameSeedSameSample) {
   Simulation b(log);
   packed_box(b);
   EXPECT_EQ(hash_state(a), hash_state(b));
-  EXPECT_EQ(a.particles.size(), 150u);
+  EXPECT_EQ(a.particles.size(), 300u);
 }

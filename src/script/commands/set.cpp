@@ -20,7 +20,7 @@ void set_command(Context& ctx, const Args& args) {
     if (id < 1 || id > static_cast<long>(p.size()))
       throw Error("no particle with id " + args[1] + " (ids are 1 to " + std::to_string(p.size()) +
                   ")");
-    first = static_cast<std::size_t>(id - 1);
+    first = static_cast<std::size_t>(p.index_of_id()[static_cast<std::size_t>(id - 1)]);
     last = first + 1;
   }
   const Keywords kw(args, 2,

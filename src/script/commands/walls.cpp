@@ -22,7 +22,7 @@ void walls_command(Context& ctx, const Args& args) {
   for (std::size_t i = 0; i < sim.particles.size(); ++i) {
     const Vec2 x = sim.particles.position[i];
     if (x.x < x0 || x.x > x1 || x.y < y0 || x.y > y1)
-      throw Error("particle " + std::to_string(i + 1) +
+      throw Error("particle " + std::to_string(sim.particles.id[i]) +
                   " lies outside the box: give `walls` before creating particles");
   }
   Walls walls;
