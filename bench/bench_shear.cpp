@@ -1,8 +1,11 @@
 // polydem benchmark: a dense packing of the study's nine polygon shapes under slow biaxial
 // compression, timed over a measured segment of steps.
 //
-//   build/bench/polydem_bench [--particles N] [--steps S] [--threads T] [--tile FILE]
+//   build/bench/polydem_bench [--particles N] [--steps S] [--repeat R] [--threads T] [--tile FILE]
 //
+// --repeat R splits the S measured steps into R runs, each timed, and prints the best and the
+// median of their speeds as well: on a shared machine the median is the honest figure and the
+// best the one least disturbed.
 // --tile FILE keeps the prepared 1000-particle tile in an HDF5 restart: written when FILE does
 // not exist, read when it does (the preparation takes minutes; profiling runs reuse it).
 // N is rounded to a whole number of 1000-particle tiles. Preparation (not timed): one tile of
@@ -22,6 +25,7 @@
 #include <cstring>
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include "analysis/measure.hpp"
 #include "core/shape.hpp"
@@ -142,12 +146,15 @@ double peak_rss_bytes() {
 int main(int argc, char** argv) {
   long particles = 1000;
   long steps = 20000;
+  int repeat = 1;
   std::string tile_file;
   for (int k = 1; k + 1 < argc; k += 2) {
     if (!std::strcmp(argv[k], "--particles"))
       particles = std::atol(argv[k + 1]);
     else if (!std::strcmp(argv[k], "--steps"))
       steps = std::atol(argv[k + 1]);
+    else if (!std::strcmp(argv[k], "--repeat"))
+      repeat = std::max(1, std::atoi(argv[k + 1]));
     else if (!std::strcmp(argv[k], "--tile"))
       tile_file = argv[k + 1];
 #ifdef _OPENMP
@@ -155,8 +162,9 @@ int main(int argc, char** argv) {
       omp_set_num_threads(std::atoi(argv[k + 1]));
 #endif
     else {
-      std::fprintf(
-          stderr, "usage: polydem_bench [--particles N] [--steps S] [--threads T] [--tile FILE]\n");
+      std::fprintf(stderr,
+                   "usage: polydem_bench [--particles N] [--steps S] [--repeat R] [--threads T] "
+                   "[--tile FILE]\n");
       return 1;
     }
   }
@@ -192,11 +200,25 @@ int main(int argc, char** argv) {
   const double v = 0.5 * rate * sim.walls.height();
   sim.walls.velocity = {0.0, 0.0, v, -v};
   const long builds_before = sim.grid.builds();
-  const auto t0 = std::chrono::steady_clock::now();
-  const RunSummary summary = sim.run(steps);
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  // The measured steps in `repeat` consecutive runs, each timed: the best and the median
+  // segment tell the speed of the code from the noise of a shared machine.
   const double n = static_cast<double>(sim.particles.size());
+  std::vector<double> rates;
+  RunSummary summary;
+  double seconds = 0.0;
+  const long segment = steps / repeat;
+  for (int r = 0; r < repeat; ++r) {
+    const long these = r + 1 < repeat ? segment : steps - segment * (repeat - 1);
+    const RunSummary part = sim.run(these);
+    seconds += part.wall_seconds;
+    rates.push_back(n * static_cast<double>(these) / part.wall_seconds);
+    for (std::size_t k = 0; k < kSectionCount; ++k)
+      summary.section_seconds[k] += part.section_seconds[k];
+  }
+  std::sort(rates.begin(), rates.end());
+  const double median = rates.size() % 2
+                            ? rates[rates.size() / 2]
+                            : 0.5 * (rates[rates.size() / 2 - 1] + rates[rates.size() / 2]);
   int threads = 1;
 #ifdef _OPENMP
   threads = omp_get_max_threads();
@@ -211,6 +233,11 @@ int main(int argc, char** argv) {
   std::printf("neighbour builds     %ld\n", sim.grid.builds() - builds_before);
   std::printf("seconds              %.3f\n", seconds);
   std::printf("particle-steps/s     %.4g\n", n * static_cast<double>(steps) / seconds);
+  if (repeat > 1) {
+    std::printf("segments             %d of %ld steps\n", repeat, segment);
+    std::printf("  best segment       %.4g particle-steps/s\n", rates.back());
+    std::printf("  median segment     %.4g particle-steps/s\n", median);
+  }
   std::printf("peak memory/particle %.0f bytes\n", (peak_rss_bytes() - rss_start) / n);
   for (std::size_t k = 0; k < kSectionCount; ++k)
     std::printf("  %-7s            %.3f s\n", kSectionNames[k], summary.section_seconds[k]);

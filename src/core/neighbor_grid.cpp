@@ -5,11 +5,11 @@
 
 namespace polydem {
 
-bool NeighborGrid::needs_rebuild(const Particles& p) const {
-  if (!built_ || reference_position_.size() != p.size()) return true;
+bool NeighborGrid::moved_beyond_skin(const Particles& p, std::size_t first,
+                                     std::size_t last) const {
   // Two particles approaching each other can close the gap by twice the largest displacement.
   const double limit2 = 0.25 * skin_ * skin_;
-  for (std::size_t i = 0; i < p.size(); ++i) {
+  for (std::size_t i = first; i < last; ++i) {
     if (norm2(p.position[i] - reference_position_[i]) > limit2) return true;
   }
   return false;

@@ -25,7 +25,16 @@ public:
   double skin() const { return skin_; }
 
   // True when the list must be rebuilt before the next contact search.
-  bool needs_rebuild(const Particles& p) const;
+  bool needs_rebuild(const Particles& p) const {
+    return !valid_for(p) || moved_beyond_skin(p, 0, p.size());
+  }
+  // The list was built for this many particles and not invalidated since.
+  bool valid_for(const Particles& p) const {
+    return built_ && reference_position_.size() == p.size();
+  }
+  // Some particle of first <= i < last has moved more than skin/2 since the build (a valid
+  // list needed). Reads those particles only: each thread checks the particles it moved.
+  bool moved_beyond_skin(const Particles& p, std::size_t first, std::size_t last) const;
   // Builds the sorted candidate list into `pairs`.
   void build(const Particles& p, std::vector<PairIndex>& pairs);
   void invalidate() { built_ = false; }

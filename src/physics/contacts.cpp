@@ -81,29 +81,10 @@ void PairTable::build(const std::vector<Material>& materials) {
       table_[a * count_ + b] = pair_properties(materials[a], materials[b]);
 }
 
-std::vector<long> balanced_pair_ranges(const ContactList& c, int parts) {
-  // Relative costs of a far pair (a distance test), a near miss (clipping that finds no
-  // overlap, about 500 instructions) and an overlap (about 1,300 with the contact law).
-  constexpr long kCost[3] = {1, 20, 50};
-  const long n = static_cast<long>(c.size());
-  const bool known = c.cost.size() == c.size();
-  long total = 0;
-  for (long k = 0; k < n; ++k) total += known ? kCost[c.cost[k]] : 1;
-  std::vector<long> bounds(static_cast<std::size_t>(parts) + 1, n);
-  bounds[0] = 0;
-  long cost = 0;
-  int part = 1;
-  for (long k = 0; k < n && part < parts; ++k) {
-    cost += known ? kCost[c.cost[k]] : 1;
-    while (part < parts && cost * parts >= total * part)
-      bounds[static_cast<std::size_t>(part++)] = k + 1;
-  }
-  return bounds;
-}
-
 void evaluate_pairs(const Particles& p, const PairTable& props, const ContactSettings& settings,
                     double dt, bool update_history, ContactList& c, long first, long last,
-                    PairForceStats& stats) {
+                    PairForceStats& result) {
+  PairForceStats stats = result;  // local: the callers' slots for the parts share a cache line
   for (long k = first; k < last; ++k) {
     const int i = c.pairs[k].i;
     const int j = c.pairs[k].j;
@@ -144,6 +125,7 @@ void evaluate_pairs(const Particles& p, const PairTable& props, const ContactSet
       stats.worst_pair = static_cast<int>(k);
     }
   }
+  result = stats;
 }
 
 }  // namespace polydem

@@ -26,7 +26,7 @@ struct ContactList {
   std::vector<double> overlap_area;
   std::vector<double> depth;  // mean penetration depth area / chord (m)
   // What the pair cost to evaluate: 0 bounding circles apart, 1 near miss, 2 overlap. Only for
-  // sharing the work between threads (balanced_pair_ranges).
+  // sharing the work between threads (WorkSplit).
   std::vector<std::uint8_t> cost;
 
   // The pairs of each particle, for summing forces per particle in parallel: entries
@@ -92,10 +92,5 @@ inline void add_pair_forces(const ContactList& c, Vec2 x, std::size_t i, Vec2& f
     }
   }
 }
-
-// Splits the pairs into `parts` consecutive ranges of about equal cost (from the costs of the
-// last evaluation): bounds[t] .. bounds[t + 1] is part t. Consecutive ranges keep each thread
-// on its own band of a sorted sample. The split decides only who computes what.
-std::vector<long> balanced_pair_ranges(const ContactList& contacts, int parts);
 
 }  // namespace polydem

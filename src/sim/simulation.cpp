@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <sstream>
 
@@ -192,61 +193,51 @@ void Simulation::update_outlines() {
   for (long i = 0; i < n; ++i) particles.update_outline(i, shapes[particles.shape[i]]);
 }
 
-// One part per thread when there is enough work to share, else one part. Re-made at every
-// neighbour rebuild and every kSplitInterval evaluations, from the costs of the last one.
-void Simulation::update_work_split() {
-  constexpr long kSplitInterval = 50;
-  const long np = static_cast<long>(particles.size());
-  const long npairs = static_cast<long>(contacts.size());
-  const int parts = (np > kParallelThreshold || npairs > kParallelThreshold) ? max_threads() : 1;
-  if (!split_stale_ && static_cast<int>(split_.pairs.size()) == parts + 1 &&
-      split_.particles.back() == np && split_.pairs.back() == npairs &&
-      ++split_.age < kSplitInterval)
-    return;
-  split_stale_ = false;
-  split_.age = 0;
-  split_.pairs = balanced_pair_ranges(contacts, parts);
-  split_.particles.assign(static_cast<std::size_t>(parts) + 1, np);
-  split_.particles[0] = 0;
-  for (int t = 1; t < parts; ++t) {
-    const long k = split_.pairs[t];
-    const long i = k < npairs ? contacts.pairs[k].i : np;
-    split_.particles[t] = std::clamp(i, split_.particles[t - 1], np);
-  }
-  wall_records_.resize(static_cast<std::size_t>(parts));
-}
-
-void Simulation::compute_forces(double dt, bool update_history) {
-  if (grid.needs_rebuild(particles)) {
+void Simulation::compute_forces(double dt, bool update_history, bool full_check) {
+  const bool rebuild = full_check ? grid.needs_rebuild(particles)
+                                  : (moved_beyond_skin_ || !grid.valid_for(particles));
+  moved_beyond_skin_ = false;
+  if (rebuild) {
     grid.build(particles, fresh_pairs_);
     contacts.replace_pairs(fresh_pairs_);
     contacts.index_by_particle(particles.size());
-    split_stale_ = true;
   }
   if (contacts.particle_begin.size() != particles.size() + 1)
     contacts.index_by_particle(particles.size());
-  update_work_split();
+  // One part per thread when there is enough work to share.
+  const long np = static_cast<long>(particles.size());
+  const bool share =
+      np > kParallelThreshold || static_cast<long>(contacts.size()) > kParallelThreshold;
+  split_.update(contacts, particles.size(), share ? max_threads() : 1, rebuild);
+  wall_records_.resize(static_cast<std::size_t>(split_.parts()));
   timer_.lap(Section::Neigh);
 
-  const int parts = static_cast<int>(split_.pairs.size()) - 1;
+  const int parts = split_.parts();
   std::vector<PairForceStats> pair_stats(static_cast<std::size_t>(parts));
   std::vector<WallForceStats> wall_stats(static_cast<std::size_t>(parts));
   if (walls.active) walls.tangential.resize(kWallCount * particles.size(), 0.0);
-    // One parallel region: the pairs, then (after the barrier) each particle's sum of its pair
-    // forces, gravity and wall contacts. Every part writes its own slots; the sums run in a fixed
-    // order (add_pair_forces), so the result does not depend on the number of threads.
+  // One parallel region: the pairs, then (after the barrier) each particle's sum of its pair
+  // forces, gravity and wall contacts. Every part writes its own slots; the sums run in a fixed
+  // order (add_pair_forces), so the result does not depend on the number of threads. Each part
+  // is timed, for the next split.
+  using clock = SectionTimer::clock;
 #pragma omp parallel num_threads(parts) if (parts > 1)
   {
     // One part per thread; should the runtime give fewer threads, they share the parts.
-    for (int t = thread_index(); t < parts; t += team_size())
-      evaluate_pairs(particles, pair_table_, contact, dt, update_history, contacts, split_.pairs[t],
-                     split_.pairs[t + 1], pair_stats[t]);
+    for (int t = thread_index(); t < parts; t += team_size()) {
+      const clock::time_point start = clock::now();
+      evaluate_pairs(particles, pair_table_, contact, dt, update_history, contacts,
+                     split_.first_pair(t), split_.last_pair(t), pair_stats[t]);
+      split_.add_seconds(t, std::chrono::duration<double>(clock::now() - start).count());
+    }
 #pragma omp barrier
     for (int t = thread_index(); t < parts; t += team_size()) {
+      const clock::time_point start = clock::now();
       std::vector<WallContact>& records = wall_records_[t];
       records.clear();
-      const long first = split_.particles[t];
-      const long last = split_.particles[t + 1];
+      const long first = split_.first_particle(t);
+      const long last = split_.last_particle(t);
+      WallForceStats deepest;  // local: the parts' slots share a cache line
       for (long i = first; i < last; ++i) {
         Vec2 force = gravity * particles.mass[i];
         double torque = 0.0;
@@ -254,10 +245,12 @@ void Simulation::compute_forces(double dt, bool update_history) {
         if (walls.active)
           particle_wall_contacts(particles, i, materials, contact, dt, update_history, walls,
                                  walls.tangential.data() + kWallCount * i, force, torque, records,
-                                 wall_stats[t]);
+                                 deepest);
         particles.force[i] = force;
         particles.torque[i] = torque;
       }
+      wall_stats[t] = deepest;
+      split_.add_seconds(t, std::chrono::duration<double>(clock::now() - start).count());
     }
   }
   timer_.lap(Section::Pair);
@@ -304,12 +297,16 @@ void Simulation::kick_and_drift(double dt) {
   Particles& p = particles;
   // The parts of the force evaluation just made (step_once): each thread moves the particles
   // whose forces it summed, and will read them first in the next contact loop.
-  const int parts = static_cast<int>(split_.particles.size()) - 1;
-  if (split_.particles.back() != n) throw Error("internal: work split out of date");
+  const int parts = split_.parts();
+  if (static_cast<long>(split_.particle_count()) != n)
+    throw Error("internal: work split out of date");
+  std::vector<std::uint8_t> moved(static_cast<std::size_t>(parts), 0);
+  std::vector<long> too_fast(static_cast<std::size_t>(parts), -1);
 #pragma omp parallel num_threads(parts) if (parts > 1)
   for (int part = thread_index(); part < parts; part += team_size()) {
-    const long first = split_.particles[part];
-    const long last = split_.particles[part + 1];
+    const long first = split_.first_particle(part);
+    const long last = split_.last_particle(part);
+    long fast = -1;
     for (long i = first; i < last; ++i) {
       Vec2 f = p.force[i];
       double t = p.torque[i];
@@ -324,21 +321,31 @@ void Simulation::kick_and_drift(double dt) {
       p.position[i] += p.velocity[i] * dt;
       p.angle[i] += p.omega[i] * dt;
       p.update_outline(i, shapes[p.shape[i]]);  // in the same loop: one parallel region, not two
+      // Blow-up guard: a particle that moves more than half its radius in one step. On squares
+      // (no square roots); NaN fails every comparison, so it is caught too.
+      const double r = p.radius[i];
+      const double spin = p.omega[i] * r;
+      if (fast < 0 && !(norm2(p.velocity[i]) + spin * spin <= 0.25 * (r / dt) * (r / dt))) fast = i;
     }
+    too_fast[part] = fast;
+    moved[part] = grid.moved_beyond_skin(p, first, last) ? 1 : 0;
   }
+  moved_beyond_skin_ = std::find(moved.begin(), moved.end(), 1) != moved.end();
+  too_fast_ = -1;
+  for (long i : too_fast)
+    if (i >= 0) {
+      too_fast_ = i;  // the first part that has one: the lowest index
+      break;
+    }
   walls.move(dt);
   timer_.lap(Section::Update);
 }
 
 void Simulation::check_motion() const {
-  // A particle crossing more than its own radius in one step means the run has blown up. The
-  // test is on squares (no square roots) and NaN fails every comparison, so it is caught too.
-  for (std::size_t i = 0; i < particles.size(); ++i) {
+  // A particle moving more than half its radius in one step means the run has blown up.
+  if (too_fast_ >= 0) {
+    const auto i = static_cast<std::size_t>(too_fast_);
     const Vec2 v = particles.velocity[i];
-    const double r = particles.radius[i];
-    const double spin = particles.omega[i] * r;
-    const double limit = r / dt_;
-    if (norm2(v) + spin * spin <= 0.25 * limit * limit) continue;
     std::ostringstream os;
     os << "step " << step << ": particle " << particles.id[i]
        << " moved too far in one step (velocity " << v.x << " " << v.y << " m/s, spin "
@@ -402,7 +409,7 @@ void Simulation::sort_particles() {
 
 void Simulation::step_once() {
   if (sort_every > 0 && step % sort_every == 0) sort_particles();
-  compute_forces(dt_, true);
+  compute_forces(dt_, true, false);
   kick_and_drift(dt_);
   ++step;
   time += dt_;
@@ -425,7 +432,7 @@ void Simulation::prepare_run() {
 
 void Simulation::setup_forces() {
   prepare_run();
-  compute_forces(dt_, false);
+  compute_forces(dt_, false, true);
 }
 
 RunSummary Simulation::run(long steps, Stage* stage) {

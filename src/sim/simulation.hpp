@@ -16,6 +16,7 @@
 #include "physics/material.hpp"
 #include "sim/component.hpp"
 #include "sim/laboratory.hpp"
+#include "sim/work_split.hpp"
 #include "util/random.hpp"
 #include "util/section_timer.hpp"
 
@@ -115,14 +116,15 @@ public:
 private:
   void step_once();
   // Forces at the current positions. With update_history false (run setup, run 0) the
-  // tangential springs are evaluated but not advanced, so the state is left unchanged.
-  void compute_forces(double dt, bool update_history);
+  // tangential springs are evaluated but not advanced, so the state is left unchanged. With
+  // full_check the neighbour list is checked against every particle; in the step loop the
+  // update has done that check, part by part (moved_beyond_skin_).
+  void compute_forces(double dt, bool update_history, bool full_check);
   void kick_and_drift(double dt);
-  void check_motion() const;
+  void check_motion() const;  // throws for the particle kick_and_drift found too fast
   void update_outlines();
   void prepare_run();
   void log_section_table(const RunSummary& summary) const;
-  void update_work_split();
 
   Log* log_;
   double dt_fixed_ = 0.0;
@@ -134,17 +136,13 @@ private:
   std::vector<PairIndex> fresh_pairs_;
   std::vector<std::unique_ptr<Writer>> writers_;
   SectionTimer timer_;
-  // Who computes what: part t of the step does pairs [pairs[t], pairs[t + 1]) and particles
-  // [particles[t], particles[t + 1]); one part per thread. The particle ranges follow the pair
-  // bands, so a thread updates the particles it reads next. Results do not depend on it.
-  struct WorkSplit {
-    std::vector<long> pairs{0, 0};
-    std::vector<long> particles{0, 0};
-    long age = 0;  // force evaluations since it was made
-  };
-  WorkSplit split_;
-  bool split_stale_ = true;
+  WorkSplit split_;                                     // who computes what (one part per thread)
   std::vector<std::vector<WallContact>> wall_records_;  // per part, scratch
+  // Found by kick_and_drift, part by part, on the particles each thread has just moved (so
+  // that no serial loop reads every particle): a particle moved beyond half the skin, and the
+  // first particle (storage index) that moved further than half its radius in the step.
+  bool moved_beyond_skin_ = true;
+  long too_fast_ = -1;
 };
 
 }  // namespace polydem
