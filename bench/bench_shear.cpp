@@ -6,6 +6,11 @@
 // --repeat R splits the S measured steps into R runs, each timed, and prints the best and the
 // median of their speeds as well: on a shared machine the median is the honest figure and the
 // best the one least disturbed.
+// --scaling P then runs P pairs of segments (S/R steps each) alternately on one thread and on
+// the T threads of the run (OMP_NUM_THREADS or --threads), and prints the median speed-up and
+// the time per section on each: both halves of a pair see the same machine, which a shared
+// virtual machine's drift in speed (tens of per cent over seconds) makes the only fair
+// comparison.
 // --tile FILE keeps the prepared 1000-particle tile in an HDF5 restart: written when FILE does
 // not exist, read when it does (the preparation takes minutes; profiling runs reuse it).
 // N is rounded to a whole number of 1000-particle tiles. Preparation (not timed): one tile of
@@ -18,6 +23,7 @@
 #include <sys/resource.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -135,6 +141,13 @@ void tile(const Simulation& tile, int nx, int ny, Simulation& out) {
   out.set_timestep_auto(0.1);
 }
 
+double median_of(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const std::size_t m = v.size() / 2;
+  return v.size() % 2 ? v[m] : 0.5 * (v[m - 1] + v[m]);
+}
+
 double peak_rss_bytes() {
   rusage u{};
   getrusage(RUSAGE_SELF, &u);
@@ -147,12 +160,15 @@ int main(int argc, char** argv) {
   long particles = 1000;
   long steps = 20000;
   int repeat = 1;
+  int scaling = 0;
   std::string tile_file;
   for (int k = 1; k + 1 < argc; k += 2) {
     if (!std::strcmp(argv[k], "--particles"))
       particles = std::atol(argv[k + 1]);
     else if (!std::strcmp(argv[k], "--steps"))
       steps = std::atol(argv[k + 1]);
+    else if (!std::strcmp(argv[k], "--scaling"))
+      scaling = std::max(0, std::atoi(argv[k + 1]));
     else if (!std::strcmp(argv[k], "--repeat"))
       repeat = std::max(1, std::atoi(argv[k + 1]));
     else if (!std::strcmp(argv[k], "--tile"))
@@ -163,8 +179,8 @@ int main(int argc, char** argv) {
 #endif
     else {
       std::fprintf(stderr,
-                   "usage: polydem_bench [--particles N] [--steps S] [--repeat R] [--threads T] "
-                   "[--tile FILE]\n");
+                   "usage: polydem_bench [--particles N] [--steps S] [--repeat R] [--scaling P] "
+                   "[--threads T] [--tile FILE]\n");
       return 1;
     }
   }
@@ -216,12 +232,31 @@ int main(int argc, char** argv) {
       summary.section_seconds[k] += part.section_seconds[k];
   }
   std::sort(rates.begin(), rates.end());
-  const double median = rates.size() % 2
-                            ? rates[rates.size() / 2]
-                            : 0.5 * (rates[rates.size() / 2 - 1] + rates[rates.size() / 2]);
+  const double median = median_of(rates);
   int threads = 1;
 #ifdef _OPENMP
   threads = omp_get_max_threads();
+#endif
+  // Scaling: segments on one thread and on `threads` threads, alternated, so that both see
+  // the same machine (a shared virtual machine's speed drifts by tens of per cent over
+  // seconds). The state goes on from segment to segment: results do not depend on threads.
+  std::vector<double> ratios, one_rates, many_rates;
+  std::array<std::array<double, kSectionCount>, 2> scaling_sections{};
+#ifdef _OPENMP
+  for (int r = 0; r < scaling && threads > 1; ++r) {
+    double pair_rate[2];
+    for (int k = 0; k < 2; ++k) {
+      omp_set_num_threads(k == 0 ? 1 : threads);
+      const RunSummary part = sim.run(segment);
+      pair_rate[k] = n * static_cast<double>(segment) / part.wall_seconds;
+      for (std::size_t s = 0; s < kSectionCount; ++s)
+        scaling_sections[k][s] += part.section_seconds[s];
+    }
+    one_rates.push_back(pair_rate[0]);
+    many_rates.push_back(pair_rate[1]);
+    ratios.push_back(pair_rate[1] / pair_rate[0]);
+  }
+  omp_set_num_threads(threads);
 #endif
   std::printf("particles            %ld\n", static_cast<long>(sim.particles.size()));
   std::printf("threads              %d\n", threads);
@@ -237,6 +272,19 @@ int main(int argc, char** argv) {
     std::printf("segments             %d of %ld steps\n", repeat, segment);
     std::printf("  best segment       %.4g particle-steps/s\n", rates.back());
     std::printf("  median segment     %.4g particle-steps/s\n", median);
+  }
+  if (!ratios.empty()) {
+    std::printf("scaling              %zu pairs of %ld-step segments, 1 and %d threads\n",
+                ratios.size(), segment, threads);
+    std::printf("  1 thread median    %.4g particle-steps/s\n", median_of(one_rates));
+    std::printf("  %d threads median   %.4g particle-steps/s\n", threads, median_of(many_rates));
+    std::printf("  speed-up median    %.3f (each pair: %d threads / 1 thread)\n", median_of(ratios),
+                threads);
+    for (std::size_t s = 0; s < kSectionCount; ++s)
+      std::printf(
+          "  %-7s            %.3f s on 1 thread, %.3f s on %d (x%.2f)\n", kSectionNames[s],
+          scaling_sections[0][s], scaling_sections[1][s], threads,
+          scaling_sections[1][s] > 0 ? scaling_sections[0][s] / scaling_sections[1][s] : 0.0);
   }
   std::printf("peak memory/particle %.0f bytes\n", (peak_rss_bytes() - rss_start) / n);
   for (std::size_t k = 0; k < kSectionCount; ++k)

@@ -193,7 +193,18 @@ void Simulation::update_outlines() {
   for (long i = 0; i < n; ++i) particles.update_outline(i, shapes[particles.shape[i]]);
 }
 
-void Simulation::compute_forces(double dt, bool update_history, bool full_check) {
+// Central differences (leapfrog), as in PFC: forces at x(t) with the velocities v(t - dt/2),
+// then v(t + dt/2) = v(t - dt/2) + dt (F + F_damp) / m and x(t + dt) = x(t) + dt v(t + dt/2).
+// The state between steps is (x, v, tangential history): nothing needs recomputing at the
+// start of a run or after a restart, so continuation is bit-identical.
+//
+// One parallel region per step, one part per thread (WorkSplit): the part's pairs; a barrier;
+// then for each of the part's particles, the sum of its pair forces, gravity and wall contacts
+// and, when advancing, its kick, drift and outline at once (the sum of a particle reads only
+// pair slots and its own position, so moving it does not disturb another particle's sum).
+// Every part writes its own slots and every sum runs in a fixed order (add_pair_forces), so
+// the result does not depend on the number of threads.
+void Simulation::compute_forces(double dt, bool update_history, bool full_check, bool advance) {
   const bool rebuild = full_check ? grid.needs_rebuild(particles)
                                   : (moved_beyond_skin_ || !grid.valid_for(particles));
   moved_beyond_skin_ = false;
@@ -209,65 +220,99 @@ void Simulation::compute_forces(double dt, bool update_history, bool full_check)
   const bool share =
       np > kParallelThreshold || static_cast<long>(contacts.size()) > kParallelThreshold;
   split_.update(contacts, particles.size(), share ? max_threads() : 1, rebuild);
-  wall_records_.resize(static_cast<std::size_t>(split_.parts()));
+  const int parts = split_.parts();
+  wall_records_.resize(static_cast<std::size_t>(parts));
+  if (walls.active) walls.tangential.resize(kWallCount * particles.size(), 0.0);
   timer_.lap(Section::Neigh);
 
-  const int parts = split_.parts();
   std::vector<PairForceStats> pair_stats(static_cast<std::size_t>(parts));
   std::vector<WallForceStats> wall_stats(static_cast<std::size_t>(parts));
-  if (walls.active) walls.tangential.resize(kWallCount * particles.size(), 0.0);
-  // One parallel region: the pairs, then (after the barrier) each particle's sum of its pair
-  // forces, gravity and wall contacts. Every part writes its own slots; the sums run in a fixed
-  // order (add_pair_forces), so the result does not depend on the number of threads. Each part
-  // is timed, for the next split.
+  std::vector<std::uint8_t> moved(static_cast<std::size_t>(parts), 0);
+  std::vector<long> too_fast(static_cast<std::size_t>(parts), -1);
+  const bool local = contact.damping == Damping::Local;
+  const double alpha = contact.local_alpha;
+  Particles& p = particles;
   using clock = SectionTimer::clock;
 #pragma omp parallel num_threads(parts) if (parts > 1)
   {
-    // One part per thread; should the runtime give fewer threads, they share the parts.
+    // One part per thread; should the runtime give fewer threads, they share the parts. Each
+    // part is timed, for the next split.
     for (int t = thread_index(); t < parts; t += team_size()) {
       const clock::time_point start = clock::now();
-      evaluate_pairs(particles, pair_table_, contact, dt, update_history, contacts,
-                     split_.first_pair(t), split_.last_pair(t), pair_stats[t]);
+      evaluate_pairs(p, pair_table_, contact, dt, update_history, contacts, split_.first_pair(t),
+                     split_.last_pair(t), pair_stats[t]);
       split_.add_seconds(t, std::chrono::duration<double>(clock::now() - start).count());
     }
 #pragma omp barrier
+#pragma omp master
+    timer_.lap(Section::Pair);
     for (int t = thread_index(); t < parts; t += team_size()) {
       const clock::time_point start = clock::now();
       std::vector<WallContact>& records = wall_records_[t];
       records.clear();
       const long first = split_.first_particle(t);
       const long last = split_.last_particle(t);
-      WallForceStats deepest;  // local: the parts' slots share a cache line
+      WallForceStats deepest;  // locals: the parts' slots share a cache line
+      long fast = -1;
       for (long i = first; i < last; ++i) {
-        Vec2 force = gravity * particles.mass[i];
+        Vec2 f = gravity * p.mass[i];
         double torque = 0.0;
-        add_pair_forces(contacts, particles.position[i], i, force, torque);
+        add_pair_forces(contacts, p.position[i], i, f, torque);
         if (walls.active)
-          particle_wall_contacts(particles, i, materials, contact, dt, update_history, walls,
-                                 walls.tangential.data() + kWallCount * i, force, torque, records,
+          particle_wall_contacts(p, i, materials, contact, dt, update_history, walls,
+                                 walls.tangential.data() + kWallCount * i, f, torque, records,
                                  deepest);
-        particles.force[i] = force;
-        particles.torque[i] = torque;
+        p.force[i] = f;
+        p.torque[i] = torque;
+        if (!advance) continue;
+        if (local) {
+          // Cundall's local non-viscous damping: -alpha |F| sign(v) per degree of freedom.
+          f.x -= alpha * std::fabs(f.x) * ((p.velocity[i].x > 0) - (p.velocity[i].x < 0));
+          f.y -= alpha * std::fabs(f.y) * ((p.velocity[i].y > 0) - (p.velocity[i].y < 0));
+          torque -= alpha * std::fabs(torque) * ((p.omega[i] > 0) - (p.omega[i] < 0));
+        }
+        p.velocity[i] += f * (dt / p.mass[i]);
+        p.omega[i] += torque * (dt / p.inertia[i]);
+        p.position[i] += p.velocity[i] * dt;
+        p.angle[i] += p.omega[i] * dt;
+        p.update_outline(i, shapes[p.shape[i]]);
+        // Blow-up guard: a particle that moves more than half its radius in one step. On
+        // squares (no square roots); NaN fails every comparison, so it is caught too.
+        const double r = p.radius[i];
+        const double spin = p.omega[i] * r;
+        if (fast < 0 && !(norm2(p.velocity[i]) + spin * spin <= 0.25 * (r / dt) * (r / dt)))
+          fast = i;
       }
       wall_stats[t] = deepest;
+      too_fast[t] = fast;
+      // The neighbour-list check, on the particles this thread has just moved (no serial loop
+      // reads every particle: that would pull the other threads' data into this cache).
+      if (advance) moved[t] = grid.moved_beyond_skin(p, first, last) ? 1 : 0;
       split_.add_seconds(t, std::chrono::duration<double>(clock::now() - start).count());
     }
   }
-  timer_.lap(Section::Pair);
+  if (advance) walls.move(dt);
+  timer_.lap(Section::Update);
 
-  // Serial: the few wall contacts in particle order (parts are consecutive ranges), and the
-  // deepest overlaps, the first on a tie.
+  // Serial: the few wall contacts in particle order (parts are consecutive ranges), the flags
+  // of the parts, and the deepest overlaps, the first on a tie.
   walls.touching.clear();
   for (const auto& records : wall_records_)
     walls.touching.insert(walls.touching.end(), records.begin(), records.end());
   collect_wall_forces(walls);
+  moved_beyond_skin_ = std::find(moved.begin(), moved.end(), 1) != moved.end();
+  too_fast_ = -1;
+  for (long i : too_fast)
+    if (i >= 0) {
+      too_fast_ = i;  // the first part that has one: the lowest index
+      break;
+    }
   PairForceStats pair_worst;
   WallForceStats wall_worst;
   for (int t = 0; t < parts; ++t) {
     if (pair_stats[t].max_depth_ratio > pair_worst.max_depth_ratio) pair_worst = pair_stats[t];
     if (wall_stats[t].max_depth_ratio > wall_worst.max_depth_ratio) wall_worst = wall_stats[t];
   }
-  timer_.lap(Section::Wall);
   max_depth_ratio_ = std::max(pair_worst.max_depth_ratio, wall_worst.max_depth_ratio);
   if (max_depth_ratio_ > max_depth_ratio_allowed) {
     std::ostringstream os;
@@ -284,61 +329,7 @@ void Simulation::compute_forces(double dt, bool update_history, bool full_check)
           "too fast";
     throw Error(os.str());
   }
-}
-
-// Central differences (leapfrog), as in PFC: forces at x(t) with the velocities v(t - dt/2),
-// then v(t + dt/2) = v(t - dt/2) + dt (F + F_damp) / m and x(t + dt) = x(t) + dt v(t + dt/2).
-// The state between steps is (x, v, tangential history): nothing needs recomputing at the
-// start of a run or after a restart, so continuation is bit-identical.
-void Simulation::kick_and_drift(double dt) {
-  const long n = static_cast<long>(particles.size());
-  const bool local = contact.damping == Damping::Local;
-  const double alpha = contact.local_alpha;
-  Particles& p = particles;
-  // The parts of the force evaluation just made (step_once): each thread moves the particles
-  // whose forces it summed, and will read them first in the next contact loop.
-  const int parts = split_.parts();
-  if (static_cast<long>(split_.particle_count()) != n)
-    throw Error("internal: work split out of date");
-  std::vector<std::uint8_t> moved(static_cast<std::size_t>(parts), 0);
-  std::vector<long> too_fast(static_cast<std::size_t>(parts), -1);
-#pragma omp parallel num_threads(parts) if (parts > 1)
-  for (int part = thread_index(); part < parts; part += team_size()) {
-    const long first = split_.first_particle(part);
-    const long last = split_.last_particle(part);
-    long fast = -1;
-    for (long i = first; i < last; ++i) {
-      Vec2 f = p.force[i];
-      double t = p.torque[i];
-      if (local) {
-        // Cundall's local non-viscous damping: -alpha |F| sign(v) per degree of freedom.
-        f.x -= alpha * std::fabs(f.x) * ((p.velocity[i].x > 0) - (p.velocity[i].x < 0));
-        f.y -= alpha * std::fabs(f.y) * ((p.velocity[i].y > 0) - (p.velocity[i].y < 0));
-        t -= alpha * std::fabs(t) * ((p.omega[i] > 0) - (p.omega[i] < 0));
-      }
-      p.velocity[i] += f * (dt / p.mass[i]);
-      p.omega[i] += t * (dt / p.inertia[i]);
-      p.position[i] += p.velocity[i] * dt;
-      p.angle[i] += p.omega[i] * dt;
-      p.update_outline(i, shapes[p.shape[i]]);  // in the same loop: one parallel region, not two
-      // Blow-up guard: a particle that moves more than half its radius in one step. On squares
-      // (no square roots); NaN fails every comparison, so it is caught too.
-      const double r = p.radius[i];
-      const double spin = p.omega[i] * r;
-      if (fast < 0 && !(norm2(p.velocity[i]) + spin * spin <= 0.25 * (r / dt) * (r / dt))) fast = i;
-    }
-    too_fast[part] = fast;
-    moved[part] = grid.moved_beyond_skin(p, first, last) ? 1 : 0;
-  }
-  moved_beyond_skin_ = std::find(moved.begin(), moved.end(), 1) != moved.end();
-  too_fast_ = -1;
-  for (long i : too_fast)
-    if (i >= 0) {
-      too_fast_ = i;  // the first part that has one: the lowest index
-      break;
-    }
-  walls.move(dt);
-  timer_.lap(Section::Update);
+  timer_.lap(Section::Other);
 }
 
 void Simulation::check_motion() const {
@@ -409,8 +400,7 @@ void Simulation::sort_particles() {
 
 void Simulation::step_once() {
   if (sort_every > 0 && step % sort_every == 0) sort_particles();
-  compute_forces(dt_, true, false);
-  kick_and_drift(dt_);
+  compute_forces(dt_, true, false, true);
   ++step;
   time += dt_;
 }
@@ -432,7 +422,7 @@ void Simulation::prepare_run() {
 
 void Simulation::setup_forces() {
   prepare_run();
-  compute_forces(dt_, false, true);
+  compute_forces(dt_, false, true, false);
 }
 
 RunSummary Simulation::run(long steps, Stage* stage) {

@@ -118,10 +118,10 @@ private:
   // Forces at the current positions. With update_history false (run setup, run 0) the
   // tangential springs are evaluated but not advanced, so the state is left unchanged. With
   // full_check the neighbour list is checked against every particle; in the step loop the
-  // update has done that check, part by part (moved_beyond_skin_).
-  void compute_forces(double dt, bool update_history, bool full_check);
-  void kick_and_drift(double dt);
-  void check_motion() const;  // throws for the particle kick_and_drift found too fast
+  // previous step has done that check, part by part (moved_beyond_skin_). With advance, each
+  // particle is also moved by dt (kick and drift) as soon as its force is known.
+  void compute_forces(double dt, bool update_history, bool full_check, bool advance);
+  void check_motion() const;  // throws for the particle the last step found too fast
   void update_outlines();
   void prepare_run();
   void log_section_table(const RunSummary& summary) const;
@@ -138,7 +138,7 @@ private:
   SectionTimer timer_;
   WorkSplit split_;                                     // who computes what (one part per thread)
   std::vector<std::vector<WallContact>> wall_records_;  // per part, scratch
-  // Found by kick_and_drift, part by part, on the particles each thread has just moved (so
+  // Found by the last step, part by part, on the particles each thread has just moved (so
   // that no serial loop reads every particle): a particle moved beyond half the skin, and the
   // first particle (storage index) that moved further than half its radius in the step.
   bool moved_beyond_skin_ = true;

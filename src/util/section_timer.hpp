@@ -8,10 +8,10 @@
 
 namespace polydem {
 
-enum class Section { Neigh, Pair, Wall, Update, Stage, Output, Other };
-constexpr std::size_t kSectionCount = 7;
-constexpr std::array<const char*, kSectionCount> kSectionNames = {
-    "Neigh", "Pair", "Wall", "Update", "Stage", "Output", "Other"};
+enum class Section { Neigh, Pair, Update, Stage, Output, Other };
+constexpr std::size_t kSectionCount = 6;
+constexpr std::array<const char*, kSectionCount> kSectionNames = {"Neigh", "Pair",   "Update",
+                                                                  "Stage", "Output", "Other"};
 
 class SectionTimer {
 public:
