@@ -241,7 +241,8 @@ void Simulation::compute_forces(double dt, bool update_history, bool full_check,
       const clock::time_point start = clock::now();
       evaluate_pairs(p, pair_table_, contact, dt, update_history, contacts, split_.first_pair(t),
                      split_.last_pair(t), pair_stats[t]);
-      split_.add_seconds(t, std::chrono::duration<double>(clock::now() - start).count());
+      split_.add_seconds(WorkSplit::kPairs, t,
+                         std::chrono::duration<double>(clock::now() - start).count());
     }
 #pragma omp barrier
 #pragma omp master
@@ -288,7 +289,8 @@ void Simulation::compute_forces(double dt, bool update_history, bool full_check,
       // The neighbour-list check, on the particles this thread has just moved (no serial loop
       // reads every particle: that would pull the other threads' data into this cache).
       if (advance) moved[t] = grid.moved_beyond_skin(p, first, last) ? 1 : 0;
-      split_.add_seconds(t, std::chrono::duration<double>(clock::now() - start).count());
+      split_.add_seconds(WorkSplit::kParticles, t,
+                         std::chrono::duration<double>(clock::now() - start).count());
     }
   }
   if (advance) walls.move(dt);

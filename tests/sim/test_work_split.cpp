@@ -1,5 +1,6 @@
-// WorkSplit: the parts cover every particle and pair once, in consecutive ranges, each pair in
-// the part of its first particle; a part measured slower gets less work at the next split.
+// WorkSplit: in each phase the parts cover every particle, or every pair, once, in consecutive
+// ranges, whole particles' pairs to a part; a part measured slower gets less work at the next
+// split, in its own phase only.
 #include <gtest/gtest.h>
 
 #include "sim/work_split.hpp"
@@ -27,12 +28,13 @@ void expect_cover(const WorkSplit& s, const ContactList& c, long n) {
   EXPECT_EQ(s.last_pair(s.parts() - 1), static_cast<long>(c.size()));
   for (int t = 0; t < s.parts(); ++t) {
     EXPECT_LE(s.first_particle(t), s.last_particle(t));
+    EXPECT_LE(s.first_pair(t), s.last_pair(t));
     if (t > 0) EXPECT_EQ(s.first_particle(t), s.last_particle(t - 1));
     if (t > 0) EXPECT_EQ(s.first_pair(t), s.last_pair(t - 1));
-    for (long k = s.first_pair(t); k < s.last_pair(t); ++k) {
-      EXPECT_GE(c.pairs[k].i, s.first_particle(t)) << "pair " << k;
-      EXPECT_LT(c.pairs[k].i, s.last_particle(t)) << "pair " << k;
-    }
+    // A particle's pairs all go to one part.
+    const long k = s.first_pair(t);
+    if (t > 0 && k > 0 && k < static_cast<long>(c.size()))
+      EXPECT_NE(c.pairs[k].i, c.pairs[k - 1].i) << "part " << t;
   }
 }
 
@@ -45,9 +47,12 @@ TEST(WorkSplit, PartsCoverEveryParticleAndPairOnceInConsecutiveRanges) {
     s.update(c, 1000, parts, true);
     EXPECT_EQ(s.parts(), parts);
     expect_cover(s, c, 1000);
-    // Equal costs everywhere: equal parts, to a particle.
-    for (int t = 0; t < parts; ++t)
+    // Equal costs everywhere: equal parts, to a couple of particles (the chain's last particles
+    // have fewer pairs).
+    for (int t = 0; t < parts; ++t) {
       EXPECT_NEAR(s.last_particle(t) - s.first_particle(t), 1000.0 / parts, 2.0);
+      EXPECT_NEAR(s.last_pair(t) - s.first_pair(t), c.size() / static_cast<double>(parts), 4.0);
+    }
   }
 }
 
@@ -57,7 +62,9 @@ TEST(WorkSplit, PairsThatOverlappedWeighMoreThanFarOnes) {
   WorkSplit s;
   s.update(c, 1000, 2, true);
   expect_cover(s, c, 1000);
-  EXPECT_LT(s.last_particle(0), 400);  // the first half costs far more
+  // The pairs of the first half cost far more; the particle phase does not see pair costs.
+  EXPECT_LT(c.pairs[s.last_pair(0)].i, 400);
+  EXPECT_NEAR(s.last_particle(0), 500.0, 2.0);
 }
 
 TEST(WorkSplit, ASlowerPartGetsLessWorkAndTheSplitIsKeptBetweenRemakes) {
@@ -65,14 +72,18 @@ TEST(WorkSplit, ASlowerPartGetsLessWorkAndTheSplitIsKeptBetweenRemakes) {
   WorkSplit s;
   s.update(c, 1000, 2, true);
   const long middle = s.last_particle(0);
-  s.add_seconds(0, 3.0);  // part 0 took three times as long as part 1
-  s.add_seconds(1, 1.0);
+  const long pair_middle = s.last_pair(0);
+  s.add_seconds(WorkSplit::kParticles, 0, 3.0);  // part 0 took three times as long as part 1
+  s.add_seconds(WorkSplit::kParticles, 1, 1.0);
+  s.add_seconds(WorkSplit::kPairs, 0, 1.0);  // the pair phase was balanced
+  s.add_seconds(WorkSplit::kPairs, 1, 1.0);
   for (long k = 1; k < WorkSplit::kInterval; ++k) {
     s.update(c, 1000, 2, false);
     ASSERT_EQ(s.last_particle(0), middle) << "kept until the interval is over";
   }
   s.update(c, 1000, 2, false);
   expect_cover(s, c, 1000);
+  EXPECT_NEAR(s.last_pair(0), pair_middle, 4.0);
   // Particles 0..499 cost three times as much as 500..999 (the measured time per particle of
   // their parts): equal halves of the cost put the boundary at x with 3 x = 3 (500 - x) + 500.
   EXPECT_NEAR(s.last_particle(0), 1000.0 / 3.0, 2.0);
