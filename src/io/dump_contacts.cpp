@@ -1,6 +1,7 @@
 // Dump kind `contacts`: the force chains. One line cell per touching particle-particle contact,
-// from the centroid of particle i to the centroid of particle j (the points are the particle
-// centroids), with the contact force of the last force evaluation as cell data.
+// from the centroid of the particle with the smaller id to that of the other (the points are
+// the particle centroids, in id order), with the contact force of the last force evaluation as
+// cell data.
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkNew.h>
@@ -37,18 +38,25 @@ public:
     std::vector<int> sliding;
     for (std::size_t k = 0; k < c.size() && k < c.touching.size(); ++k) {
       if (!c.touching[k]) continue;
+      // Written from the smaller id to the larger: the force on the first and the normal from
+      // the first, negated when the storage order has the pair the other way round.
       const PairIndex pair = c.pairs[k];
-      const vtkIdType ends[2] = {p.id[pair.i] - 1, p.id[pair.j] - 1};
+      const bool flip = p.id[pair.i] > p.id[pair.j];
+      const int a = flip ? p.id[pair.j] : p.id[pair.i];
+      const int b = flip ? p.id[pair.i] : p.id[pair.j];
+      const Vec2 f = flip ? -c.force[k] : c.force[k];
+      const Vec2 nrm = flip ? -c.normal[k] : c.normal[k];
+      const vtkIdType ends[2] = {a - 1, b - 1};
       lines->InsertNextCell(2, ends);
-      pair_ids.push_back(p.id[pair.i]);
-      pair_ids.push_back(p.id[pair.j]);
+      pair_ids.push_back(a);
+      pair_ids.push_back(b);
       normal_force.push_back(c.normal_force[k]);
       // The tangential part of the force vector of this evaluation (force = ft t - fn n with
       // t = perp(n)), so that it matches `force` also at run start, where the stored history
       // is not advanced.
-      tangential_force.push_back(dot(c.force[k], perp(c.normal[k])));
-      force.push_back(c.force[k]);
-      normal.push_back(c.normal[k]);
+      tangential_force.push_back(dot(f, perp(nrm)));
+      force.push_back(f);
+      normal.push_back(nrm);
       sliding.push_back(c.sliding[k]);
       overlap_area.push_back(c.overlap_area[k]);
     }

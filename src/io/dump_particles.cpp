@@ -38,16 +38,19 @@ public:
   vtkSmartPointer<vtkPolyData> snapshot(const Simulation& sim) const override {
     const Particles& p = sim.particles;
     auto data = vtkSmartPointer<vtkPolyData>::New();
+    // Cells and their vertices in id order: cell k is particle k + 1 and its vertices follow
+    // those of cell k - 1, whatever the storage order of the moment.
     vtkNew<vtkPoints> points;
     points->SetDataTypeToDouble();
     points->SetNumberOfPoints(static_cast<vtkIdType>(p.world_vertices.size()));
-    for (std::size_t v = 0; v < p.world_vertices.size(); ++v)
-      points->SetPoint(static_cast<vtkIdType>(v), p.world_vertices[v].x, p.world_vertices[v].y,
-                       0.0);
     vtkNew<vtkCellArray> polygons;
+    vtkIdType next = 0;
     for (const int i : p.index_of_id()) {
       polygons->InsertNextCell(p.vertex_count(i));
-      for (int v = p.vertex_begin[i]; v < p.vertex_begin[i + 1]; ++v) polygons->InsertCellPoint(v);
+      for (int v = p.vertex_begin[i]; v < p.vertex_begin[i + 1]; ++v) {
+        points->SetPoint(next, p.world_vertices[v].x, p.world_vertices[v].y, 0.0);
+        polygons->InsertCellPoint(next++);
+      }
     }
     data->SetPoints(points);
     data->SetPolys(polygons);

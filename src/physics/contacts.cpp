@@ -12,11 +12,18 @@ std::size_t ContactList::touching_count() const {
 
 void ContactList::replace_pairs(std::vector<PairIndex>& fresh) {
   std::vector<double> history(fresh.size(), 0.0);
-  // Both lists are sorted by (i, j): one merge pass carries the history over.
+  // New pairs are far apart (cost 0) until evaluated.
+  std::vector<std::uint8_t> last_cost(fresh.size(), 0);
+  const bool costs = cost.size() == pairs.size();
+  // Both lists are sorted by (i, j): one merge pass carries the history (and the cost of the
+  // last evaluation, for sharing the work between threads) over.
   std::size_t k = 0;
   for (std::size_t m = 0; m < fresh.size() && k < pairs.size(); ++m) {
     while (k < pairs.size() && pairs[k] < fresh[m]) ++k;
-    if (k < pairs.size() && pairs[k] == fresh[m]) history[m] = tangential[k];
+    if (k < pairs.size() && pairs[k] == fresh[m]) {
+      history[m] = tangential[k];
+      if (costs) last_cost[m] = cost[k];
+    }
   }
   pairs.swap(fresh);
   tangential.swap(history);
@@ -29,20 +36,22 @@ void ContactList::replace_pairs(std::vector<PairIndex>& fresh) {
   normal_force.assign(n, 0.0);
   overlap_area.assign(n, 0.0);
   depth.assign(n, 0.0);
-  cost.assign(n, 0);
+  cost.swap(last_cost);
 }
 
 void ContactList::renumber(const std::vector<int>& new_index) {
   struct Entry {
     PairIndex pair;
     double tangential;
+    std::uint8_t cost;
   };
+  const bool costs = cost.size() == pairs.size();
   std::vector<Entry> entries(pairs.size());
   for (std::size_t k = 0; k < pairs.size(); ++k) {
     int a = new_index[static_cast<std::size_t>(pairs[k].i)];
     int b = new_index[static_cast<std::size_t>(pairs[k].j)];
     if (a > b) std::swap(a, b);
-    entries[k] = {{a, b}, tangential[k]};
+    entries[k] = {{a, b}, tangential[k], costs ? cost[k] : std::uint8_t{0}};
   }
   std::sort(entries.begin(), entries.end(),
             [](const Entry& x, const Entry& y) { return x.pair < y.pair; });
@@ -51,7 +60,10 @@ void ContactList::renumber(const std::vector<int>& new_index) {
   pairs.clear();
   tangential.clear();
   replace_pairs(renamed);  // sizes and clears the evaluation arrays
-  for (std::size_t k = 0; k < entries.size(); ++k) tangential[k] = entries[k].tangential;
+  for (std::size_t k = 0; k < entries.size(); ++k) {
+    tangential[k] = entries[k].tangential;
+    cost[k] = entries[k].cost;
+  }
   particle_begin.clear();
   particle_pairs.clear();
 }

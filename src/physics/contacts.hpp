@@ -43,7 +43,7 @@ struct ContactList {
   // present in both lists and the evaluation results sized to match.
   void replace_pairs(std::vector<PairIndex>& fresh);
   // After particles moved in storage (particle i is now new_index[i]): renames the pairs, keeps
-  // each pair's history (the stored scalar is the same seen from either particle: the force on
+  // each pair's history and cost (the stored scalar is the same seen from either particle: the force on
   // j along perp(n_ji) equals the force on i along perp(n_ij)), sorts again by (i, j) and
   // clears the results of the last evaluation (the next force evaluation fills them).
   void renumber(const std::vector<int>& new_index);

@@ -71,6 +71,12 @@ void Simulation::clear() {
   dt_auto_ = true;
   dt_ = 0.0;
   max_depth_ratio_ = 0.0;
+  sort_every = kDefaultSortEvery;
+  sort_bin = 0.0;
+  split_ = WorkSplit{};
+  wall_records_.clear();
+  moved_beyond_skin_ = true;
+  too_fast_ = -1;
   writers_.clear();
   log_ = log;
 }
@@ -249,7 +255,10 @@ void Simulation::compute_forces(double dt, bool update_history, bool full_check,
     timer_.lap(Section::Pair);
     for (int t = thread_index(); t < parts; t += team_size()) {
       const clock::time_point start = clock::now();
-      std::vector<WallContact>& records = wall_records_[t];
+      // Filled in a local vector (the parts' vectors sit side by side: their ends would share a
+      // cache line) and swapped in at the end of the part.
+      std::vector<WallContact> records;
+      records.swap(wall_records_[t]);
       records.clear();
       const long first = split_.first_particle(t);
       const long last = split_.last_particle(t);
@@ -281,9 +290,11 @@ void Simulation::compute_forces(double dt, bool update_history, bool full_check,
         // squares (no square roots); NaN fails every comparison, so it is caught too.
         const double r = p.radius[i];
         const double spin = p.omega[i] * r;
-        if (fast < 0 && !(norm2(p.velocity[i]) + spin * spin <= 0.25 * (r / dt) * (r / dt)))
-          fast = i;
+        if (!(norm2(p.velocity[i]) + spin * spin <= 0.25 * (r / dt) * (r / dt)) &&
+            (fast < 0 || p.id[i] < p.id[fast]))
+          fast = i;  // the smallest id, whatever the storage order
       }
+      wall_records_[t].swap(records);
       wall_stats[t] = deepest;
       too_fast[t] = fast;
       // The neighbour-list check, on the particles this thread has just moved (no serial loop
@@ -305,10 +316,7 @@ void Simulation::compute_forces(double dt, bool update_history, bool full_check,
   moved_beyond_skin_ = std::find(moved.begin(), moved.end(), 1) != moved.end();
   too_fast_ = -1;
   for (long i : too_fast)
-    if (i >= 0) {
-      too_fast_ = i;  // the first part that has one: the lowest index
-      break;
-    }
+    if (i >= 0 && (too_fast_ < 0 || particles.id[i] < particles.id[too_fast_])) too_fast_ = i;
   PairForceStats pair_worst;
   WallForceStats wall_worst;
   for (int t = 0; t < parts; ++t) {
@@ -366,7 +374,8 @@ void Simulation::sort_particles() {
   if (!(bin > 0.0)) return;
   const bool rows_along_x = (hi.y - lo.y) >= (hi.x - lo.x);  // rows across the longer side
   const auto cell = [&](double v, double origin) {
-    return static_cast<long>(std::floor((v - origin) / bin));
+    // Limited so that a tiny bin cannot overflow the key (row * per_row + column).
+    return static_cast<long>(std::min(std::floor((v - origin) / bin), 1.0e9));
   };
   const long per_row = (rows_along_x ? cell(hi.x, lo.x) : cell(hi.y, lo.y)) + 1;
   std::vector<long> key(n);
@@ -397,6 +406,13 @@ void Simulation::sort_particles() {
     walls.tangential.swap(moved);
   }
   contacts.renumber(new_index);
+  // The wall contacts of the last evaluation (for measurements until the next one), renamed
+  // and put back in particle order.
+  for (WallContact& w : walls.touching)
+    w.particle = new_index[static_cast<std::size_t>(w.particle)];
+  std::stable_sort(
+      walls.touching.begin(), walls.touching.end(),
+      [](const WallContact& a, const WallContact& b) { return a.particle < b.particle; });
   grid.invalidate();
 }
 

@@ -3,9 +3,10 @@
 // by a barrier): in the pair phase part t evaluates the pairs [first_pair(t), last_pair(t)),
 // whole particles' worth of pairs (pairs are sorted by their first particle); in the particle
 // phase it sums, moves and checks the particles [first_particle(t), last_particle(t)). With the
-// storage sorted along rows of bins, a part is a band of the sample, the same band in both
-// phases up to a few particles: the thread that moves a particle is the one that reads it in
-// the next contact loop, so little data moves between the cores' caches.
+// storage sorted along rows of bins, a part is a band of the sample, nearly the same band in
+// both phases (their boundaries differ by the difference in cost between the bands, a few per
+// cent of the particles on the study's samples): the thread that moves a particle is mostly
+// the one that reads it in the next contact loop, so little data moves between the caches.
 //
 // Each phase is split so that its parts cost about the same (a thread that finishes early
 // waits at the barrier): in the pair phase a particle counts for its pairs by the cost of their

@@ -16,3 +16,9 @@ TEST_F(DeckTest, ClearTakesNoArguments) {
   expect_error("clear all\n", R"(^test\.in:1: clear: unexpected argument 'all' \(at most 0 )"
                               R"(arguments\): clear$)");
 }
+
+TEST_F(DeckTest, ClearRestoresTheDefaultStorageSort) {
+  run("atom_modify sort 5 0.001\nclear\n");
+  EXPECT_EQ(sim().sort_every, polydem::kDefaultSortEvery);
+  EXPECT_EQ(sim().sort_bin, 0.0);
+}

@@ -80,6 +80,7 @@ TEST_F(DumpTest, ParticlesSnapshotHasTheOutlinesAndTheState) {
   // sorted the storage (at step 0), so the two orders differ.
   const std::vector<int> index = p.index_of_id();
   bool reordered = false;
+  vtkIdType next_point = 0;
   for (std::size_t k = 0; k < p.size(); ++k) {
     const auto cell = static_cast<vtkIdType>(k);
     const auto i = static_cast<std::size_t>(index[k]);
@@ -94,11 +95,13 @@ TEST_F(DumpTest, ParticlesSnapshotHasTheOutlinesAndTheState) {
     EXPECT_EQ(stress->GetComponent(cell, 1), expected_stress[i].xy);
     EXPECT_EQ(stress->GetComponent(cell, 4), expected_stress[i].yy);
     touching_particles += expected_coordination[i] > 0;
-    // The polygon cell is the true outline, vertex for vertex.
+    // The polygon cell is the true outline, vertex for vertex, its points after those of the
+    // cell before (points in id order too).
     vtkNew<vtkIdList> corners;
     data->GetCellPoints(cell, corners);
     ASSERT_EQ(corners->GetNumberOfIds(), p.vertex_count(i));
     for (int v = 0; v < p.vertex_count(i); ++v) {
+      EXPECT_EQ(corners->GetId(v), next_point++);
       double x[3];
       data->GetPoint(corners->GetId(v), x);
       EXPECT_EQ(x[0], p.outline(i)[v].x);
@@ -124,14 +127,22 @@ TEST_F(DumpTest, ContactsSnapshotHasOneLinePerTouchingContact) {
   vtkDataArray* force = cell_array(data, "force");
   vtkDataArray* area = cell_array(data, "overlap_area");
   vtkIdType cell = 0;
+  int flipped = 0;
   for (std::size_t k = 0; k < c.size(); ++k) {
     if (!c.touching[k]) continue;
+    // From the smaller id to the larger, the force on the first: the storage order (sorted at
+    // step 0) has some pairs the other way round.
     const Particles& p = sim_.particles;
-    EXPECT_EQ(pair->GetComponent(cell, 0), p.id[c.pairs[k].i]);
-    EXPECT_EQ(pair->GetComponent(cell, 1), p.id[c.pairs[k].j]);
+    const bool flip = p.id[c.pairs[k].i] > p.id[c.pairs[k].j];
+    const std::size_t first = flip ? c.pairs[k].j : c.pairs[k].i;
+    const std::size_t second = flip ? c.pairs[k].i : c.pairs[k].j;
+    flipped += flip;
+    EXPECT_EQ(pair->GetComponent(cell, 0), p.id[first]);
+    EXPECT_EQ(pair->GetComponent(cell, 1), p.id[second]);
+    EXPECT_LT(pair->GetComponent(cell, 0), pair->GetComponent(cell, 1));
     EXPECT_EQ(normal_force->GetTuple1(cell), c.normal_force[k]);
     EXPECT_NEAR(tangential->GetTuple1(cell), c.tangential[k], 1e-9 * c.normal_force[k] + 1e-300);
-    EXPECT_EQ(force->GetComponent(cell, 0), c.force[k].x);
+    EXPECT_EQ(force->GetComponent(cell, 0), flip ? -c.force[k].x : c.force[k].x);
     EXPECT_EQ(area->GetTuple1(cell), c.overlap_area[k]);
     // The line joins the two centroids.
     vtkNew<vtkIdList> ends;
@@ -139,10 +150,11 @@ TEST_F(DumpTest, ContactsSnapshotHasOneLinePerTouchingContact) {
     double a[3], b[3];
     data->GetPoint(ends->GetId(0), a);
     data->GetPoint(ends->GetId(1), b);
-    EXPECT_EQ(a[0], p.position[c.pairs[k].i].x);
-    EXPECT_EQ(b[1], p.position[c.pairs[k].j].y);
+    EXPECT_EQ(a[0], p.position[first].x);
+    EXPECT_EQ(b[1], p.position[second].y);
     ++cell;
   }
+  EXPECT_GT(flipped, 0);  // the test saw both orders
 }
 
 TEST_F(DumpTest, WallsSnapshotHasTheFourWallsWithTheirStress) {

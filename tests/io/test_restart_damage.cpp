@@ -204,3 +204,41 @@ TEST_F(RestartDamageTest, NoHdf5ObjectStaysOpenAfterReadsWritesAndErrors) {
   EXPECT_THROW(read_restart(back, folder_ / "cut.h5"), Error);
   EXPECT_EQ(H5Fget_obj_count(H5F_OBJ_ALL, H5F_OBJ_ALL), 0);
 }
+
+namespace {
+// Replaces /particles/id by `ids` (64-bit integers, one column), or deletes it when empty.
+void rewrite_ids(const std::string& path, const std::vector<long long>& ids) {
+  const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  ASSERT_GE(file, 0);
+  ASSERT_GE(H5Ldelete(file, "/particles/id", H5P_DEFAULT), 0);
+  if (!ids.empty()) {
+    const hsize_t rows = ids.size();
+    const hid_t space = H5Screate_simple(1, &rows, nullptr);
+    const hid_t dataset = H5Dcreate2(file, "/particles/id", H5T_STD_I64LE, space, H5P_DEFAULT,
+                                     H5P_DEFAULT, H5P_DEFAULT);
+    ASSERT_GE(dataset, 0);
+    ASSERT_GE(H5Dwrite(dataset, H5T_NATIVE_LLONG, H5S_ALL, H5S_ALL, H5P_DEFAULT, ids.data()), 0);
+    H5Dclose(dataset);
+    H5Sclose(space);
+  }
+  H5Fclose(file);
+}
+}  // namespace
+
+TEST_F(RestartDamageTest, IdsThatAreNotAPermutationAreRefused) {
+  std::vector<long long> ids(sim_.particles.size());
+  for (std::size_t i = 0; i < ids.size(); ++i) ids[i] = static_cast<long long>(i) + 1;
+  ids[7] = ids[3];  // rows 4 and 8 with one id
+  rewrite_ids(file_, ids);
+  expect_read_error(file_, "/particles/id: row 8: the ids are not a permutation of 1 to 30");
+}
+
+TEST_F(RestartDamageTest, FileWithoutIdsNumbersTheRowsInOrder) {
+  // Files written before the storage sort have no ids: row i is particle i + 1.
+  rewrite_ids(file_, {});
+  Simulation back(log_);
+  read_restart(back, file_);
+  ASSERT_EQ(back.particles.size(), sim_.particles.size());
+  for (std::size_t i = 0; i < back.particles.size(); ++i)
+    EXPECT_EQ(back.particles.id[i], static_cast<int>(i) + 1);
+}

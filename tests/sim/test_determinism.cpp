@@ -35,8 +35,16 @@ std::uint64_t hash_state(const Simulation& sim) {
     mix(p.velocity[i].x);
     mix(p.velocity[i].y);
     mix(p.omega[i]);
+    mix(p.force[i].x);
+    mix(p.force[i].y);
+    mix(p.torque[i]);
   }
   for (double t : sim.contacts.tangential) mix(t);
+  for (double t : sim.walls.tangential) mix(t);
+  for (const Vec2& f : sim.walls.force) {
+    mix(f.x);
+    mix(f.y);
+  }
   return h;
 }
 

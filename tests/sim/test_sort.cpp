@@ -70,8 +70,18 @@ TEST(Sort, KeepsEveryParticleAndHistoryUnderItsId) {
   ASSERT_GT(before.histories.size(), 50u);
   ASSERT_GT(before.wall_histories.size(), 3u);
 
+  // Pairs whose two particles change order in storage: their ends swap in the contact list,
+  // and their history must keep its value (the test means something only if there are some).
+  const std::vector<int> id_before = sim.particles.id;
+  std::vector<std::pair<int, int>> pairs_by_id;
+  for (const PairIndex& pr : sim.contacts.pairs)
+    pairs_by_id.push_back({id_before[pr.i], id_before[pr.j]});
   sim.sort_particles();
   ASSERT_FALSE(in_creation_order(sim.particles));
+  const std::vector<int> index = sim.particles.index_of_id();
+  int swapped = 0;
+  for (const auto& [a, b] : pairs_by_id) swapped += index[a - 1] > index[b - 1];
+  EXPECT_GT(swapped, 0);
   const ById sorted = by_id(sim);
   EXPECT_EQ(sorted.kinematics, before.kinematics);
   EXPECT_EQ(sorted.histories, before.histories);

@@ -1,0 +1,106 @@
+// The blow-up guard stops a run with an error naming the step and the particles by their ids,
+// also after the storage has been sorted (ids and storage indices differ), and names the same
+// particles for one and two threads.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "io/io_scene.hpp"
+#include "util/error.hpp"
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+using namespace polydem;
+using namespace polydem::test;
+
+namespace {
+
+// 300 polygons (enough for the loops to be shared between threads), run 20 steps so that the
+// storage is sorted, then `spoil` applied to the particle of that id; returns the error of the
+// next run ("" when none).
+template <class Spoil>
+std::string error_after(int threads, int id, Spoil spoil) {
+#ifdef _OPENMP
+  const int saved = omp_get_max_threads();
+  omp_set_num_threads(threads);
+#else
+  (void)threads;
+#endif
+  Log log;
+  log.set_screen(false);
+  Simulation sim(log);
+  jostled_pack(sim, 20, 15);
+  sim.run(20);
+  bool sorted = false;
+  for (std::size_t i = 0; i < sim.particles.size(); ++i)
+    sorted = sorted || sim.particles.id[i] != static_cast<int>(i) + 1;
+  EXPECT_TRUE(sorted);
+  spoil(sim, static_cast<std::size_t>(sim.particles.index_of_id()[id - 1]));
+  std::string message;
+  try {
+    sim.run(50);
+  } catch (const Error& e) {
+    message = e.what();
+  }
+#ifdef _OPENMP
+  omp_set_num_threads(saved);
+#endif
+  return message;
+}
+
+}  // namespace
+
+TEST(BlowUp, AParticleTooFastIsNamedByItsId) {
+  const auto spoil = [](Simulation& sim, std::size_t i) {
+    sim.particles.velocity[i] = {500.0, 0.0};
+  };
+  const std::string one = error_after(1, 137, spoil);
+  EXPECT_NE(one.find("step 21: particle 137 moved too far in one step"), std::string::npos) << one;
+  EXPECT_EQ(error_after(2, 137, spoil), one);
+}
+
+TEST(BlowUp, ANanVelocityIsCaught) {
+  const auto spoil = [](Simulation& sim, std::size_t i) {
+    sim.particles.omega[i] = std::numeric_limits<double>::quiet_NaN();
+  };
+  // NaN spreads to the neighbours through their contacts within the step; the error names the
+  // particle with the smallest id among those that went wrong: 42 or a neighbour.
+  const std::string one = error_after(1, 42, spoil);
+  EXPECT_NE(one.find("step 21: particle "), std::string::npos) << one;
+  EXPECT_NE(one.find(" moved too far"), std::string::npos) << one;
+  EXPECT_NE(one.find("nan"), std::string::npos) << one;
+  const int named = std::stoi(one.substr(one.find("particle ") + 9));
+  EXPECT_TRUE(named == 42 || named == 41 || named == 22 || named == 21 || named == 23) << one;
+  EXPECT_EQ(error_after(2, 42, spoil), one);
+}
+
+TEST(BlowUp, ADeepOverlapNamesBothParticles) {
+  // Particle 190 put half a side onto its right-hand neighbour, 191 (same row of the lattice).
+  const auto spoil = [](Simulation& sim, std::size_t i) {
+    sim.particles.position[i].x += 1e-3;
+    sim.particles.update_outline(i, sim.shapes[sim.particles.shape[i]]);
+    sim.grid.invalidate();
+  };
+  const std::string one = error_after(1, 190, spoil);
+  EXPECT_NE(one.find("step 20: overlap too deep"), std::string::npos) << one;
+  EXPECT_TRUE(one.find("between particles 190 and 191") != std::string::npos ||
+              one.find("between particles 191 and 190") != std::string::npos)
+      << one;
+  EXPECT_EQ(error_after(2, 190, spoil), one);
+}
+
+TEST(BlowUp, ADeepWallOverlapNamesTheParticleAndTheWall) {
+  const auto spoil = [](Simulation& sim, std::size_t i) {
+    sim.particles.position[i].x = sim.walls.position[kLeft] + 2e-4;  // most of it in the wall
+    sim.particles.update_outline(i, sim.shapes[sim.particles.shape[i]]);
+    sim.grid.invalidate();
+  };
+  const std::string one = error_after(1, 21, spoil);  // 21: first of the second row, at the left
+  EXPECT_NE(one.find("overlap too deep"), std::string::npos) << one;
+  EXPECT_NE(one.find("particle 21 and the left wall"), std::string::npos) << one;
+  EXPECT_EQ(error_after(2, 21, spoil), one);
+}
