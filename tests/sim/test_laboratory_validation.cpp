@@ -30,10 +30,11 @@ struct Curve {
   std::vector<double> ea, ev, q, u, inertial;
 };
 
-Curve shear_curve(double pressure, Prep prep, Drainage drainage, double strain = 0.10) {
+Curve shear_curve(double pressure, Prep prep, Drainage drainage, double strain = 0.10,
+                  unsigned long long seed = 7) {
   LabSample lab;
   Simulation& sim = lab.sim;
-  make_study_sample(sim, 150, 7);
+  make_study_sample(sim, 150, seed);
   switch (prep) {
     case Prep::Dense:
       EXPECT_TRUE(consolidate(sim, pressure, 0.0));
@@ -111,10 +112,33 @@ TEST(LabValidation, DenseSampleContractsThenDilatesWithPeakDeviator) {
 // q = 63, 89, 116, 354 kPa; I < 5e-4. Other seeds (1-4) also contract by 0.017-0.037 at 10%,
 // but one (seed 4) dilates by 0.012 after 5%: with 150 grains the late curve depends on the
 // seed; 300 grains (seed 7, e0 = 0.314) did no better and take 19 s.
+// On the mean curve of three samples (seeds 7, 8, 9): 150 grains are few, and one sample's
+// volumetric strain has stick-slip collapses and recoveries of up to 1% whose timing changes
+// with the last bits of the arithmetic (the storage order of the particles, say); the mean of
+// three keeps the claim (contraction throughout) and not the noise of one trajectory.
 TEST(LabValidation, LooseSampleContracts) {
-  const Curve c = shear_curve(200e3, Prep::Loose, Drainage::Drained);
-  ASSERT_FALSE(c.ev.empty());
-  EXPECT_GT(c.e0, 0.30) << "a loose sample (the dense one is at e = 0.21)";
+  Curve c;
+  const unsigned long long seeds[] = {7, 8, 9};
+  for (unsigned long long seed : seeds) {
+    const Curve one = shear_curve(200e3, Prep::Loose, Drainage::Drained, 0.10, seed);
+    ASSERT_FALSE(one.ev.empty());
+    EXPECT_GT(one.e0, 0.30) << "a loose sample (the dense one is at e = 0.21), seed " << seed;
+    if (c.ev.empty()) {
+      c = one;
+      for (double& v : c.ev) v /= 3.0;
+      continue;
+    }
+    const std::size_t n = std::min(c.ev.size(), one.ev.size());
+    c.ev.resize(n);
+    c.ea.resize(n);
+    c.inertial.resize(n);
+    for (std::size_t k = 0; k < n; ++k) {
+      c.ev[k] += one.ev[k] / 3.0;
+      c.inertial[k] = std::max(c.inertial[k], one.inertial[k]);
+    }
+  }
+  // Measured (2026-12-15): max drawdown 0.0033, tail 0.025, ev(2%) = 0.016; with the storage
+  // sorted every 250, 500 or 3000 steps instead of 1000: drawdown 0.0009 to 0.0033.
   EXPECT_GT(at_strain(c, c.ev, 0.02), 0.005) << "contraction from the start";
   EXPECT_GT(mean_tail(c.ev), 0.02) << "net contraction at 8-10%";
   EXPECT_GT(mean_tail(c.ev), at_strain(c, c.ev, 0.02)) << "still contracting after 2%";
