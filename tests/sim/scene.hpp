@@ -7,7 +7,42 @@
 #include "sim/simulation.hpp"
 #include "util/log.hpp"
 
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
 namespace polydem::test {
+
+// Runs the enclosing scope on `threads` OpenMP threads (ctest sets one per test), restoring the
+// count at the end.
+class ThreadCount {
+public:
+  explicit ThreadCount(int threads) {
+#ifdef _OPENMP
+    saved_ = omp_get_max_threads();
+    omp_set_num_threads(threads);
+#else
+    (void)threads;
+#endif
+  }
+  ~ThreadCount() {
+#ifdef _OPENMP
+    omp_set_num_threads(saved_);
+#endif
+  }
+  ThreadCount(const ThreadCount&) = delete;
+  ThreadCount& operator=(const ThreadCount&) = delete;
+
+private:
+  int saved_ = 1;
+};
+
+// True while the storage order is the order of creation (no sort has moved a particle).
+inline bool in_creation_order(const Particles& p) {
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (p.id[i] != static_cast<int>(i) + 1) return false;
+  return true;
+}
 
 inline Shape square_shape(const char* name, double side) {
   return make_shape(name, {{0, 0}, {side, 0}, {side, side}, {0, side}});

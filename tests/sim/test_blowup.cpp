@@ -10,10 +10,6 @@
 #include "io/io_scene.hpp"
 #include "util/error.hpp"
 
-#ifdef _OPENMP
-#include <omp.h>
-#endif
-
 using namespace polydem;
 using namespace polydem::test;
 
@@ -24,21 +20,13 @@ namespace {
 // next run ("" when none).
 template <class Spoil>
 std::string error_after(int threads, int id, Spoil spoil) {
-#ifdef _OPENMP
-  const int saved = omp_get_max_threads();
-  omp_set_num_threads(threads);
-#else
-  (void)threads;
-#endif
+  const ThreadCount use(threads);
   Log log;
   log.set_screen(false);
   Simulation sim(log);
   jostled_pack(sim, 20, 15);
   sim.run(20);
-  bool sorted = false;
-  for (std::size_t i = 0; i < sim.particles.size(); ++i)
-    sorted = sorted || sim.particles.id[i] != static_cast<int>(i) + 1;
-  EXPECT_TRUE(sorted);
+  EXPECT_FALSE(in_creation_order(sim.particles));
   spoil(sim, static_cast<std::size_t>(sim.particles.index_of_id()[id - 1]));
   std::string message;
   try {
@@ -46,9 +34,6 @@ std::string error_after(int threads, int id, Spoil spoil) {
   } catch (const Error& e) {
     message = e.what();
   }
-#ifdef _OPENMP
-  omp_set_num_threads(saved);
-#endif
   return message;
 }
 

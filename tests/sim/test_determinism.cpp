@@ -10,10 +10,6 @@
 #include "scene.hpp"
 #include "sim/sample.hpp"
 
-#ifdef _OPENMP
-#include <omp.h>
-#endif
-
 using namespace polydem;
 using namespace polydem::test;
 
@@ -70,22 +66,13 @@ void packed_box(Simulation& sim) {
 }
 
 std::uint64_t run_with_threads(int threads, long steps) {
-#ifdef _OPENMP
-  const int saved = omp_get_max_threads();
-  omp_set_num_threads(threads);
-#else
-  (void)threads;
-#endif
+  const ThreadCount use(threads);
   Log log;
   log.set_screen(false);
   Simulation sim(log);
   packed_box(sim);
   sim.run(steps);
-  const std::uint64_t h = hash_state(sim);
-#ifdef _OPENMP
-  omp_set_num_threads(saved);
-#endif
-  return h;
+  return hash_state(sim);
 }
 
 }  // namespace
@@ -107,10 +94,7 @@ TEST(Determinism, SplitRunEqualsSingleRun) {
   two.run(766);
   EXPECT_EQ(hash_state(one), hash_state(two));
   // The storage was reordered (else the test would not test the sort).
-  bool reordered = false;
-  for (std::size_t i = 0; i < one.particles.size(); ++i)
-    reordered = reordered || one.particles.id[i] != static_cast<int>(i) + 1;
-  EXPECT_TRUE(reordered);
+  EXPECT_FALSE(in_creation_order(one.particles));
 }
 
 TEST(Determinism, SameSeedSameSample) {

@@ -51,12 +51,6 @@ ById by_id(const Simulation& sim) {
   return out;
 }
 
-bool in_creation_order(const Particles& p) {
-  for (std::size_t i = 0; i < p.size(); ++i)
-    if (p.id[i] != static_cast<int>(i) + 1) return false;
-  return true;
-}
-
 }  // namespace
 
 TEST(Sort, KeepsEveryParticleAndHistoryUnderItsId) {
