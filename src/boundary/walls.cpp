@@ -52,7 +52,7 @@ void particle_wall_contacts(const Particles& p, std::size_t i,
   // further than their bounding radius from every wall: four comparisons and done.
   const double gap[kWallCount] = {x.x - walls.position[kLeft], walls.position[kRight] - x.x,
                                   x.y - walls.position[kBottom], walls.position[kTop] - x.y};
-  if (gap[0] >= r && gap[1] >= r && gap[2] >= r && gap[3] >= r) {
+  if (!walls.within_reach(x, r)) {
     if (update_history) history[0] = history[1] = history[2] = history[3] = 0.0;
     return;
   }

@@ -46,6 +46,12 @@ struct Walls {
   double width() const { return position[kRight] - position[kLeft]; }
   double height() const { return position[kTop] - position[kBottom]; }
   double area() const { return width() * height(); }
+  // A particle of bounding radius r at x can touch a wall (the walls' inside is x0 < x < x1,
+  // y0 < y < y1); most particles are further than r from every wall.
+  bool within_reach(Vec2 x, double r) const {
+    return !(x.x - position[kLeft] >= r && position[kRight] - x.x >= r &&
+             x.y - position[kBottom] >= r && position[kTop] - x.y >= r);
+  }
   // Compressive normal stress on a wall: normal force / (length * thickness), Pa.
   double stress(int side, double thickness) const;
   void move(double dt);

@@ -268,10 +268,14 @@ void Simulation::compute_forces(double dt, bool update_history, bool full_check,
         Vec2 f = gravity * p.mass[i];
         double torque = 0.0;
         add_pair_forces(contacts, p.position[i], i, f, torque);
-        if (walls.active)
-          particle_wall_contacts(p, i, materials, contact, dt, update_history, walls,
-                                 walls.tangential.data() + kWallCount * i, f, torque, records,
-                                 deepest);
+        if (walls.active) {
+          double* history = walls.tangential.data() + kWallCount * i;
+          if (walls.within_reach(p.position[i], p.radius[i]))  // inline: most are not
+            particle_wall_contacts(p, i, materials, contact, dt, update_history, walls, history, f,
+                                   torque, records, deepest);
+          else if (update_history)
+            history[0] = history[1] = history[2] = history[3] = 0.0;
+        }
         p.force[i] = f;
         p.torque[i] = torque;
         if (!advance) continue;
