@@ -96,7 +96,7 @@ void PairTable::build(const std::vector<Material>& materials) {
 void evaluate_pairs(const Particles& p, const PairTable& props, const ContactSettings& settings,
                     double dt, bool update_history, ContactList& c, long first, long last,
                     PairForceStats& result) {
-  PairForceStats stats = result;  // local: the callers' slots for the parts share a cache line
+  PairForceStats stats = result;  // a local, kept in registers through the loop
   for (long k = first; k < last; ++k) {
     const int i = c.pairs[k].i;
     const int j = c.pairs[k].j;

@@ -74,7 +74,7 @@ void Simulation::clear() {
   sort_every = kDefaultSortEvery;
   sort_bin = 0.0;
   split_ = WorkSplit{};
-  wall_records_.clear();
+  part_results_.clear();
   moved_beyond_skin_ = true;
   too_fast_ = -1;
   writers_.clear();
@@ -227,14 +227,10 @@ void Simulation::compute_forces(double dt, bool update_history, bool full_check,
       np > kParallelThreshold || static_cast<long>(contacts.size()) > kParallelThreshold;
   split_.update(contacts, particles.size(), share ? max_threads() : 1, rebuild);
   const int parts = split_.parts();
-  wall_records_.resize(static_cast<std::size_t>(parts));
+  part_results_.resize(static_cast<std::size_t>(parts));
   if (walls.active) walls.tangential.resize(kWallCount * particles.size(), 0.0);
   timer_.lap(Section::Neigh);
 
-  std::vector<PairForceStats> pair_stats(static_cast<std::size_t>(parts));
-  std::vector<WallForceStats> wall_stats(static_cast<std::size_t>(parts));
-  std::vector<std::uint8_t> moved(static_cast<std::size_t>(parts), 0);
-  std::vector<long> too_fast(static_cast<std::size_t>(parts), -1);
   const bool local = contact.damping == Damping::Local;
   const double alpha = contact.local_alpha;
   Particles& p = particles;
@@ -245,8 +241,10 @@ void Simulation::compute_forces(double dt, bool update_history, bool full_check,
     // part is timed, for the next split.
     for (int t = thread_index(); t < parts; t += team_size()) {
       const clock::time_point start = clock::now();
+      PairForceStats& deepest = part_results_[t].pairs;
+      deepest = PairForceStats{};
       evaluate_pairs(p, pair_table_, contact, dt, update_history, contacts, split_.first_pair(t),
-                     split_.last_pair(t), pair_stats[t]);
+                     split_.last_pair(t), deepest);
       split_.add_seconds(WorkSplit::kPairs, t,
                          std::chrono::duration<double>(clock::now() - start).count());
     }
@@ -255,14 +253,12 @@ void Simulation::compute_forces(double dt, bool update_history, bool full_check,
     timer_.lap(Section::Pair);
     for (int t = thread_index(); t < parts; t += team_size()) {
       const clock::time_point start = clock::now();
-      // Filled in a local vector (the parts' vectors sit side by side: their ends would share a
-      // cache line) and swapped in at the end of the part.
-      std::vector<WallContact> records;
-      records.swap(wall_records_[t]);
+      PartResult& result = part_results_[t];
+      std::vector<WallContact>& records = result.wall_contacts;
       records.clear();
       const long first = split_.first_particle(t);
       const long last = split_.last_particle(t);
-      WallForceStats deepest;  // locals: the parts' slots share a cache line
+      WallForceStats deepest;
       long fast = -1;
       for (long i = first; i < last; ++i) {
         Vec2 f = gravity * p.mass[i];
@@ -298,12 +294,11 @@ void Simulation::compute_forces(double dt, bool update_history, bool full_check,
             (fast < 0 || p.id[i] < p.id[fast]))
           fast = i;  // the smallest id, whatever the storage order
       }
-      wall_records_[t].swap(records);
-      wall_stats[t] = deepest;
-      too_fast[t] = fast;
+      result.walls = deepest;
+      result.too_fast = fast;
       // The neighbour-list check, on the particles this thread has just moved (no serial loop
       // reads every particle: that would pull the other threads' data into this cache).
-      if (advance) moved[t] = grid.moved_beyond_skin(p, first, last) ? 1 : 0;
+      result.moved_beyond_skin = advance && grid.moved_beyond_skin(p, first, last);
       split_.add_seconds(WorkSplit::kParticles, t,
                          std::chrono::duration<double>(clock::now() - start).count());
     }
@@ -314,19 +309,19 @@ void Simulation::compute_forces(double dt, bool update_history, bool full_check,
   // Serial: the few wall contacts in particle order (parts are consecutive ranges), the flags
   // of the parts, and the deepest overlaps, the first on a tie.
   walls.touching.clear();
-  for (const auto& records : wall_records_)
-    walls.touching.insert(walls.touching.end(), records.begin(), records.end());
-  collect_wall_forces(walls);
-  moved_beyond_skin_ = std::find(moved.begin(), moved.end(), 1) != moved.end();
+  moved_beyond_skin_ = false;
   too_fast_ = -1;
-  for (long i : too_fast)
-    if (i >= 0 && (too_fast_ < 0 || particles.id[i] < particles.id[too_fast_])) too_fast_ = i;
   PairForceStats pair_worst;
   WallForceStats wall_worst;
-  for (int t = 0; t < parts; ++t) {
-    if (pair_stats[t].max_depth_ratio > pair_worst.max_depth_ratio) pair_worst = pair_stats[t];
-    if (wall_stats[t].max_depth_ratio > wall_worst.max_depth_ratio) wall_worst = wall_stats[t];
+  for (const PartResult& r : part_results_) {
+    walls.touching.insert(walls.touching.end(), r.wall_contacts.begin(), r.wall_contacts.end());
+    moved_beyond_skin_ = moved_beyond_skin_ || r.moved_beyond_skin;
+    if (r.too_fast >= 0 && (too_fast_ < 0 || particles.id[r.too_fast] < particles.id[too_fast_]))
+      too_fast_ = r.too_fast;
+    if (r.pairs.max_depth_ratio > pair_worst.max_depth_ratio) pair_worst = r.pairs;
+    if (r.walls.max_depth_ratio > wall_worst.max_depth_ratio) wall_worst = r.walls;
   }
+  collect_wall_forces(walls);
   max_depth_ratio_ = std::max(pair_worst.max_depth_ratio, wall_worst.max_depth_ratio);
   if (max_depth_ratio_ > max_depth_ratio_allowed) {
     std::ostringstream os;

@@ -136,8 +136,16 @@ private:
   std::vector<PairIndex> fresh_pairs_;
   std::vector<std::unique_ptr<Writer>> writers_;
   SectionTimer timer_;
-  WorkSplit split_;                                     // who computes what (one part per thread)
-  std::vector<std::vector<WallContact>> wall_records_;  // per part, scratch
+  WorkSplit split_;  // who computes what (one part per thread)
+  // What one part of a step found, each part in its own cache lines (one part per thread).
+  struct alignas(64) PartResult {
+    PairForceStats pairs;                    // deepest pair overlap
+    WallForceStats walls;                    // deepest wall overlap
+    std::vector<WallContact> wall_contacts;  // in particle order
+    long too_fast = -1;                      // the too-fast particle with the smallest id
+    bool moved_beyond_skin = false;
+  };
+  std::vector<PartResult> part_results_;
   // Found by the last step, part by part, on the particles each thread has just moved (so
   // that no serial loop reads every particle): a particle moved beyond half the skin, and the
   // first particle (storage index) that moved further than half its radius in the step.
