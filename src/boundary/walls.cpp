@@ -48,14 +48,15 @@ void particle_wall_contacts(const Particles& p, std::size_t i,
                             WallForceStats& stats) {
   const Vec2 x = p.position[i];
   const double r = p.radius[i];
-  // Distance of the centroid from each wall line, inside positive. Most particles are
-  // further than their bounding radius from every wall: four comparisons and done.
-  const double gap[kWallCount] = {x.x - walls.position[kLeft], walls.position[kRight] - x.x,
-                                  x.y - walls.position[kBottom], walls.position[kTop] - x.y};
+  // Most particles are further than their bounding radius from every wall (the step loop
+  // tests that inline before calling; a direct caller gets the same answer here).
   if (!walls.within_reach(x, r)) {
     if (update_history) history[0] = history[1] = history[2] = history[3] = 0.0;
     return;
   }
+  // Distance of the centroid from each wall line, inside positive.
+  const double gap[kWallCount] = {x.x - walls.position[kLeft], walls.position[kRight] - x.x,
+                                  x.y - walls.position[kBottom], walls.position[kTop] - x.y};
   for (int s = 0; s < kWallCount; ++s) {
     double& ft = history[s];
     const Vec2 inward = Walls::inward_normal(s);

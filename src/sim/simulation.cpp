@@ -11,20 +11,9 @@
 #include "util/log.hpp"
 #include "util/parallel.hpp"
 
-#ifdef _OPENMP
-#include <omp.h>
-#endif
-
 namespace polydem {
 
 namespace {
-int thread_count() {
-#ifdef _OPENMP
-  return omp_get_max_threads();
-#else
-  return 1;
-#endif
-}
 
 std::string format_duration(double seconds) {
   const long s = std::lround(std::max(seconds, 0.0));
@@ -491,7 +480,7 @@ RunSummary Simulation::run(long steps, Stage* stage) {
   RunSummary summary;
   summary.steps = step - first_step;
   summary.wall_seconds = std::chrono::duration<double>(clock::now() - start).count();
-  summary.threads = thread_count();
+  summary.threads = max_threads();
   std::ostringstream os;
   os << "Loop time of " << summary.wall_seconds << " on " << summary.threads << " threads for "
      << summary.steps << " steps with " << particles.size() << " particles";

@@ -1,6 +1,6 @@
 // atom_modify sort NFREQ BINSIZE: how often the particles are re-ordered in memory along rows of
-// bins (LAMMPS's atom_modify sort). Ids, results of a given deck and restarts are unaffected by
-// the thread count; the sort only puts neighbours next to each other in memory.
+// bins (LAMMPS's atom_modify sort), and the bin size. Ids do not change; the sort puts
+// neighbours next to each other in memory, for speed.
 #include "script/args.hpp"
 #include "sim/simulation.hpp"
 #include "util/error.hpp"
