@@ -2,8 +2,43 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
+
+#include "util/error.hpp"
 
 namespace polydem {
+
+namespace {
+
+// Cell coordinates are clamped to [0, kMaxCell] before the conversion to an integer, so that
+// any spread (even one that overflows to inf) gives a defined cell; particles beyond 2^40 cells
+// from the lowest one would share cells, which costs time but never a pair (the distance test
+// decides).
+constexpr double kMaxCell = 1099511627776.0;  // 2^40
+
+std::int64_t cell_coordinate(double offset, double cell) {
+  return static_cast<std::int64_t>(std::min(std::floor(offset / cell), kMaxCell));
+}
+
+// A mix of the two cell coordinates (multiplicative hashing, then the high bits folded in).
+std::uint64_t hash_cell(std::int64_t x, std::int64_t y) {
+  std::uint64_t h = static_cast<std::uint64_t>(x) * 0x9E3779B97F4A7C15ULL ^
+                    static_cast<std::uint64_t>(y) * 0xC2B2AE3D27D4EB4FULL;
+  return h ^ (h >> 31);
+}
+
+[[noreturn]] void refuse_position(const Particles& p, std::size_t i) {
+  std::ostringstream os;
+  const auto text = [&os](double v) -> std::ostream& {
+    return std::isnan(v) ? os << "nan" : os << v;
+  };
+  os << "particle " << p.id[i] << " has a position that is not a finite number (";
+  text(p.position[i].x) << ", ";
+  text(p.position[i].y) << ")";
+  throw Error(os.str());
+}
+
+}  // namespace
 
 bool NeighborGrid::moved_beyond_skin(const Particles& p, std::size_t first,
                                      std::size_t last) const {
@@ -18,62 +53,70 @@ bool NeighborGrid::moved_beyond_skin(const Particles& p, std::size_t first,
 void NeighborGrid::build(const Particles& p, std::vector<PairIndex>& pairs) {
   pairs.clear();
   const int n = static_cast<int>(p.size());
+  double rmax = 0.0;
+  Vec2 lo = n > 0 ? p.position[0] : Vec2{};
+  Vec2 hi = lo;
+  for (int i = 0; i < n; ++i) {
+    const Vec2 x = p.position[i];
+    if (!std::isfinite(x.x) || !std::isfinite(x.y)) refuse_position(p, i);
+    rmax = std::max(rmax, p.radius[i]);
+    lo.x = std::min(lo.x, x.x);
+    lo.y = std::min(lo.y, x.y);
+    hi.x = std::max(hi.x, x.x);
+    hi.y = std::max(hi.y, x.y);
+  }
   reference_position_ = p.position;
   built_ = true;
   ++builds_;
   if (n < 2) return;
 
-  double rmax = 0.0;
-  Vec2 lo = p.position[0];
-  Vec2 hi = p.position[0];
-  for (int i = 0; i < n; ++i) {
-    rmax = std::max(rmax, p.radius[i]);
-    lo.x = std::min(lo.x, p.position[i].x);
-    lo.y = std::min(lo.y, p.position[i].y);
-    hi.x = std::max(hi.x, p.position[i].x);
-    hi.y = std::max(hi.y, p.position[i].y);
-  }
   // A cell at least as wide as the largest interaction distance: neighbours are in the 3x3 block.
   const double cell = 2.0 * rmax + skin_;
-  const auto cells_along = [&](double extent) {
-    return std::max(1, std::min(1 << 15, static_cast<int>(extent / cell) + 1));
-  };
-  const int nx = cells_along(hi.x - lo.x);
-  const int ny = cells_along(hi.y - lo.y);
-  const auto cell_of = [&](Vec2 x) {
-    const int cx = std::min(nx - 1, static_cast<int>((x.x - lo.x) / cell));
-    const int cy = std::min(ny - 1, static_cast<int>((x.y - lo.y) / cell));
-    return cy * nx + cx;
+  const std::int64_t nx = cell_coordinate(hi.x - lo.x, cell) + 1;
+  const std::int64_t ny = cell_coordinate(hi.y - lo.y, cell) + 1;
+  // Dense cells when the box holds at most 2N of them; else a hash table of 2N to 4N buckets.
+  const double limit = 2.0 * n;
+  const bool dense = static_cast<double>(nx) * static_cast<double>(ny) <= limit;
+  std::uint64_t mask = 1;
+  while (static_cast<double>(mask) < limit) mask <<= 1;
+  const std::size_t buckets = dense ? static_cast<std::size_t>(nx * ny) : mask;
+  --mask;
+  // The bucket of a cell; -1 for a dense cell outside the box (it holds no particle).
+  const auto bucket_of = [&](std::int64_t x, std::int64_t y) -> std::int64_t {
+    if (!dense) return static_cast<std::int64_t>(hash_cell(x, y) & mask);
+    if (x < 0 || x >= nx || y < 0 || y >= ny) return -1;
+    return y * nx + x;
   };
 
-  // Counting sort of particles into cells (stable: ascending index within a cell).
-  cell_start_.assign(static_cast<std::size_t>(nx) * ny + 1, 0);
+  // Counting sort of particles into buckets (stable: ascending index within a bucket).
+  cell_start_.assign(buckets + 1, 0);
+  particle_bucket_.resize(n);
   particle_cell_.resize(n);
   for (int i = 0; i < n; ++i) {
-    particle_cell_[i] = cell_of(p.position[i]);
-    ++cell_start_[particle_cell_[i] + 1];
+    const Cell c{cell_coordinate(p.position[i].x - lo.x, cell),
+                 cell_coordinate(p.position[i].y - lo.y, cell)};
+    particle_cell_[i] = c;
+    particle_bucket_[i] = static_cast<int>(bucket_of(c.x, c.y));
+    ++cell_start_[particle_bucket_[i] + 1];
   }
-  for (std::size_t c = 1; c < cell_start_.size(); ++c) cell_start_[c] += cell_start_[c - 1];
+  for (std::size_t b = 1; b < cell_start_.size(); ++b) cell_start_[b] += cell_start_[b - 1];
   cell_particles_.resize(n);
   {
     std::vector<int> fill(cell_start_.begin(), cell_start_.end() - 1);
-    for (int i = 0; i < n; ++i) cell_particles_[fill[particle_cell_[i]]++] = i;
+    for (int i = 0; i < n; ++i) cell_particles_[fill[particle_bucket_[i]]++] = i;
   }
 
   for (int i = 0; i < n; ++i) {
-    const int c = particle_cell_[i];
-    const int cx = c % nx;
-    const int cy = c / nx;
-    for (int dy = -1; dy <= 1; ++dy) {
-      const int y = cy + dy;
-      if (y < 0 || y >= ny) continue;
-      for (int dx = -1; dx <= 1; ++dx) {
-        const int x = cx + dx;
-        if (x < 0 || x >= nx) continue;
-        const int other = y * nx + x;
-        for (int k = cell_start_[other]; k < cell_start_[other + 1]; ++k) {
+    const Cell c = particle_cell_[i];
+    for (std::int64_t y = c.y - 1; y <= c.y + 1; ++y) {
+      for (std::int64_t x = c.x - 1; x <= c.x + 1; ++x) {
+        const std::int64_t b = bucket_of(x, y);
+        if (b < 0) continue;
+        for (int k = cell_start_[b]; k < cell_start_[b + 1]; ++k) {
           const int j = cell_particles_[k];
           if (j <= i) continue;
+          // A hash bucket holds other cells too (in a dense grid this always holds).
+          if (particle_cell_[j].x != x || particle_cell_[j].y != y) continue;
           const double reach = p.radius[i] + p.radius[j] + skin_;
           if (norm2(p.position[j] - p.position[i]) < reach * reach) pairs.push_back({i, j});
         }

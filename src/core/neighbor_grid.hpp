@@ -4,6 +4,12 @@
 // particle has moved more than skin/2 since the build (rotation does not matter: the bounding
 // circle is centred on the centroid). Pairs are sorted by (i, j), i < j, so the order of every
 // sum over pairs is a function of the state alone.
+//
+// Memory and time are bounded by the number of particles whatever their spread: when the
+// particles' bounding box holds at most about 2N cells the cells are stored densely (a packed
+// sample), else (a few particles far apart, or tiny particles in a large box) the cells are
+// hashed into a table of about 2N buckets and a candidate is kept only if its cell is the one
+// looked for. A non-finite position is refused with an error naming the particle.
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -35,12 +41,19 @@ public:
   // Some particle of first <= i < last has moved more than skin/2 since the build (a valid
   // list needed). Reads those particles only: each thread checks the particles it moved.
   bool moved_beyond_skin(const Particles& p, std::size_t first, std::size_t last) const;
-  // Builds the sorted candidate list into `pairs`.
+  // Builds the sorted candidate list into `pairs`. Throws polydem::Error for a particle whose
+  // position is not finite.
   void build(const Particles& p, std::vector<PairIndex>& pairs);
   void invalidate() { built_ = false; }
   long builds() const { return builds_; }
+  // Buckets of the last build (dense cells or hash buckets): at most about 2N (tests).
+  std::size_t buckets() const { return cell_start_.empty() ? 0 : cell_start_.size() - 1; }
 
 private:
+  struct Cell {
+    std::int64_t x;
+    std::int64_t y;
+  };
   double skin_ = 0.0;
   bool built_ = false;
   long builds_ = 0;
@@ -48,7 +61,8 @@ private:
   // Scratch, kept to avoid reallocation.
   std::vector<int> cell_start_;
   std::vector<int> cell_particles_;
-  std::vector<int> particle_cell_;
+  std::vector<int> particle_bucket_;
+  std::vector<Cell> particle_cell_;
 };
 
 }  // namespace polydem
