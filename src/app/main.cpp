@@ -4,11 +4,11 @@
 #include <chrono>
 #include <iomanip>
 #include <iostream>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include "script/command_line.hpp"
+#include "script/deck_text.hpp"
 #include "script/interpreter.hpp"
 #include "script/manual.hpp"
 #include "script/registry.hpp"
@@ -49,10 +49,9 @@ void print_help(const Registry& registry, const std::string& command) {
   }
 }
 
+// Within the limits of a deck file (script/deck_text.hpp): `polydem < /dev/zero` stops at once.
 std::string read_standard_input() {
-  std::ostringstream text;
-  text << std::cin.rdbuf();
-  return text.str();
+  return polydem::script::read_deck_stream(std::cin, "stdin", polydem::script::DeckTextLimits{});
 }
 
 int run(const std::vector<std::string>& args, polydem::Log& log) {

@@ -23,6 +23,9 @@ namespace {
 // with |sin(angle)| below it is a straight line.
 constexpr double kRelativeTolerance = 1e-12;
 constexpr double kPi = 3.14159265358979323846;
+// The range of a shape's coordinates (m); see check_counts_and_numbers.
+constexpr double kMinShapeExtent = 1e-30;
+constexpr double kMaxShapeExtent = 1e30;
 
 std::string format_number(double value) {
   std::ostringstream text;
@@ -59,6 +62,18 @@ void check_counts_and_numbers(const std::string& name, const std::vector<Vec2>& 
     if (!std::isfinite(input[i].x * scale) || !std::isfinite(input[i].y * scale)) {
       fail(name, "vertex " + vertex_label(i) + " overflows when multiplied by the scale");
     }
+  }
+  // Squares and fourth powers of the coordinates (area, polar moment, distances) must stay
+  // normal numbers: outside this range they overflow or vanish, and every vertex would look
+  // like the same point.
+  double extent = 0.0;
+  for (const Vec2& p : input)
+    extent = std::max({extent, std::abs(p.x * scale), std::abs(p.y * scale)});
+  if (extent > kMaxShapeExtent || (extent > 0.0 && extent < kMinShapeExtent)) {
+    fail(name, "the vertices reach " + format_number(extent) +
+                   " m from the origin (after scaling); polydem computes with shapes of " +
+                   format_number(kMinShapeExtent) + " m to " + format_number(kMaxShapeExtent) +
+                   " m");
   }
 }
 

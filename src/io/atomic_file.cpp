@@ -41,4 +41,35 @@ void commit_temporary(const std::string& temporary, const std::string& path) {
 
 void discard_temporary(const std::string& temporary) { std::remove(temporary.c_str()); }
 
+void write_file_atomically(const std::string& path, const void* data, std::size_t size,
+                           const std::string& what) {
+  const std::string temporary = temporary_path(path);
+  const int fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0)
+    throw Error("cannot create " + what + " '" + temporary + "': " + std::strerror(errno));
+  const char* next = static_cast<const char*>(data);
+  std::size_t left = size;
+  while (left > 0) {
+    const ssize_t written = ::write(fd, next, left);
+    if (written < 0 && errno == EINTR) continue;
+    if (written <= 0) {
+      // write() returns 0 or -1 with errno ENOSPC, EFBIG (file size limit), EIO...
+      const std::string reason = written < 0 ? std::strerror(errno) : "nothing written";
+      ::close(fd);
+      discard_temporary(temporary);
+      throw Error("cannot write " + what + " '" + temporary + "': " + reason + " (the old '" +
+                  path + "' is kept)");
+    }
+    next += written;
+    left -= static_cast<std::size_t>(written);
+  }
+  if (::close(fd) != 0) {
+    const std::string reason = std::strerror(errno);
+    discard_temporary(temporary);
+    throw Error("cannot write " + what + " '" + temporary + "': " + reason + " (the old '" + path +
+                "' is kept)");
+  }
+  commit_temporary(temporary, path);
+}
+
 }  // namespace polydem

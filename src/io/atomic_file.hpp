@@ -3,6 +3,7 @@
 // rename it over PATH. rename() within one folder is atomic on POSIX, so a reader (ParaView
 // polling a .pvd, a later read_restart) sees either the old file or the new one, never a half
 // written one, even when polydem is killed in the middle of a write.
+#include <cstddef>
 #include <string>
 
 namespace polydem {
@@ -16,5 +17,11 @@ void commit_temporary(const std::string& temporary, const std::string& path);
 
 // Removes `temporary` if it exists (after a failed write), ignoring errors.
 void discard_temporary(const std::string& temporary);
+
+// Writes `size` bytes to temporary_path(path), checking every write, then commits it. On any
+// failure (a full disk, a file size limit) the temporary is removed, `path` is unchanged and a
+// polydem::Error names the file (as `what`, "restart file") and the reason.
+void write_file_atomically(const std::string& path, const void* data, std::size_t size,
+                           const std::string& what);
 
 }  // namespace polydem

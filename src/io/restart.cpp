@@ -7,24 +7,30 @@
 
 #include "io/atomic_file.hpp"
 #include "io/files.hpp"
+#include "io/hdf5_image.hpp"
 #include "util/error.hpp"
 
 namespace polydem {
 
 namespace {
 
+constexpr std::size_t kImageIncrement = std::size_t{1} << 20;  // growth of the image in memory
+
 // An open HDF5 file, closed on scope exit. H5F_CLOSE_STRONG closes every object still open in
-// the file with it, so that after close() the file is complete on disk and can be renamed.
+// the file with it. A new file is made in memory (hdf5_image.hpp) and written to disk once
+// complete, by write_restart.
 class Hdf5File {
 public:
-  Hdf5File(const std::string& path, bool create) {
+  Hdf5File(const std::string& path, hdf5::MemoryImage* image) {
     const hid_t access = H5Pcreate(H5P_FILE_ACCESS);
     // Format of HDF5 1.8 and later: metadata (superblock, object headers) carry checksums,
     // so a damaged file is detected on open instead of being read as garbage.
     H5Pset_libver_bounds(access, H5F_LIBVER_V18, H5F_LIBVER_LATEST);
     H5Pset_fclose_degree(access, H5F_CLOSE_STRONG);
-    id_ = create ? H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, access)
-                 : H5Fopen(path.c_str(), H5F_ACC_RDONLY, access);
+    if (image == nullptr)
+      id_ = H5Fopen(path.c_str(), H5F_ACC_RDONLY, access);
+    else if (image->configure(access, kImageIncrement))
+      id_ = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, access);
     H5Pclose(access);
   }
   ~Hdf5File() { close(); }
@@ -84,24 +90,16 @@ void write_restart(const Simulation& sim, const std::string& path,
                    const std::vector<RestartSection>& sections) {
   const QuietHdf5Errors quiet;
   ensure_parent_directory(path);
-  const std::string temporary = temporary_path(path);
+  hdf5::MemoryImage image;
   {
-    Hdf5File file(temporary, true);
-    if (!file.is_open()) throw Error(with_detail("cannot create restart file '" + temporary + "'"));
-    try {
-      write_sections(sim, file, path, sections);
-    } catch (...) {
-      file.close();
-      discard_temporary(temporary);
-      throw;
-    }
-    // H5Fclose flushes everything; only a complete file is renamed over the old one.
-    if (!file.close()) {
-      discard_temporary(temporary);
-      throw Error(with_detail("cannot write restart file '" + temporary + "'"));
-    }
+    Hdf5File file(path, &image);
+    if (!file.is_open()) throw Error(with_detail("cannot create restart file '" + path + "'"));
+    write_sections(sim, file, path, sections);  // on an error, ~Hdf5File closes the file
+    if (!file.close() || image.size() == 0)
+      throw Error(with_detail("cannot make restart file '" + path + "' in memory"));
   }
-  commit_temporary(temporary, path);
+  // To FILE.tmp, then renamed over FILE: a failed write leaves the old file and no temporary.
+  write_file_atomically(path, image.data(), image.size(), "restart file");
 }
 
 std::vector<std::string> read_restart(Simulation& sim, const std::string& path) {
@@ -112,14 +110,17 @@ std::vector<std::string> read_restart(Simulation& sim, const std::string& path,
                                       const std::vector<RestartSection>& sections) {
   const QuietHdf5Errors quiet;
   std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw Error("restart file '" + path + "' is a directory");
+  if (!std::filesystem::exists(path, ec)) throw Error("restart file '" + path + "' does not exist");
   if (!std::filesystem::is_regular_file(path, ec))
-    throw Error("restart file '" + path + "' does not exist");
+    throw Error("restart file '" + path + "' is not a regular file");
   if (H5Fis_hdf5(path.c_str()) <= 0)
     throw Error(with_detail("restart file '" + path + "' is not an HDF5 file (or is damaged)"));
   std::vector<RestartInstall> installs;
   std::vector<std::string> unknown;
   {
-    Hdf5File file(path, false);
+    Hdf5File file(path, nullptr);
     if (!file.is_open())
       throw Error(
           with_detail("cannot open restart file '" + path + "': it is truncated or damaged"));
@@ -145,7 +146,15 @@ std::vector<std::string> read_restart(Simulation& sim, const std::string& path,
   return unknown;
 }
 
+void check_restart_file_pattern(const std::string& pattern) {
+  const std::size_t star = pattern.find('*');
+  if (star != std::string::npos && pattern.find('*', star + 1) != std::string::npos)
+    throw Error("restart file name '" + pattern +
+                "' has more than one '*' (the step replaces a single '*')");
+}
+
 std::string restart_file_name(const std::string& pattern, long step) {
+  check_restart_file_pattern(pattern);
   const std::size_t star = pattern.find('*');
   if (star == std::string::npos) return pattern;
   return pattern.substr(0, star) + std::to_string(step) + pattern.substr(star + 1);
@@ -153,6 +162,7 @@ std::string restart_file_name(const std::string& pattern, long step) {
 
 std::string latest_restart_file(const std::string& pattern) {
   namespace fs = std::filesystem;
+  check_restart_file_pattern(pattern);
   const std::size_t star = pattern.find('*');
   if (star == std::string::npos) return pattern;
   const fs::path folder = fs::path(pattern).parent_path();

@@ -57,7 +57,9 @@ std::vector<std::string> read_restart(Simulation& sim, const std::string& path,
                                       const std::vector<RestartSection>& sections);
 
 // `*` in a restart file name is replaced by the step (as in LAMMPS): one file per checkpoint.
+// A name with more than one `*` is refused (polydem::Error), here and by the two below.
 std::string restart_file_name(const std::string& pattern, long step);
+void check_restart_file_pattern(const std::string& pattern);
 // The existing file of `pattern` with the largest step in place of `*` (as LAMMPS's
 // read_restart); `pattern` itself when it has no `*`. Throws polydem::Error when none exists.
 std::string latest_restart_file(const std::string& pattern);

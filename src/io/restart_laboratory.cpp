@@ -1,6 +1,9 @@
 // Restart section /laboratory: the biaxial lab's memory between commands (sim/laboratory.hpp),
 // so that a deck can `read_restart` a consolidated sample and shear it. Added through the
 // extension API (optional: a file without it gives the lab of a new simulation).
+#include <cmath>
+
+#include "io/restart_checks.hpp"
 #include "io/restart_state_sections.hpp"
 #include "sim/simulation.hpp"
 
@@ -35,6 +38,44 @@ void write_laboratory(const Simulation& sim, const RestartGroup& g) {
   g.set_double("lateral_stress0", lab.lateral_stress0);
 }
 
+// Finite values in the ranges `consolidate` and `shear` give them; a shear that has started
+// has its reference state, and one that runs has its rate and target.
+void check_laboratory(const RestartGroup& g, const Laboratory& lab) {
+  const struct {
+    const char* name;
+    double value;
+    bool started;  // positive once a shear has started (sheared)
+  } values[] = {{"consolidation_pressure", lab.consolidation_pressure, false},
+                {"shear_rate", lab.shear_rate, false},
+                {"shear_strain", lab.shear_strain, false},
+                {"shear_max_speed", lab.shear_max_speed, false},
+                {"sigma3", lab.sigma3, false},
+                {"height0", lab.height0, true},
+                {"width0", lab.width0, true},
+                {"area0", lab.area0, true},
+                {"lateral_stress0", lab.lateral_stress0, false}};
+  for (const auto& v : values) {
+    if (!std::isfinite(v.value)) g.fail(v.name, "must be finite (got " + value_text(v.value) + ")");
+    if (v.started && lab.sheared && !(v.value > 0.0))
+      g.fail(v.name, "must be positive once a shear has started (got " + value_text(v.value) + ")");
+    if (v.started && !(v.value >= 0.0))
+      g.fail(v.name, "must not be negative (got " + value_text(v.value) + ")");
+  }
+  if (!(lab.shear_rate >= 0.0) || (lab.shearing && !(lab.shear_rate > 0.0)))
+    g.fail("shear_rate", "must be positive for a running shear, else 0 or positive (got " +
+                             value_text(lab.shear_rate) + ")");
+  if (!(lab.shear_strain >= 0.0 && lab.shear_strain < 1.0) ||
+      (lab.shearing && !(lab.shear_strain > 0.0)))
+    g.fail("shear_strain",
+           "must be in (0, 1) for a running shear (got " + value_text(lab.shear_strain) + ")");
+  if (!(lab.sigma3 >= 0.0) ||
+      (lab.shearing && lab.shear_drainage == Drainage::Drained && !(lab.sigma3 > 0.0)))
+    g.fail("sigma3", "must be positive for a running drained shear, else 0 or positive (got " +
+                         value_text(lab.sigma3) + ")");
+  if (lab.shearing && !lab.sheared)
+    g.fail("shearing", "a shear runs but none has started (sheared is 0)");
+}
+
 RestartInstall read_laboratory(const RestartGroup& g) {
   Laboratory lab;
   lab.drainage = read_drainage(g, "drainage");
@@ -51,6 +92,7 @@ RestartInstall read_laboratory(const RestartGroup& g) {
   lab.width0 = g.get_double("width0");
   lab.area0 = g.get_double("area0");
   lab.lateral_stress0 = g.get_double("lateral_stress0");
+  check_laboratory(g, lab);
   return [lab](Simulation& sim) { sim.lab = lab; };
 }
 

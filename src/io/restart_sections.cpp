@@ -7,8 +7,10 @@
 #include <utility>
 
 #include "io/restart.hpp"
+#include "io/restart_checks.hpp"
 #include "io/restart_state_sections.hpp"
 #include "sim/simulation.hpp"
+#include "sim/value_checks.hpp"
 
 namespace polydem {
 
@@ -43,8 +45,9 @@ void write_model(const Simulation& sim, const RestartGroup& g) {
 
 RestartInstall read_model(const RestartGroup& g) {
   const double thickness = g.get_double("thickness");
-  if (!(thickness > 0.0)) g.fail("thickness", "must be positive");
+  refuse(g, check_thickness(thickness));
   const std::vector<double> gravity = g.get_doubles("gravity", 2);
+  refuse(g, check_gravity({gravity[0], gravity[1]}));
   ContactSettings contact;
   const std::string law = g.get_string("normal_law");
   if (law == "depth")
@@ -65,8 +68,13 @@ RestartInstall read_model(const RestartGroup& g) {
   contact.local_alpha = g.get_double("local_alpha");
   contact.viscous_zeta = g.get_double("viscous_zeta");
   contact.friction_override = g.get_double("friction_override");
+  refuse(g, check_contact_settings(contact));
   const double skin = g.get_double("neighbor_skin");
+  check_skin(g, skin);
   const double max_depth_ratio = g.get_double("max_depth_ratio_allowed");
+  if (!(max_depth_ratio > 0.0) || !std::isfinite(max_depth_ratio))
+    g.fail("max_depth_ratio_allowed",
+           "must be positive and finite (got " + value_text(max_depth_ratio) + ")");
   return [=](Simulation& sim) {
     sim.thickness = thickness;
     sim.gravity = {gravity[0], gravity[1]};
@@ -115,10 +123,12 @@ RestartInstall read_shapes(const RestartGroup& g) {
     total += static_cast<std::size_t>(c);
   }
   const std::vector<double> vertices = g.read_doubles("vertices", 2, total);
+  require_finite(g, "vertices", vertices);
   const std::vector<double> area = g.read_doubles("area", 1, n);
   const std::vector<double> polar_moment = g.read_doubles("polar_moment", 1, n);
   const std::vector<double> radius = g.read_doubles("radius", 1, n);
   const std::vector<double> min_width = g.read_doubles("min_width", 1, n);
+  require_unique_names(g, names, "shape");
   std::vector<Shape> shapes(n);
   std::size_t next = 0;
   for (std::size_t k = 0; k < n; ++k) {
@@ -130,8 +140,7 @@ RestartInstall read_shapes(const RestartGroup& g) {
     s.polar_moment = polar_moment[k];
     s.radius = radius[k];
     s.min_width = min_width[k];
-    if (!(s.area > 0.0) || !(s.radius > 0.0))
-      g.fail("area", "shape '" + s.name + "' is degenerate");
+    check_stored_shape(g, s);
   }
   return [shapes = std::move(shapes)](Simulation& sim) { sim.shapes = shapes; };
 }
@@ -163,9 +172,12 @@ RestartInstall read_materials(const RestartGroup& g) {
   const std::vector<double> kn = g.read_doubles("kn", 1, n);
   const std::vector<double> ks = g.read_doubles("ks", 1, n);
   const std::vector<double> friction = g.read_doubles("friction", 1, n);
+  require_unique_names(g, names, "material");
   std::vector<Material> materials;
-  for (std::size_t k = 0; k < n; ++k)
+  for (std::size_t k = 0; k < n; ++k) {
     materials.push_back({names[k], density[k], kn[k], ks[k], friction[k]});
+    refuse(g, check_material(materials.back()));
+  }
   return [materials = std::move(materials)](Simulation& sim) { sim.materials = materials; };
 }
 

@@ -4,10 +4,13 @@
 // computes (forces, contact flags and outlines are recomputed from them).
 #include "io/restart_state_sections.hpp"
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <memory>
 #include <utility>
 
+#include "io/restart_checks.hpp"
 #include "sim/simulation.hpp"
 
 namespace polydem {
@@ -63,6 +66,54 @@ struct ParticleRecord {
   std::vector<Vec2> position, velocity;
 };
 
+// The box of /walls, to check the particles against; inactive when the walls are, or when
+// their positions are bad (the /walls section reports those).
+Walls stored_box(const RestartGroup& root) {
+  Walls w;
+  const RestartGroup walls = root.group("walls");
+  const std::vector<double> position = walls.read_doubles("position", 1, kWallCount);
+  std::copy(position.begin(), position.end(), w.position.begin());
+  w.active = walls.get_integer("active") != 0 && !check_wall_box(w.position);
+  return w;
+}
+
+// Each particle's shape and material exist; its placement and motion are finite; its mass,
+// moment of inertia and bounding radius are those of its shape and material (as `add` makes
+// them).
+void check_particle_records(const RestartGroup& g, const ParticleRecord& r) {
+  const RestartGroup root = g.root();
+  const RestartGroup shapes = root.group("shapes");
+  const RestartGroup materials = root.group("materials");
+  const std::vector<double> area = shapes.read_doubles("area", 1);
+  const std::vector<double> polar_moment = shapes.read_doubles("polar_moment", 1, area.size());
+  const std::vector<double> radius = shapes.read_doubles("radius", 1, area.size());
+  const std::vector<double> density = materials.read_doubles("density", 1);
+  const double thickness = root.group("model").get_double("thickness");
+  const Walls walls = stored_box(root);
+  for (std::size_t i = 0; i < r.position.size(); ++i) {
+    const std::string who = "particle " + std::to_string(r.id[i]);
+    if (r.shape[i] < 0 || r.shape[i] >= static_cast<std::int64_t>(area.size()))
+      g.fail("shape", who + " has no valid shape");
+    if (r.material[i] < 0 || r.material[i] >= static_cast<std::int64_t>(density.size()))
+      g.fail("material", who + " has no valid material");
+    refuse(g, check_particle_placement(walls, r.position[i], r.angle[i], r.id[i]));
+    refuse(g, check_particle_motion(r.velocity[i], r.omega[i], r.id[i]));
+    const auto s = static_cast<std::size_t>(r.shape[i]);
+    const double rho_t = density[static_cast<std::size_t>(r.material[i])] * thickness;
+    const struct {
+      const char* field;
+      double value, expected;
+    } derived[] = {{"mass", r.mass[i], rho_t * area[s]},
+                   {"inertia", r.inertia[i], rho_t * polar_moment[s]},
+                   {"radius", r.radius[i], radius[s]}};
+    for (const auto& d : derived)
+      if (!(d.value > 0.0) || !std::isfinite(d.value) || !agrees(d.value, d.expected))
+        g.fail(d.field, who + ": " + d.field + " " + value_text(d.value) +
+                            " is not that of its shape and material (" + value_text(d.expected) +
+                            ")");
+  }
+}
+
 RestartInstall read_particles(const RestartGroup& g) {
   const std::size_t n = g.rows("position");
   auto r = std::make_shared<ParticleRecord>();
@@ -90,16 +141,7 @@ RestartInstall read_particles(const RestartGroup& g) {
   r->angle = g.read_doubles("angle", 1, n);
   r->velocity = read_vec2(g, "velocity", n);
   r->omega = g.read_doubles("omega", 1, n);
-  const auto shapes = static_cast<std::int64_t>(g.root().group("shapes").rows("vertex_count"));
-  const auto materials = static_cast<std::int64_t>(g.root().group("materials").rows("name"));
-  for (std::size_t i = 0; i < n; ++i) {
-    if (r->shape[i] < 0 || r->shape[i] >= shapes)
-      g.fail("shape", "particle " + std::to_string(r->id[i]) + " has no valid shape");
-    if (r->material[i] < 0 || r->material[i] >= materials)
-      g.fail("material", "particle " + std::to_string(r->id[i]) + " has no valid material");
-    if (!(r->mass[i] > 0.0) || !(r->inertia[i] > 0.0))
-      g.fail("mass", "particle " + std::to_string(r->id[i]) + " has no positive mass or inertia");
-  }
+  check_particle_records(g, *r);
   return [r](Simulation& sim) {
     // Through Particles::add (so that every array, present and future, gets its size and
     // default), then the stored exact values over the recomputed ones.
@@ -145,11 +187,14 @@ RestartInstall read_contacts(const RestartGroup& g) {
   const std::size_t m = first.size();
   const std::vector<std::int64_t> second = g.read_integers("j", 1, m);
   std::vector<double> tangential = g.read_doubles("tangential", 1, m);
+  require_finite(g, "tangential", tangential);
   const auto n = static_cast<std::int64_t>(particle_count(g));
   std::vector<PairIndex> pairs(m);
   for (std::size_t k = 0; k < m; ++k) {
-    if (first[k] < 0 || first[k] >= second[k] || second[k] >= n)
+    if (first[k] < 0 || first[k] >= n)
       g.fail("i", "contact " + std::to_string(k + 1) + " has invalid particle indices");
+    if (second[k] <= first[k] || second[k] >= n)
+      g.fail("j", "contact " + std::to_string(k + 1) + " has invalid particle indices");
     pairs[k] = {static_cast<std::int32_t>(first[k]), static_cast<std::int32_t>(second[k])};
     // The merge of ContactList::replace_pairs needs the list sorted by (i, j).
     if (k > 0 && !(pairs[k - 1] < pairs[k])) g.fail("i", "contacts are not sorted by (i, j)");
@@ -178,6 +223,17 @@ void write_walls(const Simulation& sim, const RestartGroup& g) {
   g.write_doubles("tangential", w.tangential, kWallCount, "N");
 }
 
+// Finite values; active walls make a box and have a contact stiffness (the particles are
+// checked against the box in /particles).
+void check_walls_record(const RestartGroup& g, const Walls& w) {
+  require_finite(g, "position", std::vector<double>(w.position.begin(), w.position.end()));
+  require_finite(g, "velocity", std::vector<double>(w.velocity.begin(), w.velocity.end()));
+  require_finite(g, "tangential", w.tangential);
+  if (!w.active) return;
+  refuse(g, check_wall_box(w.position));
+  refuse(g, check_wall_properties(w));
+}
+
 RestartInstall read_walls(const RestartGroup& g) {
   Walls w;
   w.active = g.get_integer("active") != 0;
@@ -192,6 +248,7 @@ RestartInstall read_walls(const RestartGroup& g) {
   const std::size_t rows = w.tangential.size() / kWallCount;
   if (rows != 0 && rows != particle_count(g))
     g.fail("tangential", "expected one row per particle, found " + std::to_string(rows));
+  check_walls_record(g, w);
   return [w = std::move(w)](Simulation& sim) { sim.walls = w; };
 }
 
@@ -220,6 +277,11 @@ RestartInstall read_clock(const RestartGroup& g) {
       g.has_attribute("sort_every") ? g.get_integer("sort_every") : kDefaultSortEvery;
   const double sort_bin = g.has_attribute("sort_bin") ? g.get_double("sort_bin") : 0.0;
   if (sort_every < 0) g.fail("sort_every", "negative sort interval");
+  if (!(time >= 0.0) || !std::isfinite(time))
+    g.fail("time", "must be 0 or positive and finite (got " + value_text(time) + ")");
+  refuse(g, check_timestep_settings(automatic, safety, fixed));
+  if (!(sort_bin >= 0.0) || !std::isfinite(sort_bin))
+    g.fail("sort_bin", "must be 0 or positive and finite (got " + value_text(sort_bin) + ")");
   return [=](Simulation& sim) {
     sim.step = static_cast<long>(step);
     sim.time = time;
@@ -240,6 +302,9 @@ RestartInstall read_random(const RestartGroup& g) {
   const std::vector<std::uint64_t> words = g.read_unsigned("state", 4);
   std::array<std::uint64_t, 4> state{};
   std::copy(words.begin(), words.end(), state.begin());
+  // xoshiro256** never leaves the all-zero state: it would draw 0 forever.
+  if (std::all_of(state.begin(), state.end(), [](std::uint64_t w) { return w == 0; }))
+    g.fail("state", "the generator state is all zero");
   return [state](Simulation& sim) { sim.rng.set_state(state); };
 }
 

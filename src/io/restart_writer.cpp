@@ -10,6 +10,7 @@ RestartWriter::RestartWriter(long every, std::string pattern)
     : Writer(kId), every_(every), pattern_(std::move(pattern)) {
   if (every_ < 1) throw Error("restart: the interval N must be at least 1 (0 turns it off)");
   if (pattern_.empty()) throw Error("restart: empty file name");
+  check_restart_file_pattern(pattern_);
 }
 
 void RestartWriter::start_of_run(const Simulation& sim) { run_start_step_ = sim.step; }

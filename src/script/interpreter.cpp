@@ -1,10 +1,9 @@
 #include "script/interpreter.hpp"
 
-#include <filesystem>
-#include <fstream>
 #include <sstream>
 #include <stdexcept>
 
+#include "script/deck_text.hpp"
 #include "script/evaluator.hpp"
 #include "script/substitution.hpp"
 #include "util/error.hpp"
@@ -13,18 +12,6 @@
 namespace polydem::script {
 
 namespace {
-
-std::string read_file(const std::string& path, const std::string& what) {
-  std::error_code ignored;
-  if (std::filesystem::is_directory(path, ignored)) {
-    throw Error("cannot open " + what + " '" + path + "': it is a directory");
-  }
-  std::ifstream file(path, std::ios::binary);
-  if (!file) throw Error("cannot open " + what + " '" + path + "'");
-  std::ostringstream text;
-  text << file.rdbuf();
-  return text.str();
-}
 
 // Index of the first line `label NAME`. Lines that cannot be split (unbalanced quotes) are
 // not labels; their error belongs to the moment they run.
@@ -100,8 +87,16 @@ void Interpreter::run_file(const std::string& path) {
 }
 
 void Interpreter::run_text(const std::string& text, const std::string& name) {
-  Frame frame{name, split_lines(text)};
+  Frame frame{name, split_lines(checked_deck_text(text, name, text_limits()))};
   run_frame(frame);
+}
+
+std::string Interpreter::read_file(const std::string& path, const std::string& what) const {
+  return read_deck_file(path, what, text_limits());
+}
+
+DeckTextLimits Interpreter::text_limits() const {
+  return {options_.max_line_length, kMaxDeckFileSize};
 }
 
 void Interpreter::run_frame(Frame& frame) {
@@ -111,6 +106,7 @@ void Interpreter::run_frame(Frame& frame) {
     while (frame.next < frame.lines.size() && !quit_requested_) {
       // A copy: `jump FILE` replaces frame.lines while this line runs.
       DeckLine line = frame.lines[frame.next++];
+      frame.line_number = line.number;
       with_error_prefix(frame.name + ":" + std::to_string(line.number) + ": ",
                         [&] { execute(line.text); });
     }
@@ -149,6 +145,7 @@ void Interpreter::dispatch(const std::string& raw_line) {
   if (command == nullptr) throw Error("unknown command '" + words[0] + "'");
   Args args(words.begin() + 1, words.end());
   Context context{*this, sim_, log_};
+  command_ = words[0];
   if (words[0] == plain_first_word(raw_line)) {
     command->execute(context, args);
   } else {
@@ -218,6 +215,14 @@ void Interpreter::next(const std::vector<std::string>& names) {
 void Interpreter::quit(int status) {
   quit_requested_ = true;
   exit_status_ = status;
+}
+
+void Interpreter::warning(const std::string& text) {
+  std::string where;
+  if (!frames_.empty())
+    where = frames_.back()->name + ":" + std::to_string(frames_.back()->line_number) + ": ";
+  if (!command_.empty()) where += command_ + ": ";
+  log_.warning(where + text);
 }
 
 void Interpreter::require_file_access(const std::string& what) const {

@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "script/deck_text.hpp"
 #include "script/lexer.hpp"
 #include "script/registry.hpp"
 #include "script/variables.hpp"
@@ -73,6 +74,8 @@ public:
   void quit(int status);
   void set_echo(Echo echo) { echo_ = echo; }
   Echo echo() const { return echo_; }
+  // "WARNING: FILE:LINE: COMMAND: text" (the command running now) to the screen and the log.
+  void warning(const std::string& text);
   // Throws polydem::Error "<what> is disabled: ..." when file access is not allowed.
   void require_file_access(const std::string& what) const;
 
@@ -88,9 +91,13 @@ private:
     std::string name;
     std::vector<DeckLine> lines;
     std::size_t next = 0;  // index of the next line to run
+    int line_number = 0;   // of the line running now, for warnings
   };
 
   void run_frame(Frame& frame);
+  // A deck file's text, read within the line limit (script/deck_text.hpp).
+  std::string read_file(const std::string& path, const std::string& what) const;
+  DeckTextLimits text_limits() const;
   void execute(const std::string& raw_line);
   void dispatch(const std::string& line);
   void count_command();
@@ -104,6 +111,7 @@ private:
   Variables variables_;
   std::vector<Frame*> frames_;  // the files being run, outermost first
   int nesting_ = 0;             // include and if levels now open
+  std::string command_;         // the command running now (for warnings)
   Echo echo_ = Echo::log;
   bool skip_next_jump_ = false;
   bool quit_requested_ = false;

@@ -7,6 +7,8 @@
 #include <cstdio>
 #include <sstream>
 
+#include "sim/motion_guard.hpp"
+#include "sim/value_checks.hpp"
 #include "util/error.hpp"
 #include "util/log.hpp"
 #include "util/parallel.hpp"
@@ -94,6 +96,7 @@ void Simulation::add_shape(Shape shape) {
 }
 
 void Simulation::add_material(Material material) {
+  throw_if(check_material(material));
   const int k = find_material(material.name);
   if (k < 0)
     materials.push_back(std::move(material));
@@ -105,6 +108,8 @@ std::size_t Simulation::add_particle(int shape, int material, Vec2 position, dou
   if (shape < 0 || shape >= static_cast<int>(shapes.size())) throw Error("no such shape");
   if (material < 0 || material >= static_cast<int>(materials.size()))
     throw Error("no such material");
+  throw_if(
+      check_particle_placement(walls, position, angle, static_cast<long>(particles.size()) + 1));
   grid.invalidate();
   return particles.add(shapes[shape], shape, material, materials[material].density, thickness,
                        position, angle);
@@ -130,17 +135,16 @@ double Simulation::critical_timestep() const {
   return dt;
 }
 
-void Simulation::set_timestep(double dt) {
+std::string Simulation::set_timestep(double dt) {
   if (!(dt > 0.0) || !std::isfinite(dt)) throw Error("time step must be positive");
   dt_fixed_ = dt;
   dt_auto_ = false;
   const double crit = critical_timestep();
-  if (crit > 0.0 && dt > 0.2 * crit) {
-    std::ostringstream os;
-    os << "time step " << dt << " s is more than 0.2 of the critical step " << crit
-       << " s: the run may be unstable";
-    log_->warning(os.str());
-  }
+  if (!(crit > 0.0 && dt > 0.2 * crit)) return "";
+  std::ostringstream os;
+  os << "time step " << dt << " s is more than 0.2 of the critical step " << crit
+     << " s: the run may be unstable";
+  return os.str();
 }
 
 void Simulation::set_timestep_auto(double safety) {
@@ -332,15 +336,7 @@ void Simulation::compute_forces(double dt, bool update_history, bool full_check,
 
 void Simulation::check_motion() const {
   // A particle moving more than half its radius in one step means the run has blown up.
-  if (too_fast_ >= 0) {
-    const auto i = static_cast<std::size_t>(too_fast_);
-    const Vec2 v = particles.velocity[i];
-    std::ostringstream os;
-    os << "step " << step << ": particle " << particles.id[i]
-       << " moved too far in one step (velocity " << v.x << " " << v.y << " m/s, spin "
-       << particles.omega[i] << " rad/s): the run is unstable; reduce the time step";
-    throw Error(os.str());
-  }
+  if (too_fast_ >= 0) throw Error(too_fast_message(*this, static_cast<std::size_t>(too_fast_)));
 }
 
 // The storage order follows rows of bins along the longer side of the particles' bounding box,
@@ -450,6 +446,7 @@ RunSummary Simulation::run(long steps, Stage* stage) {
     timer_.lap(Section::Stage);
     // Checked on every step: cheap next to the contacts, and a blown-up run must stop at once.
     check_motion();
+    check_walls_apart(walls, step);
     const bool last = done == steps || (stage && stage->finished(*this));
     timer_.lap(Section::Other);
     for (auto& w : writers_) w->after_step(*this, last);
@@ -474,6 +471,8 @@ RunSummary Simulation::run(long steps, Stage* stage) {
   }
   if (done == 0) {
     for (auto& w : writers_) w->after_step(*this, true);
+  } else {
+    check_final_overlaps(*this);  // the blow-up check on the state the last step left
   }
   for (auto& w : writers_) w->end_of_run(*this);
   timer_.lap(Section::Output);

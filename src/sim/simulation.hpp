@@ -69,8 +69,9 @@ public:
   std::size_t add_particle(int shape, int material, Vec2 position, double angle);
 
   // ---- time step ----
-  // Fixed step (warns when above the critical estimate) or automatic: safety * critical.
-  void set_timestep(double dt);
+  // Fixed step or automatic: safety * critical. set_timestep returns a warning (empty if
+  // none) when the step is above 0.2 of the critical estimate; the caller shows it.
+  std::string set_timestep(double dt);
   void set_timestep_auto(double safety);
   double timestep() const;  // the step in force now (auto: recomputed from the model)
   // Critical time step estimate 2 min(sqrt(m/k), sqrt(I/(k r^2))) over particles and

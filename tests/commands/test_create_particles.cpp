@@ -36,10 +36,15 @@ TEST_F(DeckTest, RandomParticlesFollowFractionsAndSeed) {
 }
 
 TEST_F(DeckTest, TooManyParticlesForTheRegionIsAClearError) {
+  // A solid fraction of 0.8: less than the region's area, more than random placement reaches.
   expect_error(
       std::string(kSetup) +
-          "create_particles random 500 shapes A10 material sand seed 1 region 0 0.02 0 0.02\n",
-      R"(placed only \d+ of 500 particles)");
+          "create_particles random 48 shapes A10 material sand seed 1 region 0 0.02 0 0.02\n",
+      R"(placed only \d+ of 48 particles)");
+  // Ten times the region's area: said before anything is placed.
+  expect_error(
+      "create_particles random 500 shapes A10 material sand seed 1 region 0 0.02 0 0.02\n",
+      R"(500 particles cannot fit: their area .* m\^2 is more than the region's 0\.0004 m\^2)");
 }
 
 TEST_F(DeckTest, SingleParticleAtAPointWithAngle) {

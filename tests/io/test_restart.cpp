@@ -90,8 +90,8 @@ TEST_F(RestartTest, ContinuationFromRestartIsBitIdentical) {
 
 TEST_F(RestartTest, RoundTripRestoresModelAndStateExactly) {
   Simulation sim(log_);
+  sim.thickness = 0.5;  // before the particles, whose masses it sets (as `thickness` requires)
   jostled_pack(sim, 6, 5);
-  sim.thickness = 0.5;
   sim.contact.normal = NormalLaw::Area;
   sim.contact.damping = Damping::Viscous;
   sim.contact.viscous_zeta = 0.3;
@@ -108,6 +108,8 @@ TEST_F(RestartTest, RoundTripRestoresModelAndStateExactly) {
   sim.lab.consolidation_pressure = 2e5;
   sim.lab.sheared = true;
   sim.lab.height0 = 0.14;
+  sim.lab.width0 = 0.07;  // a shear that has started has its whole reference state
+  sim.lab.area0 = 0.0098;
   sim.lab.lateral_stress0 = 1.99e5;
   const std::string file = folder_ / "sub/state.h5";  // the folder is created
   write_restart(sim, file);

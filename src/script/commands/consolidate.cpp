@@ -5,7 +5,9 @@
 #include "io/thermo_writer.hpp"
 #include "script/args.hpp"
 #include "sim/laboratory.hpp"
+#include "sim/motion_guard.hpp"
 #include "sim/simulation.hpp"
+#include "sim/value_checks.hpp"
 #include "util/error.hpp"
 #include "util/log.hpp"
 
@@ -40,11 +42,20 @@ void consolidate_command(Context& ctx, const Args& args) {
   const double friction = kw.number("friction", -1.0);
   const long max_steps = kw.integer("max_steps", 2000000);
   if (kw.has("vmax") && !(options.max_speed > 0.0)) throw Error("vmax must be positive");
+  if (!(options.tolerance > 0.0 && options.tolerance < 1.0))
+    throw Error("tol must be in (0, 1) (got " + value_text(options.tolerance) + ")");
+  if (!(options.ufr_limit > 0.0))
+    throw Error("ufr must be positive (got " + value_text(options.ufr_limit) + ")");
   if (kw.has("friction") && friction < 0.0) throw Error("friction must be non-negative");
   if (max_steps < 1) throw Error("max_steps must be positive");
   Simulation& sim = ctx.sim;
   if (!sim.walls.active) throw Error("no walls: give `walls box ...` first");
   if (sim.particles.empty()) throw Error("no particles to consolidate");
+  if (options.max_speed > 0.0) {
+    std::ostringstream vmax;
+    vmax << "vmax " << options.max_speed << " m/s";
+    check_wall_step(sim, options.max_speed, sim.timestep(), vmax.str(), "vmax");
+  }
 
   ConsolidationStage stage(options, unbalanced_force_ratio);
   thermo_writer(sim);

@@ -1,6 +1,7 @@
 // set particle ID|all [vx V] [vy V] [omega W] [x X] [y Y] [angle DEG]
 #include "script/args.hpp"
 #include "sim/simulation.hpp"
+#include "sim/value_checks.hpp"
 #include "util/error.hpp"
 
 namespace polydem::script {
@@ -25,14 +26,25 @@ void set_command(Context& ctx, const Args& args) {
   }
   const Keywords kw(args, 2,
                     {{"vx", 1}, {"vy", 1}, {"omega", 1}, {"x", 1}, {"y", 1}, {"angle", 1}});
-  for (std::size_t i = first; i < last; ++i) {
-    p.velocity[i].x = kw.number("vx", p.velocity[i].x);
-    p.velocity[i].y = kw.number("vy", p.velocity[i].y);
-    p.omega[i] = kw.number("omega", p.omega[i]);
-    p.position[i].x = kw.number("x", p.position[i].x);
-    p.position[i].y = kw.number("y", p.position[i].y);
-    if (kw.has("angle")) p.angle[i] = kw.number("angle", 0.0) * kDegree;
-    p.update_outline(i, ctx.sim.shapes[p.shape[i]]);
+  // Every particle is checked before any is changed, as a new particle would be (finite, inside
+  // the walls): the command does all or nothing.
+  for (int pass = 0; pass < 2; ++pass) {
+    for (std::size_t i = first; i < last; ++i) {
+      const Vec2 velocity{kw.number("vx", p.velocity[i].x), kw.number("vy", p.velocity[i].y)};
+      const double omega = kw.number("omega", p.omega[i]);
+      const Vec2 position{kw.number("x", p.position[i].x), kw.number("y", p.position[i].y)};
+      const double angle = kw.has("angle") ? kw.number("angle", 0.0) * kDegree : p.angle[i];
+      if (pass == 0) {
+        throw_if(check_particle_placement(ctx.sim.walls, position, angle, p.id[i]));
+        throw_if(check_particle_motion(velocity, omega, p.id[i]));
+        continue;
+      }
+      p.velocity[i] = velocity;
+      p.omega[i] = omega;
+      p.position[i] = position;
+      p.angle[i] = angle;
+      p.update_outline(i, ctx.sim.shapes[p.shape[i]]);
+    }
   }
   if (kw.has("x") || kw.has("y")) ctx.sim.grid.invalidate();
 }

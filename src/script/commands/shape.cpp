@@ -2,6 +2,7 @@
 #include "core/shape.hpp"
 
 #include "script/args.hpp"
+#include "script/interpreter.hpp"
 #include "sim/simulation.hpp"
 #include "util/error.hpp"
 #include "util/log.hpp"
@@ -21,7 +22,7 @@ void shape_command(Context& ctx, const Args& args) {
       vertices.push_back({parse_number(words[k], "x"), parse_number(words[k + 1], "y")});
     std::vector<std::string> warnings;
     Shape shape = make_shape(name, std::move(vertices), kw.number("scale", 1.0), &warnings);
-    for (const auto& w : warnings) ctx.log.warning(w);
+    for (const auto& w : warnings) ctx.interpreter.warning(w);
     ctx.sim.add_shape(std::move(shape));
   } else if (args[1] == "regular") {
     require_args(args, 3, "shape NAME regular N radius R");

@@ -4,8 +4,11 @@
 
 #include "io/thermo_writer.hpp"
 #include "script/args.hpp"
+#include "script/interpreter.hpp"
 #include "sim/laboratory.hpp"
+#include "sim/motion_guard.hpp"
 #include "sim/simulation.hpp"
+#include "sim/value_checks.hpp"
 #include "util/error.hpp"
 #include "util/log.hpp"
 
@@ -42,12 +45,27 @@ ShearOptions parse_shear(Context& ctx, const Args& args) {
   if (kw.has("vmax") && !(options.max_speed > 0.0)) throw Error("vmax must be positive");
   if (options.drainage == Drainage::Drained) {
     options.sigma3 = kw.number("sigma3", sim.lab.consolidation_pressure);
+    if (kw.has("sigma3") && !(options.sigma3 > 0.0))
+      throw Error("sigma3 must be positive (got " + value_text(options.sigma3) + ")");
     if (!(options.sigma3 > 0.0))
       throw Error("a drained shear needs sigma3: give 'sigma3 P' or consolidate first");
   } else if (kw.has("sigma3")) {
-    ctx.log.warning("shear: sigma3 is ignored by an undrained constant_volume shear");
+    ctx.interpreter.warning("sigma3 is ignored by an undrained constant_volume shear");
   }
   return options;
+}
+
+// Each of the top and bottom walls moves at R H0 / 2; the lateral servo at most at vmax.
+void check_shear_speeds(const Simulation& sim, const ShearOptions& options, double dt) {
+  const double height0 = options.resume ? sim.lab.height0 : sim.walls.height();
+  std::ostringstream rate;
+  rate << "the rate " << options.rate << " /s";
+  check_wall_step(sim, 0.5 * options.rate * height0, dt, rate.str(), "the rate");
+  if (options.max_speed > 0.0) {
+    std::ostringstream vmax;
+    vmax << "vmax " << options.max_speed << " m/s";
+    check_wall_step(sim, options.max_speed, dt, vmax.str(), "vmax");
+  }
 }
 
 void shear_command(Context& ctx, const Args& args) {
@@ -61,6 +79,7 @@ void shear_command(Context& ctx, const Args& args) {
   // The number of steps the strain needs, plus margin; the stage stops at the strain.
   const double dt = sim.timestep();
   if (!(dt > 0.0)) throw Error("the time step is zero");
+  check_shear_speeds(sim, options, dt);
   const double done =
       options.resume ? (sim.lab.height0 - sim.walls.height()) / sim.lab.height0 : 0.0;
   const double steps = std::max(0.0, options.strain - done) / (options.rate * dt);

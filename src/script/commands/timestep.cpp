@@ -2,6 +2,7 @@
 #include <sstream>
 
 #include "script/args.hpp"
+#include "script/interpreter.hpp"
 #include "sim/simulation.hpp"
 #include "util/error.hpp"
 #include "util/log.hpp"
@@ -17,7 +18,8 @@ void timestep_command(Context& ctx, const Args& args) {
     ctx.sim.set_timestep_auto(parse_number(args[1], "safety"));
   } else {
     if (args.size() > 1) throw Error("timestep takes one value");
-    ctx.sim.set_timestep(parse_number(args[0], "time step"));
+    const std::string warning = ctx.sim.set_timestep(parse_number(args[0], "time step"));
+    if (!warning.empty()) ctx.interpreter.warning(warning);
   }
   std::ostringstream os;
   os << "time step " << ctx.sim.timestep() << " s (critical estimate "

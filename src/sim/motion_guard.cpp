@@ -1,0 +1,127 @@
+#include "sim/motion_guard.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <vector>
+
+#include "core/neighbor_grid.hpp"
+#include "core/overlap.hpp"
+#include "sim/simulation.hpp"
+#include "sim/value_checks.hpp"
+#include "util/error.hpp"
+
+namespace polydem {
+
+void check_wall_step(const Simulation& sim, double speed, double dt, const std::string& cause,
+                     const std::string& remedy) {
+  const double d = mean_particle_size(sim);
+  const double travel = std::fabs(speed) * dt;
+  if (!(d > 0.0) || travel <= kMaxWallStepFraction * d) return;
+  std::ostringstream os;
+  os << cause << " moves a wall " << value_text(travel) << " m per time step ("
+     << value_text(std::fabs(speed)) << " m/s with the time step " << dt << " s), more than "
+     << kMaxWallStepFraction << " of the mean particle size " << d << " m: lower " << remedy
+     << " or the time step";
+  throw Error(os.str());
+}
+
+void check_walls_apart(const Walls& walls, long step) {
+  if (!walls.active) return;
+  const double width = walls.width();
+  const double height = walls.height();
+  if (width > 0.0 && height > 0.0 && std::isfinite(width) && std::isfinite(height)) return;
+  std::ostringstream os;
+  os << "step " << step << ": the walls no longer make a box (width " << value_text(width)
+     << " m, height " << value_text(height)
+     << " m): a wall moved too far in one step; lower the shear rate, the servo's vmax or the "
+        "time step";
+  throw Error(os.str());
+}
+
+namespace {
+
+struct Deepest {
+  double ratio = 0.0;
+  std::size_t i = 0, j = 0;  // particles, storage indices
+  int wall = -1;             // or particle i and this wall
+};
+
+Deepest deepest_pair(const Simulation& sim) {
+  const Particles& p = sim.particles;
+  NeighborGrid grid;
+  std::vector<PairIndex> pairs;
+  grid.build(p, pairs);
+  Deepest worst;
+  for (const PairIndex& pair : pairs) {
+    Overlap ov;
+    if (!polygon_overlap(p.outline(pair.i), p.vertex_count(pair.i), p.outline(pair.j),
+                         p.vertex_count(pair.j), ov) ||
+        !(ov.chord > 0.0))
+      continue;
+    const double ratio = ov.area / ov.chord / std::min(p.radius[pair.i], p.radius[pair.j]);
+    if (ratio > worst.ratio)
+      worst = {ratio, static_cast<std::size_t>(pair.i), static_cast<std::size_t>(pair.j), -1};
+  }
+  return worst;
+}
+
+Deepest deepest_wall(const Simulation& sim) {
+  const Particles& p = sim.particles;
+  const Walls& w = sim.walls;
+  Deepest worst;
+  if (!w.active) return worst;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (!w.within_reach(p.position[i], p.radius[i])) continue;
+    for (int s = 0; s < kWallCount; ++s) {
+      Overlap ov;
+      if (!halfplane_overlap(p.outline(i), p.vertex_count(i), w.point(s), Walls::inward_normal(s),
+                             ov) ||
+          !(ov.chord > 0.0))
+        continue;
+      const double ratio = ov.area / ov.chord / p.radius[i];
+      if (ratio > worst.ratio) worst = {ratio, i, i, s};
+    }
+  }
+  return worst;
+}
+
+}  // namespace
+
+void check_final_overlaps(const Simulation& sim) {
+  if (sim.particles.empty()) return;
+  const Deepest pair = deepest_pair(sim);
+  const Deepest wall = deepest_wall(sim);
+  const Deepest& worst = pair.ratio >= wall.ratio ? pair : wall;
+  if (!(worst.ratio > sim.max_depth_ratio_allowed)) return;
+  const Particles& p = sim.particles;
+  std::ostringstream os;
+  os << "step " << sim.step << ": overlap too deep (depth " << worst.ratio
+     << " of the particle radius) between ";
+  if (worst.wall < 0)
+    os << "particles " << p.id[worst.i] << " and " << p.id[worst.j];
+  else
+    os << "particle " << p.id[worst.i] << " and the " << wall_name(worst.wall) << " wall";
+  os << ": the time step is too large, the stiffness too low for the load, or a wall moves too "
+        "fast";
+  throw Error(os.str());
+}
+
+std::string too_fast_message(const Simulation& sim, std::size_t i) {
+  const Particles& p = sim.particles;
+  const Vec2 v = p.velocity[i];
+  const double dt = sim.timestep();
+  const double critical = sim.critical_timestep();
+  std::ostringstream os;
+  os << "step " << sim.step << ": particle " << p.id[i] << " moved too far in one step (velocity "
+     << value_text(v.x) << " " << value_text(v.y) << " m/s, spin " << value_text(p.omega[i])
+     << " rad/s): the run is unstable";
+  if (critical > 0.0 && dt > critical)
+    os << ": the time step " << dt << " s is " << value_text(dt / critical)
+       << " times the critical estimate " << critical << " s; reduce the time step";
+  else
+    os << "; reduce the time step (" << dt << " s, critical estimate " << critical << " s)";
+  return os.str();
+}
+
+}  // namespace polydem

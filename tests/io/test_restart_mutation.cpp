@@ -1,0 +1,321 @@
+// Every value of a restart file is checked before anything is installed: a valid restart has
+// each of its datasets and numeric attributes in turn set to NaN, inf, 0 and -1, and given the
+// wrong shape. NaN, inf and a wrong shape are always refused with an error that names the file
+// and the dataset; 0 and -1 are refused the same way unless they are legal values of that
+// quantity (a velocity of 0, a gravity of -1), and then the state read runs a few steps to a
+// finite state or to a clean polydem::Error. The table below lists every quantity of the file
+// (a new one fails the test until it is added) with what is legal for it.
+#include <gtest/gtest.h>
+#include <hdf5.h>
+
+#include <cmath>
+#include <filesystem>
+#include <limits>
+#include <map>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "io/restart.hpp"
+#include "io_scene.hpp"
+#include "util/error.hpp"
+#include "util/log.hpp"
+
+using namespace polydem;
+using namespace polydem::test;
+
+namespace {
+
+// A dataset ("/particles/velocity") or an attribute of a group ("/walls@kn").
+struct Target {
+  std::string group;
+  std::string name;
+  bool attribute = false;
+  std::string label() const { return group + (attribute ? "@" : "/") + name; }
+  std::string path() const { return group + "/" + name; }  // as error messages name it
+};
+
+struct Legal {
+  bool zero = false;
+  bool negative = false;
+  // Other quantities an error may name for this one (a consistency check that sees it first).
+  std::vector<std::string> reported_as = {};
+};
+
+// Every quantity of a restart file and the values of 0 and -1 it may legally hold.
+const std::map<std::string, Legal>& legal_values() {
+  static const std::map<std::string, Legal> table = {
+      {"/model@thickness", {false, false, {"/particles/mass"}}},
+      {"/model@gravity", {true, true}},
+      {"/model@local_alpha", {true, false}},
+      {"/model@viscous_zeta", {true, false}},
+      {"/model@friction_override", {true, true}},
+      {"/model@neighbor_skin", {true, false}},
+      {"/model@max_depth_ratio_allowed", {false, false}},
+      {"/shapes/vertex_count", {false, false}},
+      {"/shapes/vertices", {false, false}},
+      {"/shapes/area", {false, false}},
+      {"/shapes/polar_moment", {false, false}},
+      {"/shapes/radius", {false, false, {"/model/neighbor_skin"}}},
+      {"/shapes/min_width", {false, false}},
+      {"/materials/density", {false, false}},
+      {"/materials/kn", {false, false}},
+      {"/materials/ks", {true, false}},
+      {"/materials/friction", {true, false}},
+      {"/particles/id", {false, false}},
+      {"/particles/shape", {false, false, {"/particles/mass"}}},
+      {"/particles/material", {true, false}},  // one material: index 0 is the right one
+      {"/particles/mass", {false, false}},
+      {"/particles/inertia", {false, false}},
+      {"/particles/radius", {false, false}},
+      {"/particles/position", {true, false}},  // (0, 0) is the box's corner: inside
+      {"/particles/angle", {true, true}},
+      {"/particles/velocity", {true, true}},
+      {"/particles/omega", {true, true}},
+      {"/contacts/i", {false, false, {"/contacts/j"}}},
+      {"/contacts/j", {false, false}},
+      {"/contacts/tangential", {true, true}},
+      {"/walls@active", {true, true}},
+      {"/walls@kn", {false, true}},  // negative: the material's
+      {"/walls@ks", {true, true}},
+      {"/walls@friction", {true, true}},
+      {"/walls/position", {false, false, {"/particles/position"}}},
+      {"/walls/velocity", {true, true}},
+      {"/walls/tangential", {true, true}},
+      {"/clock@step", {true, false}},
+      {"/clock@time", {true, false}},
+      {"/clock@timestep_is_auto", {false, true, {"/clock/timestep_fixed"}}},
+      {"/clock@timestep_safety", {false, false}},
+      {"/clock@timestep_fixed", {true, false}},
+      {"/clock@sort_every", {true, false}},
+      {"/clock@sort_bin", {true, false}},
+      {"/random/state", {false, true}},  // unsigned: -1 is 2^64 - 1
+      {"/laboratory@consolidation_pressure", {true, true}},
+      {"/laboratory@sheared", {true, false, {"/laboratory/height0"}}},
+      {"/laboratory@shearing", {true, false, {"/laboratory/shear_rate"}}},
+      {"/laboratory@shear_rate", {true, false}},
+      {"/laboratory@shear_strain", {true, false}},
+      {"/laboratory@shear_max_speed", {true, true}},
+      {"/laboratory@sigma3", {true, false}},
+      {"/laboratory@height0", {true, false}},
+      {"/laboratory@width0", {true, false}},
+      {"/laboratory@area0", {true, false}},
+      {"/laboratory@lateral_stress0", {true, true}},
+  };
+  return table;
+}
+
+std::vector<std::string> child_names(hid_t group) {
+  H5G_info_t info;
+  H5Gget_info(group, &info);
+  std::vector<std::string> names;
+  for (hsize_t k = 0; k < info.nlinks; ++k) {
+    char name[256];
+    H5Lget_name_by_idx(group, ".", H5_INDEX_NAME, H5_ITER_INC, k, name, sizeof name, H5P_DEFAULT);
+    names.emplace_back(name);
+  }
+  return names;
+}
+
+herr_t collect_attribute(hid_t, const char* name, const H5A_info_t*, void* data) {
+  static_cast<std::vector<std::string>*>(data)->emplace_back(name);
+  return 0;
+}
+
+bool is_numeric(hid_t type) {
+  const H5T_class_t c = H5Tget_class(type);
+  return c == H5T_FLOAT || c == H5T_INTEGER;
+}
+
+// The numeric datasets of the sections and the numeric attributes of their groups.
+std::vector<Target> numeric_targets(const std::string& file) {
+  std::vector<Target> targets;
+  const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  const hid_t root = H5Gopen2(f, "/", H5P_DEFAULT);
+  for (const std::string& section : child_names(root)) {
+    const std::string group_path = "/" + section;
+    const hid_t group = H5Gopen2(f, group_path.c_str(), H5P_DEFAULT);
+    std::vector<std::string> attributes;
+    H5Aiterate2(group, H5_INDEX_NAME, H5_ITER_INC, nullptr, collect_attribute, &attributes);
+    for (const std::string& a : attributes) {
+      const hid_t attribute = H5Aopen(group, a.c_str(), H5P_DEFAULT);
+      const hid_t type = H5Aget_type(attribute);
+      if (is_numeric(type)) targets.push_back({group_path, a, true});
+      H5Tclose(type);
+      H5Aclose(attribute);
+    }
+    for (const std::string& d : child_names(group)) {
+      const hid_t dataset = H5Dopen2(group, d.c_str(), H5P_DEFAULT);
+      const hid_t type = H5Dget_type(dataset);
+      if (is_numeric(type)) targets.push_back({group_path, d, false});
+      H5Tclose(type);
+      H5Dclose(dataset);
+    }
+    H5Gclose(group);
+  }
+  H5Gclose(root);
+  H5Fclose(f);
+  return targets;
+}
+
+enum class Mutation { NaN, Inf, Zero, MinusOne, WrongShape };
+const char* mutation_name(Mutation m) {
+  static const char* names[] = {"NaN", "inf", "0", "-1", "wrong shape"};
+  return names[static_cast<int>(m)];
+}
+
+// Number of values, and whether the type is floating point, of the target opened as `object`.
+struct Extent {
+  hssize_t values = 0;
+  int rank = 0;
+  hsize_t dims[2] = {0, 1};
+  bool floating = false;
+};
+
+Extent extent_of(hid_t space, hid_t type) {
+  Extent e;
+  e.values = H5Sget_simple_extent_npoints(space);
+  e.rank = H5Sget_simple_extent_ndims(space);
+  if (e.rank > 0) H5Sget_simple_extent_dims(space, e.dims, nullptr);
+  e.floating = H5Tget_class(type) == H5T_FLOAT;
+  return e;
+}
+
+// Writes `mutation` into the target of `file`; false when it does not apply (NaN into integers).
+bool mutate(const std::string& file, const Target& t, Mutation mutation) {
+  const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  const hid_t group = H5Gopen2(f, t.group.c_str(), H5P_DEFAULT);
+  const hid_t object = t.attribute ? H5Aopen(group, t.name.c_str(), H5P_DEFAULT)
+                                   : H5Dopen2(group, t.name.c_str(), H5P_DEFAULT);
+  const hid_t type = t.attribute ? H5Aget_type(object) : H5Dget_type(object);
+  const hid_t space = t.attribute ? H5Aget_space(object) : H5Dget_space(object);
+  const Extent e = extent_of(space, type);
+  bool applied = true;
+  if (mutation == Mutation::WrongShape) {
+    // One more column (a 1-D array becomes rows x 2, a scalar two values).
+    const hsize_t dims[2] = {e.rank == 0 ? 2 : e.dims[0], e.rank == 2 ? e.dims[1] + 1 : 2};
+    const int rank = e.rank == 0 ? 1 : 2;
+    const hid_t wrong = H5Screate_simple(rank, dims, nullptr);
+    const hid_t file_type = H5Tcopy(type);
+    if (t.attribute) {
+      H5Aclose(object);
+      H5Adelete(group, t.name.c_str());
+      const hid_t a = H5Acreate2(group, t.name.c_str(), file_type, wrong, H5P_DEFAULT, H5P_DEFAULT);
+      std::vector<double> zeros(dims[0] * (rank == 2 ? dims[1] : 1), 1.0);
+      H5Awrite(a, H5T_NATIVE_DOUBLE, zeros.data());
+      H5Aclose(a);
+    } else {
+      H5Dclose(object);
+      H5Ldelete(group, t.name.c_str(), H5P_DEFAULT);
+      const hid_t d = H5Dcreate2(group, t.name.c_str(), file_type, wrong, H5P_DEFAULT, H5P_DEFAULT,
+                                 H5P_DEFAULT);
+      std::vector<double> ones(dims[0] * dims[1], 1.0);
+      H5Dwrite(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, ones.data());
+      H5Dclose(d);
+    }
+    H5Tclose(file_type);
+    H5Sclose(wrong);
+  } else {
+    const double value[] = {std::numeric_limits<double>::quiet_NaN(),
+                            std::numeric_limits<double>::infinity(), 0.0, -1.0};
+    const double v = value[static_cast<int>(mutation)];
+    applied = e.floating || std::isfinite(v);
+    if (applied && e.values > 0) {
+      const hid_t memory = e.floating ? H5T_NATIVE_DOUBLE : H5T_NATIVE_INT64;
+      std::vector<double> doubles(static_cast<std::size_t>(e.values), v);
+      std::vector<std::int64_t> integers(static_cast<std::size_t>(e.values),
+                                         static_cast<std::int64_t>(std::isfinite(v) ? v : 0));
+      const void* data = e.floating ? static_cast<const void*>(doubles.data())
+                                    : static_cast<const void*>(integers.data());
+      if (t.attribute)
+        H5Awrite(object, memory, data);
+      else
+        H5Dwrite(object, memory, H5S_ALL, H5S_ALL, H5P_DEFAULT, data);
+    }
+    applied = applied && e.values > 0;
+    if (t.attribute)
+      H5Aclose(object);
+    else
+      H5Dclose(object);
+  }
+  H5Sclose(space);
+  H5Tclose(type);
+  H5Gclose(group);
+  H5Fclose(f);
+  return applied;
+}
+
+bool legal(const Legal& l, Mutation m) {
+  return (m == Mutation::Zero && l.zero) || (m == Mutation::MinusOne && l.negative);
+}
+
+bool names_target(const std::string& message, const Target& t, const Legal& l) {
+  if (message.find(t.path() + ":") != std::string::npos) return true;
+  for (const std::string& other : l.reported_as)
+    if (message.find(other + ":") != std::string::npos) return true;
+  return false;
+}
+
+bool finite_state(const Simulation& sim) {
+  for (std::size_t i = 0; i < sim.particles.size(); ++i)
+    if (!std::isfinite(sim.particles.position[i].x) ||
+        !std::isfinite(sim.particles.position[i].y) ||
+        !std::isfinite(sim.particles.velocity[i].x) || !std::isfinite(sim.particles.omega[i]))
+      return false;
+  for (double x : sim.walls.position)
+    if (!std::isfinite(x)) return false;
+  return true;
+}
+
+}  // namespace
+
+TEST(RestartMutation, EveryValueOfTheFileIsCheckedBeforeItIsUsed) {
+  Log log;
+  log.set_screen(false);
+  ScratchFolder folder;
+  Simulation original(log);
+  jostled_pack(original, 5, 4);
+  original.run(20);  // contacts with tangential histories
+  const std::string valid = folder / "valid.h5";
+  write_restart(original, valid);
+
+  const std::vector<Target> targets = numeric_targets(valid);
+  std::set<std::string> found;
+  for (const Target& t : targets) found.insert(t.label());
+  std::set<std::string> listed;
+  for (const auto& entry : legal_values()) listed.insert(entry.first);
+  EXPECT_EQ(found, listed) << "every quantity of the file has its row in legal_values()";
+
+  int refused = 0, accepted = 0;
+  for (const Target& t : targets) {
+    const auto row = legal_values().find(t.label());
+    if (row == legal_values().end()) continue;
+    for (Mutation m :
+         {Mutation::NaN, Mutation::Inf, Mutation::Zero, Mutation::MinusOne, Mutation::WrongShape}) {
+      const std::string file = folder / "mutated.h5";
+      std::filesystem::copy_file(valid, file, std::filesystem::copy_options::overwrite_existing);
+      if (!mutate(file, t, m)) continue;
+      const std::string what = t.label() + " set to " + mutation_name(m);
+      Simulation sim(log);
+      try {
+        read_restart(sim, file);
+      } catch (const Error& e) {
+        ++refused;
+        EXPECT_NE(std::string(e.what()).find(file), std::string::npos) << what << ": " << e.what();
+        EXPECT_TRUE(names_target(e.what(), t, row->second)) << what << ": " << e.what();
+        EXPECT_TRUE(sim.particles.empty()) << what << ": a refused file installs nothing";
+        continue;
+      }
+      ++accepted;
+      EXPECT_TRUE(legal(row->second, m)) << what << " was accepted";
+      try {
+        sim.run(3);
+        EXPECT_TRUE(finite_state(sim)) << what << ": the run went on with non-finite values";
+      } catch (const Error&) {
+        // A legal but violent state (every particle at the origin) may stop the run cleanly.
+      }
+    }
+  }
+  EXPECT_GT(refused, 150);
+  EXPECT_GT(accepted, 20);
+}
