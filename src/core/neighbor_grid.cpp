@@ -16,8 +16,9 @@ namespace {
 // decides).
 constexpr double kMaxCell = 1099511627776.0;  // 2^40
 
+// offset >= 0, so the conversion (truncation) is the floor.
 std::int64_t cell_coordinate(double offset, double cell) {
-  return static_cast<std::int64_t>(std::min(std::floor(offset / cell), kMaxCell));
+  return static_cast<std::int64_t>(std::min(offset / cell, kMaxCell));
 }
 
 // A mix of the two cell coordinates (multiplicative hashing, then the high bits folded in).
@@ -71,7 +72,8 @@ void NeighborGrid::build(const Particles& p, std::vector<PairIndex>& pairs) {
   if (n < 2) return;
 
   // A cell at least as wide as the largest interaction distance: neighbours are in the 3x3 block.
-  const double cell = 2.0 * rmax + skin_;
+  // (Bounding radii are positive; the guard keeps a zero out of the divisions below.)
+  const double cell = 2.0 * rmax + skin_ > 0.0 ? 2.0 * rmax + skin_ : 1.0;
   const std::int64_t nx = cell_coordinate(hi.x - lo.x, cell) + 1;
   const std::int64_t ny = cell_coordinate(hi.y - lo.y, cell) + 1;
   // Dense cells when the box holds at most 2N of them; else a hash table of 2N to 4N buckets.
@@ -81,11 +83,8 @@ void NeighborGrid::build(const Particles& p, std::vector<PairIndex>& pairs) {
   while (static_cast<double>(mask) < limit) mask <<= 1;
   const std::size_t buckets = dense ? static_cast<std::size_t>(nx * ny) : mask;
   --mask;
-  // The bucket of a cell; -1 for a dense cell outside the box (it holds no particle).
   const auto bucket_of = [&](std::int64_t x, std::int64_t y) -> std::int64_t {
-    if (!dense) return static_cast<std::int64_t>(hash_cell(x, y) & mask);
-    if (x < 0 || x >= nx || y < 0 || y >= ny) return -1;
-    return y * nx + x;
+    return dense ? y * nx + x : static_cast<std::int64_t>(hash_cell(x, y) & mask);
   };
 
   // Counting sort of particles into buckets (stable: ascending index within a bucket).
@@ -106,19 +105,28 @@ void NeighborGrid::build(const Particles& p, std::vector<PairIndex>& pairs) {
     for (int i = 0; i < n; ++i) cell_particles_[fill[particle_bucket_[i]]++] = i;
   }
 
+  const auto add_if_near = [&](int i, int j) {
+    const double reach = p.radius[i] + p.radius[j] + skin_;
+    if (norm2(p.position[j] - p.position[i]) < reach * reach) pairs.push_back({i, j});
+  };
   for (int i = 0; i < n; ++i) {
     const Cell c = particle_cell_[i];
     for (std::int64_t y = c.y - 1; y <= c.y + 1; ++y) {
+      if (dense) {
+        // The three cells of a row are consecutive buckets: one range.
+        if (y < 0 || y >= ny) continue;
+        const std::int64_t first = y * nx + std::max<std::int64_t>(c.x - 1, 0);
+        const std::int64_t last = y * nx + std::min<std::int64_t>(c.x + 1, nx - 1);
+        for (int k = cell_start_[first]; k < cell_start_[last + 1]; ++k)
+          if (cell_particles_[k] > i) add_if_near(i, cell_particles_[k]);
+        continue;
+      }
       for (std::int64_t x = c.x - 1; x <= c.x + 1; ++x) {
         const std::int64_t b = bucket_of(x, y);
-        if (b < 0) continue;
         for (int k = cell_start_[b]; k < cell_start_[b + 1]; ++k) {
           const int j = cell_particles_[k];
-          if (j <= i) continue;
-          // A hash bucket holds other cells too (in a dense grid this always holds).
-          if (particle_cell_[j].x != x || particle_cell_[j].y != y) continue;
-          const double reach = p.radius[i] + p.radius[j] + skin_;
-          if (norm2(p.position[j] - p.position[i]) < reach * reach) pairs.push_back({i, j});
+          // A hash bucket holds other cells too.
+          if (j > i && particle_cell_[j].x == x && particle_cell_[j].y == y) add_if_near(i, j);
         }
       }
     }

@@ -49,13 +49,18 @@ struct Deepest {
 
 Deepest deepest_pair(const Simulation& sim) {
   const Particles& p = sim.particles;
-  NeighborGrid grid;
-  std::vector<PairIndex> pairs;
-  grid.build(p, pairs);
+  // The candidate pairs of the step loop while they are still valid, else a fresh list.
+  std::vector<PairIndex> fresh;
+  const bool current = sim.grid.valid_for(p) && !sim.grid.moved_beyond_skin(p, 0, p.size()) &&
+                       sim.contacts.pairs.size() == sim.contacts.tangential.size();
+  if (!current) NeighborGrid().build(p, fresh);
+  const std::vector<PairIndex>& pairs = current ? sim.contacts.pairs : fresh;
   Deepest worst;
   for (const PairIndex& pair : pairs) {
+    const double reach = p.radius[pair.i] + p.radius[pair.j];
     Overlap ov;
-    if (!polygon_overlap(p.outline(pair.i), p.vertex_count(pair.i), p.outline(pair.j),
+    if (!(norm2(p.position[pair.j] - p.position[pair.i]) < reach * reach) ||
+        !polygon_overlap(p.outline(pair.i), p.vertex_count(pair.i), p.outline(pair.j),
                          p.vertex_count(pair.j), ov) ||
         !(ov.chord > 0.0))
       continue;
