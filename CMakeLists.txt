@@ -15,7 +15,8 @@ endif()
 
 option(POLYDEM_TESTS "Build the GoogleTest suite" ON)
 option(POLYDEM_BENCH "Build the benchmark" ON)
-option(POLYDEM_FUZZ "Build the libFuzzer target for the deck interpreter (needs clang)" OFF)
+option(POLYDEM_FUZZ "Build the libFuzzer targets for the deck interpreter (needs clang)" OFF)
+option(POLYDEM_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
 # Determinism: no floating-point contraction (FMA) anywhere, so that results do not
 # depend on what the compiler fuses; same deck, same numbers on every x86_64 machine.
@@ -33,30 +34,49 @@ if(NOT TARGET hdf5::hdf5_cpp)
   message(FATAL_ERROR "HDF5 C++ bindings not found (install libhdf5-dev)")
 endif()
 
-# Fuzzing the deck interpreter (tests/fuzz/, run by scripts/fuzz.sh): needs clang. Everything is
-# built with AddressSanitizer, UndefinedBehaviorSanitizer and libFuzzer's coverage; the fuzz
-# target links libFuzzer. ctest -L fuzz-short fuzzes for 10 s, starting from the seed corpus.
+# Sanitizers (scripts/sanitize.sh, and the fuzz build): everything, the test suite included, is
+# built with AddressSanitizer and UndefinedBehaviorSanitizer, a conversion of a NaN or an out
+# of range double to an integer included; the first report stops the program.
+if(POLYDEM_FUZZ)
+  set(POLYDEM_SANITIZE ON)
+endif()
+if(POLYDEM_SANITIZE)
+  set(POLYDEM_SANITIZERS -fsanitize=address,undefined,float-cast-overflow
+                         -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_compile_options(${POLYDEM_SANITIZERS} -g)
+  add_link_options(${POLYDEM_SANITIZERS})
+endif()
+
+# Fuzzing (tests/fuzz/, run by scripts/fuzz.sh): needs clang. Two libFuzzer targets, both on the
+# sanitized build: polydem_fuzz_deck runs the deck language alone (parser, substitution,
+# expressions, control flow), polydem_fuzz_run runs decks with every command on tiny samples
+# (geometry, value checks, motion guards, restarts). ctest -L fuzz-short fuzzes each for 10 s,
+# starting from the seed corpus.
 if(POLYDEM_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
     message(FATAL_ERROR "POLYDEM_FUZZ needs clang: -DCMAKE_CXX_COMPILER=clang++")
   endif()
-  set(POLYDEM_SANITIZERS -fsanitize=address,undefined -fno-sanitize-recover=undefined
-                         -fno-omit-frame-pointer)
-  add_compile_options(${POLYDEM_SANITIZERS} -fsanitize=fuzzer-no-link -g)
-  add_link_options(${POLYDEM_SANITIZERS})
-  add_executable(polydem_fuzz_deck tests/fuzz/fuzz_deck.cpp)
-  target_compile_options(polydem_fuzz_deck PRIVATE ${POLYDEM_WARNINGS})
-  target_link_libraries(polydem_fuzz_deck PRIVATE polydem_script)
-  target_link_options(polydem_fuzz_deck PRIVATE -fsanitize=fuzzer)
-  # New inputs go to the build tree; the seed corpus in the source tree is only read.
-  set(POLYDEM_FUZZ_CORPUS ${PROJECT_BINARY_DIR}/fuzz-corpus)
-  file(MAKE_DIRECTORY ${POLYDEM_FUZZ_CORPUS})
+  add_compile_options(-fsanitize=fuzzer-no-link)
   enable_testing()
-  add_test(NAME fuzz_deck_short
-           COMMAND polydem_fuzz_deck -max_total_time=10 -timeout=10 -rss_limit_mb=2048
-                   -dict=${PROJECT_SOURCE_DIR}/tests/fuzz/deck.dict
-                   ${POLYDEM_FUZZ_CORPUS} ${PROJECT_SOURCE_DIR}/tests/fuzz/corpus)
-  set_tests_properties(fuzz_deck_short PROPERTIES LABELS fuzz-short TIMEOUT 120)
+  foreach(_mode deck run)
+    add_executable(polydem_fuzz_${_mode} tests/fuzz/fuzz_${_mode}.cpp)
+    target_compile_options(polydem_fuzz_${_mode} PRIVATE ${POLYDEM_WARNINGS})
+    target_link_libraries(polydem_fuzz_${_mode} PRIVATE polydem_script)
+    target_link_options(polydem_fuzz_${_mode} PRIVATE -fsanitize=fuzzer)
+    # New inputs go to the build tree; the seed corpus in the source tree is only read.
+    set(_corpus ${PROJECT_BINARY_DIR}/fuzz-corpus-${_mode})
+    file(MAKE_DIRECTORY ${_corpus})
+    set(_seeds ${PROJECT_SOURCE_DIR}/tests/fuzz/corpus)
+    set(_dict ${PROJECT_SOURCE_DIR}/tests/fuzz/deck.dict)
+    if(_mode STREQUAL "run")
+      set(_seeds ${PROJECT_SOURCE_DIR}/tests/fuzz/corpus_run)
+      set(_dict ${PROJECT_SOURCE_DIR}/tests/fuzz/run.dict)
+    endif()
+    add_test(NAME fuzz_${_mode}_short
+             COMMAND polydem_fuzz_${_mode} -max_total_time=10 -timeout=10 -rss_limit_mb=2048
+                     -dict=${_dict} ${_corpus} ${_seeds})
+    set_tests_properties(fuzz_${_mode}_short PROPERTIES LABELS fuzz-short TIMEOUT 120)
+  endforeach()
 endif()
 
 add_subdirectory(src)

@@ -36,6 +36,9 @@ void write_bytes(const std::string& path, const std::vector<char>& bytes) {
 class RestartDamageTest : public ::testing::Test {
 protected:
   RestartDamageTest() : sim_(log_) {
+    // Identifiers other libraries hold (the HDF5 C++ library, when it is loaded, copies its
+    // 125 predefined types at start-up): what polydem leaves open is counted above these.
+    open_before_ = H5Fget_obj_count(H5F_OBJ_ALL, H5F_OBJ_ALL);
     log_.set_screen(false);
     jostled_pack(sim_, 6, 5);
     file_ = folder_ / "state.h5";
@@ -60,6 +63,7 @@ protected:
     EXPECT_TRUE(target.particles.empty());
   }
 
+  ssize_t open_before_ = 0;
   Log log_;
   ScratchFolder folder_;
   Simulation sim_;
@@ -202,7 +206,10 @@ TEST_F(RestartDamageTest, NoHdf5ObjectStaysOpenAfterReadsWritesAndErrors) {
   bytes.resize(bytes.size() / 2);
   write_bytes(folder_ / "cut.h5", bytes);
   EXPECT_THROW(read_restart(back, folder_ / "cut.h5"), Error);
-  EXPECT_EQ(H5Fget_obj_count(H5F_OBJ_ALL, H5F_OBJ_ALL), 0);
+  // A write that fails on disk (here: the temporary's name is taken by a folder).
+  std::filesystem::create_directories(folder_ / "taken.h5.tmp");
+  EXPECT_THROW(write_restart(back, folder_ / "taken.h5"), Error);
+  EXPECT_EQ(H5Fget_obj_count(H5F_OBJ_ALL, H5F_OBJ_ALL), open_before_);
 }
 
 namespace {
