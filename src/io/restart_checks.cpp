@@ -33,7 +33,8 @@ void require_unique_names(const RestartGroup& g, const std::vector<std::string>&
 }
 
 bool agrees(double value, double expected) {
-  return std::fabs(value - expected) <= kRelativeTolerance * std::fabs(expected);
+  return std::isfinite(expected) &&
+         std::fabs(value - expected) <= kRelativeTolerance * std::fabs(expected);
 }
 
 void check_stored_shape(const RestartGroup& g, const Shape& stored) {

@@ -33,7 +33,7 @@ void check_stored_shape(const RestartGroup& g, const Shape& stored);
 // radius of the file's shapes (a larger skin makes every pair a candidate).
 void check_skin(const RestartGroup& g, double skin);
 
-// |value - expected| <= 1e-9 |expected|.
+// |value - expected| <= 1e-9 |expected|, expected finite.
 bool agrees(double value, double expected);
 
 }  // namespace polydem

@@ -108,8 +108,11 @@ std::size_t Simulation::add_particle(int shape, int material, Vec2 position, dou
   if (shape < 0 || shape >= static_cast<int>(shapes.size())) throw Error("no such shape");
   if (material < 0 || material >= static_cast<int>(materials.size()))
     throw Error("no such material");
+  const long id = static_cast<long>(particles.size()) + 1;
+  throw_if(check_particle_placement(walls, position, angle, id));
+  const double rho_t = materials[material].density * thickness;
   throw_if(
-      check_particle_placement(walls, position, angle, static_cast<long>(particles.size()) + 1));
+      check_particle_inertia(rho_t * shapes[shape].area, rho_t * shapes[shape].polar_moment, id));
   grid.invalidate();
   return particles.add(shapes[shape], shape, material, materials[material].density, thickness,
                        position, angle);

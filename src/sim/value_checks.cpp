@@ -99,6 +99,14 @@ ValueCheck check_particle_placement(const Walls& walls, Vec2 x, double angle, lo
   return std::nullopt;
 }
 
+ValueCheck check_particle_inertia(double mass, double inertia, long id) {
+  if (positive(mass) && positive(inertia)) return std::nullopt;
+  return problem("mass", "particle " + std::to_string(id) + ": its mass " + value_text(mass) +
+                             " kg or moment of inertia " + value_text(inertia) +
+                             " kg m^2 (density times area or polar moment times thickness) is "
+                             "not a positive, finite number");
+}
+
 ValueCheck check_particle_motion(Vec2 velocity, double omega, long id) {
   const std::string who = "particle " + std::to_string(id);
   if (!std::isfinite(velocity.x) || !std::isfinite(velocity.y))

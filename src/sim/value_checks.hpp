@@ -41,6 +41,9 @@ ValueCheck check_wall_properties(const Walls& walls);
 // A particle at x with angle `angle`: finite, and its centroid inside the walls when they
 // are active (as `walls` requires of the particles already there).
 ValueCheck check_particle_placement(const Walls& walls, Vec2 x, double angle, long id);
+// The mass and moment of inertia a particle gets (density * area * thickness, density * polar
+// moment * thickness): positive and finite (extreme densities or sizes overflow or vanish).
+ValueCheck check_particle_inertia(double mass, double inertia, long id);
 // Finite velocity and spin.
 ValueCheck check_particle_motion(Vec2 velocity, double omega, long id);
 // thickness > 0 and finite; gravity finite.

@@ -139,3 +139,11 @@ TEST_F(DeckTest, ReadRestartOfADirectorySaysItIsADirectory) {
   const std::string folder = std::filesystem::path(file).parent_path().string();
   expect_error("read_restart " + folder + "\n", "read_restart: restart file '.*' is a directory");
 }
+
+TEST_F(DeckTest, ParticleWhoseMassOverflowsIsRefused) {
+  run("shape big vertices 0 0 1 0 0 1 scale 1e20\n"
+      "material dense density 1e300 kn 1e8 ks 1e8 friction 0.5\n");
+  expect_error("create_particles single big 0 0\n",
+               "create_particles: particle 1: its mass inf kg or moment of inertia inf kg m\\^2");
+  EXPECT_TRUE(sim().particles.empty());
+}
