@@ -52,6 +52,44 @@ Stress2 love_weber_stress(const Simulation& sim) {
   return s;
 }
 
+Stress2 dynamic_stress(const Simulation& sim) {
+  require_walls(sim, "the dynamic stress");
+  const Particles& p = sim.particles;
+  const Vec2 centre = sim.walls.imposed_field().centre;
+  double sum[2][2] = {{0, 0}, {0, 0}};
+  for (std::size_t i = 0; i < p.size(); ++i)
+    add_term(sum, p.force[i] - sim.gravity * p.mass[i], p.position[i] - centre);
+  const double volume = sim.walls.area() * sim.thickness;
+  Stress2 s;
+  if (!(volume > 0.0)) return s;
+  s.xx = sum[0][0] / volume;
+  s.yy = sum[1][1] / volume;
+  s.xy = 0.5 * (sum[0][1] + sum[1][0]) / volume;
+  return s;
+}
+
+double dynamic_stress_ratio(const Simulation& sim) {
+  const double p = mean_stress(love_weber_stress(sim));
+  if (!(p > 0.0)) return 0.0;
+  const Stress2 d = dynamic_stress(sim);
+  return std::sqrt(0.5 * (d.xx * d.xx + d.yy * d.yy + 2.0 * d.xy * d.xy)) / p;
+}
+
+Stress2 boundary_stress(const Simulation& sim) {
+  require_walls(sim, "the boundary stress");
+  Stress2 s;
+  s.xx = pair_stress(sim.walls, kPairX, sim.thickness);
+  s.yy = pair_stress(sim.walls, kPairY, sim.thickness);
+  return s;
+}
+
+double mean_stress(const Stress2& s) { return 0.5 * (s.xx + s.yy); }
+
+double deviator_stress(const Stress2& s) {
+  const PrincipalStresses ps = principal_stresses(s);
+  return ps.s1 - ps.s3;
+}
+
 PrincipalStresses principal_stresses(const Stress2& s) {
   const double centre = 0.5 * (s.xx + s.yy);
   const double radius = std::hypot(0.5 * (s.xx - s.yy), s.xy);

@@ -31,6 +31,27 @@ Stress2 love_weber_stress(const Simulation& sim);
 
 PrincipalStresses principal_stresses(const Stress2& s);
 
+// The dynamic stress (PHYSICS.md 3): what the walls carry beyond the Love-Weber stress,
+//   sigma_dyn = -(1 / (A t)) sum_p F_p (x) (x_p - x_c), symmetrised,
+// F_p the net contact and wall force on particle p of the last force evaluation (gravity taken
+// out), x_c the centre of the box. The pair terms of sum_p sum_c f (x) x_c cancel, so the
+// boundary stress is exactly love_weber_stress + dynamic_stress: the term vanishes in static
+// equilibrium, and during a shear it is the stress that inertia and damping carry. Throws
+// without walls.
+Stress2 dynamic_stress(const Simulation& sim);
+
+// How far from quasi-static: |sigma_dyn| / p, |s| = sqrt((sxx^2 + syy^2 + 2 sxy^2) / 2) (the
+// magnitude of an isotropic stress), p the Love-Weber mean stress; 0 when p <= 0.
+double dynamic_stress_ratio(const Simulation& sim);
+
+// The boundary stress: diag(wxx, wyy), the mean compressive stress of each pair of walls (the
+// walls are straight and do not rotate; tangential wall forces are not part of it).
+Stress2 boundary_stress(const Simulation& sim);
+
+// p = (s1 + s3) / 2 and q = s1 - s3 of a stress (2D invariants, PHYSICS.md 1).
+double mean_stress(const Stress2& s);
+double deviator_stress(const Stress2& s);
+
 // Sum of the particles' shape areas As (m^2).
 double solid_area(const Simulation& sim);
 // e = (A - As) / As with A the area inside the walls. Throws without walls or particles.

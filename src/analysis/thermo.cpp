@@ -43,18 +43,20 @@ const std::map<std::string, Getter>& getters() {
       {"sxx", [](const Simulation& s) { return love_weber_stress(s).xx; }},
       {"syy", [](const Simulation& s) { return love_weber_stress(s).yy; }},
       {"sxy", [](const Simulation& s) { return love_weber_stress(s).xy; }},
+      // Effective stress from the particles (Love-Weber), and from the walls (suffix b).
       {"s1", [](const Simulation& s) { return principal_stresses(love_weber_stress(s)).s1; }},
       {"s3", [](const Simulation& s) { return principal_stresses(love_weber_stress(s)).s3; }},
-      {"p",
-       [](const Simulation& s) {
-         const PrincipalStresses ps = principal_stresses(love_weber_stress(s));
-         return 0.5 * (ps.s1 + ps.s3);
-       }},
-      {"q",
-       [](const Simulation& s) {
-         const PrincipalStresses ps = principal_stresses(love_weber_stress(s));
-         return ps.s1 - ps.s3;
-       }},
+      {"p", [](const Simulation& s) { return mean_stress(love_weber_stress(s)); }},
+      {"q", [](const Simulation& s) { return deviator_stress(love_weber_stress(s)); }},
+      {"s1b", [](const Simulation& s) { return principal_stresses(boundary_stress(s)).s1; }},
+      {"s3b", [](const Simulation& s) { return principal_stresses(boundary_stress(s)).s3; }},
+      {"pb", [](const Simulation& s) { return mean_stress(boundary_stress(s)); }},
+      {"qb", [](const Simulation& s) { return deviator_stress(boundary_stress(s)); }},
+      // What inertia and damping carry: boundary = Love-Weber + dynamic.
+      {"dxx", [](const Simulation& s) { return dynamic_stress(s).xx; }},
+      {"dyy", [](const Simulation& s) { return dynamic_stress(s).yy; }},
+      {"dxy", [](const Simulation& s) { return dynamic_stress(s).xy; }},
+      {"dyn", [](const Simulation& s) { return dynamic_stress_ratio(s); }},
       {"u", [](const Simulation& s) { return excess_pore_pressure(s); }},
       {"wxx",
        [](const Simulation& s) { return pair_stress(active_walls(s), kPairX, s.thickness); }},

@@ -8,11 +8,12 @@
 namespace polydem {
 
 double servo_gain(double alpha, double wall_length, double thickness, double kn, int contacts,
-                  double dt) {
+                  double dt, double damping) {
   if (!(kn > 0.0) || !(wall_length > 0.0) || !(thickness > 0.0) || !(dt > 0.0))
     throw Error("servo: stiffness, wall length, thickness and time step must be positive");
+  if (!(damping >= 0.0)) throw Error("servo: the dashpot coefficient must be non-negative");
   const int nc = std::max(contacts, 1);
-  return alpha * wall_length * thickness / (kn * nc * dt);
+  return alpha * wall_length * thickness / (nc * (kn * dt + damping));
 }
 
 double servo_speed(double gain, double measured, double target, double max_speed) {
@@ -42,11 +43,21 @@ void set_pair_outward_speed(Walls& walls, int pair, double outward_speed) {
   walls.velocity[a + 1] = outward_speed;  // right / top
 }
 
-double servo_pair(Walls& walls, int pair, double target, const ServoSettings& s) {
+double servo_pair(Walls& walls, int pair, double target, const ServoSettings& s, double* integral) {
   const int per_wall = (pair_contacts(walls, pair) + 1) / 2;
   const double gain =
-      servo_gain(s.alpha, pair_length(walls, pair), s.thickness, s.kn, per_wall, s.dt);
-  const double v = servo_speed(gain, pair_stress(walls, pair, s.thickness), target, s.max_speed);
+      servo_gain(s.alpha, pair_length(walls, pair), s.thickness, s.kn, per_wall, s.dt, s.damping);
+  const double measured = pair_stress(walls, pair, s.thickness);
+  double v;
+  if (integral && s.integral_steps > 0) {
+    const double error = measured - target;
+    const double advanced = *integral + error / static_cast<double>(s.integral_steps);
+    const double wanted = gain * (error + advanced);
+    v = servo_speed(gain, measured + advanced, target, s.max_speed);
+    if (std::isfinite(advanced) && std::fabs(wanted) < s.max_speed) *integral = advanced;
+  } else {
+    v = servo_speed(gain, measured, target, s.max_speed);
+  }
   set_pair_outward_speed(walls, pair, v);
   return v;
 }

@@ -12,6 +12,20 @@
 // step is well below alpha.
 // The speed is then clamped to [-max_speed, max_speed] whatever the gain: the cap is a hard
 // bound on how far a wall moves in one step (max_speed * dt).
+//
+// A contact with a normal dashpot c (viscous damping) answers a change of wall speed at once:
+// its force changes by c dv in the same step, on top of the spring's kn dv dt. The gain takes
+// both, G = alpha * L * t / (Nc (kn dt + c)), so that the loop stays stable (without c in it,
+// the dashpot feeds back alpha c / (kn dt) of the speed each step, about 1.5 for zeta = 0.3 at
+// the automatic time step, and the wall oscillates at its cap).
+//
+// Integral action (optional): a proportional servo needs a standing error to keep a wall
+// moving, (required speed) / G, which is large where G is small (a dashpot, a soft sample
+// behind stiff contacts): the lateral wall of a drained shear, which must keep moving as the
+// sample dilates, then runs several per cent above sigma3. With `integral_steps` = n > 0 the
+// speed is G (e + I), I = sum of past errors / n (a stress; the integral time is n steps),
+// which removes the standing error in about n steps. I is not advanced while the speed is
+// capped (anti-windup).
 #include "boundary/walls.hpp"
 
 namespace polydem {
@@ -22,9 +36,10 @@ enum WallPair : int { kPairX = 0, kPairY = 1 };  // left/right, bottom/top
 constexpr double kDefaultServoStepFraction = 2e-4;
 constexpr double kDefaultServoAlpha = 0.5;
 
-// G in (m/s)/Pa. Throws polydem::Error for a non-positive stiffness, length, thickness or step.
+// G in (m/s)/Pa; damping is the dashpot coefficient c per contact (N s/m, >= 0). Throws
+// polydem::Error for a non-positive stiffness, length, thickness or step.
 double servo_gain(double alpha, double wall_length, double thickness, double kn, int contacts,
-                  double dt);
+                  double dt, double damping = 0.0);
 
 // Outward speed of each wall (m/s; negative: into the sample), clamped to +-max_speed.
 // max_speed must be positive.
@@ -43,11 +58,16 @@ void set_pair_outward_speed(Walls& walls, int pair, double outward_speed);
 // Returns the outward speed set.
 struct ServoSettings {
   double alpha = kDefaultServoAlpha;
-  double kn = 0.0;         // N/m
-  double max_speed = 0.0;  // m/s
-  double dt = 0.0;         // s
-  double thickness = 1.0;  // m
+  double kn = 0.0;          // N/m
+  double damping = 0.0;     // dashpot coefficient per contact, N s/m
+  double max_speed = 0.0;   // m/s
+  double dt = 0.0;          // s
+  double thickness = 1.0;   // m
+  long integral_steps = 0;  // integral time in steps; 0: proportional only
 };
-double servo_pair(Walls& walls, int pair, double target, const ServoSettings& settings);
+// `integral` (Pa): the state of the integral action, advanced by the call; null or
+// integral_steps 0: proportional only.
+double servo_pair(Walls& walls, int pair, double target, const ServoSettings& settings,
+                  double* integral = nullptr);
 
 }  // namespace polydem

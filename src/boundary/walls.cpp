@@ -37,15 +37,27 @@ double Walls::stress(int side, double thickness) const {
   return normal_force / (length(side) * thickness);
 }
 
+VelocityField Walls::imposed_field() const {
+  VelocityField f;
+  if (!active || !(width() > 0.0) || !(height() > 0.0)) return f;
+  f.centre = {0.5 * (position[kLeft] + position[kRight]),
+              0.5 * (position[kBottom] + position[kTop])};
+  f.centre_velocity = {0.5 * (velocity[kLeft] + velocity[kRight]),
+                       0.5 * (velocity[kBottom] + velocity[kTop])};
+  f.rate_x = (velocity[kRight] - velocity[kLeft]) / width();
+  f.rate_y = (velocity[kTop] - velocity[kBottom]) / height();
+  return f;
+}
+
 void Walls::move(double dt) {
   for (int s = 0; s < kWallCount; ++s) position[s] += velocity[s] * dt;
 }
 
 void particle_wall_contacts(const Particles& p, std::size_t i,
                             const std::vector<Material>& materials, const ContactSettings& settings,
-                            double dt, bool update_history, const Walls& walls, double* history,
-                            Vec2& force, double& torque, std::vector<WallContact>& out,
-                            WallForceStats& stats) {
+                            const VelocityField& field, double dt, bool update_history,
+                            const Walls& walls, double* history, Vec2& force, double& torque,
+                            std::vector<WallContact>& out, WallForceStats& stats) {
   const Vec2 x = p.position[i];
   const double r = p.radius[i];
   // Most particles are further than their bounding radius from every wall (the step loop
@@ -55,6 +67,8 @@ void particle_wall_contacts(const Particles& p, std::size_t i,
     return;
   }
   // Distance of the centroid from each wall line, inside positive.
+  const bool relative_dashpot =
+      settings.damping == Damping::Viscous && settings.frame == DampingFrame::Relative;
   const double gap[kWallCount] = {x.x - walls.position[kLeft], walls.position[kRight] - x.x,
                                   x.y - walls.position[kBottom], walls.position[kTop] - x.y};
   for (int s = 0; s < kWallCount; ++s) {
@@ -78,7 +92,10 @@ void particle_wall_contacts(const Particles& p, std::size_t i,
         s <= kRight ? Vec2{walls.velocity[s], 0.0} : Vec2{0.0, walls.velocity[s]};
     const BodyMotion a{x, p.velocity[i], p.omega[i]};
     const BodyMotion b{ov.centroid, wall_velocity, 0.0};
-    const ContactResult res = contact_force(ov, a, b, props, wall_settings, p.mass[i], ft, dt);
+    // The field at the wall moves with the wall (along its normal, all the dashpot sees).
+    const Vec2 field_relative = relative_dashpot ? field.at(x) - wall_velocity : Vec2{};
+    const ContactResult res =
+        contact_force(ov, a, b, props, wall_settings, p.mass[i], ft, dt, field_relative);
     if (update_history) ft = res.tangential_force;
     force += res.force_on_a;
     torque += cross(ov.centroid - x, res.force_on_a);

@@ -52,6 +52,10 @@ struct Walls {
     return !(x.x - position[kLeft] >= r && position[kRight] - x.x >= r &&
              x.y - position[kBottom] >= r && position[kTop] - x.y >= r);
   }
+  // The homogeneous deformation the walls impose (physics/damping.hpp): the box centre, its
+  // velocity and the strain rates (v_right - v_left) / W and (v_top - v_bottom) / H. At rest
+  // when the walls are not active.
+  VelocityField imposed_field() const;
   // Compressive normal stress on a wall: normal force / (length * thickness), Pa.
   double stress(int side, double thickness) const;
   void move(double dt);
@@ -67,12 +71,13 @@ struct WallForceStats {
 // forces to (force, torque), advances the particle's four histories history[0..3] (when
 // update_history; a wall it does not touch gets 0), appends one WallContact per touching wall,
 // in side order, to `out`, and updates `stats` (the first deepest, as a serial loop would).
-// Reads the walls only, so different particles can be done on different threads.
+// Reads the walls only, so different particles can be done on different threads. `field` is
+// walls.imposed_field(), for a dashpot in the relative frame.
 void particle_wall_contacts(const Particles& p, std::size_t i,
                             const std::vector<Material>& materials, const ContactSettings& settings,
-                            double dt, bool update_history, const Walls& walls, double* history,
-                            Vec2& force, double& torque, std::vector<WallContact>& out,
-                            WallForceStats& stats);
+                            const VelocityField& field, double dt, bool update_history,
+                            const Walls& walls, double* history, Vec2& force, double& torque,
+                            std::vector<WallContact>& out, WallForceStats& stats);
 
 // Sets the wall forces and contact counts from walls.touching, summed in its order.
 void collect_wall_forces(Walls& walls);

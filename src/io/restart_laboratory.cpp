@@ -33,6 +33,7 @@ void write_laboratory(const Simulation& sim, const RestartGroup& g) {
   g.set_double("width0", lab.width0);
   g.set_double("area0", lab.area0);
   g.set_double("lateral_stress0", lab.lateral_stress0);
+  g.set_double("servo_integral", lab.servo_integral);
 }
 
 RestartInstall read_laboratory(const RestartGroup& g) {
@@ -51,6 +52,7 @@ RestartInstall read_laboratory(const RestartGroup& g) {
   lab.width0 = g.get_double("width0");
   lab.area0 = g.get_double("area0");
   lab.lateral_stress0 = g.get_double("lateral_stress0");
+  if (g.has_attribute("servo_integral")) lab.servo_integral = g.get_double("servo_integral");
   return [lab](Simulation& sim) { sim.lab = lab; };
 }
 

@@ -36,6 +36,8 @@ void write_model(const Simulation& sim, const RestartGroup& g) {
   g.set_string("damping", damping_name(sim.contact.damping));
   g.set_double("local_alpha", sim.contact.local_alpha);
   g.set_double("viscous_zeta", sim.contact.viscous_zeta);
+  g.set_string("damping_frame",
+               sim.contact.frame == DampingFrame::Relative ? "relative" : "absolute");
   g.set_double("friction_override", sim.contact.friction_override);
   g.set_double("neighbor_skin", sim.grid.skin());
   g.set_double("max_depth_ratio_allowed", sim.max_depth_ratio_allowed);
@@ -64,6 +66,15 @@ RestartInstall read_model(const RestartGroup& g) {
     g.fail("damping", "unknown damping '" + damping + "'");
   contact.local_alpha = g.get_double("local_alpha");
   contact.viscous_zeta = g.get_double("viscous_zeta");
+  // Files written before the frame existed damped absolute velocities.
+  const std::string frame =
+      g.has_attribute("damping_frame") ? g.get_string("damping_frame") : "absolute";
+  if (frame == "relative")
+    contact.frame = DampingFrame::Relative;
+  else if (frame == "absolute")
+    contact.frame = DampingFrame::Absolute;
+  else
+    g.fail("damping_frame", "unknown damping frame '" + frame + "'");
   contact.friction_override = g.get_double("friction_override");
   const double skin = g.get_double("neighbor_skin");
   const double max_depth_ratio = g.get_double("max_depth_ratio_allowed");

@@ -8,9 +8,14 @@ double effective_normal_stiffness(const ContactSettings& settings, double kn, do
   return settings.normal == NormalLaw::Depth ? kn : kn * chord;
 }
 
+double dashpot_coefficient(const ContactSettings& settings, double m_eff, double k) {
+  if (settings.damping != Damping::Viscous || !(m_eff > 0.0) || !(k > 0.0)) return 0.0;
+  return 2.0 * settings.viscous_zeta * std::sqrt(m_eff * k);
+}
+
 ContactResult contact_force(const Overlap& ov, const BodyMotion& a, const BodyMotion& b,
                             const PairProperties& props, const ContactSettings& settings,
-                            double m_eff, double ft, double dt) {
+                            double m_eff, double ft, double dt, Vec2 field_relative) {
   const Vec2 n = ov.normal;
   const Vec2 t = perp(n);
   // Velocity of a relative to b at the force point; positive normal part = approaching.
@@ -33,8 +38,9 @@ ContactResult contact_force(const Overlap& ov, const BodyMotion& a, const BodyMo
   }
   if (settings.damping == Damping::Viscous && m_eff > 0.0) {
     // Linear dashpot c = 2 zeta sqrt(m_eff k), not clipped while the polygons overlap, so that
-    // the restitution is exactly e = exp(-pi zeta / sqrt(1 - zeta^2)).
-    fn += 2.0 * settings.viscous_zeta * std::sqrt(m_eff * kn_eff) * vn;
+    // the restitution is exactly e = exp(-pi zeta / sqrt(1 - zeta^2)). It resists the normal
+    // relative velocity beyond what the imposed deformation accounts for.
+    fn += dashpot_coefficient(settings, m_eff, kn_eff) * (vn - dot(field_relative, n));
   }
 
   // Tangential: incremental spring dFt = -ks vt dt, stored along the current tangent (so it

@@ -5,6 +5,7 @@
 // Pure function of the overlap geometry, the relative motion and the stored tangential force.
 #include "core/overlap.hpp"
 #include "core/vec2.hpp"
+#include "physics/damping.hpp"
 #include "physics/material.hpp"
 
 namespace polydem {
@@ -17,6 +18,8 @@ struct ContactSettings {
   Damping damping = Damping::None;
   double local_alpha = 0.0;   // Cundall local damping coefficient (PFC default 0.7)
   double viscous_zeta = 0.0;  // critical damping ratio of the normal dashpot
+  // What local damping and the dashpot measure velocities against (physics/damping.hpp).
+  DampingFrame frame = DampingFrame::Relative;
   // Friction override for every contact while >= 0 (consolidation `friction MU`).
   double friction_override = -1.0;
 };
@@ -37,10 +40,17 @@ struct ContactResult {
 
 // a, b: the two bodies (normal from a to b). ft: the stored tangential force of the contact
 // (force on a along t = perp(normal)) from the previous step; m_eff: effective mass for the
-// viscous damping; dt: time step.
+// viscous damping; dt: time step. field_relative: the velocity of a relative to b that the
+// imposed deformation accounts for (VelocityField::difference of the centroids; zero in the
+// absolute frame): the dashpot acts on the rest of the normal relative velocity, the
+// tangential spring on all of it.
 ContactResult contact_force(const Overlap& ov, const BodyMotion& a, const BodyMotion& b,
                             const PairProperties& props, const ContactSettings& settings,
-                            double m_eff, double ft, double dt);
+                            double m_eff, double ft, double dt, Vec2 field_relative = Vec2{});
+
+// The dashpot coefficient c = 2 zeta sqrt(m_eff k) of a contact of normal stiffness k (N/m)
+// under viscous damping (0 otherwise), in N s/m.
+double dashpot_coefficient(const ContactSettings& settings, double m_eff, double k);
 
 // Normal stiffness of a contact seen by the time-step estimate (N/m): kn for the depth law,
 // kn times a characteristic chord for the area law.

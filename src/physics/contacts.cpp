@@ -94,9 +94,11 @@ void PairTable::build(const std::vector<Material>& materials) {
 }
 
 void evaluate_pairs(const Particles& p, const PairTable& props, const ContactSettings& settings,
-                    double dt, bool update_history, ContactList& c, long first, long last,
-                    PairForceStats& result) {
+                    const VelocityField& field, double dt, bool update_history, ContactList& c,
+                    long first, long last, PairForceStats& result) {
   PairForceStats stats = result;  // a local, kept in registers through the loop
+  const bool relative_dashpot =
+      settings.damping == Damping::Viscous && settings.frame == DampingFrame::Relative;
   for (long k = first; k < last; ++k) {
     const int i = c.pairs[k].i;
     const int j = c.pairs[k].j;
@@ -118,8 +120,10 @@ void evaluate_pairs(const Particles& p, const PairTable& props, const ContactSet
     const BodyMotion a{p.position[i], p.velocity[i], p.omega[i]};
     const BodyMotion b{p.position[j], p.velocity[j], p.omega[j]};
     const double m_eff = p.mass[i] * p.mass[j] / (p.mass[i] + p.mass[j]);
+    const Vec2 field_relative =
+        relative_dashpot ? field.difference(p.position[i], p.position[j]) : Vec2{};
     const ContactResult r = contact_force(ov, a, b, props.get(p.material[i], p.material[j]),
-                                          settings, m_eff, c.tangential[k], dt);
+                                          settings, m_eff, c.tangential[k], dt, field_relative);
     const double depth = ov.chord > 0.0 ? ov.area / ov.chord : 0.0;
     c.cost[k] = 2;
     c.touching[k] = 1;

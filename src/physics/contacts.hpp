@@ -43,8 +43,8 @@ struct ContactList {
   // present in both lists and the evaluation results sized to match.
   void replace_pairs(std::vector<PairIndex>& fresh);
   // After particles moved in storage (particle i is now new_index[i]): renames the pairs, keeps
-  // each pair's history and cost (the stored scalar is the same seen from either particle: the force on
-  // j along perp(n_ji) equals the force on i along perp(n_ij)), sorts again by (i, j) and
+  // each pair's history and cost (the stored scalar is the same seen from either particle: the
+  // force on j along perp(n_ji) equals the force on i along perp(n_ij)), sorts again by (i, j) and
   // clears the results of the last evaluation (the next force evaluation fills them).
   void renumber(const std::vector<int>& new_index);
   void clear();
@@ -69,10 +69,11 @@ struct PairForceStats {
 // Evaluates the candidate pairs first <= k < last: overlap, force and flags into each pair's own
 // slots, so disjoint ranges can run on different threads. `stats` takes the deepest overlap of
 // the range (the first pair on a tie, as a serial loop would). With update_history false the
-// stored tangential forces are left as they are.
+// stored tangential forces are left as they are. `field`: the imposed deformation, for a
+// dashpot in the relative frame (ContactSettings::frame).
 void evaluate_pairs(const Particles& p, const PairTable& props, const ContactSettings& settings,
-                    double dt, bool update_history, ContactList& contacts, long first, long last,
-                    PairForceStats& stats);
+                    const VelocityField& field, double dt, bool update_history,
+                    ContactList& contacts, long first, long last, PairForceStats& stats);
 
 // Adds to (force, torque) the forces of particle i's touching pairs of the last evaluation, in
 // ascending pair order: the same operations in the same order as a serial loop over the pairs,

@@ -38,6 +38,14 @@ double mean_particle_size(const Simulation& sim) {
   return sum / static_cast<double>(p.size());
 }
 
+double mean_particle_mass(const Simulation& sim) {
+  const Particles& p = sim.particles;
+  if (p.empty()) return 0.0;
+  double sum = 0.0;
+  for (double m : p.mass) sum += m;
+  return sum / static_cast<double>(p.size());
+}
+
 double servo_stiffness(const Simulation& sim) {
   double kn = sim.walls.kn;
   if (!(kn > 0.0)) {
@@ -58,6 +66,7 @@ ServoSettings make_servo(const Simulation& sim, double alpha, double max_speed) 
   s.alpha = alpha;
   s.dt = sim.timestep();
   s.kn = servo_stiffness(sim);
+  s.damping = dashpot_coefficient(sim.contact, mean_particle_mass(sim), s.kn);
   s.max_speed = servo_max_speed(sim, max_speed, s.dt);
   s.thickness = sim.thickness;
   return s;
@@ -77,10 +86,12 @@ void ConsolidationStage::setup(Simulation& sim) {
   require_walls(sim, "consolidate");
   servo_ = make_servo(sim, options_.alpha, options_.max_speed);
   passed_ = 0;
+  hold_start_ = -1;
+  restarts_ = 0;
   converged_ = false;
 }
 
-bool ConsolidationStage::check(const Simulation& sim) const {
+bool ConsolidationStage::stresses_within_tolerance(const Simulation& sim) const {
   const double t = sim.thickness;
   const double p = options_.pressure;
   for (int pair : {kPairX, kPairY})
@@ -91,15 +102,21 @@ bool ConsolidationStage::check(const Simulation& sim) const {
 void ConsolidationStage::end_of_step(Simulation& sim) {
   // The wall forces are those of this step's force evaluation.
   if (sim.step % options_.check_every == 0) {
-    const bool stress_ok = check(sim);
     last_ufr_ = ufr_ ? ufr_(sim) : 0.0;
-    if (stress_ok && last_ufr_ < options_.ufr_limit) {
-      if (++passed_ >= options_.checks_needed) converged_ = true;
-    } else {
+    if (first_ufr_ < 0.0) first_ufr_ = last_ufr_;
+    const bool passes = stresses_within_tolerance(sim) && last_ufr_ < options_.ufr_limit;
+    if (!passes) {
       passed_ = 0;
+      if (holding()) ++restarts_;
+      hold_start_ = -1;
+    } else if (holding()) {
+      converged_ = sim.step - hold_start_ >= options_.hold_steps;
+    } else if (++passed_ >= options_.checks_needed) {
+      hold_start_ = sim.step;
+      converged_ = options_.hold_steps <= 0;
     }
   }
-  if (converged_) {
+  if (holding() || converged_) {
     sim.walls.velocity.fill(0.0);
     return;
   }
@@ -107,10 +124,22 @@ void ConsolidationStage::end_of_step(Simulation& sim) {
 }
 
 double ConsolidationStage::progress(const Simulation& sim) const {
+  if (converged_) return 1.0;
   const double t = sim.thickness;
   const double reached =
       std::min(pair_stress(sim.walls, kPairX, t), pair_stress(sim.walls, kPairY, t));
-  return std::clamp(reached / options_.pressure, 0.0, 1.0);
+  const double stress = std::clamp(reached / options_.pressure, 0.0, 1.0);
+  // The ratio falls roughly exponentially: progress on a log scale from the first check.
+  double settling = 0.0;
+  if (last_ufr_ >= 0.0 && first_ufr_ > options_.ufr_limit && last_ufr_ > 0.0)
+    settling = std::log(first_ufr_ / last_ufr_) / std::log(first_ufr_ / options_.ufr_limit);
+  else if (last_ufr_ >= 0.0 && last_ufr_ < options_.ufr_limit)
+    settling = 1.0;
+  settling = std::clamp(settling, 0.0, 1.0);
+  double hold = 0.0;
+  if (holding() && options_.hold_steps > 0)
+    hold = std::clamp(static_cast<double>(sim.step - hold_start_) / options_.hold_steps, 0.0, 1.0);
+  return 0.5 * stress + 0.3 * settling + 0.2 * hold;
 }
 
 std::string ConsolidationStage::report(const Simulation& sim) const {
@@ -124,6 +153,12 @@ std::string ConsolidationStage::report(const Simulation& sim) const {
   else
     os << "not checked";
   os << " (limit " << options_.ufr_limit << ")";
+  if (converged_ && options_.hold_steps > 0) {
+    os << ", held " << options_.hold_steps << " steps with the walls still";
+    if (restarts_ > 0) os << " (after " << restarts_ << " failed holds)";
+  } else if (!converged_ && restarts_ > 0) {
+    os << ", " << restarts_ << " holds failed";
+  }
   return os.str();
 }
 
@@ -155,6 +190,7 @@ ShearOptions resume_options(const Simulation& sim) {
 void ShearStage::setup(Simulation& sim) {
   require_walls(sim, "shear");
   servo_ = make_servo(sim, options_.alpha, options_.max_speed);
+  servo_.integral_steps = kShearServoIntegralSteps;
   Laboratory& lab = sim.lab;
   if (options_.resume) {
     // The saved wall velocities are the ones the interrupted run set at the end of its last
@@ -174,6 +210,7 @@ void ShearStage::setup(Simulation& sim) {
   lab.width0 = sim.walls.width();
   lab.area0 = sim.walls.area();
   lab.lateral_stress0 = pair_stress(sim.walls, kPairX, sim.thickness);
+  lab.servo_integral = 0.0;
   axial_speed_ = 0.5 * options_.rate * lab.height0;
   set_wall_velocities(sim);
 }
@@ -183,7 +220,7 @@ void ShearStage::set_wall_velocities(Simulation& sim) const {
   w.velocity[kBottom] = axial_speed_;
   w.velocity[kTop] = -axial_speed_;
   if (options_.drainage == Drainage::Drained) {
-    servo_pair(w, kPairX, options_.sigma3, servo_);
+    servo_pair(w, kPairX, options_.sigma3, servo_, &sim.lab.servo_integral);
     return;
   }
   // Constant volume: the width of the next step follows from the next height, W' = A0 / H'.

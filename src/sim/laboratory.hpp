@@ -35,11 +35,15 @@ struct Laboratory {
   double width0 = 0.0;
   double area0 = 0.0;
   double lateral_stress0 = 0.0;  // s3' (lateral wall stress) at the start (Pa)
+  double servo_integral = 0.0;   // integral term of the lateral servo (Pa, boundary/servo.hpp)
 };
 
 // Mean particle size d: mean equivalent-disk diameter 2 sqrt(A/pi) of the particles (m);
 // 0 without particles.
 double mean_particle_size(const Simulation& sim);
+
+// Mean particle mass (kg); 0 without particles.
+double mean_particle_mass(const Simulation& sim);
 
 // Normal stiffness (N/m) the servo assumes per contact: the walls' kn, or the largest material
 // kn, through the normal law's effective stiffness at the mean particle size.
@@ -48,17 +52,27 @@ double servo_stiffness(const Simulation& sim);
 // Servo cap: `max_speed` when positive, else kDefaultServoStepFraction * d / dt.
 double servo_max_speed(const Simulation& sim, double max_speed, double dt);
 
+// Steps a consolidated sample is held with the walls still before it counts as converged.
+constexpr long kDefaultConsolidationHold = 5000;
+
 struct ConsolidationOptions {
   double pressure = 0.0;    // target isotropic stress P (Pa)
   double tolerance = 0.01;  // |sigma_pair - P| <= tolerance * P on both pairs
   double ufr_limit = 0.01;  // unbalanced force ratio below this
   int checks_needed = 3;    // consecutive passing checks
   long check_every = 100;   // steps between checks
+  // Steps the walls are then held still while every check must keep passing (0: no hold).
+  long hold_steps = kDefaultConsolidationHold;
   double alpha = kDefaultServoAlpha;
   double max_speed = -1.0;  // m/s; <= 0: the default cap
 };
 
-// Isotropic consolidation: both pairs servo at P until converged (see ConsolidationOptions).
+// Isotropic consolidation: both pairs servo at P until the stresses are within the tolerance
+// and the unbalanced force ratio below its limit on `checks_needed` consecutive checks; then
+// the walls stop and are held still for `hold_steps` steps, during which every check must still
+// pass (a sample that is still moving, or walls that were still pushing, relaxes out of the
+// tolerance once they stop: the servo then resumes and the stage starts over). Converged at
+// the end of a hold: the sample is in equilibrium at P with the walls at rest.
 // The unbalanced force ratio is a measurement of the analysis layer: it is passed in.
 class ConsolidationStage : public Stage {
 public:
@@ -69,22 +83,33 @@ public:
   void setup(Simulation& sim) override;
   void end_of_step(Simulation& sim) override;
   bool finished(const Simulation&) const override { return converged_; }
+  // Follows what the stage waits for: the stresses, then the unbalanced force ratio (on a log
+  // scale), then the hold.
   double progress(const Simulation& sim) const override;
 
   bool converged() const { return converged_; }
+  bool holding() const { return hold_start_ >= 0; }
+  // Times the hold failed and the servo resumed.
+  int restarts() const { return restarts_; }
   // "wall stresses 199.1e3 / 201.3e3 Pa (target 200e3 +- 1%), unbalanced force ratio 0.02"
   std::string report(const Simulation& sim) const;
   double max_speed() const { return servo_.max_speed; }
 
 private:
-  bool check(const Simulation& sim) const;
+  bool stresses_within_tolerance(const Simulation& sim) const;
   ConsolidationOptions options_;
   Measure ufr_;
   ServoSettings servo_;
   int passed_ = 0;
+  long hold_start_ = -1;  // step the hold began; < 0: servo running
+  int restarts_ = 0;
   bool converged_ = false;
   double last_ufr_ = -1.0;
+  double first_ufr_ = -1.0;  // the first check's, for progress
 };
+
+// Integral time of the lateral servo of a drained shear, in steps.
+constexpr long kShearServoIntegralSteps = 1000;
 
 struct ShearOptions {
   double rate = 0.0;    // axial strain rate R (1/s) on the initial height

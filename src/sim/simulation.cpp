@@ -23,20 +23,6 @@ std::string format_duration(double seconds) {
 }
 }  // namespace
 
-// The LAMMPS-style breakdown of the loop time: what each part of the step cost.
-void Simulation::log_section_table(const RunSummary& summary) const {
-  double total = 0.0;
-  for (double t : summary.section_seconds) total += t;
-  log_->line("Section |  time (s)  | %total");
-  for (std::size_t k = 0; k < kSectionCount; ++k) {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, "%-7s | %10.4g | %6.2f", kSectionNames[k],
-                  summary.section_seconds[k],
-                  total > 0.0 ? 100.0 * summary.section_seconds[k] / total : 0.0);
-    log_->line(buf);
-  }
-}
-
 Simulation::Simulation(Log& log) : log_(&log) {}
 Simulation::~Simulation() = default;
 
@@ -194,14 +180,16 @@ void Simulation::update_outlines() {
 // start of a run or after a restart, so continuation is bit-identical.
 //
 // One parallel region per step, one part per thread (WorkSplit): the part's pairs; a barrier;
-// then for each of the part's particles, the sum of its pair forces, gravity and wall contacts
-// and, when advancing, its kick, drift and outline at once (the sum of a particle reads only
-// pair slots and its own position, so moving it does not disturb another particle's sum).
-// Every part writes its own slots and every sum runs in a fixed order (add_pair_forces), so
-// the result does not depend on the number of threads.
-void Simulation::compute_forces(double dt, bool update_history, bool full_check, bool advance) {
-  const bool rebuild = full_check ? grid.needs_rebuild(particles)
-                                  : (moved_beyond_skin_ || !grid.valid_for(particles));
+// then the part's particles (particle_pass: net force and, when stepping, kick, drift and
+// outline at once; the sum of a particle reads only pair slots and its own position, so moving
+// it does not disturb another particle's sum). Every part writes its own slots and every sum
+// runs in a fixed order (add_pair_forces), so the result does not depend on the number of
+// threads.
+void Simulation::compute_forces(double dt, ForceMode mode) {
+  const bool step = mode == ForceMode::Step;
+  // Stepping, the previous step has checked the list part by part (moved_beyond_skin_).
+  const bool rebuild =
+      step ? (moved_beyond_skin_ || !grid.valid_for(particles)) : grid.needs_rebuild(particles);
   moved_beyond_skin_ = false;
   if (rebuild) {
     grid.build(particles, fresh_pairs_);
@@ -220,8 +208,8 @@ void Simulation::compute_forces(double dt, bool update_history, bool full_check,
   if (walls.active) walls.tangential.resize(kWallCount * particles.size(), 0.0);
   timer_.lap(Section::Neigh);
 
-  const bool local = contact.damping == Damping::Local;
-  const double alpha = contact.local_alpha;
+  const ParticleTerms terms{shapes,  materials,       contact, walls, walls.imposed_field(),
+                            gravity, ExternalForces{}};
   Particles& p = particles;
   using clock = SectionTimer::clock;
 #pragma omp parallel num_threads(parts) if (parts > 1)
@@ -232,7 +220,7 @@ void Simulation::compute_forces(double dt, bool update_history, bool full_check,
       const clock::time_point start = clock::now();
       PairForceStats& deepest = part_results_[t].pairs;
       deepest = PairForceStats{};
-      evaluate_pairs(p, pair_table_, contact, dt, update_history, contacts, split_.first_pair(t),
+      evaluate_pairs(p, pair_table_, contact, terms.field, dt, step, contacts, split_.first_pair(t),
                      split_.last_pair(t), deepest);
       split_.add_seconds(WorkSplit::kPairs, t,
                          std::chrono::duration<double>(clock::now() - start).count());
@@ -243,56 +231,18 @@ void Simulation::compute_forces(double dt, bool update_history, bool full_check,
     for (int t = thread_index(); t < parts; t += team_size()) {
       const clock::time_point start = clock::now();
       PartResult& result = part_results_[t];
-      std::vector<WallContact>& records = result.wall_contacts;
-      records.clear();
       const long first = split_.first_particle(t);
       const long last = split_.last_particle(t);
-      WallForceStats deepest;
-      long fast = -1;
-      for (long i = first; i < last; ++i) {
-        Vec2 f = gravity * p.mass[i];
-        double torque = 0.0;
-        add_pair_forces(contacts, p.position[i], i, f, torque);
-        if (walls.active) {
-          double* history = walls.tangential.data() + kWallCount * i;
-          if (walls.within_reach(p.position[i], p.radius[i]))  // inline: most are not
-            particle_wall_contacts(p, i, materials, contact, dt, update_history, walls, history, f,
-                                   torque, records, deepest);
-          else if (update_history)
-            history[0] = history[1] = history[2] = history[3] = 0.0;
-        }
-        p.force[i] = f;
-        p.torque[i] = torque;
-        if (!advance) continue;
-        if (local) {
-          // Cundall's local non-viscous damping: -alpha |F| sign(v) per degree of freedom.
-          f.x -= alpha * std::fabs(f.x) * ((p.velocity[i].x > 0) - (p.velocity[i].x < 0));
-          f.y -= alpha * std::fabs(f.y) * ((p.velocity[i].y > 0) - (p.velocity[i].y < 0));
-          torque -= alpha * std::fabs(torque) * ((p.omega[i] > 0) - (p.omega[i] < 0));
-        }
-        p.velocity[i] += f * (dt / p.mass[i]);
-        p.omega[i] += torque * (dt / p.inertia[i]);
-        p.position[i] += p.velocity[i] * dt;
-        p.angle[i] += p.omega[i] * dt;
-        p.update_outline(i, shapes[p.shape[i]]);
-        // Blow-up guard: a particle that moves more than half its radius in one step. On
-        // squares (no square roots); NaN fails every comparison, so it is caught too.
-        const double r = p.radius[i];
-        const double spin = p.omega[i] * r;
-        if (!(norm2(p.velocity[i]) + spin * spin <= 0.25 * (r / dt) * (r / dt)) &&
-            (fast < 0 || p.id[i] < p.id[fast]))
-          fast = i;  // the smallest id, whatever the storage order
-      }
-      result.walls = deepest;
-      result.too_fast = fast;
+      particle_pass(p, contacts, terms, walls.tangential.data(), dt, mode, first, last,
+                    result.particles);
       // The neighbour-list check, on the particles this thread has just moved (no serial loop
       // reads every particle: that would pull the other threads' data into this cache).
-      result.moved_beyond_skin = advance && grid.moved_beyond_skin(p, first, last);
+      result.moved_beyond_skin = step && grid.moved_beyond_skin(p, first, last);
       split_.add_seconds(WorkSplit::kParticles, t,
                          std::chrono::duration<double>(clock::now() - start).count());
     }
   }
-  if (advance) walls.move(dt);
+  if (step) walls.move(dt);
   timer_.lap(Section::Update);
 
   // Serial: the few wall contacts in particle order (parts are consecutive ranges), the flags
@@ -303,31 +253,35 @@ void Simulation::compute_forces(double dt, bool update_history, bool full_check,
   PairForceStats pair_worst;
   WallForceStats wall_worst;
   for (const PartResult& r : part_results_) {
-    walls.touching.insert(walls.touching.end(), r.wall_contacts.begin(), r.wall_contacts.end());
+    const ParticlePassResult& pr = r.particles;
+    walls.touching.insert(walls.touching.end(), pr.wall_contacts.begin(), pr.wall_contacts.end());
     moved_beyond_skin_ = moved_beyond_skin_ || r.moved_beyond_skin;
-    if (r.too_fast >= 0 && (too_fast_ < 0 || particles.id[r.too_fast] < particles.id[too_fast_]))
-      too_fast_ = r.too_fast;
+    if (pr.too_fast >= 0 && (too_fast_ < 0 || particles.id[pr.too_fast] < particles.id[too_fast_]))
+      too_fast_ = pr.too_fast;
     if (r.pairs.max_depth_ratio > pair_worst.max_depth_ratio) pair_worst = r.pairs;
-    if (r.walls.max_depth_ratio > wall_worst.max_depth_ratio) wall_worst = r.walls;
+    if (pr.walls.max_depth_ratio > wall_worst.max_depth_ratio) wall_worst = pr.walls;
   }
   collect_wall_forces(walls);
-  max_depth_ratio_ = std::max(pair_worst.max_depth_ratio, wall_worst.max_depth_ratio);
-  if (max_depth_ratio_ > max_depth_ratio_allowed) {
-    std::ostringstream os;
-    os << "step " << step << ": overlap too deep (depth " << max_depth_ratio_
-       << " of the particle radius) between ";
-    if (pair_worst.max_depth_ratio >= wall_worst.max_depth_ratio) {
-      const PairIndex pr = contacts.pairs[pair_worst.worst_pair];
-      os << "particles " << particles.id[pr.i] << " and " << particles.id[pr.j];
-    } else {
-      os << "particle " << particles.id[wall_worst.worst_particle] << " and the "
-         << wall_name(wall_worst.worst_wall) << " wall";
-    }
-    os << ": the time step is too large, the stiffness too low for the load, or a wall moves "
-          "too fast";
-    throw Error(os.str());
-  }
+  check_depth(pair_worst, wall_worst);
   timer_.lap(Section::Other);
+}
+
+void Simulation::check_depth(const PairForceStats& pair_worst, const WallForceStats& wall_worst) {
+  max_depth_ratio_ = std::max(pair_worst.max_depth_ratio, wall_worst.max_depth_ratio);
+  if (max_depth_ratio_ <= max_depth_ratio_allowed) return;
+  std::ostringstream os;
+  os << "step " << step << ": overlap too deep (depth " << max_depth_ratio_
+     << " of the particle radius) between ";
+  if (pair_worst.max_depth_ratio >= wall_worst.max_depth_ratio) {
+    const PairIndex pr = contacts.pairs[pair_worst.worst_pair];
+    os << "particles " << particles.id[pr.i] << " and " << particles.id[pr.j];
+  } else {
+    os << "particle " << particles.id[wall_worst.worst_particle] << " and the "
+       << wall_name(wall_worst.worst_wall) << " wall";
+  }
+  os << ": the time step is too large, the stiffness too low for the load, or a wall moves "
+        "too fast";
+  throw Error(os.str());
 }
 
 void Simulation::check_motion() const {
@@ -343,70 +297,9 @@ void Simulation::check_motion() const {
   }
 }
 
-// The storage order follows rows of bins along the longer side of the particles' bounding box,
-// so that a static split of the particle range gives each thread a band of the sample, and the
-// data it writes in the update is the data it reads in the contact loop. Ties go by id: the
-// order is a function of the state alone.
-void Simulation::sort_particles() {
-  const std::size_t n = particles.size();
-  if (n < 2) return;
-  Vec2 lo = particles.position[0], hi = lo;
-  double rmax = 0.0;
-  for (std::size_t i = 0; i < n; ++i) {
-    const Vec2 x = particles.position[i];
-    lo = {std::min(lo.x, x.x), std::min(lo.y, x.y)};
-    hi = {std::max(hi.x, x.x), std::max(hi.y, x.y)};
-    rmax = std::max(rmax, particles.radius[i]);
-  }
-  const double bin = sort_bin > 0.0 ? sort_bin : 2.0 * rmax;
-  if (!(bin > 0.0)) return;
-  const bool rows_along_x = (hi.y - lo.y) >= (hi.x - lo.x);  // rows across the longer side
-  const auto cell = [&](double v, double origin) {
-    // Limited so that a tiny bin cannot overflow the key (row * per_row + column).
-    return static_cast<long>(std::min(std::floor((v - origin) / bin), 1.0e9));
-  };
-  const long per_row = (rows_along_x ? cell(hi.x, lo.x) : cell(hi.y, lo.y)) + 1;
-  std::vector<long> key(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const Vec2 x = particles.position[i];
-    key[i] = rows_along_x ? cell(x.y, lo.y) * per_row + cell(x.x, lo.x)
-                          : cell(x.x, lo.x) * per_row + cell(x.y, lo.y);
-  }
-  std::vector<int> order(n);
-  for (std::size_t k = 0; k < n; ++k) order[k] = static_cast<int>(k);
-  const std::vector<int>& id = particles.id;
-  std::sort(order.begin(), order.end(),
-            [&](int a, int b) { return key[a] < key[b] || (key[a] == key[b] && id[a] < id[b]); });
-  bool identity = true;
-  for (std::size_t k = 0; k < n && identity; ++k) identity = order[k] == static_cast<int>(k);
-  if (identity) return;
-
-  std::vector<int> new_index(n);
-  for (std::size_t k = 0; k < n; ++k)
-    new_index[static_cast<std::size_t>(order[k])] = static_cast<int>(k);
-  particles.permute(order);
-  if (!walls.tangential.empty()) {
-    walls.tangential.resize(kWallCount * n, 0.0);
-    std::vector<double> moved(walls.tangential.size());
-    for (std::size_t k = 0; k < n; ++k)
-      for (int s = 0; s < kWallCount; ++s)
-        moved[kWallCount * k + s] = walls.tangential[kWallCount * order[k] + s];
-    walls.tangential.swap(moved);
-  }
-  contacts.renumber(new_index);
-  // The wall contacts of the last evaluation (for measurements until the next one), renamed
-  // and put back in particle order.
-  for (WallContact& w : walls.touching)
-    w.particle = new_index[static_cast<std::size_t>(w.particle)];
-  std::stable_sort(
-      walls.touching.begin(), walls.touching.end(),
-      [](const WallContact& a, const WallContact& b) { return a.particle < b.particle; });
-  grid.invalidate();
-}
-
 void Simulation::step_once() {
   if (sort_every > 0 && step % sort_every == 0) sort_particles();
-  compute_forces(dt_, true, false, true);
+  compute_forces(dt_, ForceMode::Step);
   ++step;
   time += dt_;
 }
@@ -428,7 +321,7 @@ void Simulation::prepare_run() {
 
 void Simulation::setup_forces() {
   prepare_run();
-  compute_forces(dt_, false, true, false);
+  compute_forces(dt_, ForceMode::Measure);
 }
 
 RunSummary Simulation::run(long steps, Stage* stage) {

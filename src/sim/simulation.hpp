@@ -16,6 +16,7 @@
 #include "physics/material.hpp"
 #include "sim/component.hpp"
 #include "sim/laboratory.hpp"
+#include "sim/particle_pass.hpp"
 #include "sim/work_split.hpp"
 #include "util/random.hpp"
 #include "util/section_timer.hpp"
@@ -115,12 +116,11 @@ public:
 
 private:
   void step_once();
-  // Forces at the current positions. With update_history false (run setup, run 0) the
-  // tangential springs are evaluated but not advanced, so the state is left unchanged. With
-  // full_check the neighbour list is checked against every particle; in the step loop the
-  // previous step has done that check, part by part (moved_beyond_skin_). With advance, each
-  // particle is also moved by dt (kick and drift) as soon as its force is known.
-  void compute_forces(double dt, bool update_history, bool full_check, bool advance);
+  // Forces at the current positions (ForceMode::Measure: nothing changes), or one time step
+  // (ForceMode::Step: each particle is moved by dt as soon as its force is known).
+  void compute_forces(double dt, ForceMode mode);
+  // Throws when the deepest overlap of the last evaluation exceeds max_depth_ratio_allowed.
+  void check_depth(const PairForceStats& pair_worst, const WallForceStats& wall_worst);
   void check_motion() const;  // throws for the particle the last step found too fast
   void update_outlines();
   void prepare_run();
@@ -139,10 +139,8 @@ private:
   WorkSplit split_;  // who computes what (one part per thread)
   // What one part of a step found, each part in its own cache lines (one part per thread).
   struct alignas(64) PartResult {
-    PairForceStats pairs;                    // deepest pair overlap
-    WallForceStats walls;                    // deepest wall overlap
-    std::vector<WallContact> wall_contacts;  // in particle order
-    long too_fast = -1;                      // the too-fast particle with the smallest id
+    PairForceStats pairs;          // deepest pair overlap
+    ParticlePassResult particles;  // deepest wall overlap, wall contacts, too-fast particle
     bool moved_beyond_skin = false;
   };
   std::vector<PartResult> part_results_;

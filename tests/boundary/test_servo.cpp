@@ -85,3 +85,75 @@ TEST(Servo, PairUpdateUsesMeanStressOfBothWalls) {
   EXPECT_DOUBLE_EQ(w.velocity[kRight], v);
   EXPECT_DOUBLE_EQ(w.velocity[kLeft], -v);
 }
+
+// A dashpot per contact answers a speed change at once: the gain counts it with the spring's
+// kn dt, G = alpha L t / (Nc (kn dt + c)).
+TEST(Servo, GainCountsTheDashpotWithTheSpringOfAStep) {
+  EXPECT_DOUBLE_EQ(servo_gain(0.5, 0.1, 1.0, 2e8, 10, 1e-6, 600.0),
+                   0.5 * 0.1 / (10 * (2e8 * 1e-6 + 600.0)));
+  EXPECT_DOUBLE_EQ(servo_gain(0.5, 0.1, 1.0, 2e8, 10, 1e-6, 0.0),
+                   servo_gain(0.5, 0.1, 1.0, 2e8, 10, 1e-6));
+  EXPECT_THROW(servo_gain(0.5, 0.1, 1.0, 2e8, 10, 1e-6, -1.0), Error);
+}
+
+namespace {
+
+// A pair of walls against a plant whose stress grows as the sample behind them expands at a
+// steady rate: sigma = K (demand - opening), demand advancing by v_demand dt per step, opening
+// the outward travel of each wall (the drained shear's lateral walls as the sample dilates).
+// A dashpot per contact (c = 5 kn dt, about what zeta = 0.3 gives at the automatic step) keeps
+// the gain small. The plant is softer than the kn Nc the gain assumes (loop gain 0.017 per step,
+// as behind real wall contacts). Returns |sigma - target| / target after `steps` steps.
+double steady_error(long integral_steps, long steps) {
+  Walls w;
+  w.active = true;
+  w.position = {0.0, 0.1, 0.0, 0.2};
+  w.contacts[kLeft] = w.contacts[kRight] = 10;
+  ServoSettings s;
+  s.kn = 1e8;
+  s.dt = 1e-6;
+  s.max_speed = 10.0;
+  s.damping = 5.0 * s.kn * s.dt;
+  s.integral_steps = integral_steps;
+  const double target = 200e3, stiffness = 1e9, v_demand = 0.05;  // Pa/m, m/s
+  double integral = 0.0, demand = target / stiffness, opening = 0.0, sigma = target;
+  for (long n = 0; n < steps; ++n) {
+    const double force = sigma * w.height() * 1.0;
+    w.force[kLeft] = {-force, 0.0};
+    w.force[kRight] = {force, 0.0};
+    const double v = servo_pair(w, kPairX, target, s, &integral);
+    opening += v * s.dt;
+    demand += v_demand * s.dt;
+    sigma = stiffness * (demand - opening);
+  }
+  return std::fabs(sigma - target) / target;
+}
+
+}  // namespace
+
+// A proportional servo keeps a wall moving only through a standing error, v / G; the integral
+// action removes it (the drained shear's lateral stress stays at sigma3 as the sample dilates).
+TEST(Servo, IntegralActionRemovesTheStandingErrorOfASteadilyMovingWall) {
+  const double proportional = steady_error(0, 20000);
+  const double integral = steady_error(500, 20000);
+  // v / G = 0.05 / (0.5 * 0.2 / (10 * (kn dt + c))) = 3,000 Pa.
+  EXPECT_NEAR(proportional, 3000.0 / 200e3, 1e-6);
+  EXPECT_LT(integral, 1e-9);
+}
+
+// Anti-windup: while the speed is capped the integral does not grow, so a wall that had to run
+// at its cap (an empty box) does not overshoot by the accumulated error afterwards.
+TEST(Servo, IntegralDoesNotGrowWhileTheSpeedIsCapped) {
+  Walls w;
+  w.active = true;
+  w.position = {0.0, 0.1, 0.0, 0.2};
+  ServoSettings s;
+  s.kn = 1e8;
+  s.dt = 1e-6;
+  s.max_speed = 1e-3;
+  s.integral_steps = 100;
+  double integral = 0.0;
+  for (int n = 0; n < 50; ++n) servo_pair(w, kPairX, 200e3, s, &integral);  // no contacts
+  EXPECT_DOUBLE_EQ(integral, 0.0);
+  EXPECT_DOUBLE_EQ(w.velocity[kRight], -1e-3);  // inward at the cap
+}

@@ -97,3 +97,60 @@ TEST(MaterialMixing, SameMaterialKeepsItsValuesAndFrictionIsTheSmaller) {
   EXPECT_DOUBLE_EQ(pair_properties(a, b).friction, 0.3);
   EXPECT_NEAR(pair_properties(a, b).kn, 2 * 2e8 * 1e8 / 3e8, 1e-6);
 }
+
+// In the relative frame the dashpot resists only the normal approach beyond what the imposed
+// deformation accounts for: two bodies closing exactly at the field's rate feel the spring alone.
+TEST(ContactLaw, DashpotIgnoresTheApproachTheImposedFieldAccountsFor) {
+  const Overlap ov = face_overlap(2e-3, 1e-6);
+  ContactSettings s;
+  s.damping = Damping::Viscous;
+  s.viscous_zeta = 0.3;
+  // Field: uniaxial compression along x at 10 /s about the origin; a at x = -1 mm, b at +1 mm
+  // close at 20 mm/s, exactly the field's difference.
+  VelocityField field;
+  field.rate_x = -10.0;
+  const BodyMotion a{{-1e-3, 0}, field.at({-1e-3, 0}), 0};
+  const BodyMotion b{{1e-3, 0}, field.at({1e-3, 0}), 0};
+  const Vec2 follows = field.difference(a.centroid, b.centroid);
+  EXPECT_DOUBLE_EQ(follows.x, 0.02);
+  const ContactResult relative =
+      contact_force(ov, a, b, props(1e8, 5e7, 0.5), s, 0.5, 0.0, 1e-7, follows);
+  EXPECT_DOUBLE_EQ(relative.normal_force, 1e8 * 1e-6);
+  // Measured against rest, the same approach is damped: c * 0.02 m/s on top of the spring.
+  const ContactResult absolute = contact_force(ov, a, b, props(1e8, 5e7, 0.5), s, 0.5, 0.0, 1e-7);
+  EXPECT_DOUBLE_EQ(absolute.normal_force, 1e8 * 1e-6 + dashpot_coefficient(s, 0.5, 1e8) * 0.02);
+  EXPECT_DOUBLE_EQ(dashpot_coefficient(s, 0.5, 1e8), 2.0 * 0.3 * std::sqrt(0.5 * 1e8));
+}
+
+// The field the walls impose: the centre moves with the mean of the walls, every point with
+// the homogeneous strain rate about it; the walls themselves move with the field.
+TEST(VelocityField, WallsMoveWithTheFieldTheyImpose) {
+  VelocityField f;
+  f.centre = {0.5, 1.0};
+  f.centre_velocity = {0.1, -0.2};
+  f.rate_x = 2.0;
+  f.rate_y = -4.0;
+  EXPECT_DOUBLE_EQ(f.at({0.5, 1.0}).x, 0.1);
+  EXPECT_DOUBLE_EQ(f.at({1.0, 1.0}).x, 0.1 + 2.0 * 0.5);
+  EXPECT_DOUBLE_EQ(f.at({0.5, 0.0}).y, -0.2 + 4.0);
+  EXPECT_DOUBLE_EQ(f.difference({1.0, 2.0}, {0.5, 1.0}).y, -4.0);
+  EXPECT_FALSE(f.at_rest());
+  EXPECT_TRUE(VelocityField{}.at_rest());
+}
+
+// Cundall's local damping takes alpha |F| against the sign of the velocity it is given, per
+// degree of freedom; a degree of freedom at rest is not damped.
+TEST(LocalDamping, OpposesTheVelocityItSeesByAlphaTimesTheForce) {
+  Vec2 f{10.0, -4.0};
+  double torque = 2.0;
+  add_local_damping(0.7, {1.0, 1.0}, -3.0, f, torque);
+  EXPECT_DOUBLE_EQ(f.x, 10.0 - 7.0);
+  EXPECT_DOUBLE_EQ(f.y, -4.0 - 2.8);
+  EXPECT_DOUBLE_EQ(torque, 2.0 + 1.4);
+  Vec2 g{10.0, -4.0};
+  double t0 = 2.0;
+  add_local_damping(0.7, {0.0, 0.0}, 0.0, g, t0);
+  EXPECT_DOUBLE_EQ(g.x, 10.0);
+  EXPECT_DOUBLE_EQ(g.y, -4.0);
+  EXPECT_DOUBLE_EQ(t0, 2.0);
+}

@@ -96,6 +96,27 @@ inline bool consolidate_loose(Simulation& sim, double pressure,
   return consolidate(sim, pressure);
 }
 
+// Copies the model and the state of `from` into `to` (a fresh Simulation): one consolidated
+// sample serves several tests.
+inline void copy_state(const Simulation& from, Simulation& to) {
+  to.thickness = from.thickness;
+  to.gravity = from.gravity;
+  to.contact = from.contact;
+  to.shapes = from.shapes;
+  to.materials = from.materials;
+  to.particles = from.particles;
+  to.walls = from.walls;
+  to.lab = from.lab;
+  to.contacts = from.contacts;
+  to.grid = NeighborGrid{};
+  to.grid.set_skin(from.grid.skin());
+  to.step = from.step;
+  to.time = from.time;
+  to.sort_every = from.sort_every;
+  to.sort_bin = from.sort_bin;
+  to.restore_timestep(from.timestep_is_auto(), from.timestep_safety(), from.timestep_fixed());
+}
+
 inline void shear(Simulation& sim, const ShearOptions& options) {
   ShearStage stage(options);
   const long max_steps =

@@ -1,4 +1,4 @@
-// consolidate P [tol T] [friction MU] [max_steps N] [ufr U] [vmax V]
+// consolidate P [tol T] [friction MU] [max_steps N] [ufr U] [vmax V] [hold N]
 #include <sstream>
 
 #include "analysis/measure.hpp"
@@ -13,7 +13,8 @@ namespace polydem::script {
 
 namespace {
 
-constexpr const char* kUsage = "consolidate P [tol T] [friction MU] [max_steps N] [ufr U] [vmax V]";
+constexpr const char* kUsage =
+    "consolidate P [tol T] [friction MU] [max_steps N] [ufr U] [vmax V] [hold N]";
 
 // Restores the interparticle friction when consolidation ends, also by an error.
 struct FrictionOverride {
@@ -32,13 +33,16 @@ void consolidate_command(Context& ctx, const Args& args) {
   require_args(args, 1, kUsage);
   ConsolidationOptions options;
   options.pressure = parse_number(args[0], "P");
-  const Keywords kw(args, 1,
-                    {{"tol", 1}, {"friction", 1}, {"max_steps", 1}, {"ufr", 1}, {"vmax", 1}});
+  const Keywords kw(
+      args, 1,
+      {{"tol", 1}, {"friction", 1}, {"max_steps", 1}, {"ufr", 1}, {"vmax", 1}, {"hold", 1}});
   options.tolerance = kw.number("tol", 0.01);
   options.ufr_limit = kw.number("ufr", 0.01);
   options.max_speed = kw.number("vmax", -1.0);
   const double friction = kw.number("friction", -1.0);
   const long max_steps = kw.integer("max_steps", 2000000);
+  options.hold_steps = kw.integer("hold", kDefaultConsolidationHold);
+  if (options.hold_steps < 0) throw Error("hold must be zero or positive");
   if (kw.has("vmax") && !(options.max_speed > 0.0)) throw Error("vmax must be positive");
   if (kw.has("friction") && friction < 0.0) throw Error("friction must be non-negative");
   if (max_steps < 1) throw Error("max_steps must be positive");

@@ -1,4 +1,4 @@
-// contact linear [normal depth|area] [damping none|local A|viscous Z]
+// contact linear [normal depth|area] [damping none|local A|viscous Z] [frame relative|absolute]
 #include "physics/contact_law.hpp"
 #include "script/args.hpp"
 #include "sim/simulation.hpp"
@@ -8,10 +8,12 @@ namespace polydem::script {
 
 namespace {
 void contact_command(Context& ctx, const Args& args) {
-  require_args(args, 1, "contact linear [normal depth|area] [damping none|local A|viscous Z]");
+  require_args(args, 1,
+               "contact linear [normal depth|area] [damping none|local A|viscous Z] "
+               "[frame relative|absolute]");
   if (args[0] != "linear")
     throw Error("contact law '" + args[0] + "' is unknown (available: linear)");
-  const Keywords kw(args, 1, {{"normal", 1}, {"damping", kVariadic}});
+  const Keywords kw(args, 1, {{"normal", 1}, {"damping", kVariadic}, {"frame", 1}});
   ContactSettings settings;
   const std::string normal = kw.word("normal", "depth");
   if (normal == "depth")
@@ -38,6 +40,13 @@ void contact_command(Context& ctx, const Args& args) {
       throw Error("damping must be 'none', 'local A' or 'viscous Z'");
     }
   }
+  const std::string frame = kw.word("frame", "relative");
+  if (frame == "relative")
+    settings.frame = DampingFrame::Relative;
+  else if (frame == "absolute")
+    settings.frame = DampingFrame::Absolute;
+  else
+    throw Error("frame must be 'relative' or 'absolute', got '" + frame + "'");
   settings.friction_override = ctx.sim.contact.friction_override;
   ctx.sim.contact = settings;
 }

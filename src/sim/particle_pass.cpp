@@ -1,0 +1,55 @@
+#include "sim/particle_pass.hpp"
+
+namespace polydem {
+
+void particle_pass(Particles& p, const ContactList& contacts, const ParticleTerms& terms,
+                   double* wall_histories, double dt, ForceMode mode, long first, long last,
+                   ParticlePassResult& result) {
+  const bool step = mode == ForceMode::Step;
+  const bool local = terms.contact.damping == Damping::Local;
+  const double alpha = terms.contact.local_alpha;
+  const bool relative = terms.contact.frame == DampingFrame::Relative;
+  const Walls& walls = terms.walls;
+  std::vector<WallContact>& records = result.wall_contacts;
+  records.clear();
+  WallForceStats deepest;
+  long fast = -1;
+  for (long i = first; i < last; ++i) {
+    Vec2 f = terms.gravity * p.mass[i];
+    double torque = 0.0;
+    add_pair_forces(contacts, p.position[i], i, f, torque);
+    if (walls.active) {
+      double* history = wall_histories + kWallCount * i;
+      if (walls.within_reach(p.position[i], p.radius[i]))  // inline: most are not
+        particle_wall_contacts(p, i, terms.materials, terms.contact, terms.field, dt, step, walls,
+                               history, f, torque, records, deepest);
+      else if (step)
+        history[0] = history[1] = history[2] = history[3] = 0.0;
+    }
+    if (terms.external.force) f += terms.external.force[i];
+    if (terms.external.torque) torque += terms.external.torque[i];
+    p.force[i] = f;
+    p.torque[i] = torque;
+    if (!step) continue;
+    if (local) {
+      const Vec2 v = relative ? p.velocity[i] - terms.field.at(p.position[i]) : p.velocity[i];
+      add_local_damping(alpha, v, p.omega[i], f, torque);
+    }
+    p.velocity[i] += f * (dt / p.mass[i]);
+    p.omega[i] += torque * (dt / p.inertia[i]);
+    p.position[i] += p.velocity[i] * dt;
+    p.angle[i] += p.omega[i] * dt;
+    p.update_outline(i, terms.shapes[p.shape[i]]);
+    // Blow-up guard: a particle that moves more than half its radius in one step. On squares
+    // (no square roots); NaN fails every comparison, so it is caught too.
+    const double r = p.radius[i];
+    const double spin = p.omega[i] * r;
+    if (!(norm2(p.velocity[i]) + spin * spin <= 0.25 * (r / dt) * (r / dt)) &&
+        (fast < 0 || p.id[i] < p.id[fast]))
+      fast = i;  // the smallest id, whatever the storage order
+  }
+  result.walls = deepest;
+  result.too_fast = fast;
+}
+
+}  // namespace polydem

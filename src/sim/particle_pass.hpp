@@ -1,0 +1,60 @@
+#pragma once
+// The particle phase of a step, for a range of particles: each particle's net force (its pair
+// forces, gravity, its wall contacts, and any external term such as the pore pressure), then,
+// in a stepping pass, damping, kick, drift and the new outline, and the blow-up check. The sum
+// of a particle reads only the pair slots of the last pair evaluation and its own state, so
+// particles can be moved as soon as their sum is known, and disjoint ranges can run on
+// different threads with results independent of the split.
+#include <cstddef>
+#include <vector>
+
+#include "boundary/walls.hpp"
+#include "core/particles.hpp"
+#include "core/shape.hpp"
+#include "physics/contact_law.hpp"
+#include "physics/contacts.hpp"
+#include "physics/damping.hpp"
+#include "physics/material.hpp"
+
+namespace polydem {
+
+// What a force evaluation does besides computing forces.
+enum class ForceMode {
+  Measure,  // forces at the current state; the tangential springs are not advanced and nothing
+            // moves (run setup, `run 0`): the state is left as it was
+  Step,     // one time step: springs advanced, particles damped, kicked, drifted, re-outlined
+};
+
+// Forces on particles from outside the contact model (e.g. pore pressure), per storage index;
+// null: none.
+struct ExternalForces {
+  const Vec2* force = nullptr;
+  const double* torque = nullptr;
+};
+
+// Everything the particle phase reads besides the particles and the pair slots.
+struct ParticleTerms {
+  const std::vector<Shape>& shapes;
+  const std::vector<Material>& materials;
+  const ContactSettings& contact;
+  const Walls& walls;
+  VelocityField field;  // walls.imposed_field() (damping in the relative frame)
+  Vec2 gravity;
+  ExternalForces external;
+};
+
+// What a range of particles found.
+struct ParticlePassResult {
+  WallForceStats walls;                    // deepest wall overlap (first on a tie)
+  std::vector<WallContact> wall_contacts;  // in particle order
+  long too_fast = -1;  // the particle with the smallest id that moved more than r/2 in the step
+};
+
+// The particle phase for particles first <= i < last. Writes p.force and p.torque (the net
+// force before damping), and in ForceMode::Step the motion of each particle and its four wall
+// histories. `result.wall_contacts` is cleared first.
+void particle_pass(Particles& p, const ContactList& contacts, const ParticleTerms& terms,
+                   double* wall_histories, double dt, ForceMode mode, long first, long last,
+                   ParticlePassResult& result);
+
+}  // namespace polydem
