@@ -1,0 +1,84 @@
+#include "util/locked_file.hpp"
+
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+
+#include "util/error.hpp"
+
+namespace polydem {
+
+namespace {
+
+std::string system_message() { return std::strerror(errno); }
+
+// The open file; closing it releases its flock.
+class FileDescriptor {
+public:
+  explicit FileDescriptor(int fd) : fd_(fd) {}
+  ~FileDescriptor() {
+    if (fd_ >= 0) ::close(fd_);
+  }
+  FileDescriptor(const FileDescriptor&) = delete;
+  FileDescriptor& operator=(const FileDescriptor&) = delete;
+  int get() const { return fd_; }
+
+private:
+  int fd_;
+};
+
+void lock_exclusive(int fd, const std::string& path) {
+  while (::flock(fd, LOCK_EX) != 0) {
+    if (errno == EINTR) continue;
+    throw Error("cannot lock '" + path + "': " + system_message() +
+                " (the file system does not support file locks: run from a directory on one"
+                " that does)");
+  }
+}
+
+std::string read_all(int fd, const std::string& path) {
+  std::string text;
+  char buffer[4096];
+  off_t offset = 0;
+  while (true) {
+    ssize_t count = ::pread(fd, buffer, sizeof buffer, offset);
+    if (count < 0 && errno == EINTR) continue;
+    if (count < 0) throw Error("cannot read '" + path + "': " + system_message());
+    if (count == 0) return text;
+    text.append(buffer, static_cast<std::size_t>(count));
+    offset += count;
+  }
+}
+
+// Writes the new text over the old one, then cuts the file to its length: a process killed in
+// between leaves the new text followed by old bytes, never an empty file.
+void write_all(int fd, const std::string& text, const std::string& path) {
+  std::size_t written = 0;
+  while (written < text.size()) {
+    ssize_t count =
+        ::pwrite(fd, text.data() + written, text.size() - written, static_cast<off_t>(written));
+    if (count < 0 && errno == EINTR) continue;
+    if (count < 0) throw Error("cannot write '" + path + "': " + system_message());
+    written += static_cast<std::size_t>(count);
+  }
+  if (::ftruncate(fd, static_cast<off_t>(text.size())) != 0 || ::fsync(fd) != 0) {
+    throw Error("cannot write '" + path + "': " + system_message());
+  }
+}
+
+}  // namespace
+
+void update_locked_file(const std::string& path,
+                        const std::function<std::string(const std::string&)>& update) {
+  FileDescriptor file(::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644));
+  if (file.get() < 0) throw Error("cannot open '" + path + "': " + system_message());
+  lock_exclusive(file.get(), path);
+  std::string old_text = read_all(file.get(), path);
+  std::string new_text = update(old_text);
+  if (new_text != old_text) write_all(file.get(), new_text, path);
+}
+
+}  // namespace polydem
