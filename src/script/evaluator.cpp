@@ -43,7 +43,9 @@ double Evaluator::variable_value(const std::string& name) {
   count_reference(name);
   const Variable& variable = find(name);
   if (variable.style == VariableStyle::equal) return evaluate_formula(name, variable);
-  if (variable.style == VariableStyle::loop) return static_cast<double>(variable.loop_current);
+  if (variable.style == VariableStyle::loop || variable.style == VariableStyle::uloop) {
+    return static_cast<double>(variable.loop_current);
+  }
   std::string text = current_text(variable);
   std::optional<double> value = read_number(text);
   if (!value) {

@@ -7,6 +7,7 @@
 
 #include "script/evaluator.hpp"
 #include "script/substitution.hpp"
+#include "script/sweep_variables.hpp"
 #include "util/error.hpp"
 #include "util/log.hpp"
 
@@ -210,6 +211,10 @@ void Interpreter::jump(const std::string& file, const std::string& label) {
 
 void Interpreter::next(const std::vector<std::string>& names) {
   if (names.empty()) throw Error("next needs at least one variable name");
+  if (names_sweep_variable(variables_, names)) {
+    if (!next_in_sweep(variables_, *universe_, names)) skip_next_jump_ = true;
+    return;
+  }
   for (const std::string& name : names) {
     if (!variables_.advance(name)) skip_next_jump_ = true;
   }

@@ -11,12 +11,15 @@
 //   in.main:5: include: language_included.in:1: print: undefined variable 'a'
 // Commands run by `if` add the if: in.main:9: if: print: undefined variable 'x'.
 #include <cstddef>
+#include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "script/lexer.hpp"
 #include "script/registry.hpp"
+#include "script/universe.hpp"
 #include "script/variables.hpp"
 
 namespace polydem::script {
@@ -67,8 +70,12 @@ public:
   // which then replaces the current one, as in LAMMPS. An empty label means the file's start.
   // Skipped once after a `next` exhausted a variable, so that loops end.
   void jump(const std::string& file, const std::string& label);
-  // Advances index/loop variables; an exhausted one is deleted and the next jump is skipped.
+  // Advances index/loop variables, or the universe/uloop variables of a sweep
+  // (sweep_variables.hpp); an exhausted one is deleted and the next jump is skipped.
   void next(const std::vector<std::string>& names);
+  // The partitions of this run (-partition); one partition unless main() sets others.
+  Universe& universe() { return *universe_; }
+  void set_universe(std::shared_ptr<Universe> universe) { universe_ = std::move(universe); }
   // Stops the run after the current command; main() exits with `status`.
   void quit(int status);
   void set_echo(Echo echo) { echo_ = echo; }
@@ -102,6 +109,7 @@ private:
   Log& log_;
   InterpreterOptions options_;
   Variables variables_;
+  std::shared_ptr<Universe> universe_ = std::make_shared<Universe>();
   std::vector<Frame*> frames_;  // the files being run, outermost first
   int nesting_ = 0;             // include and if levels now open
   Echo echo_ = Echo::log;

@@ -31,5 +31,27 @@ TEST_F(DeckTest, NextNeedsADefinedIndexOrLoopVariable) {
   expect_error("next\n", R"(test\.in:1: next: expected 1 argument)");
   expect_error("next nope\n", R"(test\.in:1: next: undefined variable 'nope')");
   expect_error("variable e equal 1\nnext e\n",
-               R"(variable 'e' is equal style; only index and loop variables have a next value)");
+               R"(variable 'e' is equal style; only index, loop, universe and uloop variables)");
+}
+
+TEST_F(DeckTest, NextMovesEveryVariableOfASweepTogetherAndEndsTheLoop) {
+  run(R"(variable m uloop 2 pad
+variable tag universe first second
+label member
+print "${m} ${tag}"
+next tag m
+jump SELF member
+print done
+)");
+  EXPECT_EQ(output(), "1 first\n2 second\ndone\n");
+  EXPECT_EQ(interpreter().variables().find("tag"), nullptr);
+}
+
+TEST_F(DeckTest, NextMustNameEverySweepVariableAndNoOtherStyle) {
+  expect_error("variable m uloop 2\nvariable p universe a b\nnext m\n",
+               R"(test\.in:3: next: next must name every universe and uloop variable, since )"
+               R"(they move together \(missing 'p'\))");
+  expect_error("variable q uloop 2\nvariable i index a b\nnext q i\n",
+               R"(next cannot mix universe or uloop variables with other styles \('i' is index)");
+  expect_error("variable w world a\nnext w\n", R"(variable 'w' is world style; only index)");
 }

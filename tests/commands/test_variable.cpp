@@ -80,3 +80,89 @@ TEST_F(DeckTest, VariableCommandRejectsBadWords) {
   expect_error("variable i loop 2.5\n", R"(expected an integer for 'N', got '2.5')");
   expect_error("variable i loop 1 2 3\n", R"(unexpected argument '3')");
 }
+
+// ---- the styles of partitioned runs (world, universe, uloop) ----
+
+namespace {
+
+// Makes the test's interpreter partition `partition` of `partitions`, handing values out through
+// a file in the test's directory; returns the lines it reports to the universe log.
+std::shared_ptr<std::vector<std::string>> make_partition(polydem::script::Interpreter& interpreter,
+                                                         const std::string& handout, int partitions,
+                                                         int partition) {
+  auto lines = std::make_shared<std::vector<std::string>>();
+  interpreter.set_universe(std::make_shared<polydem::script::Universe>(
+      partitions, partition, handout, "run-1",
+      [lines](const std::string& line) { lines->push_back(line); }));
+  return lines;
+}
+
+}  // namespace
+
+TEST_F(DeckTest, WithOnePartitionUloopCountsLikeLoopAndUniverseStepsLikeIndex) {
+  run(R"(variable m uloop 3
+variable p universe 200e3 400e3 800e3
+label member
+print "member ${m} at ${p}"
+next m p
+jump SELF member
+print "after the sweep"
+)");
+  EXPECT_EQ(output(), "member 1 at 200e3\nmember 2 at 400e3\nmember 3 at 800e3\nafter the sweep\n");
+  EXPECT_EQ(interpreter().variables().find("m"), nullptr);
+}
+
+TEST_F(DeckTest, WithOnePartitionAWorldVariableHasOneValue) {
+  run("variable part world 0\nprint \"partition ${part}\"\n");
+  EXPECT_EQ(output(), "partition 0\n");
+  expect_error("variable two world a b\n",
+               R"(world variable 'two' has 2 values for 1 partitions: it needs exactly one)");
+}
+
+TEST_F(DeckTest, UloopAndLoopPadTheirValuesWithZeros) {
+  run("variable m uloop 12 pad\nvariable i loop 9 10 pad\nprint \"m${m} i${i} $(v_m+v_i)\"\n");
+  EXPECT_EQ(output(), "m01 i09 10\n");
+}
+
+TEST_F(DeckTest, DefiningAnExistingUloopOrUniverseVariableIsIgnored) {
+  run("variable m uloop 3\nnext m\nvariable m uloop 3\nprint ${m}\nvariable m delete\n"
+      "variable p universe a b\nvariable p universe c d\nprint ${p}\n");
+  EXPECT_EQ(output(), "2\na\n");
+}
+
+TEST_F(DeckTest, UloopAndUniverseRejectBadWords) {
+  expect_error("variable m uloop\n", R"(expected 3 arguments)");
+  expect_error("variable m uloop 0\n", R"(uloop variable 'm' needs N >= 1, got 0)");
+  expect_error("variable m uloop 4 5\n", R"(unexpected argument '5')");
+  expect_error("variable m uloop four\n", R"(expected an integer for 'N', got 'four')");
+  expect_error("variable m uloop 4\nvariable p universe a b\n",
+               R"(universe variable 'p' has 2 values but 'm' has 4: universe and uloop)");
+  expect_error("variable w world\n", R"(expected 3 arguments)");
+}
+
+TEST_F(DeckTest, PartitionsStartWithTheirOwnValueAndTakeTheNextFreeOne) {
+  std::string handout = write_file("tmp.polydem.variable", "");
+  auto lines = make_partition(interpreter(), handout, 2, 1);
+  run(R"(variable part world a b
+variable m uloop 5
+print "${part}: ${m}"
+next m
+print "${part}: ${m}"
+next m
+print "${part}: ${m}"
+)");
+  // Partition 1 starts with value 2; values 3 and 4 follow, no other partition having asked.
+  EXPECT_EQ(output(), "b: 2\nb: 3\nb: 4\n");
+  ASSERT_EQ(lines->size(), 3u);
+  EXPECT_EQ((*lines)[0], "Initial value 2 of 5 on partition 1 (m = 2)");
+  EXPECT_EQ((*lines)[1], "Increment via next: value 3 of 5 on partition 1 (m = 3)");
+}
+
+TEST_F(DeckTest, PartitionedSweepsNeedAValuePerPartition) {
+  std::string handout = write_file("tmp.polydem.variable", "");
+  make_partition(interpreter(), handout, 3, 0);
+  expect_error("variable m uloop 2\n",
+               R"(uloop variable 'm' has 2 values for 3 partitions: it needs at least one value)");
+  expect_error("variable p universe a b\n", R"(universe variable 'p' has 2 values for 3)");
+  expect_error("variable w world a b\n", R"(world variable 'w' has 2 values for 3 partitions)");
+}

@@ -132,3 +132,52 @@ TEST_F(EvaluatorTest, ExponentialFanOutStopsAtTheReferenceBudget) {
               std::string::npos);
   }
 }
+
+TEST(Variables, PaddedLoopsAreAsWideAsTheirLastValue) {
+  Variables variables;
+  variables.add_loop("i", 8, 10, true);
+  EXPECT_EQ(current_text(*variables.find("i")), "08");
+  variables.advance("i");
+  variables.advance("i");
+  EXPECT_EQ(current_text(*variables.find("i")), "10");
+  variables.add_uloop("u", 100, 4, true);
+  EXPECT_EQ(current_text(*variables.find("u")), "005");
+  EXPECT_EQ(value_text(*variables.find("u"), 99), "100");
+}
+
+TEST(Variables, WorldAndUniverseListsStartAtTheirPosition) {
+  Variables variables;
+  ASSERT_TRUE(variables.add_list("w", VariableStyle::world, {"a", "b", "c"}, 2));
+  EXPECT_EQ(current_text(*variables.find("w")), "c");
+  ASSERT_TRUE(variables.add_list("u", VariableStyle::universe, {"200e3", "400e3"}, 1));
+  EXPECT_EQ(current_text(*variables.find("u")), "400e3");
+  EXPECT_EQ(value_count(*variables.find("u")), 2);
+  EXPECT_FALSE(variables.add_list("u", VariableStyle::universe, {"x"}, 0));  // exists: no-op
+  EXPECT_THROW(variables.add_list("v", VariableStyle::universe, {"x"}, 1), Error);
+  EXPECT_THROW(variables.add_list("v", VariableStyle::world, {}, 0), Error);
+}
+
+TEST(Variables, MoveToSetsAUniverseOrUloopValueAndDeletesPastTheEnd) {
+  Variables variables;
+  variables.add_uloop("m", 3, 0, false);
+  variables.add_list("p", VariableStyle::universe, {"a", "b", "c"}, 0);
+  EXPECT_TRUE(variables.move_to("m", 2));
+  EXPECT_TRUE(variables.move_to("p", 2));
+  EXPECT_EQ(current_text(*variables.find("m")), "3");
+  EXPECT_EQ(current_text(*variables.find("p")), "c");
+  EXPECT_FALSE(variables.move_to("m", 3));
+  EXPECT_EQ(variables.find("m"), nullptr);
+  variables.add_index("i", {"x"});
+  EXPECT_THROW(variables.move_to("i", 0), Error);
+  EXPECT_THROW(variables.advance("p"), Error);  // universe values come from the handout
+}
+
+TEST(Variables, UloopValuesAreNumbersInExpressions) {
+  polydem::Log log;
+  log.set_screen(false);
+  polydem::Simulation sim(log);
+  Variables variables;
+  variables.add_uloop("m", 12, 6, true);
+  EXPECT_EQ(Evaluator(variables, sim, 0).evaluate("v_m * 2"), 14.0);
+  EXPECT_EQ(Evaluator(variables, sim, 0).variable_text("m"), "07");
+}

@@ -1,0 +1,174 @@
+// The partitions of a run as the deck sees them: -partition's words, the handout file's text,
+// and the handout itself with partitions in threads taking the members of sweeps.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "script/universe.hpp"
+#include "util/error.hpp"
+
+using polydem::script::parse_partition_sizes;
+using polydem::script::take_from_handout;
+using polydem::script::Universe;
+
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string partition_error(const std::vector<std::string>& words) {
+  try {
+    parse_partition_sizes(words);
+  } catch (const polydem::Error& error) {
+    return error.what();
+  }
+  return "no error";
+}
+
+class Handout : public ::testing::Test {
+protected:
+  Handout() {
+    const auto* test = ::testing::UnitTest::GetInstance()->current_test_info();
+    dir_ = fs::temp_directory_path() /
+           ("polydem_handout_" + std::string(test->name()) + "_" + std::to_string(::getpid()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  ~Handout() override {
+    std::error_code ignored;
+    fs::remove_all(dir_, ignored);
+  }
+  std::string file() const { return (dir_ / "tmp.polydem.variable").string(); }
+
+  // Partition `partition` of `partitions` of the run `run_id`, reporting into `lines`.
+  Universe partition(int partitions, int partition, const std::string& run_id = "run-1") {
+    return Universe(partitions, partition, file(), run_id, [this](const std::string& line) {
+      std::lock_guard<std::mutex> guard(mutex_);
+      lines_.push_back(line);
+    });
+  }
+  std::vector<std::string> lines() const { return lines_; }
+
+private:
+  fs::path dir_;
+  std::mutex mutex_;
+  std::vector<std::string> lines_;
+};
+
+// What one partition does with a uloop of `count` members: its first, then `next` until none.
+std::vector<long> members_taken(Universe& universe, long count) {
+  std::vector<long> members;
+  for (long index = universe.start_sweep(); index < count;) {
+    members.push_back(index);
+    index = universe.take_next([&](long taken) { return "take " + std::to_string(taken); });
+  }
+  return members;
+}
+
+}  // namespace
+
+TEST(PartitionSizes, ReadMxNAndNAsLammpsDoes) {
+  EXPECT_EQ(parse_partition_sizes({"2x1"}), (std::vector<int>{1, 1}));
+  EXPECT_EQ(parse_partition_sizes({"3"}), (std::vector<int>{3}));
+  EXPECT_EQ(parse_partition_sizes({"2x1", "1", "1x4"}), (std::vector<int>{1, 1, 1, 4}));
+}
+
+TEST(PartitionSizes, AnythingElseIsAClearError) {
+  for (const char* word : {"0x1", "2x0", "x1", "2x", "2x1x1", "-1", "two", "2*1", ""}) {
+    EXPECT_NE(partition_error({word}).find("-partition expects MxN"), std::string::npos) << word;
+  }
+  EXPECT_EQ(partition_error({}), "-partition needs MxN (M partitions of N processes) or N");
+}
+
+TEST(HandoutText, ANewRunStartsAfterTheValuesThePartitionsBeganWith) {
+  auto first = take_from_handout("", "run-1", 1, 2);
+  EXPECT_EQ(first.index, 2);  // values 0 and 1 went to partitions 0 and 1 at the start
+  auto second = take_from_handout(first.text, "run-1", 1, 2);
+  EXPECT_EQ(second.index, 3);
+  auto other_sweep = take_from_handout(second.text, "run-1", 2, 2);
+  EXPECT_EQ(other_sweep.index, 2);
+  EXPECT_EQ(take_from_handout(other_sweep.text, "run-1", 1, 2).index, 4);
+  EXPECT_NE(other_sweep.text.find("run run-1\nsweep 1 next 4\nsweep 2 next 3\n"), std::string::npos)
+      << other_sweep.text;
+}
+
+TEST(HandoutText, AFileLeftByAnotherRunIsIgnored) {
+  auto old_run = take_from_handout(take_from_handout("", "run-1", 1, 2).text, "run-1", 1, 2);
+  EXPECT_EQ(take_from_handout(old_run.text, "run-2", 1, 2).index, 2);
+  EXPECT_EQ(take_from_handout("any old text\n", "run-2", 1, 2).index, 2);
+}
+
+TEST(HandoutText, ADamagedFileOfThisRunIsAnError) {
+  std::string text = take_from_handout("", "run-1", 1, 2).text + "sweep 2 nxt 7\n";
+  try {
+    take_from_handout(text, "run-1", 1, 2);
+    ADD_FAILURE() << "no error";
+  } catch (const polydem::Error& error) {
+    EXPECT_NE(std::string(error.what()).find("is damaged (line 'sweep 2 nxt 7')"),
+              std::string::npos)
+        << error.what();
+  }
+}
+
+TEST(OnePartition, ASweepCountsThroughEveryValueWithoutAFile) {
+  Universe universe;
+  EXPECT_FALSE(universe.partitioned());
+  EXPECT_EQ(universe.partitions(), 1);
+  EXPECT_EQ(members_taken(universe, 4), (std::vector<long>{0, 1, 2, 3}));
+  EXPECT_EQ(members_taken(universe, 2), (std::vector<long>{0, 1}));  // a second sweep
+  EXPECT_FALSE(fs::exists("tmp.polydem.variable"));
+}
+
+TEST_F(Handout, TwoPartitionsInThreadsTakeEachMemberExactlyOnce) {
+  constexpr long kMembers = 40;
+  Universe first = partition(2, 0), second = partition(2, 1);
+  std::vector<long> taken_first, taken_second;
+  std::thread other([&] { taken_second = members_taken(second, kMembers); });
+  taken_first = members_taken(first, kMembers);
+  other.join();
+  EXPECT_EQ(taken_first.front(), 0);
+  EXPECT_EQ(taken_second.front(), 1);
+  std::vector<long> all = taken_first;
+  all.insert(all.end(), taken_second.begin(), taken_second.end());
+  std::sort(all.begin(), all.end());
+  std::vector<long> expected(kMembers);
+  for (long member = 0; member < kMembers; ++member) expected[member] = member;
+  EXPECT_EQ(all, expected);
+  // Every take was reported once, the two last ones past the end.
+  EXPECT_EQ(lines().size(), static_cast<std::size_t>(kMembers - 2 + 2));
+}
+
+TEST_F(Handout, EachSweepHasItsOwnValuesAndAnOldRunsFileDoesNotCount) {
+  {
+    Universe old_run = partition(2, 0, "run-0");
+    old_run.start_sweep();
+    old_run.take_next([](long) { return ""; });
+    old_run.take_next([](long) { return ""; });  // the file says value 4 is next
+  }
+  Universe first = partition(2, 0), second = partition(2, 1);
+  EXPECT_EQ(members_taken(first, 3), (std::vector<long>{0, 2}));  // 3 is past the end
+  EXPECT_EQ(members_taken(second, 3), (std::vector<long>{1}));
+  // The second sweep starts afresh in both partitions.
+  EXPECT_EQ(second.start_sweep(), 1);
+  EXPECT_EQ(second.take_next([](long) { return ""; }), 2);
+  EXPECT_EQ(first.start_sweep(), 0);
+  EXPECT_EQ(first.take_next([](long) { return ""; }), 3);
+}
+
+TEST_F(Handout, ReportsGoToTheReporterInOrder) {
+  Universe universe = partition(2, 1);
+  universe.start_sweep();
+  universe.report("starting");
+  universe.take_next([](long taken) { return "took " + std::to_string(taken); });
+  EXPECT_EQ(lines(), (std::vector<std::string>{"starting", "took 2"}));
+}
+
+TEST_F(Handout, ANonexistentPartitionIsAnError) {
+  EXPECT_THROW(partition(2, 2), polydem::Error);
+  EXPECT_THROW(partition(0, 0), polydem::Error);
+}
