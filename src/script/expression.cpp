@@ -1,8 +1,12 @@
 #include "script/expression.hpp"
 
+#include <unistd.h>
+
 #include <cctype>
 #include <charconv>
 #include <cmath>
+#include <filesystem>
+#include <optional>
 #include <string_view>
 #include <vector>
 
@@ -79,6 +83,28 @@ double apply_function(const std::string& name, const std::vector<double>& args) 
   return finite(apply_one_argument(name, args[0]), name + "()");
 }
 
+bool is_quote(char c) { return c == '\'' || c == '"'; }
+
+bool is_word_start(char c) { return std::isalpha(static_cast<unsigned char>(c)) || c == '_'; }
+
+bool is_word_char(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; }
+
+// A string operand of == or != (see expression.hpp), and whether it was quoted.
+struct StringOperand {
+  std::string text;
+  bool quoted = false;
+};
+
+// What to say about a string where a number is needed: a bare word is most likely a misspelt
+// thermo keyword.
+std::string string_with_number_message(const StringOperand& operand) {
+  if (operand.quoted) {
+    return "cannot compare the string '" + operand.text + "' with a number";
+  }
+  return "unknown name '" + operand.text +
+         "' (as a string it can only be compared with another string)";
+}
+
 // Recursive descent over the text; one method per precedence level, evaluating as it parses
 // (expressions are short and equal-style variables are re-read at every use anyway).
 class Parser {
@@ -149,16 +175,70 @@ private:
   }
 
   double parse_equality() {
-    double value = parse_comparison();
+    double value = 0.0;
+    if (!parse_string_comparison(value)) value = parse_comparison();
     while (true) {
-      if (accept("==")) {
-        value = value == parse_comparison() ? 1.0 : 0.0;
-      } else if (accept("!=")) {
-        value = value != parse_comparison() ? 1.0 : 0.0;
-      } else {
-        return value;
+      bool equal = accept("==");
+      if (!equal && !accept("!=")) return value;
+      if (std::optional<StringOperand> text = parse_string_operand()) {
+        fail(string_with_number_message(*text));
       }
+      value = (value == parse_comparison()) == equal ? 1.0 : 0.0;
     }
+  }
+
+  // STRING == STRING or STRING != STRING. Returns false, with the position unchanged, when the
+  // text does not start with a string followed by == or != (a lone word is then an unknown
+  // name of the numeric grammar).
+  bool parse_string_comparison(double& value) {
+    std::size_t start = pos_;
+    std::optional<StringOperand> left = parse_string_operand();
+    if (!left) return false;
+    bool equal = accept("==");
+    if (!equal && !accept("!=")) {
+      pos_ = start;
+      return false;
+    }
+    std::optional<StringOperand> right = parse_string_operand();
+    if (!right) fail(string_with_number_message(*left));
+    value = (left->text == right->text) == equal ? 1.0 : 0.0;
+    return true;
+  }
+
+  // 'text' or "text", or a bare word that stands alone (only ==, !=, &&, ||, ')' or the end
+  // after it) and is neither a variable v_NAME, a function nor a thermo keyword. Leaves the
+  // position unchanged when there is none.
+  std::optional<StringOperand> parse_string_operand() {
+    skip_blanks();
+    if (pos_ < text_.size() && is_quote(text_[pos_])) return StringOperand{parse_quoted(), true};
+    if (pos_ == text_.size() || !is_word_start(text_[pos_])) return std::nullopt;
+    std::size_t start = pos_;
+    while (pos_ < text_.size() && is_word_char(text_[pos_])) ++pos_;
+    std::string word = text_.substr(start, pos_ - start);
+    std::size_t end = pos_;
+    skip_blanks();
+    bool alone = pos_ == text_.size();
+    for (const char* follower : {"==", "!=", "&&", "||", ")"}) {
+      alone = alone || text_.compare(pos_, std::string_view(follower).size(), follower) == 0;
+    }
+    double ignored = 0.0;
+    if (!alone || (word.size() > 2 && word.compare(0, 2, "v_") == 0) ||
+        context_.name_value(word, ignored)) {
+      pos_ = start;
+      return std::nullopt;
+    }
+    pos_ = end;
+    return StringOperand{word};
+  }
+
+  // The text between a quote and the next one of the same kind.
+  std::string parse_quoted() {
+    char quote = text_[pos_];
+    std::size_t close = text_.find(quote, pos_ + 1);
+    if (close == std::string::npos) fail(std::string("unterminated string: missing ") + quote);
+    std::string text = text_.substr(pos_ + 1, close - pos_ - 1);
+    pos_ = close + 1;
+    return text;
   }
 
   double parse_comparison() {
@@ -232,7 +312,11 @@ private:
       return value;
     }
     if (std::isdigit(static_cast<unsigned char>(c)) || c == '.') return parse_number();
-    if (std::isalpha(static_cast<unsigned char>(c)) || c == '_') return parse_name();
+    if (is_word_start(c)) return parse_name();
+    if (is_quote(c)) {
+      fail("the string '" + parse_quoted() + "' is not a number: strings can only be compared" +
+           " with == or != to another string");
+    }
     fail("expected a value, found '" + text_.substr(pos_, 20) + "'");
   }
 
@@ -255,6 +339,7 @@ private:
       ++pos_;
     }
     std::string name = text_.substr(start, pos_ - start);
+    if (name == "is_file" && accept("(")) return parse_is_file();
     if (accept("(")) return parse_call(name);
     if (name.size() > 2 && name.compare(0, 2, "v_") == 0) {
       return context_.variable_value(name.substr(2));
@@ -262,6 +347,24 @@ private:
     double value = 0.0;
     if (!context_.name_value(name, value)) fail("unknown name '" + name + "'");
     return value;
+  }
+
+  // is_file(PATH): PATH as written up to the ')' (blanks around it dropped), or quoted.
+  double parse_is_file() {
+    skip_blanks();
+    std::string path;
+    if (pos_ < text_.size() && is_quote(text_[pos_])) {
+      path = parse_quoted();
+    } else {
+      std::size_t close = text_.find(')', pos_);
+      if (close == std::string::npos) fail("unbalanced parentheses: missing ')' after is_file(");
+      path = text_.substr(pos_, close - pos_);
+      path.erase(path.find_last_not_of(" \t") + 1);
+      pos_ = close;
+    }
+    if (!accept(")")) fail("unbalanced parentheses: missing ')' after the file name of is_file");
+    if (path.empty()) fail("is_file() needs a file name");
+    return context_.is_file(path) ? 1.0 : 0.0;
   }
 
   double parse_call(const std::string& name) {
@@ -283,6 +386,11 @@ private:
 };
 
 }  // namespace
+
+bool ExpressionContext::is_file(const std::string& path) {
+  std::error_code error;
+  return std::filesystem::is_regular_file(path, error) && ::access(path.c_str(), R_OK) == 0;
+}
 
 double evaluate_expression(const std::string& text, ExpressionContext& context) {
   try {

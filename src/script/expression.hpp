@@ -10,10 +10,17 @@
 //   * /       product
 //   - + !     unary minus, plus, not
 //   ^         power, right-associative and tighter than unary minus: -2^2 = -4, 2^3^2 = 512
-//   primary   number (200e3, .5), (EXPR), FUNCTION(ARGS), v_NAME, NAME
+//   primary   number (200e3, .5), (EXPR), FUNCTION(ARGS), is_file(PATH), v_NAME, NAME
 // Unlike LAMMPS, unary minus binds looser than '^' (the usual mathematical convention).
 // Functions: sqrt exp ln (natural) log (base 10) abs sin cos tan (radians) atan2(y,x) floor ceil
 // and min/max of two or more arguments. v_NAME is a variable; a bare NAME is a thermo keyword.
+// is_file(PATH) is 1 when PATH (taken as written, up to the ')'; quote it for blanks or
+// parentheses) is a readable regular file, else 0, as LAMMPS's is_file().
+//
+// Strings, as in LAMMPS's if: the two sides of == and != may both be strings, compared as text:
+// 'quoted text', or a bare word of letters, digits and underscores that is no thermo keyword
+// (`${mode} == drained` after substitution). A string compared with a number is an error;
+// strings have no other operator.
 //
 // Errors are polydem::Error: "division by zero in expression 'v_a/0'", "sqrt of a negative
 // number", "unbalanced parentheses", "unknown function 'foo'", "unexpected 'x'" (trailing or
@@ -34,6 +41,8 @@ public:
   // Sets `value` and returns true for a known bare name; false makes the expression report
   // "unknown name 'NAME'".
   virtual bool name_value(const std::string& name, double& value) = 0;
+  // is_file(PATH): whether PATH is a readable regular file (relative to the working directory).
+  virtual bool is_file(const std::string& path);
 };
 
 // Errors found in the expression itself carry "... in expression 'TEXT'"; errors from the

@@ -63,3 +63,22 @@ TEST_F(DeckTest, MalformedIfIsRejectedBeforeAnythingRuns) {
                R"('then' needs at least one command)");
   EXPECT_EQ(output(), "");
 }
+
+TEST_F(DeckTest, IfComparesStringsAsLammpsDoes) {
+  run(R"(variable mode index constant_volume
+if "${mode} == drained" then "print drained" elif "${mode} == constant_volume" then "print cv"
+if "'${mode}' != 'drained'" then "print undrained"
+)");
+  EXPECT_EQ(output(), "cv\nundrained\n");
+}
+
+TEST_F(DeckTest, IfSkipsWorkWhoseResultFileExists) {
+  std::string result = write_file("member_2.txt", "done\n");
+  std::string folder = result.substr(0, result.rfind('/'));
+  run("variable m loop 3\nlabel member\n"
+      "if \"is_file(" +
+      folder +
+      "/member_${m}.txt)\" then \"print 'skip ${m}'\" \"jump SELF done\"\n"
+      "print \"run ${m}\"\nlabel done\nnext m\njump SELF member\n");
+  EXPECT_EQ(output(), "run 1\nskip 2\nrun 3\n");
+}

@@ -1,7 +1,10 @@
 // The expression grammar, functions and error messages, with a fake context for names.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <map>
 
 #include "script/expression.hpp"
@@ -147,4 +150,52 @@ TEST(Expression, DeepNestingIsAnErrorNotAStackOverflow) {
   EXPECT_NE(error_of(towers + "1").find("nested too deeply"), std::string::npos);
   std::string fine = std::string(50, '(') + "1" + std::string(50, ')');
   EXPECT_EQ(eval(fine), 1.0);
+}
+
+TEST(Expression, IsFileTellsWhetherAReadableFileExists) {
+  namespace fs = std::filesystem;
+  fs::path dir = fs::temp_directory_path() / ("polydem_is_file_" + std::to_string(::getpid()));
+  fs::create_directories(dir / "sub dir");
+  std::ofstream(dir / "done.txt") << "1\n";
+  std::ofstream(dir / "sub dir" / "r (1).txt") << "1\n";
+  std::string done = (dir / "done.txt").string();
+  EXPECT_EQ(eval("is_file(" + done + ")"), 1.0);
+  EXPECT_EQ(eval("is_file( " + done + " ) + 1"), 2.0);
+  EXPECT_EQ(eval("!is_file(" + done + "x)"), 1.0);
+  EXPECT_EQ(eval("is_file(" + dir.string() + ")"), 0.0);  // a directory is no file
+  EXPECT_EQ(eval("is_file('" + (dir / "sub dir" / "r (1).txt").string() + "')"), 1.0);
+  EXPECT_EQ(eval("is_file(\"" + (dir / "sub dir" / "r (2).txt").string() + "\")"), 0.0);
+  fs::remove_all(dir);
+  EXPECT_EQ(error_of("is_file()"), "is_file() needs a file name in expression 'is_file()'");
+  EXPECT_EQ(error_of("is_file(a"),
+            "unbalanced parentheses: missing ')' after is_file( in expression 'is_file(a'");
+  EXPECT_EQ(error_of("is_file('a'"),
+            "unbalanced parentheses: missing ')' after the file name of is_file in expression "
+            "'is_file('a''");
+}
+
+TEST(Expression, StringsCompareAsTextWithEqualityOperators) {
+  EXPECT_EQ(eval("drained == drained"), 1.0);
+  EXPECT_EQ(eval("drained != constant_volume"), 1.0);
+  EXPECT_EQ(eval("dense_200 == dense_400"), 0.0);
+  EXPECT_EQ(eval("'out/a b.txt' == \"out/a b.txt\""), 1.0);
+  EXPECT_EQ(eval("(a1 == a1) && (b != c) && 2 > 1"), 1.0);
+  EXPECT_EQ(eval("x == x == 1"), 1.0);  // the string comparison gives a number
+  EXPECT_EQ(eval("step == 100"), 1.0);  // a thermo keyword stays a number
+}
+
+TEST(Expression, AStringWhereANumberIsNeededIsAnError) {
+  EXPECT_EQ(error_of("drained == 1"),
+            "unknown name 'drained' (as a string it can only be compared with another string) "
+            "in expression 'drained == 1'");
+  EXPECT_EQ(error_of("1 != drained"),
+            "unknown name 'drained' (as a string it can only be compared with another string) "
+            "in expression '1 != drained'");
+  EXPECT_EQ(error_of("'abc' == step"),
+            "cannot compare the string 'abc' with a number in expression ''abc' == step'");
+  EXPECT_EQ(error_of("'abc' < 'abd'"),
+            "the string 'abc' is not a number: strings can only be compared with == or != to "
+            "another string in expression ''abc' < 'abd''");
+  EXPECT_EQ(error_of("drained"), "unknown name 'drained' in expression 'drained'");
+  EXPECT_EQ(error_of("'open == 1"), "unterminated string: missing ' in expression ''open == 1'");
 }
