@@ -16,6 +16,7 @@ endif()
 option(POLYDEM_TESTS "Build the GoogleTest suite" ON)
 option(POLYDEM_BENCH "Build the benchmark" ON)
 option(POLYDEM_FUZZ "Build the libFuzzer target for the deck interpreter (needs clang)" OFF)
+option(POLYDEM_MPI "Use MPI, when CMake finds it, for -partition (sweeps over partitions)" ON)
 
 # Determinism: no floating-point contraction (FMA) anywhere, so that results do not
 # depend on what the compiler fuses; same deck, same numbers on every x86_64 machine.
@@ -27,6 +28,20 @@ find_package(CGAL REQUIRED)
 find_package(HDF5 REQUIRED COMPONENTS C CXX)
 find_package(VTK 9 REQUIRED COMPONENTS CommonCore CommonDataModel IOXML)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
+
+# MPI is optional: it only lets `polydem -partition MxN` run one simulation per process under
+# mpirun or srun (src/app/ alone uses it). Without it polydem builds as before and -partition
+# says that MPI is not built in. Debian: libopenmpi-dev (and openmpi-bin for mpirun).
+set(POLYDEM_HAVE_MPI 0)
+if(POLYDEM_MPI)
+  find_package(MPI COMPONENTS C)
+  if(MPI_C_FOUND)
+    set(POLYDEM_HAVE_MPI 1)
+    message(STATUS "polydem: MPI found (${MPI_C_LIBRARIES}); -partition is built in")
+  else()
+    message(STATUS "polydem: MPI not found; -partition is not built in")
+  endif()
+endif()
 
 # A CMake imported target for HDF5 (FindHDF5 of CMake 3.25 provides hdf5::hdf5 and hdf5::hdf5_cpp).
 if(NOT TARGET hdf5::hdf5_cpp)

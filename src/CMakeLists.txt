@@ -82,7 +82,15 @@ target_compile_definitions(polydem_script PRIVATE POLYDEM_VERSION="${PROJECT_VER
 
 vtk_module_autoinit(TARGETS polydem_io MODULES VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
 
-add_executable(polydem app/main.cpp)
+# app: main() and the partitions of a -partition run, the only code that knows about MPI.
+file(GLOB _app_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*.cpp)
+add_executable(polydem ${_app_sources})
 target_compile_options(polydem PRIVATE ${POLYDEM_WARNINGS})
 target_link_libraries(polydem PRIVATE polydem_script)
+target_compile_definitions(polydem PRIVATE POLYDEM_HAVE_MPI=${POLYDEM_HAVE_MPI})
+if(POLYDEM_HAVE_MPI)
+  # The C interface only: MPI's deprecated C++ bindings are neither used nor linked.
+  target_compile_definitions(polydem PRIVATE OMPI_SKIP_MPICXX MPICH_SKIP_MPICXX)
+  target_link_libraries(polydem PRIVATE MPI::MPI_C)
+endif()
 set_target_properties(polydem PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "app/partitions.hpp"
 #include "script/command_line.hpp"
 #include "script/interpreter.hpp"
 #include "script/manual.hpp"
@@ -23,13 +24,18 @@ using polydem::script::Registry;
 
 const char* const kUsage =
     "Usage: polydem [-in DECK] [-var NAME VALUE ...] [-log FILE|none]\n"
-    "               [-echo none|screen|log|both] [-screen none] [-h [COMMAND]]\n"
+    "               [-echo none|screen|log|both] [-screen FILE|none] [-h [COMMAND]]\n"
+    "       mpirun -np M polydem -partition Mx1 -in DECK [-plog FILE|none] [-pscreen FILE|none]\n"
     "  -in DECK      the deck to run (default: read it from standard input)\n"
     "  -var NAME V.. define an index variable before the deck runs (repeatable); the deck's\n"
     "                own `variable NAME index ...` then keeps this value\n"
     "  -log FILE     the log file (default log.polydem); none: no log file\n"
     "  -echo WHERE   where each command is echoed: none, screen, log (default) or both\n"
-    "  -screen none  nothing on the screen (errors still go to stderr)\n"
+    "  -screen FILE  the screen output to FILE; none: nothing on the screen (errors still go\n"
+    "                to stderr)\n"
+    "  -partition Mx1  M partitions, one process each (under mpirun or srun), each running\n"
+    "                the deck as its own simulation: logs log.polydem.K, screens screen.K\n"
+    "  -plog FILE    the partitions' logs FILE.K; -pscreen FILE: their screens FILE.K\n"
     "  -h [COMMAND]  this help, or the manual page of COMMAND\n";
 
 void print_help(const Registry& registry, const std::string& command) {
@@ -55,7 +61,8 @@ std::string read_standard_input() {
   return text.str();
 }
 
-int run(const std::vector<std::string>& args, polydem::Log& log) {
+int run(const std::vector<std::string>& args, polydem::Log& log,
+        polydem::app::Partitions& partitions) {
   CommandLine options = polydem::script::parse_command_line(args);
   Registry registry;
   polydem::script::register_all_commands(registry);
@@ -64,12 +71,13 @@ int run(const std::vector<std::string>& args, polydem::Log& log) {
     return 0;
   }
   auto start = std::chrono::steady_clock::now();
-  log.set_screen(options.screen);
-  log.open_file(options.log_file);  // "none" opens nothing
+  partitions.start(options, log);  // the screen and log files, one per partition
   log.line(polydem::script::banner());
+  partitions.describe(log);
 
   polydem::Simulation sim(log);
   polydem::script::Interpreter interpreter(registry, sim, log);
+  interpreter.set_universe(partitions.universe());
   interpreter.set_echo(options.echo);
   for (const auto& [name, values] : options.variables) {
     if (!interpreter.variables().add_index(name, values)) {
@@ -88,25 +96,33 @@ int run(const std::vector<std::string>& args, polydem::Log& log) {
   return interpreter.exit_status();
 }
 
-void report_error(polydem::Log& log, const std::string& message) {
+// "ERROR: message" (with -partition "ERROR on partition K: message"); returns the message.
+std::string report_error(polydem::Log& log, const polydem::app::Partitions& partitions,
+                         const std::string& message) {
   log.flush();  // what was printed before the error comes before it
-  std::cerr << "ERROR: " << message << std::endl;
-  log.file_line("ERROR: " + message);
+  std::string line = "ERROR" + partitions.where() + ": " + message;
+  std::cerr << line << std::endl;
+  log.file_line(line);
   log.flush();
+  return message;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
   polydem::Log log;
+  polydem::app::Partitions partitions;  // MPI, with -partition, ends with it
+  std::string error;
   try {
-    return run(std::vector<std::string>(argv + 1, argv + argc), log);
-  } catch (const polydem::Error& error) {
-    report_error(log, error.what());
-  } catch (const std::exception& error) {
-    report_error(log, std::string(error.what()) + " (internal error: please report it)");
+    return partitions.finish(run(std::vector<std::string>(argv + 1, argv + argc), log, partitions),
+                             error);
+  } catch (const polydem::Error& failure) {
+    error = report_error(log, partitions, failure.what());
+  } catch (const std::exception& failure) {
+    error = report_error(log, partitions,
+                         std::string(failure.what()) + " (internal error: please report it)");
   } catch (...) {
-    report_error(log, "unknown internal error (please report it)");
+    error = report_error(log, partitions, "unknown internal error (please report it)");
   }
-  return 1;
+  return partitions.finish(1, error);
 }

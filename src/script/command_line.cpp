@@ -2,6 +2,7 @@
 
 #include <cstdio>
 
+#include "script/universe.hpp"
 #include "util/error.hpp"
 
 #ifndef POLYDEM_VERSION
@@ -20,6 +21,9 @@ std::string flag_name(const std::string& word) {
   if (word == "-echo" || word == "-e") return "-echo";
   if (word == "-screen" || word == "-sc") return "-screen";
   if (word == "-h" || word == "-help" || word == "--help") return "-h";
+  if (word == "-partition" || word == "-p") return "-partition";
+  if (word == "-plog" || word == "-pl") return "-plog";
+  if (word == "-pscreen" || word == "-ps") return "-pscreen";
   return "";
 }
 
@@ -47,7 +51,39 @@ void read_variable(FlagReader& reader, CommandLine& line) {
   line.variables.emplace_back(name, values);
 }
 
+// -partition MxN ... (one process per partition: polydem is not domain-decomposed), -plog and
+// -pscreen. Returns false for another flag.
+bool read_partition_flag(const std::string& flag, FlagReader& reader, CommandLine& line) {
+  if (flag == "-plog" || flag == "-pscreen") {
+    (flag == "-plog" ? line.partition_log : line.partition_screen) = reader.value(flag);
+    return true;
+  }
+  if (flag != "-partition") return false;
+  std::vector<std::string> words;
+  while (reader.next_is_value()) words.push_back(reader.take());
+  line.partitions = parse_partition_sizes(words);
+  for (int processes : line.partitions) {
+    if (processes != 1) {
+      throw Error("-partition: a partition of " + std::to_string(processes) +
+                  " processes cannot run: polydem is not domain-decomposed, so each partition is"
+                  " one process (with OMP_NUM_THREADS threads); use -partition Mx1");
+    }
+  }
+  return true;
+}
+
+// The rules of LAMMPS for partitions: the deck from a file, -plog and -pscreen only with them.
+void check_partition_flags(const CommandLine& line) {
+  if (line.partitions.empty()) {
+    if (!line.partition_log.empty()) throw Error("-plog needs -partition");
+    if (!line.partition_screen.empty()) throw Error("-pscreen needs -partition");
+  } else if (line.input.empty() && !line.help) {
+    throw Error("-partition needs -in DECK: the partitions cannot all read standard input");
+  }
+}
+
 void read_flag(const std::string& flag, FlagReader& reader, CommandLine& line) {
+  if (read_partition_flag(flag, reader, line)) return;
   if (flag == "-in") {
     line.input = reader.value(flag);
   } else if (flag == "-var") {
@@ -61,8 +97,11 @@ void read_flag(const std::string& flag, FlagReader& reader, CommandLine& line) {
     line.echo = *echo;
   } else if (flag == "-screen") {
     const std::string& word = reader.value(flag);
-    if (word != "none") throw Error("-screen expects none, got '" + word + "'");
-    line.screen = false;
+    if (word == "none") {
+      line.screen = false;
+    } else {
+      line.screen_file = word;
+    }
   } else {  // -h
     line.help = true;
     if (reader.next_is_value()) line.help_command = reader.take();
@@ -82,6 +121,7 @@ CommandLine parse_command_line(const std::vector<std::string>& args) {
     }
     read_flag(flag, reader, line);
   }
+  check_partition_flags(line);
   return line;
 }
 

@@ -1,10 +1,11 @@
 #pragma once
 // The command line of the polydem executable, LAMMPS style:
 //   polydem [-in DECK] [-var NAME VALUE ...]... [-log FILE|none] [-echo none|screen|log|both]
-//           [-screen none] [-h [COMMAND]]
-// Short forms as in LAMMPS: -i -v -l -e -sc, and -help for -h. Without -in the deck is read from
-// standard input (to its end, before it runs). The values of -var run up to the next flag, so a
-// negative number is a value: `-var x -1`.
+//           [-screen FILE|none] [-partition MxN ...] [-plog FILE|none] [-pscreen FILE|none]
+//           [-h [COMMAND]]
+// Short forms as in LAMMPS: -i -v -l -e -sc -p -pl -ps, and -help for -h. Without -in the deck is
+// read from standard input (to its end, before it runs). The values of -var run up to the next
+// flag, so a negative number is a value: `-var x -1`.
 #include <optional>
 #include <string>
 #include <utility>
@@ -20,6 +21,12 @@ struct CommandLine {
   std::string log_file = "log.polydem";                                     // "none": no log file
   Echo echo = Echo::log;  // commands are echoed to the log file only
   bool screen = true;
+  std::string screen_file;  // -screen FILE: the screen output goes to FILE
+  // -partition: the processes of each partition (all 1); empty without -partition. -plog and
+  // -pscreen: the partitions' log and screen files FILE.K, or none; empty: from -log, -screen.
+  std::vector<int> partitions;
+  std::string partition_log;
+  std::string partition_screen;
   bool help = false;
   std::string help_command;  // -h NAME: that command's manual page
 };

@@ -14,9 +14,11 @@ constexpr long kParallelThreshold = 256;
 inline int max_threads() { return omp_get_max_threads(); }
 inline int thread_index() { return omp_get_thread_num(); }
 inline int team_size() { return omp_get_num_threads(); }
+inline void set_max_threads(int threads) { omp_set_num_threads(threads); }
 #else
 inline int max_threads() { return 1; }
 inline int thread_index() { return 0; }
 inline int team_size() { return 1; }
+inline void set_max_threads(int) {}
 #endif
 }  // namespace polydem

@@ -61,7 +61,45 @@ TEST(CommandLine, BadFlagsAreClearErrors) {
   EXPECT_EQ(error_of({"-in", "-log", "x"}), "command-line flag -in needs a value");
   EXPECT_EQ(error_of({"-var", "x"}), "command-line flag -var x needs at least one value");
   EXPECT_EQ(error_of({"-echo", "loud"}), "-echo expects none, screen, log or both, got 'loud'");
-  EXPECT_EQ(error_of({"-screen", "off"}), "-screen expects none, got 'off'");
+  EXPECT_EQ(error_of({"-plog", "p"}), "-plog needs -partition");
+  EXPECT_EQ(error_of({"-pscreen", "none", "-in", "x"}), "-pscreen needs -partition");
+}
+
+TEST(CommandLine, ScreenTakesAFileAsInLammps) {
+  CommandLine line = parse_command_line({"-screen", "out.txt"});
+  EXPECT_TRUE(line.screen);
+  EXPECT_EQ(line.screen_file, "out.txt");
+}
+
+TEST(CommandLine, PartitionReadsMxNWordsUpToTheNextFlag) {
+  CommandLine line = parse_command_line(
+      {"-partition", "2x1", "1", "-in", "in.sweep", "-plog", "logs/log", "-ps", "none"});
+  EXPECT_EQ(line.partitions, (std::vector<int>{1, 1, 1}));
+  EXPECT_EQ(line.input, "in.sweep");
+  EXPECT_EQ(line.partition_log, "logs/log");
+  EXPECT_EQ(line.partition_screen, "none");
+  EXPECT_EQ(parse_command_line({"-p", "4x1", "-i", "deck"}).partitions.size(), 4u);
+  EXPECT_TRUE(parse_command_line({"-in", "deck"}).partitions.empty());
+}
+
+TEST(CommandLine, PartitionsOfSeveralProcessesOrWithoutADeckFileAreErrors) {
+  auto error_of = [](const std::vector<std::string>& args) -> std::string {
+    try {
+      parse_command_line(args);
+    } catch (const polydem::Error& error) {
+      return error.what();
+    }
+    return "no error";
+  };
+  EXPECT_EQ(error_of({"-partition", "2x2", "-in", "deck"}),
+            "-partition: a partition of 2 processes cannot run: polydem is not "
+            "domain-decomposed, so each partition is one process (with OMP_NUM_THREADS "
+            "threads); use -partition Mx1");
+  EXPECT_EQ(error_of({"-partition", "2x1"}),
+            "-partition needs -in DECK: the partitions cannot all read standard input");
+  EXPECT_EQ(error_of({"-partition", "-in", "deck"}),
+            "-partition needs MxN (M partitions of N processes) or N");
+  EXPECT_NE(error_of({"-partition", "2y1", "-in", "deck"}).find("got '2y1'"), std::string::npos);
 }
 
 TEST(CommandLine, BannerAndWallTimeLookLikeLammps) {
