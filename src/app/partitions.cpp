@@ -7,14 +7,10 @@
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
-#include <vector>
 
+#include "app/mpi_world.hpp"
 #include "util/error.hpp"
 #include "util/parallel.hpp"
-
-#if POLYDEM_HAVE_MPI
-#include <mpi.h>
-#endif
 
 namespace polydem::app {
 
@@ -84,41 +80,11 @@ std::string make_run_id() {
          std::to_string(std::chrono::duration_cast<std::chrono::nanoseconds>(now).count());
 }
 
-#if POLYDEM_HAVE_MPI
-constexpr int kRunIdLength = 128;
-
-// Partition 0's run id, given to every partition. It is also the moment partition 0 has created
-// the universe files, so that the others only ever append to them.
-std::string broadcast_run_id(const std::string& own) {
-  std::vector<char> buffer(kRunIdLength, '\0');
-  own.copy(buffer.data(), kRunIdLength - 1);
-  MPI_Bcast(buffer.data(), kRunIdLength, MPI_CHAR, 0, MPI_COMM_WORLD);
-  return std::string(buffer.data());
-}
-
-// Waits for every partition to come to its end, then ends MPI. A partition that is done (or
-// stopped by an error) must not exit before the others: mpirun ends the whole job when one
-// process exits with an error. MPI_Finalize would wait too, but OpenMPI polls the network at
-// full speed meanwhile; here the wait checks ten times a second and leaves the cores to the
-// partitions still running.
-void finish_mpi() {
-  MPI_Request request;
-  MPI_Ibarrier(MPI_COMM_WORLD, &request);
-  int done = 0;
-  while (MPI_Test(&request, &done, MPI_STATUS_IGNORE) == MPI_SUCCESS && done == 0) {
-    ::usleep(100000);
-  }
-  MPI_Finalize();
-}
-#endif
-
 }  // namespace
 
 Partitions::~Partitions() {
   if (universe_screen_fd_ >= 0) ::close(universe_screen_fd_);
-#if POLYDEM_HAVE_MPI
-  if (mpi_started_) MPI_Finalize();
-#endif
+  if (mpi_started_) mpi::finish();
 }
 
 void Partitions::start(const script::CommandLine& options, Log& log) {
@@ -135,34 +101,35 @@ void Partitions::start(const script::CommandLine& options, Log& log) {
     log.open_file(options.log_file);  // "none" opens nothing
     return;
   }
-#if POLYDEM_HAVE_MPI
-  start_partition(options, log);
-#else
-  throw Error(
-      "-partition needs MPI, which is not built in: install libopenmpi-dev and"
-      " openmpi-bin (scripts/setup.sh does) and configure polydem again");
-#endif
+  start_mpi(static_cast<int>(options.partitions.size()));
+  if (std::getenv("OMP_NUM_THREADS") == nullptr) set_max_threads(1);
+  std::string run_id = start_universe(options);
+  open_partition_output(options, log);
+  universe_ = std::make_shared<script::Universe>(
+      partitions_, partition_, script::kHandoutFile, run_id,
+      [this](const std::string& line) { write_universe_line(line); });
 }
 
-void Partitions::start_partition(const script::CommandLine& options, Log& log) {
-#if POLYDEM_HAVE_MPI
-  MPI_Init(nullptr, nullptr);
+void Partitions::start_mpi(int partitions) {
+  mpi::World world = mpi::start();
   mpi_started_ = true;
-  int processes = 0;
-  MPI_Comm_size(MPI_COMM_WORLD, &processes);
-  MPI_Comm_rank(MPI_COMM_WORLD, &partition_);
-  partitions_ = static_cast<int>(options.partitions.size());
-  if (processes != partitions_) {
+  partitions_ = partitions;
+  partition_ = world.rank;
+  if (world.processes != partitions_) {
     throw Error("-partition asks for " + std::to_string(partitions_) + " processes (" +
                 std::to_string(partitions_) + " partitions of one), but the launcher started " +
-                std::to_string(processes) + ": run mpirun -np " + std::to_string(partitions_) +
-                " (or srun -n " + std::to_string(partitions_) + ") polydem -partition " +
-                std::to_string(partitions_) + "x1 ...");
+                std::to_string(world.processes) + ": run mpirun -np " +
+                std::to_string(partitions_) + " (or srun -n " + std::to_string(partitions_) +
+                ") polydem -partition " + std::to_string(partitions_) + "x1 ...");
   }
   partitioned_ = true;
-  if (std::getenv("OMP_NUM_THREADS") == nullptr) set_max_threads(1);
+}
+
+std::string Partitions::start_universe(const script::CommandLine& options) {
   // Every partition takes part in the broadcast, even when partition 0 cannot open the universe
-  // files (an empty run id then stops them all), so that none waits for another forever.
+  // files (an empty run id then stops them all), so that none waits for another forever. The
+  // broadcast is also the moment partition 0 has created the universe files, so that the others
+  // only ever append to them.
   std::string failure;
   try {
     open_universe_output(options);
@@ -170,10 +137,13 @@ void Partitions::start_partition(const script::CommandLine& options, Log& log) {
     failure = error.what();
   }
   std::string run_id =
-      broadcast_run_id(partition_ == 0 && failure.empty() ? make_run_id() : std::string());
+      mpi::broadcast_from_rank0(partition_ == 0 && failure.empty() ? make_run_id() : "");
   if (!failure.empty()) throw Error(failure);
   if (run_id.empty()) throw Error("partition 0 could not start the run (see its error)");
+  return run_id;
+}
 
+void Partitions::open_partition_output(const script::CommandLine& options, Log& log) {
   std::string screen =
       partition_file(options.partition_screen, options.screen ? options.screen_file : "none",
                      "screen", partition_);
@@ -183,19 +153,12 @@ void Partitions::start_partition(const script::CommandLine& options, Log& log) {
     redirect_standard_output(screen);
   }
   log.open_file(partition_file(options.partition_log, options.log_file, "log.polydem", partition_));
-  universe_ = std::make_shared<script::Universe>(partitions_, partition_, script::kHandoutFile,
-                                                 run_id, [this](const std::string& line) {
-                                                   if (universe_screen_fd_ >= 0)
-                                                     write_text(universe_screen_fd_, line + "\n");
-                                                   if (!universe_screen_file_.empty())
-                                                     append_line(universe_screen_file_, line);
-                                                   if (!universe_log_file_.empty())
-                                                     append_line(universe_log_file_, line);
-                                                 });
-#else
-  (void)options;
-  (void)log;
-#endif
+}
+
+void Partitions::write_universe_line(const std::string& line) {
+  if (universe_screen_fd_ >= 0) write_text(universe_screen_fd_, line + "\n");
+  if (!universe_screen_file_.empty()) append_line(universe_screen_file_, line);
+  if (!universe_log_file_.empty()) append_line(universe_log_file_, line);
 }
 
 void Partitions::open_universe_output(const script::CommandLine& options) {
@@ -236,13 +199,11 @@ int Partitions::finish(int status, const std::string& error) {
       std::cerr << "WARNING" << where() << ": " << failure.what() << std::endl;
     }
   }
-#if POLYDEM_HAVE_MPI
   if (mpi_started_) {
     std::cout.flush();
-    finish_mpi();
+    mpi::finish();
     mpi_started_ = false;
   }
-#endif
   return status;
 }
 

@@ -1,5 +1,5 @@
 #pragma once
-// The partitions of a run, for main(): the only code that knows about MPI. With -partition M x 1
+// The partitions of a run, for main() (its MPI calls are in mpi_world.hpp). With -partition M x 1
 // under mpirun or srun, each of the M processes is one partition: it runs the whole deck as its
 // own simulation, on OMP_NUM_THREADS threads (1 when it is not set), and shares nothing with the
 // others but the handout of sweep values (script/universe.hpp). MPI is used only to check the
@@ -45,8 +45,11 @@ public:
   int finish(int status, const std::string& error);
 
 private:
-  void start_partition(const script::CommandLine& options, Log& log);
+  void start_mpi(int partitions);
+  std::string start_universe(const script::CommandLine& options);  // returns the run id
   void open_universe_output(const script::CommandLine& options);
+  void open_partition_output(const script::CommandLine& options, Log& log);
+  void write_universe_line(const std::string& line);
 
   std::shared_ptr<script::Universe> universe_ = std::make_shared<script::Universe>();
   bool mpi_started_ = false;
