@@ -2,6 +2,7 @@
 // model and state survives the round trip, and new sections extend the file without breaking
 // the reading of the others.
 #include <gtest/gtest.h>
+#include <hdf5.h>
 
 #include <filesystem>
 #include <map>
@@ -96,6 +97,7 @@ TEST_F(RestartTest, RoundTripRestoresModelAndStateExactly) {
   sim.contact.damping = Damping::Viscous;
   sim.contact.viscous_zeta = 0.3;
   sim.contact.friction_override = 0.1;
+  sim.contact.frame = DampingFrame::Absolute;
   sim.walls.kn = 3e8;
   sim.walls.friction = 0.25;
   sim.set_timestep(1.25e-7);
@@ -109,6 +111,7 @@ TEST_F(RestartTest, RoundTripRestoresModelAndStateExactly) {
   sim.lab.sheared = true;
   sim.lab.height0 = 0.14;
   sim.lab.lateral_stress0 = 1.99e5;
+  sim.lab.servo_integral = -123.5;
   const std::string file = folder_ / "sub/state.h5";  // the folder is created
   write_restart(sim, file);
 
@@ -120,6 +123,7 @@ TEST_F(RestartTest, RoundTripRestoresModelAndStateExactly) {
   EXPECT_EQ(back.contact.damping, Damping::Viscous);
   EXPECT_EQ(back.contact.viscous_zeta, 0.3);
   EXPECT_EQ(back.contact.friction_override, 0.1);
+  EXPECT_EQ(back.contact.frame, DampingFrame::Absolute);
   EXPECT_EQ(back.grid.skin(), sim.grid.skin());
   EXPECT_EQ(back.sort_every, 7);
   EXPECT_EQ(back.sort_bin, 2.5e-3);
@@ -152,6 +156,7 @@ TEST_F(RestartTest, RoundTripRestoresModelAndStateExactly) {
   EXPECT_FALSE(back.lab.shearing);
   EXPECT_EQ(back.lab.height0, 0.14);
   EXPECT_EQ(back.lab.lateral_stress0, 1.99e5);
+  EXPECT_EQ(back.lab.servo_integral, -123.5);
   EXPECT_FALSE(back.timestep_is_auto());
   EXPECT_EQ(back.timestep(), 1.25e-7);
   expect_identical_state(sim, back);
@@ -269,4 +274,24 @@ TEST_F(RestartTest, CheckpointsEveryNStepsButNotAtRunStart) {
 TEST_F(RestartTest, RestartWriterRejectsBadInterval) {
   EXPECT_THROW(RestartWriter(0, "x.h5"), Error);
   EXPECT_THROW(RestartWriter(10, ""), Error);
+}
+
+// Files written before the damping frame and the servo's integral existed damped absolute
+// velocities and had a proportional servo: they read back that way.
+TEST_F(RestartTest, FileWithoutDampingFrameReadsAsAbsoluteDamping) {
+  Simulation sim(log_);
+  jostled_pack(sim, 4, 3);
+  sim.lab.servo_integral = 10.0;
+  const std::string file = folder_ / "old.h5";
+  write_restart(sim, file);
+  const hid_t h = H5Fopen(file.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  ASSERT_GE(h, 0);
+  ASSERT_GE(H5Adelete_by_name(h, "/model", "damping_frame", H5P_DEFAULT), 0);
+  ASSERT_GE(H5Adelete_by_name(h, "/laboratory", "servo_integral", H5P_DEFAULT), 0);
+  H5Fclose(h);
+  Simulation back(log_);
+  read_restart(back, file);
+  EXPECT_EQ(back.contact.frame, DampingFrame::Absolute);
+  EXPECT_EQ(back.lab.servo_integral, 0.0);
+  EXPECT_EQ(sim.contact.frame, DampingFrame::Relative);  // the default
 }
