@@ -44,3 +44,12 @@ polydem_test_layer(io polydem_io)
 polydem_test_layer(script polydem_script)
 polydem_test_layer(commands polydem_script)
 polydem_test_layer(decks polydem_script)
+
+# The post-processing tools (tools/*.py) are tested with pytest on Debian's Python (numpy,
+# matplotlib and python3-pytest, installed by scripts/setup.sh), in the source tree without
+# writing into it (no cache, no bytecode).
+add_test(NAME tools_pytest
+         COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider tests/tools
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(tools_pytest PROPERTIES LABELS tools TIMEOUT 600
+                     ENVIRONMENT "MPLBACKEND=Agg;PYTHONDONTWRITEBYTECODE=1")

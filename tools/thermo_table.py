@@ -186,7 +186,7 @@ def _is_header(tokens):
 
 def _log_blocks(lines):
     """Yields (stage, header tokens, [(line number, row tokens)]) for every thermo block."""
-    stage, header, pending, rows = None, None, None, None
+    stage, stage_of_block, header, pending, rows = None, None, None, None, None
     for n, line in enumerate(lines, 1):
         tokens = line.split()
         if not tokens:
@@ -237,21 +237,13 @@ def read_log(path):
 
 
 def is_table_file(path):
-    """True when the first non-blank line is a header and the second a row of the same width."""
+    """True when the first non-blank line is a header of names and no run ends in the file
+    (a log has "Loop time" lines; a table never has)."""
     with open(path, encoding="utf-8", errors="replace") as f:
-        first = []
-        for line in f:
-            tokens = line.split()
-            if not tokens:
-                continue
-            if not first:
-                if not _is_header(tokens):
-                    return False
-                first = tokens
-                continue
-            return len(tokens) == len(first) and sum(not _is_number(t) for t in tokens) <= len(
-                [n for n in first if n in TEXT_COLUMNS])
-    return bool(first)
+        lines = [line for line in f.read().splitlines() if line.strip()]
+    if not lines or not _is_header(lines[0].split()):
+        return False
+    return not any(line.startswith("Loop time") for line in lines)
 
 
 def read(path):

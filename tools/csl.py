@@ -1,0 +1,216 @@
+#!/usr/bin/python3
+"""Critical state line of a study: M, lambda and Gamma with R^2 and confidence intervals.
+
+    tools/csl.py out/study/study.json
+    tools/csl.py out/study/study.json --json out/study/csl.json --csv out/study/csl_runs.csv
+
+Each member of the manifest (see study.py) is read, its last shear tested for a critical
+state (critical_state.py, same options), and the critical-state points (window means) of the
+members that reached one are fitted:
+    q = M p'                        through the origin, by least squares;
+    e = Gamma - lambda ln(p'/kPa)   by least squares (p' in kPa);
+separately for drained, constant-volume and cylinder members and for all of them together
+(members of the main series only: the Kw-study members change the water). Intervals are
+Student-t intervals on the fitted coefficients (95% by default; n - 1 degrees of freedom for M,
+n - 2 for lambda and Gamma). phi_cs = asin(M/2) (2D: q = s1 - s3, p = (s1 + s3)/2).
+Members not at a critical state are listed with the reason and never fitted; members without
+a table are listed as missing.
+"""
+import argparse
+import csv
+import json
+import math
+import sys
+
+import numpy as np
+
+import critical_state
+from stats import fit_line, fit_through_origin
+from study import ManifestError, read_manifest
+from thermo_table import ThermoError, read
+
+GROUPS = ("drained", "constant_volume", "cylinder", "all")
+
+
+def analyse_run(run, options):
+    """{"run", "status" (missing, unreadable, not reached, reached), "result", "error"}."""
+    entry = {"run": run, "status": "missing", "result": None, "error": ""}
+    if not run.exists:
+        return entry
+    try:
+        entry["shear"] = read(run.table).last_shear()
+        entry["result"] = critical_state.detect(entry["shear"], **options)
+    except (ThermoError, KeyError) as err:
+        entry.update(status="unreadable", error=str(err.args[0]))
+        return entry
+    entry["status"] = "reached" if entry["result"]["reached"] else "not reached"
+    return entry
+
+
+def analyse(runs, options=None):
+    return [analyse_run(run, options or {}) for run in runs]
+
+
+def fit_group(points, confidence=0.95):
+    """CSL of critical-state points [(p' Pa, q Pa, e)]: dict with n, M, lambda, Gamma (each
+    value, ci, and r2 for M and for the e line), phi_cs_deg; a 'note' when too few points."""
+    fit = {"n": len(points)}
+    if not points:
+        fit["note"] = "no member at a critical state"
+        return fit
+    p_kpa = np.array([pt[0] for pt in points]) / 1e3
+    q_kpa = np.array([pt[1] for pt in points]) / 1e3
+    e = np.array([pt[2] for pt in points])
+    m = fit_through_origin(p_kpa, q_kpa, confidence)
+    fit["M"] = {"value": m["slope"], "ci": m["slope_ci"], "r2": m["r2"]}
+    fit["phi_cs_deg"] = math.degrees(math.asin(min(m["slope"] / 2.0, 1.0)))
+    if len(points) < 2 or np.ptp(p_kpa) == 0.0:
+        fit["note"] = "lambda and Gamma need two members at different p'"
+        return fit
+    line = fit_line(np.log(p_kpa), e, confidence)
+    fit["lambda"] = {"value": -line["slope"], "ci": line["slope_ci"]}
+    fit["Gamma"] = {"value": line["intercept"], "ci": line["intercept_ci"], "r2": line["r2"]}
+    return fit
+
+
+def fit_study(entries, confidence=0.95):
+    """{group: fit} over the main-series members at a critical state."""
+    fits = {}
+    for group in GROUPS:
+        members = [x for x in entries if x["status"] == "reached" and x["run"].series == "main"
+                   and (group == "all" or x["run"].method == group)]
+        points = [(x["result"]["mean"]["p"], x["result"]["mean"]["q"], x["result"]["mean"]["e"])
+                  for x in members]
+        fits[group] = dict(fit_group(points, confidence), runs=[x["run"].name for x in members])
+    return fits
+
+
+def _pm(value, ci, digits):
+    if value is None:
+        return "-"
+    text = f"{value:.{digits}f}"
+    return text + (f" +- {ci:.{digits}f}" if ci is not None else " (no CI)")
+
+
+def _r2(value):
+    return "-" if value is None else f"{value:.3f}"
+
+
+def csl_table(fits, confidence):
+    head = (f"Critical state line: q = M p', e = Gamma - lambda ln(p'/kPa); "
+            f"{100 * confidence:g}% confidence intervals (Student t)")
+    lines = [head, f"{'group':<16}{'n':>3}  {'M':<18}{'R2':>7}{'phi_cs':>8}  "
+                   f"{'lambda':<18}{'Gamma':<18}{'R2':>7}"]
+    for group in GROUPS:
+        f = fits[group]
+        m, lam, gam = f.get("M", {}), f.get("lambda", {}), f.get("Gamma", {})
+        phi = f"{f['phi_cs_deg']:.1f}" if "phi_cs_deg" in f else "-"
+        lines.append(f"{group:<16}{f['n']:>3}  {_pm(m.get('value'), m.get('ci'), 4):<18}"
+                     f"{_r2(m.get('r2')):>7}{phi:>8}  {_pm(lam.get('value'), lam.get('ci'), 4):<18}"
+                     f"{_pm(gam.get('value'), gam.get('ci'), 4):<18}{_r2(gam.get('r2')):>7}"
+                     + (f"  ({f['note']})" if "note" in f else ""))
+    return lines
+
+
+def runs_table(entries):
+    names = ("q", "p'", "q/p'", "e", "u")
+    lines = ["Members at a critical state (window means, kPa):",
+             f"  {'name':<32}" + "".join(f"{n:>{w}}" for n, w in zip(names, (10, 10, 8, 8, 10)))
+             + "  window ea"]
+    for x in entries:
+        if x["status"] != "reached":
+            continue
+        m, r = x["result"]["mean"], x["result"]
+        u = f"{m['u'] / 1e3:10.2f}" if "u" in m else f"{'-':>10}"
+        series = "  (Kw series)" if x["run"].series == "kw" else ""
+        lines.append(f"  {x['run'].name:<32}{m['q'] / 1e3:10.2f}{m['p'] / 1e3:10.2f}"
+                     f"{m['q'] / m['p']:8.4f}{m['e']:8.4f}{u}  {100 * r['ea_start']:.1f}-"
+                     f"{100 * r['ea_end']:.1f}%{series}")
+    for status, title in (("not reached", "Not at a critical state (excluded from the fits):"),
+                          ("unreadable", "Unreadable tables (excluded):"),
+                          ("missing", "Missing members (no table yet):")):
+        rows = [x for x in entries if x["status"] == status]
+        if rows:
+            lines.append(title)
+        for x in rows:
+            why = {"not reached": (x["result"] or {}).get("reason", ""), "unreadable": x["error"],
+                   "missing": x["run"].table}[status]
+            lines.append(f"  {x['run'].name}: {why}")
+    return lines
+
+
+def report(entries, fits, confidence=0.95):
+    return "\n".join(csl_table(fits, confidence) + [""] + runs_table(entries))
+
+
+def entry_json(x):
+    run = x["run"]
+    out = {"name": run.name, "table": run.table, "method": run.method, "density": run.density,
+           "pc": run.pc, "kw": run.kw, "series": run.series, "status": x["status"]}
+    if x["error"]:
+        out["error"] = x["error"]
+    if x["result"] is not None:
+        out["critical_state"] = x["result"]
+    return out
+
+
+def write_json(path, entries, fits, confidence):
+    document = {"confidence": confidence, "csl": fits, "runs": [entry_json(x) for x in entries]}
+    with open(path, "w", encoding="utf-8") as f:
+        json.dump(critical_state.json_safe(document), f, indent=2)
+        f.write("\n")
+
+
+CSV_FIELDS = ("name", "method", "density", "series", "pc_kPa", "kw_Pa", "status", "ea_start",
+              "ea_end", "q_kPa", "p_kPa", "e", "u_kPa", "q_spread_kPa", "p_spread_kPa",
+              "e_spread", "reason")
+
+
+def write_csv(path, entries):
+    with open(path, "w", newline="", encoding="utf-8") as f:
+        writer = csv.DictWriter(f, fieldnames=CSV_FIELDS)
+        writer.writeheader()
+        for x in entries:
+            run, r = x["run"], x["result"] or {}
+            row = {"name": run.name, "method": run.method, "density": run.density,
+                   "series": run.series, "pc_kPa": run.pc / 1e3, "kw_Pa": run.kw or "",
+                   "status": x["status"], "ea_start": r.get("ea_start", ""),
+                   "ea_end": r.get("ea_end", ""), "reason": r.get("reason", x["error"])}
+            if x["status"] == "reached":
+                m, s = r["mean"], r["spread"]
+                row.update(q_kPa=m["q"] / 1e3, p_kPa=m["p"] / 1e3, e=m["e"],
+                           u_kPa=m["u"] / 1e3 if "u" in m else "", q_spread_kPa=s["q"] / 1e3,
+                           p_spread_kPa=s["p"] / 1e3, e_spread=s["e"])
+            writer.writerow(row)
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(description="Critical state line of a polydem study.")
+    parser.add_argument("manifest", help="study manifest (JSON or JSON Lines, see study.py)")
+    critical_state.add_detection_options(parser)
+    parser.add_argument("--confidence", type=float, default=0.95,
+                        help="confidence level of the intervals (default 0.95)")
+    parser.add_argument("--json", metavar="FILE", help="write the fits and members as JSON")
+    parser.add_argument("--csv", metavar="FILE", help="write one CSV row per member")
+    parser.add_argument("--text", metavar="FILE", help="write the text table to FILE as well")
+    args = parser.parse_args(argv)
+    try:
+        entries = analyse(read_manifest(args.manifest), critical_state.detection_options(args))
+    except ManifestError as err:
+        print(f"csl: {err}", file=sys.stderr)
+        return 1
+    fits = fit_study(entries, args.confidence)
+    text = report(entries, fits, args.confidence)
+    print(text)
+    if args.text:
+        with open(args.text, "w", encoding="utf-8") as f:
+            f.write(text + "\n")
+    if args.json:
+        write_json(args.json, entries, fits, args.confidence)
+    if args.csv:
+        write_csv(args.csv, entries)
+    return 1 if any(x["status"] == "unreadable" for x in entries) else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

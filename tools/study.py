@@ -1,0 +1,134 @@
+"""The study manifest: which thermo table belongs to which member of a study.
+
+A manifest is a JSON file, either one object {"runs": [RUN, ...]} or JSON Lines, one RUN object
+per line (so that each study deck can add its own line with `print '{...}' append FILE`; when
+a name appears twice the later line wins, so a resumed study may append again). A RUN:
+
+    {"name": "dense_drained_200", "table": "dense_drained_200e3.txt",
+     "method": "drained", "density": "dense", "pc": 200e3}
+
+* name: unique name of the member (default: the table's file name without its extension)
+* table: its thermo table or log file, relative to the manifest's folder
+* method: drained, constant_volume or cylinder (the shear's drainage)
+* density: dense or loose
+* pc: confining pressure of the consolidation, Pa
+* kw: bulk modulus of the water, Pa (cylinder runs; null or absent otherwise)
+* series: "main" (default) for the members of the critical-state line, "kw" for the extra
+  members of the water bulk-modulus study (left out of the CSL fit: they change the water)
+
+A member whose table does not exist (yet) is missing: the tools list it and go on.
+"""
+import json
+import os
+from dataclasses import dataclass
+
+METHODS = ("drained", "constant_volume", "cylinder")
+DENSITIES = ("dense", "loose")
+SERIES = ("main", "kw")
+KEYS = ("name", "table", "method", "density", "pc", "kw", "series")
+
+
+class ManifestError(Exception):
+    """A manifest that cannot be used; the message names the file and the member."""
+
+
+@dataclass(frozen=True)
+class Run:
+    name: str
+    table: str  # absolute path
+    method: str
+    density: str
+    pc: float  # Pa
+    kw: float = None  # Pa
+    series: str = "main"
+
+    @property
+    def exists(self):
+        return os.path.isfile(self.table)
+
+    def label(self):
+        text = f"{self.density} {self.method.replace('_', ' ')} {self.pc / 1e3:g} kPa"
+        return text + (f" Kw {self.kw:.3g} Pa" if self.kw is not None else "")
+
+
+def _number(record, key, where, required):
+    value = record.get(key)
+    if value is None and not required:
+        return None
+    if isinstance(value, str):
+        try:
+            value = float(value)
+        except ValueError:
+            value = None
+    if not isinstance(value, (int, float)) or isinstance(value, bool) or not value > 0:
+        raise ManifestError(f"{where}: '{key}' must be a positive number (Pa)")
+    return float(value)
+
+
+def _choice(record, key, choices, where, default=None):
+    value = record.get(key, default)
+    if value not in choices:
+        raise ManifestError(f"{where}: '{key}' must be one of {', '.join(choices)} (got {value!r})")
+    return value
+
+
+def run_from_record(record, folder, where):
+    """A Run from one manifest object; table paths are relative to folder."""
+    if not isinstance(record, dict):
+        raise ManifestError(f"{where}: a run must be a JSON object")
+    unknown = [k for k in record if k not in KEYS]
+    if unknown:
+        raise ManifestError(f"{where}: unknown key '{unknown[0]}' (keys: {', '.join(KEYS)})")
+    table = record.get("table")
+    if not isinstance(table, str) or not table:
+        raise ManifestError(f"{where}: 'table' must be a file name")
+    name = record.get("name") or os.path.splitext(os.path.basename(table))[0]
+    return Run(name=str(name), table=os.path.normpath(os.path.join(folder, table)),
+               method=_choice(record, "method", METHODS, where),
+               density=_choice(record, "density", DENSITIES, where),
+               pc=_number(record, "pc", where, True), kw=_number(record, "kw", where, False),
+               series=_choice(record, "series", SERIES, where, "main"))
+
+
+def _records(path, text):
+    """(where, record) pairs of a JSON object with "runs" or of JSON Lines."""
+    try:
+        document, whole_error = json.loads(text), None
+    except json.JSONDecodeError as err:
+        document, whole_error = None, err
+    if isinstance(document, dict) and "runs" in document:
+        if not isinstance(document["runs"], list):
+            raise ManifestError(f"{path}: 'runs' must be a list of runs")
+        return [(f"{path}: run {k + 1}", r) for k, r in enumerate(document["runs"])]
+    if isinstance(document, dict):
+        return [(f"{path}:1", document)]  # JSON Lines of one line
+    if document is not None:
+        raise ManifestError(f"{path}: expected {{\"runs\": [...]}} or one run per line")
+    pairs = []
+    for n, line in enumerate(text.splitlines(), 1):
+        if not line.strip() or line.lstrip().startswith("#"):
+            continue
+        try:
+            pairs.append((f"{path}:{n}", json.loads(line)))
+        except json.JSONDecodeError as err:
+            if not pairs:  # not JSON Lines either: report the error of the whole document
+                raise ManifestError(f"{path}:{whole_error.lineno}: {whole_error.msg}") from None
+            raise ManifestError(f"{path}:{n}: {err.msg}") from None
+    return pairs
+
+
+def read_manifest(path):
+    """The runs of a manifest, in order of first appearance of their names."""
+    try:
+        with open(path, encoding="utf-8") as f:
+            text = f.read()
+    except OSError as err:
+        raise ManifestError(f"{path}: {err.strerror}") from None
+    folder = os.path.dirname(os.path.abspath(path))
+    runs = {}
+    for where, record in _records(path, text):
+        run = run_from_record(record, folder, where)
+        runs[run.name] = run  # a later record of the same name replaces the earlier one
+    if not runs:
+        raise ManifestError(f"{path}: no runs")
+    return list(runs.values())
