@@ -105,7 +105,8 @@ def detect(shear, window=DEFAULT_WINDOW, tolerances=None, min_strain=DEFAULT_MIN
         raise ThermoError(f"{shear.source}: no column {', '.join(missing)} (columns: "
                           f"{' '.join(shear.names)})")
     data = {k: np.asarray(shear[names[k]], float)[rows] for k in REPORTED if names[k] in shear}
-    bad = [k for k, v in data.items() if not np.all(np.isfinite(v))]
+    bad = [k for k in STEADY if not np.all(np.isfinite(data[k]))]
+    data = {k: v for k, v in data.items() if k in STEADY or np.all(np.isfinite(v))}
     if bad:
         result["reason"] = f"non-finite {', '.join(bad)} in the window"
         return result

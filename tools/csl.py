@@ -38,11 +38,12 @@ def analyse_run(run, options):
     if not run.exists:
         return entry
     try:
-        entry["shear"] = read(run.table).last_shear()
-        entry["result"] = critical_state.detect(entry["shear"], **options)
+        shear = read(run.table).last_shear()
+        entry["result"] = critical_state.detect(shear, **options)
     except (ThermoError, KeyError) as err:
         entry.update(status="unreadable", error=str(err.args[0]))
         return entry
+    entry["shear"] = shear
     entry["status"] = "reached" if entry["result"]["reached"] else "not reached"
     return entry
 

@@ -19,6 +19,7 @@ Stresses in kPa, strains in %. Colour: confining pressure; solid lines dense, da
 Critical-state points (window means) are drawn only for members that reached one; members
 that did not are drawn as curves and marked "no critical state" in the legend. A figure whose
 members are not in the study (e.g. no cylinder members yet) is still written and says so.
+p' and q are drawn from the columns given by --p-column and --q-column (default p and q).
 """
 import argparse
 import os
@@ -33,6 +34,7 @@ import numpy as np  # noqa: E402
 import critical_state  # noqa: E402
 import csl  # noqa: E402
 from study import METHODS, ManifestError, read_manifest  # noqa: E402
+from thermo_table import ThermoTable  # noqa: E402
 
 FIGURES = ("q_ea", "ev_ea", "e_ea", "u_ea", "stress_paths", "e_lnp", "cv_vs_cylinder",
            "kw_study")
@@ -243,6 +245,16 @@ def figure_kw_study(entries, fits, style, options):
     return fig
 
 
+def use_columns(entries, columns):
+    """Draws p' and q from the columns the detection used (e.g. {"p": "pb"})."""
+    for x in entries:
+        if "shear" not in x:
+            continue
+        shear = x["shear"]
+        renamed = {**shear.columns, **{k: shear[c] for k, c in columns.items() if c in shear}}
+        x["shear"] = ThermoTable(list(renamed), renamed, shear.source)
+
+
 def write_figures(entries, fits, folder, compare_pc=200e3):
     """Writes every figure of FIGURES into folder; returns the paths."""
     os.makedirs(folder, exist_ok=True)
@@ -267,11 +279,13 @@ def main(argv=None):
                              "(Pa, default 200e3)")
     critical_state.add_detection_options(parser)
     args = parser.parse_args(argv)
+    options = critical_state.detection_options(args)
     try:
-        entries = csl.analyse(read_manifest(args.manifest), critical_state.detection_options(args))
+        entries = csl.analyse(read_manifest(args.manifest), options)
     except ManifestError as err:
         print(f"study_figures: {err}", file=sys.stderr)
         return 1
+    use_columns(entries, options["columns"])
     for x in entries:
         if x["status"] in ("missing", "unreadable"):
             print(f"study_figures: {x['run'].name}: {x['status']} {x['error']}".rstrip(),

@@ -184,6 +184,12 @@ def _is_header(tokens):
     return bool(tokens) and all(_NAME.match(t) and not _is_number(t) for t in tokens)
 
 
+def _is_row(tokens, header):
+    """A row of values under header: numbers, words only in the text columns."""
+    return header is not None and len(tokens) == len(header) and all(
+        _is_number(t) or name in TEXT_COLUMNS for t, name in zip(tokens, header))
+
+
 def _log_blocks(lines):
     """Yields (stage, header tokens, [(line number, row tokens)]) for every thermo block."""
     stage, stage_of_block, header, pending, rows = None, None, None, None, None
@@ -195,14 +201,14 @@ def _log_blocks(lines):
             yield stage_of_block, header, rows
             header, rows = None, None
             continue
-        if all(_is_number(t) for t in tokens):
-            if rows is not None and len(tokens) == len(header):
-                rows.append((n, tokens))
-            elif pending is not None and len(tokens) == len(pending):
-                if rows:
-                    yield stage_of_block, header, rows  # a run that ended without Loop time
-                header, stage_of_block, rows = pending, stage, [(n, tokens)]
-                pending, stage = None, None  # the next block needs its own command
+        if rows is not None and _is_row(tokens, header):
+            rows.append((n, tokens))
+            continue
+        if _is_row(tokens, pending):
+            if rows:
+                yield stage_of_block, header, rows  # a run that ended without Loop time
+            header, stage_of_block, rows = pending, stage, [(n, tokens)]
+            pending, stage = None, None  # the next block needs its own command
             continue
         if _is_header(tokens):
             pending = tokens
@@ -229,7 +235,7 @@ def read_log(path):
         for n in names:
             parts[n].append(columns[n] if n in columns else np.full(len(rows), np.nan))
     columns = {n: np.concatenate(parts[n]) for n in names}
-    if all(stage is not None for stage, _, _ in blocks):
+    if "stage" not in names and all(stage is not None for stage, _, _ in blocks):
         columns["stage"] = np.concatenate(
             [np.full(len(rows), stage, dtype=object) for stage, _, rows in blocks]).astype(str)
         names.append("stage")

@@ -108,6 +108,11 @@ def test_liquefied_and_non_finite():
     table = steady(ea)
     table.columns["q"][-3] = np.nan
     assert critical_state.detect(table)["reason"] == "non-finite q in the window"
+    table = steady(ea)  # a reported column that is not finite is left out, not fatal
+    table.columns["u"] = np.full(ea.size, np.nan)
+    table.names.append("u")
+    result = critical_state.detect(table)
+    assert result["reached"] and "u" not in result["mean"]
 
 
 def test_window_and_columns_options():

@@ -67,3 +67,15 @@ def test_comparison_figures_select_their_members(study_entries, figure):
     else:
         assert labels == ["constant volume", "cylinder, Kw = 2.2e+07 Pa",
                           "cylinder, Kw = 2.2e+08 Pa", "cylinder, Kw = 2.2e+09 Pa"]
+
+
+def test_figures_draw_the_chosen_stress_columns(study_entries):
+    # --p-column pb: the stress path is drawn from pb, the detection used pb.
+    entries = [dict(x) for x in study_entries if x["run"].name == "dense_drained_200kPa"]
+    shear = entries[0]["shear"]
+    shear_pb = study_figures.ThermoTable(shear.names + ["pb"],
+                                         {**shear.columns, "pb": 2 * shear["p"]}, shear.source)
+    entries[0]["shear"] = shear_pb
+    study_figures.use_columns(entries, {"p": "pb", "q": "q"})
+    assert (entries[0]["shear"]["p"] == 2 * shear["p"]).all()
+    assert (shear_pb["p"] == shear["p"]).all()  # the original table is unchanged

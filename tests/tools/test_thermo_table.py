@@ -185,3 +185,15 @@ def test_cli_error_exit_status(data, tmp_path):
     assert out.returncode == 1 and "absent.txt" in out.stderr
     out = run_tool("thermo_table.py", data("formats", "with_stage.txt"), "--print", "zz")
     assert out.returncode == 1 and "no column 'zz'" in out.stderr
+
+
+def test_log_whose_rows_carry_a_stage_column(tmp_path):
+    # Should the log rows carry the stage column too, it is read as written.
+    text = """step ea q stage
+0 0 1 consolidate
+10 0.1 2 shear
+Loop time of 0.1 on 1 threads for 10 steps with 5 particles
+"""
+    log = read_log(write(tmp_path, "s.log", text))
+    assert log.names == ["step", "ea", "q", "stage"]
+    assert log["stage"].tolist() == ["consolidate", "shear"]
