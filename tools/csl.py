@@ -127,6 +127,8 @@ def runs_table(entries):
         lines.append(f"  {x['run'].name:<32}{m['q'] / 1e3:10.2f}{m['p'] / 1e3:10.2f}"
                      f"{m['q'] / m['p']:8.4f}{m['e']:8.4f}{u}  {100 * r['ea_start']:.1f}-"
                      f"{100 * r['ea_end']:.1f}%{series}")
+    if not any(x["status"] == "reached" for x in entries):
+        lines.append("  (none)")
     for status, title in (("not reached", "Not at a critical state (excluded from the fits):"),
                           ("unreadable", "Unreadable tables (excluded):"),
                           ("missing", "Missing members (no table yet):")):

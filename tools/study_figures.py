@@ -78,7 +78,7 @@ def _curve(ax, x, column, style, scale, colour=None, label=None, **kw):
 
 def _note(ax, text):
     ax.text(0.5, 0.5, text, transform=ax.transAxes, ha="center", va="center", wrap=True,
-            fontsize=9, color="0.3")
+            fontsize=9, color="0.3", bbox={"facecolor": "white", "edgecolor": "0.7", "alpha": 0.9})
 
 
 def _finish(ax, xlabel, ylabel, title=None):
