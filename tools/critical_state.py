@@ -17,18 +17,21 @@ line.
 Defaults, and why. They come from the fluctuations of a real run, examples/biaxial/in.drained
 (1000 grains, dense, 200 kPa, drained to 40% axial strain, a thermo row every 0.11% of strain).
 Beyond 15% of strain its Love-Weber q fluctuates about its trend by 10% (standard deviation),
-p' by 5% and e by 1.4%, correlated over about 0.7% of strain (autocorrelation 0.53 at 0.55%,
-0.23 at 1.1%). A block bootstrap of these residuals gives the relative slopes that the
-fluctuations alone produce; the 95th percentile of |slope| is, for a window of 0.10 of strain,
-q 2.1, p' 1.0, e 0.36, and for a window of 0.20, q 0.80, p' 0.38, e 0.14.
+p' by 5% and e by 1.4%, correlated over about 1% of strain (autocorrelation of q 0.53 at 0.5%,
+0.31 at 1%). A block bootstrap of these residuals (tools/fluctuations.py) gives the relative
+slopes that the fluctuations alone produce; the 95th percentile of |slope| is, for a window of
+0.10 of strain, q 2.1, p' 1.0, e 0.37, and for a window of 0.20, q 0.75, p' 0.35, e 0.14 (the
+constant-volume shear of the same sample, examples/biaxial/in.constant_volume: q 0.82,
+p' 0.19 over 0.20).
 * window = 0.20 of axial strain: over 0.10 a steady run can show a fitted drift of 20% of q,
   which no useful tolerance can tell from softening; 0.20 is the last half of a 40% shear.
-* tolerances on |dX/dea| / |mean X| per unit axial strain: q 0.8, p 0.8, e 0.15. A steady
-  1000-grain run passes 95% of the time; a drift of twice the tolerance is caught about 98%
-  of the time. Over the 0.20 window they allow a change of 16% of q and p' and of 3% of e
-  (a volumetric strain rate of about 2.5% of the axial one at e = 0.2). p' shares q's
-  tolerance: in a drained test p' = s3 + q/2 moves at half of q's relative rate, in an
-  undrained one p' and q move together.
+* tolerances on |dX/dea| / |mean X| per unit axial strain: q 0.8, p 0.4, e 0.15, about the
+  95th percentiles above: a steady 1000-grain drained run passes about 93% of the time (q and p'
+  must both pass), a drift of q of twice its tolerance is caught about 96% of the time. Over
+  the 0.20 window they allow a change of 16% of q, 8% of p' and 3% of e (a volumetric strain
+  rate of about 2.5% of the axial one at e = 0.2). p' fluctuates half as much as q (drained:
+  p' = s3 + q/2; constant volume: q 9%, p' 2%), so its slope is resolved twice as well and
+  its tolerance is half of q's.
 * min_strain = 0.30: the shear must reach ea >= 30%, so that the window starts at 10% or later.
   Dense samples peak at a few % and soften over 10-20% (the run above: 620 kPa at 3%, about
   370 kPa at 20%); 2D biaxial tests reach the critical state at 30-50%.
@@ -48,7 +51,7 @@ from thermo_table import ThermoError, read
 
 DEFAULT_WINDOW = 0.20
 DEFAULT_MIN_STRAIN = 0.30
-DEFAULT_TOLERANCES = {"q": 0.8, "p": 0.8, "e": 0.15}
+DEFAULT_TOLERANCES = {"q": 0.8, "p": 0.4, "e": 0.15}
 DEFAULT_MIN_ROWS = 20
 STEADY = ("q", "p", "e")  # the quantities that must be steady
 REPORTED = ("q", "p", "e", "u", "ev")  # mean and spread reported when the column exists

@@ -8,15 +8,15 @@ Every member of a made-up study follows analytic curves against the axial strain
 on one critical state line,
     q = M p',  e = GAMMA - LAMBDA ln(p'/kPa),  M = 0.9, LAMBDA = 0.02, GAMMA = 0.30,
 plus fluctuations like a DEM run's, at half the size measured on a 1000-grain drained run
-(q 10%, p' 5%, e 1.4% about the trend, correlated over 0.7% of axial strain): AR(1) noise of
-5% on q, 2.5% on an undrained p', 1% on a drained s3 and 0.002 on a drained e, from a
-generator with a fixed seed per member. The tables are written as polydem writes them
-(%10s / %14.7g columns); dense drained members carry a `stage` column and their consolidation,
-loose drained members have the consolidation rows but no stage column, undrained members start
-at the shear (as from a restart). One member (dense_drained_3200kPa) is still softening and
-dilating at 40%: it has not reached a critical state. The manifest lists a cylinder member
-whose table does not exist (missing). formats/ holds one run as a table with a stage column,
-without it, and as a log file.
+(q 10%, p' 5%, e 1.4% about the trend, autocorrelation of q 0.53 at 0.5% of strain): AR(1)
+noise (correlation length 0.7% of strain) of 5% on q, 2.5% on an undrained p', 1% on a drained
+s3 and 0.002 on a drained e, from a generator with a fixed seed per member. The tables are
+written as polydem writes them (%10s / %14.7g columns); dense drained members carry a `stage`
+column and their consolidation, loose drained members have the consolidation rows but no stage
+column, undrained members start at the shear (as from a restart). One member
+(dense_drained_3200kPa) is still softening and dilating at 40%: it has not reached a critical
+state. The manifest lists a cylinder member whose table does not exist (missing). formats/
+holds one run as a table with a stage column, without it, and as a log file.
 """
 import json
 import os

@@ -156,9 +156,10 @@ def test_real_short_shear_is_not_a_critical_state(data):
 
 
 def real_like_run(rng, drift):
-    """A shear to 40%, a row every 0.11% of strain (the thermo of examples/biaxial/in.drained),
-    with fluctuations the size of that 1000-grain run's beyond 15%: q 10%, p' 5%, e 1.4%, AR(1)
-    correlated over 0.7% of strain; q and p' drift at the given relative slope."""
+    """A drained shear to 40%, a row every 0.11% of strain (the thermo of
+    examples/biaxial/in.drained), with fluctuations the size of that 1000-grain run's beyond
+    15%: q 10%, s3 1%, e 1.4%, AR(1) correlated over 0.7% of strain (p' = s3 + q/2 then
+    fluctuates by about 5%, as measured); q drifts at the given relative slope."""
     ea = np.arange(0.0, 0.4001, 0.0011)
     phi = np.exp(-0.0011 / 0.007)
 
@@ -170,15 +171,16 @@ def real_like_run(rng, drift):
             out[i] = phi * out[i - 1] + kicks[i]
         return out
 
-    trend = 1.0 + drift * (ea - 0.30)
-    return shear_table(ea, q=330e3 * trend * (1 + noise(0.10)),
-                       p=365e3 * trend * (1 + noise(0.05)), e=0.285 * (1 + noise(0.014)))
+    q = 330e3 * (1.0 + drift * (ea - 0.30)) * (1 + noise(0.10))
+    s3 = 200e3 * (1 + noise(0.01))
+    return shear_table(ea, q=q, p=s3 + q / 2, e=0.285 * (1 + noise(0.014)))
 
 
 def test_operating_characteristics_at_real_fluctuations():
     # The defaults' promise: with fluctuations as large as a real 1000-grain run's, a steady
-    # run passes about 95% of the time, and a drift of twice the q tolerance (32% of q over the
-    # 0.20 window) is refused about 98% of the time. 200 runs each: binomial spread ~ 0.015.
+    # run passes about 93% of the time, and a drift of q of twice its tolerance (32% of q over
+    # the 0.20 window) is refused about 96% of the time (over 1000 runs). 200 runs each here:
+    # binomial spread about 0.018 and 0.013.
     rng = np.random.default_rng(2024)
     tol = critical_state.DEFAULT_TOLERANCES["q"]
     steady_pass = np.mean([critical_state.detect(real_like_run(rng, 0.0))["reached"]
