@@ -2,6 +2,7 @@
 
 #include "io/dump_kind.hpp"
 #include "util/error.hpp"
+#include "util/suggest.hpp"
 
 namespace polydem {
 
@@ -28,10 +29,7 @@ std::vector<std::string> dump_kind_names() {
 std::unique_ptr<DumpKind> make_dump_kind(const std::string& name) {
   for (const auto& [kind, factory] : kinds())
     if (name == kind) return factory();
-  std::string known;
-  for (const auto& [kind, factory] : kinds())
-    known += (known.empty() ? "" : ", ") + std::string(kind);
-  throw Error("unknown dump kind '" + name + "' (available: " + known + ")");
+  throw Error("unknown dump kind '" + name + "'" + available_words(name, dump_kind_names()));
 }
 
 }  // namespace polydem

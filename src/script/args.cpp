@@ -4,6 +4,7 @@
 
 #include "script/numbers.hpp"
 #include "util/error.hpp"
+#include "util/suggest.hpp"
 
 namespace polydem::script {
 
@@ -55,7 +56,11 @@ Keywords::Keywords(const Args& args, std::size_t from, std::initializer_list<Key
   while (pos < args.size()) {
     const std::string& name = args[pos];
     auto keyword = find_spec(name);
-    if (keyword == spec.end()) throw Error("unknown keyword '" + name + "'");
+    if (keyword == spec.end()) {
+      std::vector<std::string> names;
+      for (const KeywordSpec& known : spec) names.push_back(known.name);
+      throw Error("unknown keyword '" + name + "'" + available_words(name, names));
+    }
     if (found_.count(name) != 0) throw Error("keyword '" + name + "' given twice");
     ++pos;
     std::vector<std::string> values;

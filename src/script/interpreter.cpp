@@ -9,6 +9,7 @@
 #include "script/substitution.hpp"
 #include "util/error.hpp"
 #include "util/log.hpp"
+#include "util/suggest.hpp"
 
 namespace polydem::script {
 
@@ -141,12 +142,17 @@ void Interpreter::execute(const std::string& raw_line) {
 
 void Interpreter::dispatch(const std::string& raw_line) {
   Evaluator evaluator(variables_, sim_, options_.max_references);
-  std::string line = script::substitute(strip_comment(raw_line), evaluator, Quotes::respect,
-                                        options_.max_line_length);
+  const std::string stripped = strip_comment(raw_line);
+  std::string line =
+      script::substitute(stripped, evaluator, Quotes::respect, options_.max_line_length);
+  // As LAMMPS: a line that substitution changed is echoed again, as it runs.
+  if (line != stripped) echo_line(line.substr(0, line.find_last_not_of(" \t\r\n\f\v") + 1));
   Args words = split_words(line);
   if (words.empty()) return;
   const Command* command = registry_.find(words[0]);
-  if (command == nullptr) throw Error("unknown command '" + words[0] + "'");
+  if (command == nullptr)
+    throw Error("unknown command '" + words[0] + "'" +
+                available_words(words[0], registry_.names()));
   Args args(words.begin() + 1, words.end());
   Context context{*this, sim_, log_};
   if (words[0] == plain_first_word(raw_line)) {
@@ -218,6 +224,12 @@ void Interpreter::next(const std::vector<std::string>& names) {
 void Interpreter::quit(int status) {
   quit_requested_ = true;
   exit_status_ = status;
+}
+
+std::vector<std::string> Interpreter::decks_being_read() const {
+  std::vector<std::string> names;
+  for (const Frame* frame : frames_) names.push_back(frame->name);
+  return names;
 }
 
 void Interpreter::require_file_access(const std::string& what) const {

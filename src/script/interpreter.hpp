@@ -75,6 +75,8 @@ public:
   Echo echo() const { return echo_; }
   // Throws polydem::Error "<what> is disabled: ..." when file access is not allowed.
   void require_file_access(const std::string& what) const;
+  // The names of the deck files being read now, outermost first (the main deck, includes).
+  std::vector<std::string> decks_being_read() const;
 
   // ---- state ----
   bool quit_requested() const { return quit_requested_; }

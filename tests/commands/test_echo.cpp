@@ -9,6 +9,14 @@ TEST_F(DeckTest, EchoScreenShowsEachLineAsWrittenBeforeItRuns) {
   EXPECT_EQ(output(), "variable a equal 1\nprint \"a=${a}\"   # comment\na=1\n");
 }
 
+TEST_F(DeckTest, EchoShowsALineAgainAfterSubstitutionAsLammpsDoes) {
+  run("echo screen\nvariable pc index 200e3\nprint ${pc}   # the pressure\nprint $(2*3)\n");
+  EXPECT_EQ(output(),
+            "variable pc index 200e3\n"
+            "print ${pc}   # the pressure\nprint 200e3\n200e3\n"
+            "print $(2*3)\nprint 6\n6\n");
+}
+
 TEST_F(DeckTest, EchoNoneAndLogKeepTheScreenQuiet) {
   run("echo none\nprint a\necho log\nprint b\n");
   EXPECT_EQ(output(), "a\nb\n");

@@ -47,7 +47,9 @@ print done
 TEST_F(DeckTest, ErrorsInIfCommandsNameTheIf) {
   expect_error("if \"1\" then \"print ${x}\"\n",
                R"(^test\.in:1: if: print: undefined variable 'x'$)");
-  expect_error("if \"1\" then \"prnt hi\"\n", R"(^test\.in:1: if: unknown command 'prnt'$)");
+  expect_error(
+      "if \"1\" then \"prnt hi\"\n",
+      R"(^test\.in:1: if: unknown command 'prnt' \(available: .*; did you mean 'print'\?\)$)");
   expect_error("if \"1/0\" then \"print hi\"\n",
                R"(^test\.in:1: if: division by zero in expression '1/0'$)");
 }

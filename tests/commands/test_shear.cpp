@@ -26,6 +26,14 @@ TEST_F(DeckTest, ShearNeedsSigma3OrConsolidationWhenDrained) {
   expect_error("shear lateral rate 1 strain 0.1\n", "expected 'axial'");
 }
 
+TEST_F(DeckTest, ShearRefusesWordsThatAConstantVolumeShearWouldIgnore) {
+  expect_error(std::string(kSample) +
+                   "undrained constant_volume\nshear axial rate 1.0 strain 0.01 sigma3 100e3\n",
+               R"(test\.in:10: shear: 'sigma3' has no meaning in an undrained constant_volume )");
+  expect_error("shear axial rate 1.0 strain 0.01 vmax 1.0\n",
+               "'vmax' has no meaning in an undrained constant_volume shear");
+}
+
 TEST_F(DeckTest, ShearDrainedAfterConsolidationReachesTheStrain) {
   run(std::string(kSample) +
       "consolidate 100e3\n"

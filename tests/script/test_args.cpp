@@ -81,9 +81,14 @@ TEST(Args, AbsentKeywordsGiveTheFallback) {
   EXPECT_EQ(error_of([&] { keywords.values("rate"); }), "missing keyword 'rate'");
 }
 
-TEST(Args, UnknownKeywordIsNamed) {
+TEST(Args, UnknownKeywordIsNamedWithTheValidOnesAndTheClosest) {
   Args args = {"axial", "rate", "1.0", "strian", "0.40"};
-  EXPECT_EQ(error_of([&] { shear_keywords(args); }), "unknown keyword 'strian'");
+  EXPECT_EQ(error_of([&] { shear_keywords(args); }),
+            "unknown keyword 'strian' (available: rate, strain, sigma3, shapes, verbose, box; "
+            "did you mean 'strain'?)");
+  Args far = {"axial", "colour", "red"};
+  EXPECT_EQ(error_of([&] { shear_keywords(far); }),
+            "unknown keyword 'colour' (available: rate, strain, sigma3, shapes, verbose, box)");
 }
 
 TEST(Args, MissingValueIsReported) {

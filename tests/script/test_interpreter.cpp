@@ -51,7 +51,16 @@ protected:
 TEST_F(InterpreterTest, ErrorsNameFileLineAndCommand) {
   EXPECT_EQ(error_of("print ok\n\n# comment\nprint \"${nope}\"\n"),
             "in.main:4: print: undefined variable 'nope'");
-  EXPECT_EQ(error_of("xyz 1 2\n"), "in.main:1: unknown command 'xyz'");
+  EXPECT_EQ(error_of("xyz 1 2\n"),
+            "in.main:1: unknown command 'xyz' (available: clear, echo, if, include, jump, label, "
+            "log, next, print, quit, variable)");
+}
+
+TEST_F(InterpreterTest, UnknownCommandSuggestsTheClosestOne) {
+  EXPECT_EQ(error_of("prnt hi\n"),
+            "in.main:1: unknown command 'prnt' (available: clear, echo, if, include, jump, label, "
+            "log, next, print, quit, variable; did you mean 'print'?)");
+  EXPECT_NE(error_of("varible a equal 1\n").find("did you mean 'variable'?"), std::string::npos);
 }
 
 TEST_F(InterpreterTest, ContinuedLineIsReportedAtItsFirstLine) {
@@ -72,8 +81,11 @@ TEST_F(InterpreterTest, CommandNameMayComeFromAVariable) {
   interpreter().run_text("variable cmd string print\n${cmd} hello\n", "in.main");
   EXPECT_EQ(output_, "hello\n");
   EXPECT_EQ(error_of("variable cmd string print\n${cmd} a b\n"),
-            "in.main:2: print: unknown keyword 'b'");
-  EXPECT_EQ(error_of("variable cmd string xyz\n${cmd}\n"), "in.main:2: unknown command 'xyz'");
+            "in.main:2: print: unknown keyword 'b' (available: screen, file, append)");
+  EXPECT_EQ(
+      error_of("variable cmd string xyz\n${cmd}\n"),
+      "in.main:2: unknown command 'xyz' (available: clear, echo, if, include, jump, label, log, "
+      "next, print, quit, variable)");
 }
 
 TEST_F(InterpreterTest, QuotedTextIsSubstitutedOnlyWhenTheCommandAsks) {

@@ -44,8 +44,14 @@ ShearOptions parse_shear(Context& ctx, const Args& args) {
     options.sigma3 = kw.number("sigma3", sim.lab.consolidation_pressure);
     if (!(options.sigma3 > 0.0))
       throw Error("a drained shear needs sigma3: give 'sigma3 P' or consolidate first");
-  } else if (kw.has("sigma3")) {
-    ctx.log.warning("shear: sigma3 is ignored by an undrained constant_volume shear");
+  } else {
+    // Constant volume moves the lateral walls to hold the area: no lateral stress target and
+    // no lateral servo, so these words would be silently dropped.
+    for (const char* unused : {"sigma3", "vmax"})
+      if (kw.has(unused))
+        throw Error(std::string("'") + unused +
+                    "' has no meaning in an undrained constant_volume shear (the lateral walls "
+                    "hold the area, not a stress): remove it, or give `drained` first");
   }
   return options;
 }
