@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "io/files.hpp"
 #include "script/command_line.hpp"
 #include "script/interpreter.hpp"
 #include "script/manual.hpp"
@@ -65,6 +66,11 @@ int run(const std::vector<std::string>& args, polydem::Log& log) {
   }
   auto start = std::chrono::steady_clock::now();
   log.set_screen(options.screen);
+  // Opening the log truncates it: it must not be the deck about to be read.
+  if (!options.input.empty() && options.log_file != "none" &&
+      polydem::same_file(options.log_file, options.input))
+    throw polydem::Error("the log file '" + options.log_file + "' is the input deck (" +
+                         options.input + "): give another -log FILE");
   log.open_file(options.log_file);  // "none" opens nothing
   log.line(polydem::script::banner());
 
@@ -89,10 +95,21 @@ int run(const std::vector<std::string>& args, polydem::Log& log) {
 }
 
 void report_error(polydem::Log& log, const std::string& message) {
-  log.flush();  // what was printed before the error comes before it
+  std::string log_failure;
+  try {
+    log.flush();  // what was printed before the error comes before it
+  } catch (const polydem::Error& error) {
+    log_failure = error.what();
+  }
   std::cerr << "ERROR: " << message << std::endl;
-  log.file_line("ERROR: " + message);
-  log.flush();
+  try {
+    log.file_line("ERROR: " + message);
+    log.flush();
+  } catch (const polydem::Error& error) {
+    log_failure = error.what();
+  }
+  // A log that fails while the error is reported (a full disk) is said too, never a crash.
+  if (!log_failure.empty()) std::cerr << "ERROR: " << log_failure << std::endl;
 }
 
 }  // namespace

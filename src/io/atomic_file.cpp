@@ -26,8 +26,8 @@ bool sync_file(const std::string& path) {
 
 }  // namespace
 
-void commit_temporary(const std::string& temporary, const std::string& path) {
-  if (!sync_file(temporary)) {
+void commit_temporary(const std::string& temporary, const std::string& path, bool sync) {
+  if (sync && !sync_file(temporary)) {
     const std::string reason = std::strerror(errno);
     discard_temporary(temporary);
     throw Error("cannot write '" + temporary + "': " + reason);

@@ -11,8 +11,11 @@ namespace polydem {
 std::string temporary_path(const std::string& path);
 
 // Flushes `temporary` to disk (fsync) and renames it over `path`. On failure the temporary is
-// removed and a polydem::Error names both files; `path` is then unchanged.
-void commit_temporary(const std::string& temporary, const std::string& path);
+// removed and a polydem::Error names both files; `path` is then unchanged. With `sync` false
+// the fsync is left out: the rename still keeps a killed or failed write from leaving a partial
+// file under `path`, but not a crash of the machine (for files that a later write replaces or
+// that are cheap to lose, such as dump snapshots: an fsync costs about 15 ms here).
+void commit_temporary(const std::string& temporary, const std::string& path, bool sync = true);
 
 // Removes `temporary` if it exists (after a failed write), ignoring errors.
 void discard_temporary(const std::string& temporary);

@@ -13,43 +13,57 @@ namespace polydem {
 
 namespace {
 
+const std::string kVtp = ".vtp";
+
+bool ends_with(const std::string& text, const std::string& end) {
+  return text.size() >= end.size() && text.compare(text.size() - end.size(), end.size(), end) == 0;
+}
+
 std::string base_name(const std::string& file) {
-  const std::string extension = ".vtp";
-  if (file.size() > extension.size() &&
-      file.compare(file.size() - extension.size(), extension.size(), extension) == 0)
-    return file.substr(0, file.size() - extension.size());
+  if (file.size() > kVtp.size() && ends_with(file, kVtp))
+    return file.substr(0, file.size() - kVtp.size());
   return file;
 }
 
 }  // namespace
 
-DumpWriter::DumpWriter(const std::string& dump_id, std::unique_ptr<DumpKind> kind, long every,
-                       const std::string& file)
+DumpWriter::DumpWriter(const std::string& dump_id, std::unique_ptr<DumpKind> kind,
+                       OutputInterval interval, const std::string& file)
     : Writer(writer_id(dump_id)),
       dump_id_(dump_id),
       kind_(std::move(kind)),
-      every_(every),
+      interval_(interval),
       base_(base_name(file)),
       collection_(base_ + ".pvd") {
   if (!kind_) throw Error("dump " + dump_id + ": no kind");
-  if (every_ < 1) throw Error("dump " + dump_id + ": the interval N must be at least 1");
+  if (!interval_.by_strain() && interval_.every_steps() < 1)
+    throw Error("dump " + dump_id + ": the interval N must be at least 1");
   if (file.empty() || base_.empty() || base_.back() == '/')
     throw Error("dump " + dump_id + ": the file name '" + file + "' is empty");
 }
 
+DumpWriter::DumpWriter(const std::string& dump_id, std::unique_ptr<DumpKind> kind, long every,
+                       const std::string& file)
+    : DumpWriter(dump_id, std::move(kind), OutputInterval::steps(std::max(every, 0L)), file) {}
+
 std::string DumpWriter::snapshot_path(long step) const {
   char digits[32];
   std::snprintf(digits, sizeof digits, "%0*ld", kStepDigits, step);
-  return base_ + "_" + digits + ".vtp";
+  return base_ + "_" + digits + kVtp;
+}
+
+bool DumpWriter::owns_path(const std::string& path) const {
+  return same_file(path, collection_.path()) || is_numbered_file(path, base_ + "_", kVtp);
 }
 
 void DumpWriter::start_of_run(const Simulation& sim) {
-  if (sim.step % every_ == 0) write_snapshot(sim);
+  if (interval_.by_strain() || interval_.due(sim)) write_snapshot(sim);
+  interval_.mark_written(sim);
 }
 
-void DumpWriter::after_step(const Simulation& sim, bool /*last*/) {
+void DumpWriter::after_step(const Simulation& sim, bool last) {
   // The only work on a step that is not due is this test: output stays off the hot path.
-  if (sim.step % every_ == 0) write_snapshot(sim);
+  if (last || interval_.due(sim)) write_snapshot(sim);
 }
 
 void DumpWriter::write_snapshot(const Simulation& sim) {
@@ -60,7 +74,12 @@ void DumpWriter::write_snapshot(const Simulation& sim) {
   add_time(data, sim.time, sim.step);
   write_vtp(data, path);
   last_written_step_ = sim.step;
+  interval_.mark_written(sim);
   collection_.add(sim.time, path);
+}
+
+std::string single_snapshot_path(const std::string& file) {
+  return ends_with(file, kVtp) ? file : file + kVtp;
 }
 
 }  // namespace polydem

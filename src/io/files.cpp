@@ -1,5 +1,6 @@
 #include "io/files.hpp"
 
+#include <cctype>
 #include <filesystem>
 #include <system_error>
 
@@ -13,6 +14,37 @@ void ensure_parent_directory(const std::string& path) {
   std::error_code ec;
   std::filesystem::create_directories(parent, ec);
   if (ec) throw Error("cannot create folder '" + parent.string() + "': " + ec.message());
+}
+
+bool same_file(const std::string& a, const std::string& b) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (fs::exists(a, ec) && fs::exists(b, ec)) {
+    const bool same = fs::equivalent(a, b, ec);
+    if (!ec) return same;
+  }
+  const fs::path pa = fs::weakly_canonical(a, ec);
+  if (ec) return false;
+  const fs::path pb = fs::weakly_canonical(b, ec);
+  return !ec && pa == pb;
+}
+
+bool is_numbered_file(const std::string& path, const std::string& before,
+                      const std::string& after) {
+  namespace fs = std::filesystem;
+  // `before` = FOLDER/PREFIX (PREFIX may be empty): split it as if a digit followed.
+  const fs::path pattern = fs::path(before + "0");
+  std::string prefix = pattern.filename().string();
+  prefix.pop_back();
+  const std::string name = fs::path(path).filename().string();
+  if (name.size() <= prefix.size() + after.size() || name.compare(0, prefix.size(), prefix) != 0 ||
+      name.compare(name.size() - after.size(), after.size(), after) != 0)
+    return false;
+  for (std::size_t k = prefix.size(); k < name.size() - after.size(); ++k)
+    if (!std::isdigit(static_cast<unsigned char>(name[k]))) return false;
+  const std::string folder = fs::path(path).parent_path().string();
+  const std::string own_folder = pattern.parent_path().string();
+  return same_file(folder.empty() ? "." : folder, own_folder.empty() ? "." : own_folder);
 }
 
 }  // namespace polydem

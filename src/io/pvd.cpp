@@ -5,7 +5,9 @@
 #include <vtkXMLDataElement.h>
 #include <vtkXMLUtilities.h>
 
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 
@@ -63,18 +65,25 @@ void PvdCollection::write() const {
 
   ensure_parent_directory(path_);
   const std::string temporary = temporary_path(path_);
+  // Written to PATH.tmp, then renamed: a failed write leaves the previous collection intact.
+  const auto failure = [&](const std::string& reason) {
+    return Error("cannot write ParaView collection '" + path_ + "' (through " + temporary +
+                 "): " + reason);
+  };
   {
+    errno = 0;
     std::ofstream out(temporary, std::ios::trunc);
-    if (!out) throw Error("cannot write ParaView collection '" + temporary + "'");
+    if (!out) throw failure(errno != 0 ? std::strerror(errno) : "cannot open it");
     out << "<?xml version=\"1.0\"?>\n";
     vtkIndent indent;
     vtkXMLUtilities::FlattenElement(root, out, &indent, 0);
     out << '\n';
     out.flush();
     if (!out) {
+      const int error = errno;
       out.close();
       discard_temporary(temporary);
-      throw Error("cannot write ParaView collection '" + temporary + "'");
+      throw failure(error != 0 ? std::strerror(error) : "the write failed (disk full?)");
     }
   }
   commit_temporary(temporary, path_);

@@ -1,89 +1,145 @@
 #include "io/thermo_writer.hpp"
 
-#include <cstdio>
+#include <algorithm>
+#include <cctype>
 
 #include "analysis/thermo.hpp"
-#include "io/files.hpp"
 #include "sim/simulation.hpp"
 #include "util/error.hpp"
 #include "util/log.hpp"
+#include "util/suggest.hpp"
 
 namespace polydem {
+
+namespace {
+
+bool is_variable_column(const std::string& keyword) {
+  if (keyword.size() < 3 || keyword.compare(0, 2, "v_") != 0) return false;
+  return std::all_of(keyword.begin() + 2, keyword.end(), [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || c == '_';
+  });
+}
+
+void check_keyword(const std::string& keyword) {
+  if (is_variable_column(keyword)) return;
+  const std::vector<std::string> known = thermo_keywords();
+  if (std::find(known.begin(), known.end(), keyword) != known.end()) return;
+  throw Error("unknown thermo keyword '" + keyword + "'" +
+              available_words(keyword, thermo_column_names()));
+}
+
+std::string run_stage(const Simulation& sim) { return sim.stage() ? sim.stage()->name() : "run"; }
+
+}  // namespace
+
+std::vector<std::string> thermo_column_names() {
+  std::vector<std::string> names = thermo_keywords();
+  names.push_back("v_NAME");
+  return names;
+}
 
 ThermoWriter::ThermoWriter() : Writer(kId), keywords_{"step", "time", "ke", "ncontacts"} {}
 
 void ThermoWriter::set_keywords(std::vector<std::string> keywords) {
   if (keywords.empty()) throw Error("thermo_style custom needs at least one keyword");
-  const auto known = thermo_keywords();
-  for (const auto& k : keywords) {
-    bool found = false;
-    for (const auto& name : known) found = found || name == k;
-    if (!found) throw Error("unknown thermo keyword '" + k + "'");
+  for (std::size_t k = 0; k < keywords.size(); ++k) {
+    check_keyword(keywords[k]);
+    if (std::find(keywords.begin(), keywords.begin() + k, keywords[k]) != keywords.begin() + k)
+      throw Error("thermo keyword '" + keywords[k] + "' given twice");
   }
   keywords_ = std::move(keywords);
 }
 
 void ThermoWriter::set_table(const std::string& path) {
   table_.reset();
-  table_header_written_ = false;
   if (path == "none") return;
-  ensure_parent_directory(path);
-  auto file = std::make_unique<std::ofstream>(path, std::ios::trunc);
-  if (!*file) throw Error("cannot open thermo table '" + path + "'");
-  table_ = std::move(file);
+  table_ = std::make_unique<ThermoTable>(path);
+}
+
+bool ThermoWriter::table_keeps_other_columns() const {
+  return table_ && table_->has_columns() && table_->columns() != keywords_;
 }
 
 std::string ThermoWriter::header() const {
   std::string line;
-  char buf[64];
-  for (const auto& k : keywords_) {
-    std::snprintf(buf, sizeof buf, k == "step" ? "%10s " : "%14s ", k.c_str());
-    line += buf;
+  for (std::size_t k = 0; k < keywords_.size(); ++k) {
+    const int width = formats_.for_column(k, keywords_[k]).width();
+    if (!line.empty()) line += ' ';
+    if (static_cast<int>(keywords_[k].size()) < width)
+      line.append(width - keywords_[k].size(), ' ');
+    line += keywords_[k];
   }
-  while (!line.empty() && line.back() == ' ') line.pop_back();
   return line;
 }
 
-std::string ThermoWriter::row(const Simulation& sim) const {
-  std::string line;
-  char buf[64];
-  for (const auto& k : keywords_) {
-    double v = 0.0;
-    thermo_value(sim, k, v);
-    if (k == "step")
-      std::snprintf(buf, sizeof buf, "%10ld ", static_cast<long>(v));
-    else
-      std::snprintf(buf, sizeof buf, "%14.7g ", v);
-    line += buf;
+double ThermoWriter::value(const Simulation& sim, const std::string& keyword) {
+  const auto cached = row_values_.find(keyword);
+  if (cached != row_values_.end()) return cached->second;
+  double v = 0.0;
+  if (is_variable_column(keyword)) {
+    if (!variables_) throw Error("thermo keyword '" + keyword + "': no variables here");
+    v = variables_->value(keyword.substr(2));
+  } else if (!thermo_value(sim, keyword, v)) {
+    check_keyword(keyword);  // throws with the list of keywords
   }
-  while (!line.empty() && line.back() == ' ') line.pop_back();
+  row_values_[keyword] = v;
+  return v;
+}
+
+std::string ThermoWriter::row(const Simulation& sim) {
+  row_values_.clear();
+  std::string line;
+  for (std::size_t k = 0; k < keywords_.size(); ++k) {
+    if (!line.empty()) line += ' ';
+    line += formats_.for_column(k, keywords_[k]).format(value(sim, keywords_[k]));
+  }
   return line;
 }
 
 void ThermoWriter::write_row(const Simulation& sim) {
   if (last_written_ == sim.step) return;
-  last_written_ = sim.step;
   const std::string text = row(sim);
+  last_written_ = sim.step;
+  interval_.mark_written(sim);
   sim.log().line(text);
   if (table_) {
-    *table_ << text << '\n';
-    table_->flush();
+    try {
+      table_->write_row(
+          sim.step, keywords_, [&](const std::string& k) { return value(sim, k); }, run_stage(sim),
+          flush_);
+    } catch (const Error&) {
+      table_.reset();  // reported once; the run stops with the error
+      throw;
+    }
   }
+  if (flush_) sim.log().flush();
 }
 
 void ThermoWriter::start_of_run(const Simulation& sim) {
-  const std::string text = header();
-  sim.log().line(text);
-  if (table_ && !table_header_written_) {
-    *table_ << text << '\n';
-    table_header_written_ = true;
-  }
+  if (variables_)
+    for (const std::string& k : keywords_)
+      if (is_variable_column(k)) variables_->check(k.substr(2));
+  sim.log().line(header());
+  // The first row of every run goes to the screen and the log, as in LAMMPS; the table has
+  // each step once (ThermoTable).
   last_written_ = -1;
   write_row(sim);
 }
 
 void ThermoWriter::after_step(const Simulation& sim, bool last) {
-  if (last || (every_ > 0 && sim.step % every_ == 0)) write_row(sim);
+  if (last || interval_.due(sim)) write_row(sim);
+}
+
+void ThermoWriter::end_of_run(const Simulation& sim) {
+  if (table_) {
+    try {
+      table_->flush();
+    } catch (const Error&) {
+      table_.reset();
+      throw;
+    }
+  }
+  sim.log().flush();
 }
 
 ThermoWriter& thermo_writer(Simulation& sim) {

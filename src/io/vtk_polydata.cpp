@@ -5,6 +5,7 @@
 #include <vtkCommand.h>
 #include <vtkDataSetAttributes.h>
 #include <vtkDoubleArray.h>
+#include <vtkErrorCode.h>
 #include <vtkExecutive.h>
 #include <vtkFieldData.h>
 #include <vtkIntArray.h>
@@ -14,6 +15,9 @@
 #include <vtkPolyData.h>
 #include <vtkXMLPolyDataWriter.h>
 
+#include <cstring>
+
+#include "io/atomic_file.hpp"
 #include "util/error.hpp"
 
 namespace polydem {
@@ -21,18 +25,31 @@ namespace polydem {
 namespace {
 
 // Collects the messages of VTK error and warning events. With an observer attached, VTK
-// passes its messages to the observer instead of printing them.
+// passes its messages to the observer instead of printing them. A VTK message is
+// "ERROR: In FILE, line N\nCLASS (0x...): TEXT\n": only TEXT is kept.
 void collect_message(vtkObject*, unsigned long, void* client_data, void* call_data) {
   auto* messages = static_cast<std::string*>(client_data);
-  if (call_data) {
-    if (!messages->empty()) *messages += "; ";
-    *messages += static_cast<const char*>(call_data);
-  }
+  if (!call_data) return;
+  std::string text = static_cast<const char*>(call_data);
+  while (!text.empty() && (text.back() == '\n' || text.back() == ' ')) text.pop_back();
+  const std::size_t line = text.rfind('\n');
+  if (line != std::string::npos) text = text.substr(line + 1);
+  const std::size_t origin = text.find("): ");
+  if (origin != std::string::npos) text = text.substr(origin + 3);
+  if (!messages->empty()) *messages += "; ";
+  *messages += text;
 }
 
-std::string trim(std::string text) {
-  while (!text.empty() && (text.back() == '\n' || text.back() == ' ')) text.pop_back();
-  return text;
+// Why the writer failed, in words: its own messages, else its error code (below
+// FirstVTKErrorCode the code is the system's errno, as vtkErrorCode::GetLastSystemError gives:
+// a full disk is ENOSPC, a file over the size limit EFBIG).
+std::string failure_reason(const std::string& messages, unsigned long code) {
+  if (!messages.empty()) return messages;
+  if (code > 0 && code < vtkErrorCode::FirstVTKErrorCode)
+    return std::strerror(static_cast<int>(code));
+  if (code == vtkErrorCode::OutOfDiskSpaceError) return "out of disk space";
+  if (code != vtkErrorCode::NoError) return "VTK error code " + std::to_string(code);
+  return "the VTK writer failed";
 }
 
 }  // namespace
@@ -43,15 +60,19 @@ void write_vtp(vtkPolyData* data, const std::string& path) {
   vtkNew<vtkCallbackCommand> observer;
   observer->SetCallback(collect_message);
   observer->SetClientData(&messages);
-  // The writer reports a file it cannot open; its pipeline executive then reports the failed
-  // request: both go to the message, neither to the screen.
-  for (vtkObject* source :
-       {static_cast<vtkObject*>(writer), static_cast<vtkObject*>(writer->GetExecutive())}) {
-    source->AddObserver(vtkCommand::ErrorEvent, observer);
-    source->AddObserver(vtkCommand::WarningEvent, observer);
-  }
+  // The writer reports a file it cannot open: that goes to the message. Its pipeline executive
+  // then reports the failed request (a dump of the request): silenced, it says nothing more.
+  vtkNew<vtkCallbackCommand> silence;
+  writer->AddObserver(vtkCommand::ErrorEvent, observer);
+  writer->AddObserver(vtkCommand::WarningEvent, observer);
+  writer->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, silence);
+  writer->GetExecutive()->AddObserver(vtkCommand::WarningEvent, silence);
 
-  writer->SetFileName(path.c_str());
+  // Through a temporary file and a rename (io/atomic_file.hpp): a killed run or a full disk
+  // leaves no truncated snapshot under the final name. No fsync: the collection (.pvd) that
+  // lists the snapshot is synced, and one fsync per snapshot is the cost it had before.
+  const std::string temporary = temporary_path(path);
+  writer->SetFileName(temporary.c_str());
   writer->SetInputData(data);
   // Binary appended, zlib-compressed, 64-bit headers: compact files of any size, read by
   // every ParaView since 5.0.
@@ -60,8 +81,14 @@ void write_vtp(vtkPolyData* data, const std::string& path) {
   writer->SetCompressorTypeToZLib();
   writer->SetHeaderTypeToUInt64();
   if (writer->Write() != 1 || writer->GetErrorCode() != 0) {
-    throw Error("cannot write VTK file '" + path + "'" +
-                (messages.empty() ? std::string() : ": " + trim(messages)));
+    discard_temporary(temporary);
+    throw Error("cannot write VTK file '" + path +
+                "': " + failure_reason(messages, writer->GetErrorCode()));
+  }
+  try {
+    commit_temporary(temporary, path, /*sync=*/false);
+  } catch (const Error& error) {
+    throw Error("cannot write VTK file '" + path + "': " + error.what());
   }
 }
 

@@ -13,8 +13,9 @@ class vtkPolyData;
 
 namespace polydem {
 
-// Writes `data` to `path` with vtkXMLPolyDataWriter. A VTK error (cannot open the file, disk
-// full) becomes a polydem::Error naming the file, instead of a message on the screen.
+// Writes `data` to `path` with vtkXMLPolyDataWriter, through PATH.tmp and a rename, so that
+// `path` is either complete or absent. A VTK error (cannot open the file, disk full) becomes a
+// polydem::Error naming the file, instead of a message on the screen; no PATH.tmp is left.
 void write_vtp(vtkPolyData* data, const std::string& path);
 
 // Cell or point data arrays (attach to data->GetCellData() or GetPointData()).

@@ -433,6 +433,11 @@ void Simulation::setup_forces() {
 
 RunSummary Simulation::run(long steps, Stage* stage) {
   if (steps < 0) throw Error("number of steps must be non-negative");
+  stage_ = stage;  // for the writers, until the run ends (also by an error)
+  struct StageScope {
+    const Stage*& slot;
+    ~StageScope() { slot = nullptr; }
+  } stage_scope{stage_};
   setup_forces();
   if (stage) stage->setup(*this);
   for (auto& w : writers_) w->start_of_run(*this);

@@ -90,6 +90,10 @@ public:
   void add_writer(std::unique_ptr<Writer> writer);  // replaces one with the same id
   bool remove_writer(const std::string& id);
   Writer* find_writer(const std::string& id) const;
+  const std::vector<std::unique_ptr<Writer>>& writers() const { return writers_; }
+  // The stage of the run in progress: null in a plain `run` and between runs. Writers label
+  // their output with it (the thermo table's `stage` column).
+  const Stage* stage() const { return stage_; }
 
   // ---- running ----
   // Runs `steps` steps, or fewer when the stage says it is finished (stage may be null).
@@ -135,6 +139,7 @@ private:
   PairTable pair_table_;
   std::vector<PairIndex> fresh_pairs_;
   std::vector<std::unique_ptr<Writer>> writers_;
+  const Stage* stage_ = nullptr;
   SectionTimer timer_;
   WorkSplit split_;  // who computes what (one part per thread)
   // What one part of a step found, each part in its own cache lines (one part per thread).

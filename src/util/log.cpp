@@ -2,6 +2,8 @@
 
 #include <unistd.h>
 
+#include <cerrno>
+#include <cstring>
 #include <iostream>
 
 #include "util/error.hpp"
@@ -9,19 +11,41 @@
 namespace polydem {
 
 Log::Log() = default;
-Log::~Log() { flush(); }
+Log::~Log() {
+  end_progress();
+  std::cout.flush();
+  if (file_) file_->flush();  // never throws: a failure was reported when it happened
+}
 
 void Log::open_file(const std::string& path, bool append) {
   close_file();
   if (path == "none") return;
+  errno = 0;
   auto file = std::make_unique<std::ofstream>(path, append ? std::ios::app : std::ios::trunc);
-  if (!*file) throw Error("cannot open log file '" + path + "'");
+  if (!*file)
+    throw Error("cannot open log file '" + path + "'" +
+                (errno != 0 ? ": " + std::string(std::strerror(errno)) : std::string()));
   file_ = std::move(file);
+  path_ = path;
 }
 
 void Log::close_file() {
-  if (file_) file_->flush();
+  if (file_) {
+    file_->flush();
+    check_file();
+  }
   file_.reset();
+  path_.clear();
+}
+
+void Log::check_file() {
+  if (!file_ || *file_) return;
+  const int error = errno;
+  const std::string path = path_;
+  file_.reset();
+  path_.clear();
+  throw Error("cannot write log file '" + path + "'" +
+              (error != 0 ? ": " + std::string(std::strerror(error)) : ": disk full?"));
 }
 
 void Log::end_progress() {
@@ -44,7 +68,10 @@ void Log::screen_line(const std::string& text) {
 }
 
 void Log::file_line(const std::string& text) {
-  if (file_) *file_ << text << '\n';
+  if (!file_) return;
+  errno = 0;
+  *file_ << text << '\n';
+  check_file();
 }
 
 void Log::warning(const std::string& text) { line("WARNING: " + text); }
@@ -64,7 +91,10 @@ void Log::progress(const std::string& text) {
 void Log::flush() {
   end_progress();
   std::cout.flush();
-  if (file_) file_->flush();
+  if (!file_) return;
+  errno = 0;
+  file_->flush();
+  check_file();
 }
 
 }  // namespace polydem

@@ -21,6 +21,7 @@ public:
   void set_screen(bool on) { screen_ = on; }
   bool screen() const { return screen_; }
   bool has_file() const { return file_ != nullptr; }
+  const std::string& file_path() const { return path_; }  // empty without a log file
 
   // A line to both screen and log (a newline is added).
   void line(const std::string& text);
@@ -31,17 +32,23 @@ public:
   void warning(const std::string& text);
   // A transient progress line on the screen only (overwritten by the next one).
   void progress(const std::string& text);
+  // Screen and log file written out now (a thermo row can be followed with `tail -f`).
   void flush();
+
+  // A write to the log file that fails (a full disk) throws polydem::Error naming the file,
+  // once: the file is then closed, so that reporting the error cannot fail again.
 
   // Tests: also append every line() / screen_line() text (with '\n') to *buffer; null stops it.
   void set_capture(std::string* buffer) { capture_ = buffer; }
 
 private:
   void end_progress();
+  void check_file();
   bool screen_ = true;
   bool progress_open_ = false;
   std::string* capture_ = nullptr;
   std::unique_ptr<std::ofstream> file_;
+  std::string path_;
 };
 
 }  // namespace polydem

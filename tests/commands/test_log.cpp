@@ -46,3 +46,26 @@ TEST_F(DeckTest, LogRejectsBadArguments) {
   expect_error("log /nonexistent_dir_polydem/x.log\n",
                R"(log: cannot open log file '/nonexistent_dir_polydem/x\.log')");
 }
+
+TEST_F(DeckTest, LogRefusesTheDeckBeingReadAndTheThermoTable) {
+  const std::string deck = write_file("d.in", "");
+  const std::string text = "print before\nlog " + deck + "\nprint after\n";
+  std::ofstream(deck) << text;
+  try {
+    interpreter().run_file(deck);
+    ADD_FAILURE() << "expected an error";
+  } catch (const polydem::Error& e) {
+    EXPECT_NE(
+        std::string(e.what()).find(":2: log: the log file '" + deck + "' is the deck being read"),
+        std::string::npos)
+        << e.what();
+  }
+  EXPECT_EQ(read(deck), text) << "the deck is intact";
+  // An included deck is being read too.
+  const std::string included = write_file("inc.in", "");
+  std::ofstream(included) << "log " << included << "\n";
+  expect_error("include " + included + "\n", "is the deck being read");
+  const std::string table = write_file("t.txt", "");
+  expect_error("thermo_modify table " + table + "\nlog " + table + "\n",
+               "the log file '.*t\\.txt' is the thermo table");
+}

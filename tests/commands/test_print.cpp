@@ -49,6 +49,16 @@ TEST_F(DeckTest, PrintFileReplacesAndAppendAppends) {
   EXPECT_EQ(output(), "first\n");
 }
 
+TEST_F(DeckTest, PrintRefusesToWriteTheDeckBeingRead) {
+  const std::string deck = write_file("d.in", "");
+  std::ofstream(deck) << "print hello file " << deck << "\n";
+  EXPECT_THROW(interpreter().run_file(deck), polydem::Error);
+  std::ifstream in(deck);
+  std::string first;
+  std::getline(in, first);
+  EXPECT_EQ(first, "print hello file " + deck);
+}
+
 TEST_F(DeckTest, PrintRejectsBadKeywords) {
   expect_error("print hello world\n", R"(test\.in:1: print: unknown keyword 'world')");
   expect_error("print hi screen maybe\n", R"(expected yes or no for 'screen', got 'maybe')");

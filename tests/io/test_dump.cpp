@@ -197,16 +197,16 @@ TEST_F(DumpTest, SnapshotsAtRunStartAndEveryNStepsOnceEach) {
   sim_.run(0);   // step 0: the current state
   sim_.run(10);  // steps 5, 10 (0 not again)
   sim_.run(0);   // step 10 again: not rewritten
-  sim_.run(2);   // step 12: not due
+  sim_.run(2);   // step 12: not due, but the last step of a run
   sim_.run(3);   // step 15
   std::vector<std::string> files;
   for (const auto& entry : std::filesystem::directory_iterator(folder_.path()))
     files.push_back(entry.path().filename().string());
   std::sort(files.begin(), files.end());
-  EXPECT_EQ(files,
-            (std::vector<std::string>{"snap.pvd", "snap_0000000000.vtp", "snap_0000000005.vtp",
-                                      "snap_0000000010.vtp", "snap_0000000015.vtp"}));
-  ASSERT_EQ(dump.collection().entries().size(), 4u);
+  EXPECT_EQ(files, (std::vector<std::string>{"snap.pvd", "snap_0000000000.vtp",
+                                             "snap_0000000005.vtp", "snap_0000000010.vtp",
+                                             "snap_0000000012.vtp", "snap_0000000015.vtp"}));
+  ASSERT_EQ(dump.collection().entries().size(), 5u);
   EXPECT_EQ(dump.collection().entries().back().time, sim_.time);
 }
 

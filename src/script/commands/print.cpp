@@ -3,6 +3,7 @@
 
 #include "script/args.hpp"
 #include "script/interpreter.hpp"
+#include "script/output_files.hpp"
 #include "util/error.hpp"
 #include "util/log.hpp"
 
@@ -32,7 +33,9 @@ void execute_print(Context& context, const Args& args) {
   if (keywords.has("file") || keywords.has("append")) {
     context.interpreter.require_file_access("print to a file");
     bool append = keywords.has("append");
-    write_to_file(keywords.word(append ? "append" : "file", ""), append, text);
+    const std::string path = keywords.word(append ? "append" : "file", "");
+    refuse_deck_overwrite(context.interpreter, path, "the print file");
+    write_to_file(path, append, text);
   }
   if (to_screen) {
     context.log.line(text);

@@ -1,6 +1,7 @@
 // write_restart FILE: save the model and state to an HDF5 restart file now (io/restart.hpp).
 #include "io/restart.hpp"
 #include "script/args.hpp"
+#include "script/output_files.hpp"
 #include "sim/simulation.hpp"
 #include "util/log.hpp"
 
@@ -12,6 +13,7 @@ void register_command_write_restart(Registry& registry) {
                   require_args(args, 1, "write_restart FILE");
                   require_at_most_args(args, 1, "write_restart FILE");
                   const std::string path = restart_file_name(args[0], ctx.sim.step);
+                  refuse_deck_overwrite(ctx.interpreter, path, "the restart file");
                   write_restart(ctx.sim, path);
                   ctx.log.line("Wrote restart file " + path + " at step " +
                                std::to_string(ctx.sim.step) + " (" +
