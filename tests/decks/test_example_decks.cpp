@@ -113,3 +113,24 @@ TEST(ExampleDecks, QuickstartRunsABiaxialTestAndWritesItsFiles) {
   EXPECT_NEAR(last[2], 0.10, 1e-3);
   EXPECT_GT(last[6], 0.0);
 }
+
+TEST(ExampleDecks, CylinderDeckDoesNotRunYetStopsCleanlyAndIsNotListedAsRunning) {
+  const std::string readme = read_text(fs::path(POLYDEM_SOURCE_DIR) / "README.md");
+  EXPECT_NE(readme.find("`biaxial/in.cylinder` does not run yet"), std::string::npos);
+  const fs::path dir = scratch_directory();
+  copy_example("biaxial", dir);
+  // The restart it reads: a few grains, enough to reach the deck's own lines.
+  std::ofstream(dir / "biaxial" / "in.small")
+      << "shape sq vertices 0 0 2 0 2 2 0 2 scale 1e-3\n"
+         "material m density 2650 kn 1e8 ks 5e7 friction 0.5\n"
+         "walls box 0 0.008 0 0.008\n"
+         "create_particles random 6 shapes sq material m seed 3\n"
+         "write_restart out/dense_200e3.h5\n";
+  expect_clean_exit(run_polydem({"-in", "in.small", "-log", "none"}, dir / "biaxial"));
+  const auto r = run_polydem({"-in", "in.cylinder", "-log", "none"}, dir / "biaxial");
+  EXPECT_FALSE(r.signaled);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("ERROR: in.cylinder:7: thermo_style: unknown thermo keyword 'npores'"),
+            std::string::npos)
+      << r.err;
+}
