@@ -7,7 +7,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 packages=(build-essential cmake ninja-build libeigen3-dev libcgal-dev libhdf5-dev libvtk9-dev
-          libgtest-dev libbenchmark-dev python3-numpy python3-matplotlib python3-h5py
+          libgtest-dev libbenchmark-dev python3-numpy python3-matplotlib python3-h5py python3-pandas
           python3-vtk9 xvfb clang libclang-rt-14-dev libomp-dev libomp-14-dev)
 
 missing=()

@@ -44,3 +44,12 @@ polydem_test_layer(io polydem_io)
 polydem_test_layer(script polydem_script)
 polydem_test_layer(commands polydem_script)
 polydem_test_layer(decks polydem_script)
+
+# The Python tools (tools/), with Debian's Python and its numpy, pandas, matplotlib and VTK
+# modules: unittest files, run as they are (pytest collects the same tests).
+foreach(_tool_test test_render_snapshot test_thermo_table_file)
+  add_test(NAME tools.${_tool_test}
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tools/${_tool_test}.py)
+  set_tests_properties(tools.${_tool_test} PROPERTIES LABELS "tools"
+    ENVIRONMENT "POLYDEM_EXECUTABLE=$<TARGET_FILE:polydem>;OMP_NUM_THREADS=1")
+endforeach()
