@@ -33,6 +33,11 @@ from vtkmodules.util.numpy_support import vtk_to_numpy  # noqa: E402
 from vtkmodules.vtkIOXML import vtkXMLPolyDataReader  # noqa: E402
 
 
+# Units of the particles arrays (manual/formats.md), for the colour bar.
+UNITS = {"mean_stress": "Pa", "deviatoric_stress": "Pa", "stress": "Pa", "velocity": "m/s",
+         "angular_velocity": "rad/s", "force": "N", "torque": "N m", "angle": "rad"}
+
+
 class SnapshotError(Exception):
     """A file that cannot be drawn as asked: the message says why."""
 
@@ -193,7 +198,7 @@ def draw(particles, array="mean_stress", component=None, lower=None, upper=None,
     axes.set_aspect("equal")
     axes.set_axis_off()
     bar = figure.colorbar(patches, cax=figure.add_axes([0.84, 0.1, 0.03, 0.8]))
-    bar.set_label(label)
+    bar.set_label(f"{label} ({UNITS[array]})" if array in UNITS else label)
     step, time = snapshot_step(particles), snapshot_time(particles)
     if step is not None:
         axes.set_title(f"step {step}, t = {time:.6g} s", fontsize=10)

@@ -42,10 +42,10 @@ ThermoWriter::ThermoWriter() : Writer(kId), keywords_{"step", "time", "ke", "nco
 
 void ThermoWriter::set_keywords(std::vector<std::string> keywords) {
   if (keywords.empty()) throw Error("thermo_style custom needs at least one keyword");
-  for (std::size_t k = 0; k < keywords.size(); ++k) {
-    check_keyword(keywords[k]);
-    if (std::find(keywords.begin(), keywords.begin() + k, keywords[k]) != keywords.begin() + k)
-      throw Error("thermo keyword '" + keywords[k] + "' given twice");
+  for (auto k = keywords.begin(); k != keywords.end(); ++k) {
+    check_keyword(*k);
+    if (std::find(keywords.begin(), k, *k) != k)
+      throw Error("thermo keyword '" + *k + "' given twice");
   }
   keywords_ = std::move(keywords);
 }

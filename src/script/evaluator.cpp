@@ -5,6 +5,7 @@
 #include "analysis/thermo.hpp"
 #include "script/numbers.hpp"
 #include "util/error.hpp"
+#include "util/suggest.hpp"
 
 namespace polydem::script {
 
@@ -78,6 +79,10 @@ double Evaluator::evaluate_formula(const std::string& name, const Variable& vari
 
 bool Evaluator::name_value(const std::string& name, double& value) {
   return thermo_value(sim_, name, value);
+}
+
+std::string Evaluator::unknown_name_hint(const std::string& name) {
+  return available_words(name, thermo_keywords());
 }
 
 }  // namespace polydem::script

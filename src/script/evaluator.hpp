@@ -38,6 +38,8 @@ public:
   // ExpressionContext: v_NAME and bare names.
   double variable_value(const std::string& name) override;
   bool name_value(const std::string& name, double& value) override;
+  // The thermo keywords, and the closest to `name`.
+  std::string unknown_name_hint(const std::string& name) override;
 
 private:
   const Variable& find(const std::string& name) const;

@@ -260,7 +260,8 @@ private:
       return context_.variable_value(name.substr(2));
     }
     double value = 0.0;
-    if (!context_.name_value(name, value)) fail("unknown name '" + name + "'");
+    if (!context_.name_value(name, value))
+      fail("unknown name '" + name + "'" + context_.unknown_name_hint(name));
     return value;
   }
 

@@ -32,8 +32,10 @@ public:
   // The value of v_NAME; throws polydem::Error (already explained) when it has none.
   virtual double variable_value(const std::string& name) = 0;
   // Sets `value` and returns true for a known bare name; false makes the expression report
-  // "unknown name 'NAME'".
+  // "unknown name 'NAME'" followed by unknown_name_hint(NAME).
   virtual bool name_value(const std::string& name, double& value) = 0;
+  // What the error of an unknown name adds: the known names, the closest. Empty by default.
+  virtual std::string unknown_name_hint(const std::string& /*name*/) { return ""; }
 };
 
 // Errors found in the expression itself carry "... in expression 'TEXT'"; errors from the

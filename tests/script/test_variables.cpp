@@ -86,13 +86,23 @@ TEST_F(EvaluatorTest, IndexLoopAndStringValuesAreNumbersInExpressions) {
   EXPECT_EQ(evaluator().variable_text("p"), "200e3");
 }
 
-TEST_F(EvaluatorTest, UnknownBareNameIsAnError) {
+TEST_F(EvaluatorTest, UnknownBareNameIsAnErrorListingTheThermoKeywords) {
   try {
     evaluator().evaluate("xyz_not_a_keyword + 1");
     FAIL() << "no error";
   } catch (const Error& error) {
-    EXPECT_STREQ(error.what(),
-                 "unknown name 'xyz_not_a_keyword' in expression 'xyz_not_a_keyword + 1'");
+    const std::string message = error.what();
+    EXPECT_EQ(message.rfind("unknown name 'xyz_not_a_keyword' (available: ac, area, ", 0), 0u)
+        << message;
+    EXPECT_NE(message.find("wyy) in expression 'xyz_not_a_keyword + 1'"), std::string::npos)
+        << message;
+  }
+  try {
+    evaluator().evaluate("ncontact/2");
+    FAIL() << "no error";
+  } catch (const Error& error) {
+    EXPECT_NE(std::string(error.what()).find("; did you mean 'ncontacts'?)"), std::string::npos)
+        << error.what();
   }
 }
 
