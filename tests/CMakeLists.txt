@@ -54,4 +54,4 @@ add_test(NAME tools_pytest
          COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider tests/tools
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(tools_pytest PROPERTIES LABELS tools TIMEOUT 600
-                     ENVIRONMENT "MPLBACKEND=Agg;PYTHONDONTWRITEBYTECODE=1")
+                     ENVIRONMENT "MPLBACKEND=Agg;PYTHONDONTWRITEBYTECODE=1;POLYDEM_EXECUTABLE=$<TARGET_FILE:polydem>;OMP_NUM_THREADS=1")

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "app/partitions.hpp"
+#include "io/files.hpp"
 #include "script/command_line.hpp"
 #include "script/interpreter.hpp"
 #include "script/manual.hpp"
@@ -71,6 +72,11 @@ int run(const std::vector<std::string>& args, polydem::Log& log,
     return 0;
   }
   auto start = std::chrono::steady_clock::now();
+  // Opening the log truncates it: it must not be the deck about to be read.
+  if (!options.input.empty() && options.log_file != "none" &&
+      polydem::same_file(options.log_file, options.input))
+    throw polydem::Error("the log file '" + options.log_file + "' is the input deck (" +
+                         options.input + "): give another -log FILE");
   partitions.start(options, log);  // the screen and log files, one per partition
   log.line(polydem::script::banner());
   partitions.describe(log);
@@ -96,14 +102,26 @@ int run(const std::vector<std::string>& args, polydem::Log& log,
   return interpreter.exit_status();
 }
 
-// "ERROR: message" (with -partition "ERROR on partition K: message"); returns the message.
+// "ERROR: message" (with -partition "ERROR on partition K: message"); returns the message. A
+// log that fails while the error is reported (a full disk) is said too, never a crash.
 std::string report_error(polydem::Log& log, const polydem::app::Partitions& partitions,
                          const std::string& message) {
-  log.flush();  // what was printed before the error comes before it
-  std::string line = "ERROR" + partitions.where() + ": " + message;
+  std::string log_failure;
+  try {
+    log.flush();  // what was printed before the error comes before it
+  } catch (const polydem::Error& error) {
+    log_failure = error.what();
+  }
+  const std::string line = "ERROR" + partitions.where() + ": " + message;
   std::cerr << line << std::endl;
-  log.file_line(line);
-  log.flush();
+  try {
+    log.file_line(line);
+    log.flush();
+  } catch (const polydem::Error& error) {
+    log_failure = error.what();
+  }
+  if (!log_failure.empty())
+    std::cerr << "ERROR" << partitions.where() << ": " << log_failure << std::endl;
   return message;
 }
 
