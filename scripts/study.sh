@@ -1,0 +1,82 @@
+#!/usr/bin/env bash
+# The whole critical-state study (examples/study/) on this machine: the eight samples, the
+# shears, then the critical state line and the standard figures.
+#   scripts/study.sh [-np N] [-var NAME VALUE ...]
+# -np N: partitions run side by side under mpirun (default 2, one per core; 1 runs the decks in
+# one process without MPI); -var is passed to polydem (e.g. -var strain 0.2 for a quick study).
+# Resumable: run it again after an interruption and it finishes only what is missing (samples
+# whose restart exists and members whose .done file exists are skipped).
+# Output in examples/study/out/: samples/, members/ (thermo tables), study.jsonl (the manifest),
+# csl.txt and csl.json (the critical state line), figures/*.png, and log.polydem* per phase.
+set -euo pipefail
+root="$(cd "$(dirname "$0")/.." && pwd)"
+np=2
+vars=()
+while [ $# -gt 0 ]; do
+  case "$1" in
+    -np) np="$2"; shift 2 ;;
+    -var) vars+=(-var "$2" "$3"); shift 3 ;;
+    -h|--help) sed -n '2,11p' "$0"; exit 0 ;;
+    *) echo "study.sh: unknown option '$1' (see scripts/study.sh -h)" >&2; exit 1 ;;
+  esac
+done
+[ -x "$root/build/polydem" ] || "$root/scripts/setup.sh"
+polydem="$root/build/polydem"
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+# MPI built in (one partition of one process runs an empty deck) and mpirun present?
+if [ "$np" -gt 1 ] && ! { command -v mpirun >/dev/null &&
+     (cd /tmp && timeout 60 "$polydem" -partition 1x1 -in /dev/null -log none -screen none) \
+       >/dev/null 2>&1; }; then
+  echo "study.sh: polydem is built without MPI or mpirun is missing: running one partition"
+  np=1
+fi
+export OMP_NUM_THREADS="${OMP_NUM_THREADS:-1}"  # one core per partition
+cd "$root/examples/study"
+mkdir -p out/samples out/members
+
+hms() { printf '%d:%02d:%02d' $(($1 / 3600)) $(($1 / 60 % 60)) $(($1 % 60)); }
+
+# Runs one phase (deck, total count, the glob of finished items) over the partitions and prints
+# the members done / total with an estimate of the time left every 30 s.
+phase() {
+  local deck="$1" total="$2" pattern="$3" name="$4"
+  local before start now done_count
+  before=$(compgen -G "$pattern" | wc -l || true)
+  start=$(date +%s)
+  if [ "$np" -gt 1 ]; then
+    mpirun -np "$np" --oversubscribe "$polydem" -partition "${np}x1" -in "$deck" \
+      -log "out/log.$name" -plog "out/log.$name" -pscreen none -screen none "${vars[@]}" &
+  else
+    "$polydem" -in "$deck" -log "out/log.$name" -screen none "${vars[@]}" &
+  fi
+  local pid=$!
+  while kill -0 "$pid" 2>/dev/null; do
+    sleep 30
+    kill -0 "$pid" 2>/dev/null || break
+    done_count=$(compgen -G "$pattern" | wc -l || true)
+    now=$(($(date +%s) - start))
+    local line="study: $name $done_count/$total done, $(hms "$now") elapsed"
+    if [ "$done_count" -gt "$before" ] && [ "$done_count" -lt "$total" ]; then
+      local per=$((now / (done_count - before)))
+      line="$line, about $(hms $((per * (total - done_count) / np))) left"
+    fi
+    echo "$line"
+  done
+  if ! wait "$pid"; then
+    echo "study.sh: the $name phase failed: see examples/study/out/log.$name*" >&2
+    exit 1
+  fi
+  done_count=$(compgen -G "$pattern" | wc -l || true)
+  echo "study: $name $done_count/$total done in $(hms $(($(date +%s) - start)))"
+}
+
+phase in.samples 8 'out/samples/*.h5' samples
+members=$(grep -c '' <(sed -n '/^variable *method *universe/,/^variable *density/p' in.members \
+  | grep -o -w -E 'drained|constant_volume|cylinder'))
+phase in.members "$members" 'out/members/*.done' members
+
+python=/usr/bin/python3
+"$python" "$root/tools/csl.py" out/study.jsonl --text out/csl.txt --json out/csl.json
+"$python" "$root/tools/study_figures.py" out/study.jsonl --out out/figures
+echo "study: the critical state line is in examples/study/out/csl.txt, the figures in" \
+     "examples/study/out/figures/"
