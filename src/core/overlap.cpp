@@ -28,23 +28,12 @@
 #include <cmath>
 #include <cstring>
 
+#include "core/clip_kernel.hpp"
 #include "core/shape.hpp"
 
 namespace polydem {
 namespace {
 
-// P has at most 16 vertices and a clip of a convex polygon by a line adds at most one, so a
-// pass gets at most 31 and returns at most 32. Whatever the signs, a pass over m vertices
-// returns at most 3m/2 (kept vertices plus two crossing points per outside run, with no more
-// outside runs than kept vertices); more than kMaxClipInput can only come from round-off on
-// degenerate input, and such a pass reports no contact. One more slot for the wrap copy.
-constexpr int kMaxClipInput = 32;
-constexpr int kCapacity = 3 * kMaxClipInput / 2 + 2;
-
-// An overlap whose doubled area is below this fraction of its squared extent is the round-off
-// sliver of a touching contact (a few ulps thick): no contact. A real contact with that little
-// area has a depth below 1e-14 of its size and a negligible force.
-constexpr double kAreaNoise = 1e-14;
 // A chord shorter than this fraction of the overlap's extent has no reliable direction.
 constexpr double kChordNoise = 1e-14;
 
@@ -52,107 +41,15 @@ constexpr double kInverseCount[kMaxVertices + 1] = {
     0.0,     1.0,      1.0 / 2,  1.0 / 3,  1.0 / 4,  1.0 / 5,  1.0 / 6,  1.0 / 7, 1.0 / 8,
     1.0 / 9, 1.0 / 10, 1.0 / 11, 1.0 / 12, 1.0 / 13, 1.0 / 14, 1.0 / 15, 1.0 / 16};
 
-inline double min_of(double a, double b) { return b < a ? b : a; }
-inline double max_of(double a, double b) { return b > a ? b : a; }
-
-// The polygon being clipped, structure of arrays (no constructors: nothing is zeroed per call).
-// on_clipper[i] is 1 when the edge from vertex i to vertex i+1 lies on the clipping polygon's
-// boundary (or on the wall line), 0 when it lies on the clipped polygon's own boundary.
-struct ClipPolygon {
-  int count;
-  double x[kCapacity];
-  double y[kCapacity];
-  unsigned char on_clipper[kCapacity];
-};
-
-enum class ClipResult { kUnchanged, kClipped, kEmpty };
-
-// Keeps the part of `in` with side(x) = cross(edge, x - start) >= 0, i.e. left of the directed
-// line (inside a counter-clockwise polygon). Crossing points are at
-//   t = s_i / (s_i - s_j)  between vertices i (inside) and j (outside) or the reverse;
-// s_i and s_j have opposite signs there, so |s_i - s_j| >= |s_i| and t lies in [0, 1] without a
-// guard. A vertex exactly on the line is kept and never duplicated by a crossing point.
-// `in` is modified only in its slot `count` (a copy of vertex 0, so that no index wraps).
-ClipResult clip_by_line(ClipPolygon& in, ClipPolygon& out, double start_x, double start_y,
-                        double edge_x, double edge_y) {
-  const int m = in.count;
-  double side[kCapacity];
-  double lowest = INFINITY, highest = -INFINITY;
-  for (int i = 0; i < m; ++i) {
-    side[i] = edge_x * (in.y[i] - start_y) - edge_y * (in.x[i] - start_x);
-    lowest = min_of(lowest, side[i]);
-    highest = max_of(highest, side[i]);
-  }
-  if (!(lowest < 0.0)) return ClipResult::kUnchanged;
-  if (!(highest > 0.0) || m > kMaxClipInput) return ClipResult::kEmpty;
-
-  // A copy of vertex 0 after the last one, so that edge i always runs from i to i + 1.
-  side[m] = side[0];
-  in.x[m] = in.x[0];
-  in.y[m] = in.y[0];
-  int n = 0;
-  for (int i = 0; i < m; ++i) {
-    const int j = i + 1;
-    const double si = side[i], sj = side[j];
-    if (si >= 0.0) {
-      out.x[n] = in.x[i];
-      out.y[n] = in.y[i];
-      out.on_clipper[n] = in.on_clipper[i];
-      ++n;
-      if (sj < 0.0) {  // leaving: the edge from here runs along the clip line
-        if (si == 0.0) {
-          out.on_clipper[n - 1] = 1;
-        } else {
-          const double t = si / (si - sj);
-          out.x[n] = in.x[i] + t * (in.x[j] - in.x[i]);
-          out.y[n] = in.y[i] + t * (in.y[j] - in.y[i]);
-          out.on_clipper[n] = 1;
-          ++n;
-        }
-      }
-    } else if (sj > 0.0) {  // entering (sj == 0: vertex j itself is the entry point)
-      const double t = si / (si - sj);
-      out.x[n] = in.x[i] + t * (in.x[j] - in.x[i]);
-      out.y[n] = in.y[i] + t * (in.y[j] - in.y[i]);
-      out.on_clipper[n] = in.on_clipper[i];
-      ++n;
-    }
-  }
-  out.count = n;
-  return n >= 3 ? ClipResult::kClipped : ClipResult::kEmpty;
-}
-
-struct AreaCentroid {
-  double area;
-  Vec2 centroid;
-  double extent2;  // max squared distance of a vertex from the first one
-};
-
-// Shoelace about the first vertex q_0 (terms with q_0 vanish):
-//   2A = sum_{i=1}^{n-2} c_i, c_i = cross(q_i, q_{i+1});  C = q_0 + sum (q_i + q_{i+1}) c_i / (6A).
-// Returns false for a zero-area (round-off) polygon.
-bool area_and_centroid(const ClipPolygon& poly, AreaCentroid& result) {
-  const double x0 = poly.x[0], y0 = poly.y[0];
-  double area2 = 0.0, moment_x = 0.0, moment_y = 0.0, extent2 = 0.0;
-  double xi = poly.x[1] - x0, yi = poly.y[1] - y0;
-  extent2 = xi * xi + yi * yi;
-  for (int i = 2; i < poly.count; ++i) {
-    const double xj = poly.x[i] - x0, yj = poly.y[i] - y0;
-    const double c = xi * yj - xj * yi;
-    area2 += c;
-    moment_x += (xi + xj) * c;
-    moment_y += (yi + yj) * c;
-    extent2 = max_of(extent2, xj * xj + yj * yj);
-    xi = xj;
-    yi = yj;
-  }
-  if (!(area2 > kAreaNoise * extent2)) return false;
-  const double inverse = 1.0 / (3.0 * area2);
-  result.area = 0.5 * area2;
-  result.centroid = {x0 + moment_x * inverse, y0 + moment_y * inverse};
-  result.extent2 = extent2;
-  return true;
-}
+// The Sutherland-Hodgman kernel (core/clip_kernel.hpp). Every clip line tags its edges 1: here
+// on_clipper only tells the clipper's boundary (1) from P's own (0).
+using clip_kernel::area_and_centroid;
+using clip_kernel::AreaCentroid;
+using clip_kernel::ClipPolygon;
+using clip_kernel::ClipResult;
+using clip_kernel::max_of;
+using clip_kernel::min_of;
+constexpr unsigned char kOnClipper = 1;
 
 // Width of the polygon across `normal`: its extent along the tangent perp(normal).
 double extent_across(const ClipPolygon& poly, Vec2 normal) {
@@ -246,7 +143,8 @@ bool overlap_in_order(const Vec2* p, int np, const Vec2* q, int nq, Overlap& out
     edges &= edges - 1;
     k = k >= nq ? k - nq : k;
     const double edge_x = qx[k + 1] - qx[k], edge_y = qy[k + 1] - qy[k];
-    const ClipResult result = clip_by_line(*current, *next, qx[k], qy[k], edge_x, edge_y);
+    const ClipResult result =
+        clip_kernel::clip_by_line(*current, *next, qx[k], qy[k], edge_x, edge_y, kOnClipper);
     if (result == ClipResult::kEmpty) return false;
     if (result == ClipResult::kClipped) {
       ClipPolygon* swap = current;
@@ -330,7 +228,8 @@ bool halfplane_overlap(const Vec2* a, int na, Vec2 point, Vec2 inward, Overlap& 
   // Solid side: dot(x - point, inward) < 0, i.e. left of the line directed along perp(inward)
   // (cross(perp(n), x - point) = -dot(n, x - point)).
   const Vec2 wall = point - origin;
-  const ClipResult result = clip_by_line(input, clipped, wall.x, wall.y, -inward.y, inward.x);
+  const ClipResult result =
+      clip_kernel::clip_by_line(input, clipped, wall.x, wall.y, -inward.y, inward.x, kOnClipper);
   if (result == ClipResult::kEmpty) return false;
   const ClipPolygon& poly = result == ClipResult::kClipped ? clipped : input;
 
