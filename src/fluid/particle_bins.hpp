@@ -1,0 +1,56 @@
+#pragma once
+// Broad phase of the pore geometry: the particles binned by centroid on a uniform grid, each with
+// the bounding box of its world outline. A query visits the particles whose box meets a given
+// box, in an order that depends on the particle ids and positions alone (cells in row order, a
+// cell's particles in id order).
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "core/particles.hpp"
+
+namespace polydem {
+
+class ParticleBins {
+public:
+  // Cells cover [lo, hi] (particles outside go to the border cells), of side twice the largest
+  // bounding radius (at most 2048 cells along an axis).
+  ParticleBins(const Particles& particles, Vec2 lo, Vec2 hi);
+
+  // Calls visit(index) for every particle whose outline's box meets [lo, hi].
+  template <class Visit>
+  void for_each_near(Vec2 lo, Vec2 hi, Visit&& visit) const {
+    const int x0 = cell_x(lo.x - reach_), x1 = cell_x(hi.x + reach_);
+    const int y0 = cell_y(lo.y - reach_), y1 = cell_y(hi.y + reach_);
+    for (int cy = y0; cy <= y1; ++cy)
+      for (int cx = x0; cx <= x1; ++cx) {
+        const int cell = cy * nx_ + cx;
+        for (int k = cell_begin_[cell]; k < cell_begin_[cell + 1]; ++k) {
+          const int p = items_[k];
+          const Vec2 blo = box_lo_[p], bhi = box_hi_[p];
+          if (blo.x <= hi.x && bhi.x >= lo.x && blo.y <= hi.y && bhi.y >= lo.y) visit(p);
+        }
+      }
+  }
+
+private:
+  // Clamped in floating point first (a far or non-finite coordinate maps to a border cell).
+  static int cell_of(double offset, double inverse, int count) {
+    double c = std::floor(offset * inverse);
+    if (!(c >= 0.0)) c = 0.0;
+    if (c > count - 1) c = count - 1;
+    return static_cast<int>(c);
+  }
+  int cell_x(double x) const { return cell_of(x - origin_.x, inverse_, nx_); }
+  int cell_y(double y) const { return cell_of(y - origin_.y, inverse_, ny_); }
+
+  Vec2 origin_;
+  double inverse_ = 1.0;  // 1 / cell side
+  double reach_ = 0.0;  // largest bounding radius: how far a particle's box reaches out of its cell
+  int nx_ = 1, ny_ = 1;
+  std::vector<int> cell_begin_;
+  std::vector<int> items_;
+  std::vector<Vec2> box_lo_, box_hi_;  // per storage index
+};
+
+}  // namespace polydem

@@ -1,0 +1,34 @@
+#pragma once
+// The two uses of the volume gradient G = dV/dq (fluid/pore_geometry.hpp): the rate form of the
+// pore volumes, dV_i/dt = sum_q G_iq qdot_q, and the pressure forces, Q_q = sum_i G_iq u_i (on a
+// particle: force and torque; on a wall: the force along its axis). The same G in both makes the
+// water's power sum_i u_i dV_i/dt equal to the work rate sum_q Q_q qdot_q of the forces on
+// grains and walls (PHYSICS.md writes dV/dt = -B v, forces B^T u with the sign that makes this
+// balance; B = -G).
+#include <array>
+#include <vector>
+
+#include "boundary/walls.hpp"
+#include "core/particles.hpp"
+#include "fluid/pore_geometry.hpp"
+
+namespace polydem {
+
+// dV_i/dt (m^3/s) for every pore from the particles' velocity and spin and the walls' velocity.
+void volume_rates(const VolumeGradient& g, const Particles& particles, const Walls& walls,
+                  std::vector<double>& rate);
+
+// Adds the pressure force and torque of the pores, pressure[i] (Pa) in pore i, to particles
+// begin .. end - 1 (storage indices): force[p] += sum_i pressure_i dV_i/dx_p,
+// torque[p] += sum_i pressure_i dV_i/dtheta_p, each in the fixed order of the particle's column.
+// Different ranges can run on different threads.
+void add_pressure_forces(const VolumeGradient& g, const std::vector<double>& pressure,
+                         std::size_t begin, std::size_t end, Vec2* force, double* torque);
+
+// Force of the water on each wall along its axis (+x for left and right, +y for bottom and top),
+// N: sum_i pressure_i dV_i/d(wall position). A uniform u pushes each wall outwards with u times
+// its wet length (the wall line minus the solid on it) times t.
+std::array<double, kWallCount> wall_pressure_forces(const VolumeGradient& g,
+                                                    const std::vector<double>& pressure);
+
+}  // namespace polydem

@@ -1,0 +1,257 @@
+#include "fluid/pore_geometry.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/clip.hpp"
+#include "fluid/particle_bins.hpp"
+
+namespace polydem {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// One row of the gradient while it is assembled: the entries of the particles met so far.
+struct RowBuilder {
+  std::vector<int> particle;
+  std::vector<Vec2> d_position;
+  std::vector<double> d_angle;
+  double d_wall[kWallCount];
+
+  void clear() {
+    particle.clear();
+    d_position.clear();
+    d_angle.clear();
+    for (double& w : d_wall) w = 0.0;
+  }
+  void add(int p, Vec2 dx, double dtheta) {
+    for (std::size_t k = 0; k < particle.size(); ++k)
+      if (particle[k] == p) {
+        d_position[k] += dx;
+        d_angle[k] += dtheta;
+        return;
+      }
+    particle.push_back(p);
+    d_position.push_back(dx);
+    d_angle.push_back(dtheta);
+  }
+  void flush(VolumeGradient& g) const {
+    g.particle.insert(g.particle.end(), particle.begin(), particle.end());
+    g.d_position.insert(g.d_position.end(), d_position.begin(), d_position.end());
+    g.d_angle.insert(g.d_angle.end(), d_angle.begin(), d_angle.end());
+    g.row_begin.push_back(static_cast<int>(g.particle.size()));
+    for (int s = 0; s < kWallCount; ++s)
+      if (d_wall[s] != 0.0) {
+        g.wall_side.push_back(s);
+        g.d_wall.push_back(d_wall[s]);
+      }
+    g.wall_begin.push_back(static_cast<int>(g.wall_side.size()));
+  }
+};
+
+// The solid of the polygons inside one triangle, and its share of each triangle edge:
+// solid_a[e] = sum_P int_P (1 - s) ds, solid_b[e] = sum_P int_P s ds (s in [0, 1] along edge e).
+struct TriangleSolid {
+  double area = 0.0;
+  double overlap = 0.0;  // sum over pairs of polygons of their common area in the triangle
+  std::vector<int> met;  // the polygons that reach into the triangle
+  double solid_a[3] = {0.0, 0.0, 0.0};
+  double solid_b[3] = {0.0, 0.0, 0.0};
+};
+
+// Clips every polygon near the triangle; adds the particle-boundary terms of the gradient.
+void clip_particles(const Vec2 tri[3], const Particles& particles, const ParticleBins& bins,
+                    double thickness, TriangleSolid& solid, RowBuilder& row) {
+  const Vec2 lo{std::min({tri[0].x, tri[1].x, tri[2].x}), std::min({tri[0].y, tri[1].y, tri[2].y})};
+  const Vec2 hi{std::max({tri[0].x, tri[1].x, tri[2].x}), std::max({tri[0].y, tri[1].y, tri[2].y})};
+  bins.for_each_near(lo, hi, [&](int p) {
+    const std::size_t i = static_cast<std::size_t>(p);
+    TriangleClip clip;
+    if (!clip_polygon_to_triangle(particles.outline(i), particles.vertex_count(i), tri, clip))
+      return;
+    solid.area += clip.area;
+    solid.met.push_back(p);
+    // Chord vector D and moment M of the boundary inside the triangle; for a segment a -> b,
+    // (|b - c|^2 - |a - c|^2) / 2 = (b - a) . ((a + b) / 2 - c), without the cancellation.
+    const Vec2 c = particles.position[i];
+    Vec2 chord;
+    double moment = 0.0;
+    for (int k = 0; k < clip.boundary_count; ++k) {
+      const Vec2 a = clip.boundary_from[k], b = clip.boundary_to[k];
+      chord += b - a;
+      moment += dot(b - a, 0.5 * (a + b) - c);
+    }
+    row.add(p, thickness * perp(chord), thickness * moment);
+    for (int e = 0; e < 3; ++e) {
+      const double s0 = clip.edge_from[e], s1 = clip.edge_to[e];
+      const double half_squares = 0.5 * (s1 * s1 - s0 * s0);
+      solid.solid_a[e] += (s1 - s0) - half_squares;
+      solid.solid_b[e] += half_squares;
+    }
+  });
+}
+
+// Common areas of the pairs of polygons met in the triangle (their boxes tested first).
+void add_overlaps(const Vec2 tri[3], const Particles& particles, TriangleSolid& solid) {
+  for (std::size_t a = 0; a < solid.met.size(); ++a)
+    for (std::size_t b = a + 1; b < solid.met.size(); ++b) {
+      const std::size_t i = static_cast<std::size_t>(solid.met[a]);
+      const std::size_t j = static_cast<std::size_t>(solid.met[b]);
+      if (norm2(particles.position[i] - particles.position[j]) >
+          (particles.radius[i] + particles.radius[j]) * (particles.radius[i] + particles.radius[j]))
+        continue;
+      solid.overlap += pair_area_in_region(particles.outline(i), particles.vertex_count(i),
+                                           particles.outline(j), particles.vertex_count(j), tri, 3);
+    }
+}
+
+// The void part of the edges sweeping as the vertices move (see the header).
+void add_vertex_terms(const PoreMesh& mesh, const std::array<int, 3>& t, const Vec2 tri[3],
+                      const TriangleSolid& solid, double thickness, RowBuilder& row) {
+  Vec2 normal[3];  // N_e = rot_-90(X_{e+1} - X_e)
+  for (int e = 0; e < 3; ++e) {
+    const Vec2 edge = tri[(e + 1) % 3] - tri[e];
+    normal[e] = {edge.y, -edge.x};
+  }
+  for (int k = 0; k < 3; ++k) {
+    const int before = (k + 2) % 3;  // the edge ending at vertex k
+    const Vec2 d = thickness * (normal[k] * (0.5 - solid.solid_a[k]) +
+                                normal[before] * (0.5 - solid.solid_b[before]));
+    const MeshVertex& v = mesh.vertices[static_cast<std::size_t>(t[k])];
+    if (v.particle >= 0) {
+      row.add(v.particle, d, 0.0);
+    } else {
+      for (int s = 0; s < kWallCount; ++s) row.d_wall[s] += d.x * v.wx[s] + d.y * v.wy[s];
+    }
+  }
+}
+
+}  // namespace
+
+PoreGeometry compute_pore_geometry(const PoreMesh& mesh, const std::vector<Vec2>& vertex_positions,
+                                   const Particles& particles, const Walls& walls,
+                                   double thickness) {
+  PoreGeometry out;
+  const std::size_t pores = mesh.pore_count();
+  out.triangle_area.resize(pores);
+  out.void_volume.resize(pores);
+  out.overlap_volume.resize(pores);
+  const Vec2 lo{walls.position[kLeft], walls.position[kBottom]};
+  const Vec2 hi{walls.position[kRight], walls.position[kTop]};
+  const ParticleBins bins(particles, lo, hi);
+  VolumeGradient& g = out.gradient;
+  g.particle.reserve(8 * pores);
+  g.d_position.reserve(8 * pores);
+  g.d_angle.reserve(8 * pores);
+  RowBuilder row;
+  TriangleSolid solid;
+  for (std::size_t i = 0; i < pores; ++i) {
+    const auto& t = mesh.triangles[i];
+    const Vec2 tri[3] = {vertex_positions[t[0]], vertex_positions[t[1]], vertex_positions[t[2]]};
+    const double area = 0.5 * cross(tri[1] - tri[0], tri[2] - tri[0]);
+    out.triangle_area[i] = area;
+    row.clear();
+    if (!(area > 0.0)) {  // turned over: no volume, no gradient (the caller remeshes)
+      out.void_volume[i] = 0.0;
+      out.overlap_volume[i] = 0.0;
+      row.flush(g);
+      continue;
+    }
+    solid.area = 0.0;
+    solid.overlap = 0.0;
+    solid.met.clear();
+    for (int e = 0; e < 3; ++e) solid.solid_a[e] = solid.solid_b[e] = 0.0;
+    clip_particles(tri, particles, bins, thickness, solid, row);
+    add_overlaps(tri, particles, solid);
+    out.void_volume[i] = thickness * (area - solid.area);
+    out.overlap_volume[i] = thickness * solid.overlap;
+    add_vertex_terms(mesh, t, tri, solid, thickness, row);
+    row.flush(g);
+  }
+  build_columns(g, particles.size());
+  return out;
+}
+
+void build_columns(VolumeGradient& g, std::size_t particles) {
+  g.column_begin.assign(particles + 1, 0);
+  for (int p : g.particle) ++g.column_begin[static_cast<std::size_t>(p) + 1];
+  for (std::size_t p = 1; p <= particles; ++p) g.column_begin[p] += g.column_begin[p - 1];
+  const std::size_t n = g.particle.size();
+  g.column_pore.resize(n);
+  g.column_d_position.resize(n);
+  g.column_d_angle.resize(n);
+  std::vector<int> fill(g.column_begin.begin(), g.column_begin.end() - 1);
+  for (std::size_t i = 0; i + 1 < g.row_begin.size(); ++i)
+    for (int k = g.row_begin[i]; k < g.row_begin[i + 1]; ++k) {
+      const int slot = fill[static_cast<std::size_t>(g.particle[k])]++;
+      g.column_pore[slot] = static_cast<int>(i);
+      g.column_d_position[slot] = g.d_position[k];
+      g.column_d_angle[slot] = g.d_angle[k];
+    }
+}
+
+void relabel_particles(VolumeGradient& g, const std::vector<int>& order) {
+  std::vector<int> new_index(order.size());
+  for (std::size_t k = 0; k < order.size(); ++k)
+    new_index[static_cast<std::size_t>(order[k])] = static_cast<int>(k);
+  for (int& p : g.particle) p = new_index[static_cast<std::size_t>(p)];
+  // Columns: new column k is old column order[k], entries in the same order.
+  std::vector<int> begin(g.column_begin.size(), 0);
+  std::vector<int> pore(g.column_pore.size());
+  std::vector<Vec2> d_position(g.column_d_position.size());
+  std::vector<double> d_angle(g.column_d_angle.size());
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    const std::size_t from = static_cast<std::size_t>(order[k]);
+    const int count = g.column_begin[from + 1] - g.column_begin[from];
+    for (int m = 0; m < count; ++m) {
+      pore[begin[k] + m] = g.column_pore[g.column_begin[from] + m];
+      d_position[begin[k] + m] = g.column_d_position[g.column_begin[from] + m];
+      d_angle[begin[k] + m] = g.column_d_angle[g.column_begin[from] + m];
+    }
+    begin[k + 1] = begin[k] + count;
+  }
+  g.column_begin.swap(begin);
+  g.column_pore.swap(pore);
+  g.column_d_position.swap(d_position);
+  g.column_d_angle.swap(d_angle);
+}
+
+Vec2 pore_centre(const PoreMesh& mesh, const std::vector<Vec2>& vertex_positions,
+                 std::size_t pore) {
+  const auto& t = mesh.triangles[pore];
+  return (vertex_positions[t[0]] + vertex_positions[t[1]] + vertex_positions[t[2]]) / 3.0;
+}
+
+double pipe_conductance(double diameter, double viscosity, double length) {
+  const double d2 = diameter * diameter;
+  return kPi * d2 * d2 / (128.0 * viscosity * length);
+}
+
+std::vector<double> pipe_lengths(const PoreMesh& mesh, const std::vector<Vec2>& vertex_positions) {
+  std::vector<double> out(mesh.pipes.size());
+  const double floor = kMinPipeLength * mesh.spacing;
+  for (std::size_t k = 0; k < mesh.pipes.size(); ++k) {
+    const Pipe& pipe = mesh.pipes[k];
+    const Vec2 a = pore_centre(mesh, vertex_positions, static_cast<std::size_t>(pipe.pore[0]));
+    const Vec2 b = pore_centre(mesh, vertex_positions, static_cast<std::size_t>(pipe.pore[1]));
+    out[k] = std::max(norm(b - a), floor);
+  }
+  return out;
+}
+
+std::vector<double> wall_face_lengths(const PoreMesh& mesh,
+                                      const std::vector<Vec2>& vertex_positions,
+                                      const Walls& walls) {
+  std::vector<double> out(mesh.wall_faces.size());
+  const double floor = kMinPipeLength * mesh.spacing;
+  for (std::size_t k = 0; k < mesh.wall_faces.size(); ++k) {
+    const WallFace& face = mesh.wall_faces[k];
+    const Vec2 c = pore_centre(mesh, vertex_positions, static_cast<std::size_t>(face.pore));
+    const double distance =
+        std::fabs(dot(c - walls.point(face.side), Walls::inward_normal(face.side)));
+    out[k] = std::max(distance, floor);
+  }
+  return out;
+}
+
+}  // namespace polydem

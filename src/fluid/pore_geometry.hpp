@@ -1,0 +1,107 @@
+#pragma once
+// Network geometry of the pores (PHYSICS.md section 4): exact void volumes, their gradient with
+// respect to the grains' and walls' coordinates, pore centres and pipe conductances.
+//
+// Void volume of pore i (triangle T_i, slab thickness t):
+//   V_i = t * (area(T_i) - sum over all polygons P of area(P clipped to T_i)),
+// every polygon that reaches into the triangle, not only its three particles. Overlapping
+// particles (the contacts of the penalty model) have their common area subtracted twice, as the
+// solid area of the void ratio counts it twice, and as the pressure forces need: the pressure acts
+// on each grain's whole outline, so that a uniform pressure pushes no grain (not even into its
+// neighbours along the overlap). V_i can be zero or negative where grains fill a triangle. The
+// overlaps inside the pore, Lambda_i = t sum_{P<Q} area(P n Q n T_i), are kept apart: V_i +
+// Lambda_i is the void of the pore counted once (the water it holds), >= 0 but for triple overlaps.
+//
+// Volume gradient (the rate form): the coordinates are q = (x_p, y_p, theta_p) of every particle
+// and the four wall positions. The triangle's vertices move with their particle's centroid or
+// with the walls, so V_i(q) changes through two boundaries:
+//  - the particle boundary inside T_i (a_k -> b_k counter-clockwise, centroid c):
+//      dV_i/dx_p = t perp(D), D = sum_k (b_k - a_k)         (the chord vector)
+//      dV_i/dtheta_p = t M,   M = sum_k (|b_k - c|^2 - |a_k - c|^2) / 2
+//  - the void part of the triangle's edges, which sweep void as their vertices move: for edge
+//    e = (X_a -> X_b), outward normal integral N_e = rot_-90(X_b - X_a), velocity linear along it,
+//      dV_i/dX_a += t N_e (1/2 - sum_P int_P (1 - s) ds),  dV_i/dX_b += t N_e (1/2 - sum_P int_P s
+//      ds)
+//    over the parameter intervals [s0, s1] of the edge inside each polygon P.
+// G = dV/dq is the exact derivative of the exact V above (no approximation); PHYSICS.md writes
+// dV/dt = -B v with B = -G. The pressure forces are G^T u (fluid/pore_forces.hpp): the water's
+// power u . dV/dt equals the work rate on grains and walls, and a uniform u gives no force on a
+// particle the pores surround (sum_i V_i is the void inside the walls, which moving a particle
+// inside does not change). The edge terms carry the pressure drop between neighbouring pores to
+// the grains at the throat: with them the grains feel the whole seepage force, -grad(u) times the
+// total (not only the solid) area.
+#include <vector>
+
+#include "boundary/walls.hpp"
+#include "core/particles.hpp"
+#include "fluid/pore_mesh.hpp"
+
+namespace polydem {
+
+// Floor of a pore's storage volume, as a fraction of its triangle's area times t: a pore whose
+// exact void falls below it (overlapping grains fill it, or a sliver triangle) keeps this volume
+// of water storage, so that the pressure equations stay positive definite and no NaN appears.
+// It is a numerical floor, not a physical one: the storage it adds to the sample (and so to the
+// pressure a remesh sees when a pore crosses it) is a millionth of a pore.
+constexpr double kMinVoidFraction = 1e-6;
+
+// dV_i/dq, sparse: one row per pore, one entry per particle that reaches into the pore or is one
+// of its vertices, plus the walls that carry one of its vertices. Kept also by particle (columns)
+// for the forces, so that each particle's force is a sum in a fixed order.
+struct VolumeGradient {
+  // Rows: pore i has entries row_begin[i] .. row_begin[i + 1].
+  std::vector<int> row_begin{0};
+  std::vector<int> particle;       // storage index
+  std::vector<Vec2> d_position;    // dV_i/dx_p, m^3 / m
+  std::vector<double> d_angle;     // dV_i/dtheta_p, m^3 / rad
+  std::vector<int> wall_begin{0};  // pore i: wall entries wall_begin[i] .. wall_begin[i + 1]
+  std::vector<int> wall_side;
+  std::vector<double> d_wall;  // dV_i/d(wall position), m^3 / m
+  // Columns: particle p has column_begin[p] .. column_begin[p + 1], in pore order.
+  std::vector<int> column_begin;
+  std::vector<int> column_pore;
+  std::vector<Vec2> column_d_position;
+  std::vector<double> column_d_angle;
+
+  std::size_t pore_count() const { return row_begin.size() - 1; }
+};
+
+struct PoreGeometry {
+  std::vector<double> triangle_area;   // m^2
+  std::vector<double> void_volume;     // V_i, m^3 (t * (triangle - clipped solid); may be <= 0)
+  std::vector<double> overlap_volume;  // Lambda_i, m^3: grain overlaps inside the pore
+  VolumeGradient gradient;
+};
+
+// Exact volumes and their gradient at the current positions and angles (world outlines as in
+// particles.world_vertices). A triangle of zero or negative orientation gets volume 0 and no
+// gradient. Broad phase: the particles are binned by centroid (cells of twice the largest
+// bounding radius), a triangle tests the particles whose bounding box meets its own.
+PoreGeometry compute_pore_geometry(const PoreMesh& mesh, const std::vector<Vec2>& vertex_positions,
+                                   const Particles& particles, const Walls& walls,
+                                   double thickness);
+
+// Fills the particle-major copy of the rows (for `particles` particles).
+void build_columns(VolumeGradient& g, std::size_t particles);
+
+// After Particles::permute(order): new particle indices; each column moves with its particle and
+// keeps its order, so the sums stay the same.
+void relabel_particles(VolumeGradient& g, const std::vector<int>& order);
+
+// Pore centre: the mean of the triangle's three vertices (always inside the triangle).
+Vec2 pore_centre(const PoreMesh& mesh, const std::vector<Vec2>& vertex_positions, std::size_t pore);
+
+// Poiseuille conductance of a pipe of diameter d and length L: C = pi d^4 / (128 mu L) (m^3/(Pa
+// s)).
+double pipe_conductance(double diameter, double viscosity, double length);
+
+// Pipe lengths: distance between the two pore centres; for a wall face, from the pore centre to
+// the wall line. Both floored at kMinPipeLength * spacing, so that a sliver pore (centres nearly
+// coincident) gives a large but finite conductance.
+constexpr double kMinPipeLength = 0.05;
+std::vector<double> pipe_lengths(const PoreMesh& mesh, const std::vector<Vec2>& vertex_positions);
+std::vector<double> wall_face_lengths(const PoreMesh& mesh,
+                                      const std::vector<Vec2>& vertex_positions,
+                                      const Walls& walls);
+
+}  // namespace polydem

@@ -1,0 +1,201 @@
+#include "fluid/pore_mesh.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <utility>
+
+#include "fluid/triangulation.hpp"
+#include "util/error.hpp"
+
+namespace polydem {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// Wall-point code: distinct for every (side, segment count, index), negative (ids are > 0).
+std::int64_t wall_key(int side, int segments, int index) {
+  return -1 - ((static_cast<std::int64_t>(side) << 40) |
+               (static_cast<std::int64_t>(segments) << 20) | static_cast<std::int64_t>(index));
+}
+
+// Segments along a wall of `length`: round(length / spacing), at least 1, or the previous count
+// while it stays within 0.6 of length / spacing (hysteresis: no flip-flop at x.5).
+int segment_count(double length, double spacing, int previous) {
+  const double ideal = length / spacing;
+  if (previous > 0 && std::fabs(ideal - previous) < 0.6) return previous;
+  return std::max(1, static_cast<int>(std::lround(ideal)));
+}
+
+// The points of the bottom and top walls (corners included, at fractions k / n) and of the left
+// and right walls (corners excluded).
+void add_wall_points(const std::array<int, kWallCount>& segments, std::vector<MeshVertex>& out) {
+  for (int side : {kBottom, kTop}) {
+    const int n = segments[side];
+    for (int k = 0; k <= n; ++k) {
+      MeshVertex v;
+      const double f = static_cast<double>(k) / n;
+      v.wx[kLeft] = 1.0 - f;
+      v.wx[kRight] = f;
+      v.wy[side] = 1.0;
+      v.walls = 1u << side;
+      if (k == 0) v.walls |= 1u << kLeft;
+      if (k == n) v.walls |= 1u << kRight;
+      v.key = wall_key(side, n, k);
+      out.push_back(v);
+    }
+  }
+  for (int side : {kLeft, kRight}) {
+    const int n = segments[side];
+    for (int k = 1; k < n; ++k) {
+      MeshVertex v;
+      const double f = static_cast<double>(k) / n;
+      v.wx[side] = 1.0;
+      v.wy[kBottom] = 1.0 - f;
+      v.wy[kTop] = f;
+      v.walls = 1u << side;
+      v.key = wall_key(side, n, k);
+      out.push_back(v);
+    }
+  }
+}
+
+bool inside_with_margin(Vec2 x, const Walls& walls, double margin) {
+  return x.x - walls.position[kLeft] >= margin && walls.position[kRight] - x.x >= margin &&
+         x.y - walls.position[kBottom] >= margin && walls.position[kTop] - x.y >= margin;
+}
+
+}  // namespace
+
+// Every edge, keyed by its sorted vertex pair, sorted; a pair seen twice is a pipe.
+void connect_mesh(PoreMesh& mesh) {
+  mesh.pipes.clear();
+  mesh.wall_faces.clear();
+  struct Edge {
+    int low, high, pore, from, to;
+  };
+  std::vector<Edge> edges;
+  edges.reserve(3 * mesh.triangles.size());
+  for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
+    const auto& t = mesh.triangles[i];
+    for (int e = 0; e < 3; ++e) {
+      const int a = t[e], b = t[(e + 1) % 3];
+      edges.push_back({std::min(a, b), std::max(a, b), static_cast<int>(i), a, b});
+    }
+  }
+  std::sort(edges.begin(), edges.end(), [](const Edge& x, const Edge& y) {
+    return x.low != y.low ? x.low < y.low : x.high != y.high ? x.high < y.high : x.pore < y.pore;
+  });
+  for (std::size_t k = 0; k < edges.size(); ++k) {
+    const Edge& e = edges[k];
+    if (k + 1 < edges.size() && edges[k + 1].low == e.low && edges[k + 1].high == e.high) {
+      mesh.pipes.push_back({{e.pore, edges[k + 1].pore}, {e.low, e.high}});
+      ++k;
+      continue;
+    }
+    const unsigned common = mesh.vertices[e.from].walls & mesh.vertices[e.to].walls;
+    for (int side = 0; side < kWallCount; ++side)
+      if (common & (1u << side)) mesh.wall_faces.push_back({e.pore, side, {e.from, e.to}});
+  }
+  std::sort(mesh.pipes.begin(), mesh.pipes.end(), [](const Pipe& x, const Pipe& y) {
+    return x.pore[0] != y.pore[0] ? x.pore[0] < y.pore[0] : x.pore[1] < y.pore[1];
+  });
+  std::sort(mesh.wall_faces.begin(), mesh.wall_faces.end(),
+            [](const WallFace& x, const WallFace& y) {
+              return x.pore != y.pore ? x.pore < y.pore : x.side < y.side;
+            });
+}
+
+double mean_particle_size(const Particles& particles, const std::vector<Shape>& shapes) {
+  if (particles.empty()) return 0.0;
+  double sum = 0.0;
+  for (int s : particles.shape)
+    sum += std::sqrt(4.0 * shapes[static_cast<std::size_t>(s)].area / kPi);
+  return sum / static_cast<double>(particles.size());
+}
+
+Vec2 vertex_position(const MeshVertex& v, const Particles& particles, const Walls& walls) {
+  if (v.particle >= 0) return particles.position[static_cast<std::size_t>(v.particle)];
+  Vec2 x;
+  for (int s = 0; s < kWallCount; ++s) {
+    x.x += v.wx[s] * walls.position[s];
+    x.y += v.wy[s] * walls.position[s];
+  }
+  return x;
+}
+
+void vertex_positions(const PoreMesh& mesh, const Particles& particles, const Walls& walls,
+                      std::vector<Vec2>& out) {
+  out.resize(mesh.vertices.size());
+  for (std::size_t k = 0; k < mesh.vertices.size(); ++k)
+    out[k] = vertex_position(mesh.vertices[k], particles, walls);
+}
+
+PoreMesh build_pore_mesh(const Particles& particles, const Walls& walls, double spacing,
+                         const PoreMesh* previous) {
+  if (!walls.active || !(walls.width() > 0.0) || !(walls.height() > 0.0))
+    throw Error("the pore network needs the four walls of a box with positive width and height");
+  if (!(spacing > 0.0)) throw Error("the pore network needs a wall-point spacing > 0");
+  PoreMesh mesh;
+  mesh.spacing = spacing;
+  for (int side = 0; side < kWallCount; ++side) {
+    const int before = previous != nullptr ? previous->wall_segments[side] : 0;
+    mesh.wall_segments[side] = segment_count(walls.length(side), spacing, before);
+  }
+  mesh.wall_segments[kTop] = mesh.wall_segments[kBottom];  // the corners are shared
+  mesh.wall_segments[kRight] = mesh.wall_segments[kLeft];
+  add_wall_points(mesh.wall_segments, mesh.vertices);
+
+  // Centroids in id order, inside the walls by the margin.
+  const std::vector<int> index_of_id = particles.index_of_id();
+  const double margin = kWallMargin * spacing;
+  for (int index : index_of_id) {
+    const Vec2 x = particles.position[static_cast<std::size_t>(index)];
+    if (!inside_with_margin(x, walls, margin)) continue;
+    MeshVertex v;
+    v.particle = index;
+    v.key = particles.id[static_cast<std::size_t>(index)];
+    mesh.vertices.push_back(v);
+  }
+  // Equal points (coincident centroids): keep the first.
+  std::vector<Vec2> points;
+  vertex_positions(mesh, particles, walls, points);
+  std::vector<int> order(points.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), [&](int a, int b) {
+    const Vec2 pa = points[a], pb = points[b];
+    return pa.x != pb.x ? pa.x < pb.x : pa.y != pb.y ? pa.y < pb.y : a < b;
+  });
+  std::vector<char> keep(points.size(), 1);
+  for (std::size_t k = 1; k < order.size(); ++k)
+    if (points[order[k]] == points[order[k - 1]]) keep[order[k]] = 0;
+  std::size_t kept = 0;
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    if (!keep[k]) continue;
+    mesh.vertices[kept] = mesh.vertices[k];
+    points[kept] = points[k];
+    ++kept;
+  }
+  mesh.vertices.resize(kept);
+  points.resize(kept);
+
+  mesh.triangles = delaunay_triangulation(points).triangles;
+  connect_mesh(mesh);
+  return mesh;
+}
+
+bool has_inverted_pore(const PoreMesh& mesh, const std::vector<Vec2>& positions) {
+  bool inverted = false;
+  for (const auto& t : mesh.triangles) inverted |= !(twice_signed_area(t, positions) > 0.0);
+  return inverted;
+}
+
+void relabel_particles(PoreMesh& mesh, const std::vector<int>& order) {
+  std::vector<int> new_index(order.size());
+  for (std::size_t k = 0; k < order.size(); ++k)
+    new_index[static_cast<std::size_t>(order[k])] = static_cast<int>(k);
+  for (MeshVertex& v : mesh.vertices)
+    if (v.particle >= 0) v.particle = new_index[static_cast<std::size_t>(v.particle)];
+}
+
+}  // namespace polydem

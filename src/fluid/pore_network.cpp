@@ -1,0 +1,249 @@
+#include "fluid/pore_network.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "fluid/pore_forces.hpp"
+#include "util/error.hpp"
+
+namespace polydem {
+
+PoreNetwork::PoreNetwork(const PoreNetworkSettings& settings)
+    : settings_(settings), solver_(settings.solver, settings.tolerance) {
+  if (!(settings.kw > 0.0) || !(settings.viscosity > 0.0) || !(settings.diameter > 0.0) ||
+      !(settings.thickness > 0.0) || !std::isfinite(settings.u0))
+    throw Error("pore network: kw, viscosity, diameter and thickness must be > 0");
+}
+
+void PoreNetwork::start(const Particles& particles, const std::vector<Shape>& shapes,
+                        const Walls& walls) {
+  if (!(settings_.spacing > 0.0)) settings_.spacing = mean_particle_size(particles, shapes);
+  if (!(settings_.spacing > 0.0))
+    settings_.spacing = std::min(walls.width(), walls.height());  // no particles: corners only
+  mesh_ = PoreMesh{};
+  pressure_.clear();
+  remesh(particles, walls);
+  std::fill(pressure_.begin(), pressure_.end(), settings_.u0);
+  set_storage();
+  last_remesh_ = RemeshReport{};
+}
+
+// The storage volumes S = max(V + Lambda, F); the force weights u (0 at the floor).
+void PoreNetwork::set_storage() {
+  const std::size_t n = volume_.size();
+  storage_.resize(n);
+  force_pressure_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const bool open = !at_floor(i);
+    storage_[i] = open ? volume_[i] + overlap_[i] : floor_[i];
+    force_pressure_[i] = open ? pressure_[i] : 0.0;
+  }
+}
+
+void PoreNetwork::set_links() {
+  FlowLinks links;
+  links.pores = mesh_.pore_count();
+  for (std::size_t k = 0; k < mesh_.pipes.size(); ++k) {
+    links.pipe_pores.push_back({mesh_.pipes[k].pore[0], mesh_.pipes[k].pore[1]});
+    links.pipe_conductance.push_back(pipe_conductance_[k]);
+  }
+  for (std::size_t k = 0; k < mesh_.wall_faces.size(); ++k) {
+    const WallFace& face = mesh_.wall_faces[k];
+    if (!drains_[face.side].open) continue;
+    links.drain_pore.push_back(face.pore);
+    links.drain_side.push_back(face.side);
+    links.drain_conductance.push_back(face_conductance_[k]);
+  }
+  solver_.set_links(std::move(links));
+  drains_changed_ = false;
+}
+
+namespace {
+
+// Floors (see the header): kMinVoidFraction of the triangle, at least 1e-3 of the mean one's.
+std::vector<double> storage_floors(const std::vector<double>& triangle_area, double thickness) {
+  double mean_area = 0.0;
+  for (double a : triangle_area) mean_area += a;
+  mean_area /= static_cast<double>(std::max<std::size_t>(triangle_area.size(), 1));
+  std::vector<double> floor(triangle_area.size());
+  for (std::size_t i = 0; i < floor.size(); ++i)
+    floor[i] = kMinVoidFraction * thickness * std::max(triangle_area[i], 1e-3 * mean_area);
+  return floor;
+}
+
+// Rate-form volume minus exact volume, relative, over the pores that kept their triangle and are
+// above their floor in both meshes.
+void measure_drift(const std::vector<int>& same_as_old, const std::vector<double>& old_volume,
+                   const std::vector<double>& old_floor, const std::vector<double>& exact,
+                   const std::vector<double>& floor, RemeshReport& report) {
+  double worst = 0.0, sum2 = 0.0;
+  int count = 0;
+  for (std::size_t k = 0; k < same_as_old.size(); ++k) {
+    if (same_as_old[k] < 0) continue;
+    const std::size_t j = static_cast<std::size_t>(same_as_old[k]);
+    if (!(old_volume[j] > old_floor[j]) || !(exact[k] > floor[k])) continue;
+    const double drift = (old_volume[j] - exact[k]) / exact[k];
+    worst = std::max(worst, std::fabs(drift));
+    sum2 += drift * drift;
+    ++count;
+  }
+  report.max_volume_drift = worst;
+  report.rms_volume_drift = count > 0 ? std::sqrt(sum2 / count) : 0.0;
+}
+
+}  // namespace
+
+void PoreNetwork::remesh(const Particles& particles, const Walls& walls) {
+  const double t = settings_.thickness, kw = settings_.kw;
+  const bool first = mesh_.pore_count() == 0;
+  PoreMesh mesh = build_pore_mesh(particles, walls, settings_.spacing, first ? nullptr : &mesh_);
+  std::vector<Vec2> positions;
+  polydem::vertex_positions(mesh, particles, walls, positions);
+  PoreGeometry geometry = compute_pore_geometry(mesh, positions, particles, walls, t);
+  std::vector<double> floor = storage_floors(geometry.triangle_area, t);
+  const std::size_t n = mesh.pore_count();
+  std::vector<double> storage(n);
+  for (std::size_t i = 0; i < n; ++i)
+    storage[i] = std::max(geometry.void_volume[i] + geometry.overlap_volume[i], floor[i]);
+
+  std::vector<double> pressure(n, settings_.u0);
+  if (!first) {
+    std::vector<Vec2> old_positions;
+    polydem::vertex_positions(mesh_, particles, walls, old_positions);
+    pressure =
+        remap_pressures(mesh_, old_positions, storage_, pressure_, mesh, positions, storage,
+                        particles, walls, kw, &last_remesh_.remap, &last_remesh_.pressure_shift);
+    measure_drift(last_remesh_.remap.same_as_old, storage_, floor_, storage, floor, last_remesh_);
+  }
+
+  mesh_ = std::move(mesh);
+  positions_ = std::move(positions);
+  gradient_ = std::move(geometry.gradient);
+  volume_ = std::move(geometry.void_volume);
+  overlap_ = std::move(geometry.overlap_volume);
+  floor_ = std::move(floor);
+  pressure_ = std::move(pressure);
+  set_storage();
+
+  const std::vector<double> lengths = pipe_lengths(mesh_, positions_);
+  pipe_conductance_.resize(lengths.size());
+  for (std::size_t k = 0; k < lengths.size(); ++k)
+    pipe_conductance_[k] = pipe_conductance(settings_.diameter, settings_.viscosity, lengths[k]);
+  const std::vector<double> faces = wall_face_lengths(mesh_, positions_, walls);
+  face_conductance_.resize(faces.size());
+  for (std::size_t k = 0; k < faces.size(); ++k)
+    face_conductance_[k] = pipe_conductance(settings_.diameter, settings_.viscosity, faces[k]);
+  set_links();
+  steps_since_remesh_ = 0;
+}
+
+bool PoreNetwork::advance(const Particles& particles, const Walls& walls, double dt) {
+  if (drains_changed_) set_links();
+  const std::size_t n = volume_.size();
+  volume_rates(gradient_, particles, walls, rate_);
+  next_volume_.resize(n);
+  next_storage_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    // V follows the geometry below the floor too; the storage stays at the floor meanwhile.
+    next_volume_[i] = volume_[i] + dt * rate_[i];
+    next_storage_[i] = std::max(next_volume_[i] + overlap_[i], floor_[i]);
+  }
+  std::array<double, kWallCount> drain_pressure{};
+  for (int s = 0; s < kWallCount; ++s) drain_pressure[s] = drains_[s].pressure;
+  last_solve_ = solver_.step(storage_, next_storage_, pressure_, settings_.kw, dt, drain_pressure,
+                             drain_flow_);
+  for (int s = 0; s < kWallCount; ++s) drained_volume_[s] += dt * drain_flow_[s];
+  volume_.swap(next_volume_);
+  set_storage();
+  ++steps_since_remesh_;
+  polydem::vertex_positions(mesh_, particles, walls, positions_);
+  return has_inverted_pore(mesh_, positions_);
+}
+
+void PoreNetwork::add_particle_forces(std::size_t begin, std::size_t end, Vec2* force,
+                                      double* torque) const {
+  add_pressure_forces(gradient_, force_pressure_, begin, end, force, torque);
+}
+
+std::array<double, kWallCount> PoreNetwork::wall_forces() const {
+  return wall_pressure_forces(gradient_, force_pressure_);
+}
+
+void PoreNetwork::set_drain(int side, const Drain& drain) {
+  if (side < 0 || side >= kWallCount)
+    throw Error("pore network: no wall side " + std::to_string(side));
+  if (drains_[side].open != drain.open) drains_changed_ = true;
+  drains_[side] = drain;
+}
+
+void PoreNetwork::permute_particles(const std::vector<int>& order) {
+  relabel_particles(mesh_, order);
+  relabel_particles(gradient_, order);
+}
+
+void PoreNetwork::set_pressure(const std::vector<double>& u) {
+  if (u.size() != pressure_.size()) throw Error("pore network: one pressure per pore expected");
+  pressure_ = u;
+  set_storage();
+}
+
+void PoreNetwork::added_stiffness(double dt, std::vector<double>& translation,
+                                  std::vector<double>& rotation) const {
+  const std::size_t n = pore_count();
+  // Per pore: 1 / (S/Kw + dt sum_j C_ij + dt C_drain).
+  std::vector<double> compliance(n);
+  for (std::size_t i = 0; i < n; ++i) compliance[i] = storage_[i] / settings_.kw;
+  const FlowLinks& links = solver_.links();
+  for (std::size_t k = 0; k < links.pipe_pores.size(); ++k) {
+    compliance[links.pipe_pores[k][0]] += dt * links.pipe_conductance[k];
+    compliance[links.pipe_pores[k][1]] += dt * links.pipe_conductance[k];
+  }
+  for (std::size_t k = 0; k < links.drain_pore.size(); ++k)
+    compliance[links.drain_pore[k]] += dt * links.drain_conductance[k];
+  const std::size_t particles = gradient_.column_begin.size() - 1;
+  translation.assign(particles, 0.0);
+  rotation.assign(particles, 0.0);
+  for (std::size_t p = 0; p < particles; ++p)
+    for (int k = gradient_.column_begin[p]; k < gradient_.column_begin[p + 1]; ++k) {
+      const std::size_t i = static_cast<std::size_t>(gradient_.column_pore[k]);
+      if (at_floor(i)) continue;  // no force, no stiffness
+      translation[p] += norm2(gradient_.column_d_position[k]) / compliance[i];
+      rotation[p] += gradient_.column_d_angle[k] * gradient_.column_d_angle[k] / compliance[i];
+    }
+}
+
+double PoreNetwork::water() const {
+  double w = 0.0;
+  for (std::size_t i = 0; i < storage_.size(); ++i)
+    w += storage_[i] * (1.0 + pressure_[i] / settings_.kw);
+  return w;
+}
+
+double PoreNetwork::void_volume() const {
+  double v = 0.0;
+  for (double s : storage_) v += s;
+  return v;
+}
+
+double PoreNetwork::mean_pressure() const {
+  double weighted = 0.0, total = 0.0;
+  for (std::size_t i = 0; i < storage_.size(); ++i) {
+    weighted += storage_[i] * pressure_[i];
+    total += storage_[i];
+  }
+  return total > 0.0 ? weighted / total : settings_.u0;
+}
+
+double PoreNetwork::min_pressure() const {
+  double u = INFINITY;
+  for (double x : pressure_) u = std::min(u, x);
+  return pressure_.empty() ? settings_.u0 : u;
+}
+
+double PoreNetwork::max_pressure() const {
+  double u = -INFINITY;
+  for (double x : pressure_) u = std::max(u, x);
+  return pressure_.empty() ? settings_.u0 : u;
+}
+
+}  // namespace polydem

@@ -1,0 +1,191 @@
+#pragma once
+// The pore network of the undrained cylinder method (PHYSICS.md section 4), as one object a step
+// loop drives: mesh (fluid/pore_mesh.hpp), geometry and volume gradient (fluid/pore_geometry.hpp),
+// rate form and forces (fluid/pore_forces.hpp), implicit pressure solve
+// (fluid/pressure_solver.hpp), remap (fluid/pore_remap.hpp). It knows particles, shapes and walls
+// only, never a Simulation.
+//
+// Use in a step of the central-difference loop:
+//   drift: x += dt v, walls move, world outlines updated
+//   bool inverted = network.advance(particles, walls, dt);   // volumes and pressures at x_{n+1}
+//   if (inverted || steps since remesh >= N) network.remesh(particles, walls);
+//   contact forces ...; network.add_particle_forces(begin, end, force, torque)  // before the kick
+//   wall forces += network.wall_forces()
+//
+// Volumes between remeshes follow the rate form, V_i += dt * sum_q G_iq qdot_q with the
+// velocities of the drift and G = dV/dq cached from the last remesh (exact to first order in the
+// displacement since then); a remesh restores exact volumes. The water of pore i is
+// W_i = S_i (1 + u_i / Kw), S_i = V_i + Lambda_i its storage volume: the void counted once
+// (fluid/pore_geometry.hpp; the grain overlaps Lambda_i are those of the last remesh). W is what
+// is conserved.
+//
+// Degenerate pores: the storage volume is S_i = max(V_i + Lambda_i, F_i), F_i = kMinVoidFraction
+// (1e-6) * t * area of the triangle at the last remesh (at least 1e-3 of the mean triangle's). A
+// pore at its floor (grains filling it: overlapping grains count their common area twice; a sliver
+// triangle; a turned-over triangle before the remesh) stores water at constant volume and
+// exerts no force (its pressure is left out of the forces, and its storage does not follow the
+// rate form, so the power balance holds); its pressure follows its pipes. The water's stiffness
+// of a pore just above the floor is capped by its pipes at (l t)^2 / (dt C) (added_stiffness),
+// whatever its volume. Pipe lengths are floored at kMinPipeLength * spacing. Nothing divides by
+// a void volume that can vanish.
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "boundary/walls.hpp"
+#include "core/particles.hpp"
+#include "core/shape.hpp"
+#include "fluid/pore_geometry.hpp"
+#include "fluid/pore_mesh.hpp"
+#include "fluid/pore_remap.hpp"
+#include "fluid/pressure_solver.hpp"
+
+namespace polydem {
+
+struct PoreNetworkSettings {
+  double kw = 2.2e9;          // bulk modulus of water (Pa)
+  double viscosity = 1.0e-3;  // Pa s
+  double diameter = 450e-6;   // pipe diameter (m)
+  double u0 = 10e3;           // initial absolute pore pressure (Pa)
+  double thickness = 1.0;     // slab thickness t (m)
+  double spacing = 0.0;       // wall-point spacing (m); <= 0: the mean particle size at start
+  SolverKind solver = SolverKind::kConjugateGradient;
+  double tolerance = 1e-6;  // conjugate gradients: max estimated pressure error per pore (Pa)
+};
+
+// A wall's reservoir: open (pores along the wall exchange water with it at `pressure`) or closed.
+struct Drain {
+  bool open = false;
+  double pressure = 0.0;  // Pa
+};
+
+// What the last remesh did, for the log and for choosing the remesh interval.
+struct RemeshReport {
+  RemapStats remap;
+  // Rate-form volume minus exact volume, over the storage volume, of the pores that kept their
+  // triangle: the pressure jump of the remesh is Kw times this.
+  double max_volume_drift = 0.0;
+  double rms_volume_drift = 0.0;
+  // Kw (r - 1) of pore_remap.hpp: the shift of every pressure that keeps W (Pa).
+  double pressure_shift = 0.0;
+};
+
+class PoreNetwork {
+public:
+  explicit PoreNetwork(const PoreNetworkSettings& settings);
+
+  // First mesh at the current state; every pore at u0. shapes: for the default spacing.
+  void start(const Particles& particles, const std::vector<Shape>& shapes, const Walls& walls);
+
+  // After the drift (positions x_{n+1} = x_n + dt v): volumes by the rate form with the same
+  // velocities, then the implicit pressure solve for u_{n+1}. Returns true when a pore has turned
+  // over at the new positions: remesh before using the forces.
+  bool advance(const Particles& particles, const Walls& walls, double dt);
+
+  // New triangulation at the current positions, exact volumes and gradient, water remapped.
+  void remesh(const Particles& particles, const Walls& walls);
+
+  // Adds the pore-pressure forces and torques to particles begin .. end - 1 (storage indices).
+  void add_particle_forces(std::size_t begin, std::size_t end, Vec2* force, double* torque) const;
+  // Force of the water on each wall along its axis (+x left/right, +y bottom/top), N.
+  std::array<double, kWallCount> wall_forces() const;
+
+  // Opening or closing a drain takes effect at the next advance.
+  void set_drain(int side, const Drain& drain);
+  const Drain& drain(int side) const { return drains_[side]; }
+
+  // After Particles::permute(order): the mesh and the gradient follow the particles.
+  void permute_particles(const std::vector<int>& order);
+
+  // Added stiffness for the time step, per particle (translation N/m, rotation N m/rad): the
+  // water's stiffness seen through one implicit step, each pore's share relaxed by its own pipes,
+  //   k_p = sum_i |dV_i/dx_p|^2 / (S_i / Kw + dt sum_j C_ij + dt C_drain,i),
+  // which is Kw (l t)^2 / V per pore without flow (PHYSICS.md) and at most (l t)^2 / (dt C)
+  // with it. fluid/pore_stiffness.hpp has the exact value (G^T A^-1 G) to check it against.
+  void added_stiffness(double dt, std::vector<double>& translation,
+                       std::vector<double>& rotation) const;
+
+  // Cheap readings.
+  const PoreNetworkSettings& settings() const { return settings_; }
+  std::size_t pore_count() const { return mesh_.pore_count(); }
+  double water() const;          // W = sum_i S_i (1 + u_i / Kw), m^3
+  double void_volume() const;    // sum_i S_i, m^3
+  double mean_pressure() const;  // storage-weighted mean of u, Pa (absolute)
+  double min_pressure() const;   // Pa
+  double max_pressure() const;   // Pa
+  const std::array<double, kWallCount>& drain_flow() const { return drain_flow_; }          // m^3/s
+  const std::array<double, kWallCount>& drained_volume() const { return drained_volume_; }  // m^3
+  long steps_since_remesh() const { return steps_since_remesh_; }
+  const SolveReport& last_solve() const { return last_solve_; }
+  const RemeshReport& last_remesh() const { return last_remesh_; }
+
+  // Read access for dumps, tests and measurements.
+  const PoreMesh& mesh() const { return mesh_; }
+  const std::vector<Vec2>& vertex_positions() const { return positions_; }
+  const VolumeGradient& gradient() const { return gradient_; }
+  const std::vector<double>& pressure() const { return pressure_; }
+  const std::vector<double>& volume() const { return volume_; }    // rate-form V_i (m^3)
+  const std::vector<double>& storage() const { return storage_; }  // S_i (m^3)
+  bool at_floor(std::size_t pore) const { return !(volume_[pore] + overlap_[pore] > floor_[pore]); }
+  const FlowLinks& links() const { return solver_.links(); }
+  const PressureSolver& solver() const { return solver_; }
+
+  // Imposes pressures (tests, restarts): one value per pore.
+  void set_pressure(const std::vector<double>& u);
+
+  // Everything a restart needs to continue bit-identically, particles referred to by id.
+  struct State;
+  State state(const Particles& particles) const;
+  static PoreNetwork from_state(const State& state, const Particles& particles, const Walls& walls);
+
+private:
+  void set_links();
+  void set_storage();
+
+  PoreNetworkSettings settings_;
+  PoreMesh mesh_;
+  std::vector<Vec2> positions_;  // mesh vertex positions, updated by advance
+  VolumeGradient gradient_;
+  std::vector<double> floor_;                                // F_i
+  std::vector<double> volume_;                               // V_i, rate form
+  std::vector<double> overlap_;                              // Lambda_i of the last remesh
+  std::vector<double> storage_;                              // S_i = max(V_i + Lambda_i, F_i)
+  std::vector<double> pressure_;                             // u_i, absolute (Pa)
+  std::vector<double> force_pressure_;                       // u_i, or 0 at the floor
+  std::vector<double> pipe_conductance_, face_conductance_;  // per pipe, per wall face
+  std::array<Drain, kWallCount> drains_{};
+  bool drains_changed_ = false;
+  std::array<double, kWallCount> drain_flow_{};
+  std::array<double, kWallCount> drained_volume_{};
+  PressureSolver solver_;
+  SolveReport last_solve_;
+  RemeshReport last_remesh_;
+  long steps_since_remesh_ = 0;
+  // Work vectors.
+  std::vector<double> rate_, next_volume_, next_storage_;
+};
+
+struct PoreNetwork::State {
+  PoreNetworkSettings settings;
+  // Mesh: vertices (particle id > 0 or 0 for a wall point), triangles, wall segments, spacing.
+  std::vector<int> vertex_particle_id;
+  std::vector<MeshVertex> vertices;  // particle index ignored; restored from the id
+  std::vector<std::array<int, 3>> triangles;
+  std::array<int, kWallCount> wall_segments{};
+  double spacing = 0.0;
+  // Gradient rows with particle ids, and the pore data of the last remesh.
+  std::vector<int> row_begin, row_particle_id, wall_begin, wall_side;
+  std::vector<Vec2> d_position;
+  std::vector<double> d_angle, d_wall;
+  std::vector<double> floor, overlap, pipe_conductance, face_conductance;
+  // Pore state.
+  std::vector<double> volume, pressure;
+  std::array<Drain, kWallCount> drains{};
+  std::array<double, kWallCount> drain_flow{}, drained_volume{};
+  long steps_since_remesh = 0;
+  // Solver preconditioner (conjugate gradients).
+  std::vector<double> factor_volumes;
+  double factor_kw = 0.0, factor_dt = 0.0;
+};
+
+}  // namespace polydem

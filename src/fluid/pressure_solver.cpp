@@ -1,0 +1,204 @@
+#include "fluid/pressure_solver.hpp"
+
+#include <Eigen/SparseCholesky>
+#include <algorithm>
+#include <cmath>
+
+#include "util/error.hpp"
+
+namespace polydem {
+
+struct PressureSolver::Factor {
+  Eigen::SparseMatrix<double> matrix;  // full symmetric A, column-major
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower> ldlt;
+  std::vector<int> diagonal_slot;             // value index of A(i, i)
+  std::vector<std::array<int, 2>> pipe_slot;  // value indices of A(a, b), A(b, a)
+};
+
+PressureSolver::PressureSolver(SolverKind kind, double tolerance)
+    : kind_(kind), tolerance_(tolerance), factor_(std::make_unique<Factor>()) {}
+PressureSolver::~PressureSolver() = default;
+PressureSolver::PressureSolver(PressureSolver&&) noexcept = default;
+PressureSolver& PressureSolver::operator=(PressureSolver&&) noexcept = default;
+
+void PressureSolver::set_links(FlowLinks links) {
+  links_ = std::move(links);
+  const int n = static_cast<int>(links_.pores);
+  std::vector<Eigen::Triplet<double>> entries;
+  entries.reserve(links_.pores + 2 * links_.pipe_pores.size());
+  for (int i = 0; i < n; ++i) entries.emplace_back(i, i, 1.0);
+  for (const auto& pair : links_.pipe_pores) {
+    entries.emplace_back(pair[0], pair[1], 1.0);
+    entries.emplace_back(pair[1], pair[0], 1.0);
+  }
+  Factor& f = *factor_;
+  f.matrix.resize(n, n);
+  f.matrix.setFromTriplets(entries.begin(), entries.end());
+  f.matrix.makeCompressed();
+  const double* base = f.matrix.valuePtr();
+  f.diagonal_slot.resize(links_.pores);
+  for (int i = 0; i < n; ++i)
+    f.diagonal_slot[i] = static_cast<int>(&f.matrix.coeffRef(i, i) - base);
+  f.pipe_slot.resize(links_.pipe_pores.size());
+  for (std::size_t k = 0; k < links_.pipe_pores.size(); ++k) {
+    const auto& pair = links_.pipe_pores[k];
+    f.pipe_slot[k] = {static_cast<int>(&f.matrix.coeffRef(pair[0], pair[1]) - base),
+                      static_cast<int>(&f.matrix.coeffRef(pair[1], pair[0]) - base)};
+  }
+  f.ldlt.analyzePattern(f.matrix);
+  have_factor_ = false;
+  for (auto* v : {&rhs_, &increment_, &r_, &z_, &p_, &ap_}) v->assign(links_.pores, 0.0);
+}
+
+void PressureSolver::fill_matrix(const std::vector<double>& volume, double kw, double dt) {
+  Factor& f = *factor_;
+  double* value = f.matrix.valuePtr();
+  std::fill(value, value + f.matrix.nonZeros(), 0.0);
+  for (std::size_t i = 0; i < links_.pores; ++i) value[f.diagonal_slot[i]] = volume[i] / kw;
+  for (std::size_t k = 0; k < links_.drain_pore.size(); ++k)
+    value[f.diagonal_slot[links_.drain_pore[k]]] += dt * links_.drain_conductance[k];
+  for (std::size_t k = 0; k < links_.pipe_pores.size(); ++k) {
+    const double c = dt * links_.pipe_conductance[k];
+    value[f.diagonal_slot[links_.pipe_pores[k][0]]] += c;
+    value[f.diagonal_slot[links_.pipe_pores[k][1]]] += c;
+    value[f.pipe_slot[k][0]] = -c;
+    value[f.pipe_slot[k][1]] = -c;
+  }
+}
+
+void PressureSolver::factorise(const std::vector<double>& volume, double kw, double dt) {
+  fill_matrix(volume, kw, dt);
+  factor_->ldlt.factorize(factor_->matrix);
+  if (factor_->ldlt.info() != Eigen::Success)
+    throw Error("pore pressure: the flow matrix is not positive definite");
+  factor_volumes_ = volume;
+  factor_kw_ = kw;
+  factor_dt_ = dt;
+  have_factor_ = true;
+}
+
+void PressureSolver::restore_factor(const std::vector<double>& volumes, double kw, double dt) {
+  factorise(volumes, kw, dt);
+}
+
+// y = A x; A symmetric, so column j of the column-major storage is row j.
+void PressureSolver::multiply(const std::vector<double>& x, std::vector<double>& y) const {
+  const Factor& f = *factor_;
+  const int* outer = f.matrix.outerIndexPtr();
+  const int* inner = f.matrix.innerIndexPtr();
+  const double* value = f.matrix.valuePtr();
+  for (std::size_t j = 0; j < links_.pores; ++j) {
+    double sum = 0.0;
+    for (int k = outer[j]; k < outer[j + 1]; ++k) sum += value[k] * x[inner[k]];
+    y[j] = sum;
+  }
+}
+
+// Solves A x = b from x = 0, preconditioned by the kept factor. Returns the iteration count.
+int PressureSolver::conjugate_gradient(const std::vector<double>& b, std::vector<double>& x,
+                                       double& error) {
+  const std::size_t n = links_.pores;
+  const Eigen::Index size = static_cast<Eigen::Index>(n);
+  using Map = Eigen::Map<Eigen::VectorXd>;
+  using ConstMap = Eigen::Map<const Eigen::VectorXd>;
+  std::fill(x.begin(), x.end(), 0.0);
+  r_ = b;
+  Map(z_.data(), size) = factor_->ldlt.solve(ConstMap(r_.data(), size));
+  p_ = z_;
+  double rz = 0.0;
+  for (std::size_t i = 0; i < n; ++i) rz += r_[i] * z_[i];
+  constexpr int kMaxIterations = 200;
+  int iteration = 0;
+  error = 0.0;
+  for (double zi : z_) error = std::max(error, std::fabs(zi));
+  while (error > tolerance_ && iteration < kMaxIterations && rz > 0.0) {
+    multiply(p_, ap_);
+    double pap = 0.0;
+    for (std::size_t i = 0; i < n; ++i) pap += p_[i] * ap_[i];
+    if (!(pap > 0.0)) break;
+    const double alpha = rz / pap;
+    for (std::size_t i = 0; i < n; ++i) {
+      x[i] += alpha * p_[i];
+      r_[i] -= alpha * ap_[i];
+    }
+    Map(z_.data(), size) = factor_->ldlt.solve(ConstMap(r_.data(), size));
+    double rz_next = 0.0;
+    error = 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
+      rz_next += r_[i] * z_[i];
+      error = std::max(error, std::fabs(z_[i]));
+    }
+    const double beta = rz_next / rz;
+    rz = rz_next;
+    for (std::size_t i = 0; i < n; ++i) p_[i] = z_[i] + beta * p_[i];
+    ++iteration;
+  }
+  return iteration;
+}
+
+SolveReport PressureSolver::step(const std::vector<double>& volume_old,
+                                 const std::vector<double>& volume_new, std::vector<double>& u,
+                                 double kw, double dt,
+                                 const std::array<double, kWallCount>& drain_pressure,
+                                 std::array<double, kWallCount>& drain_flow) {
+  const std::size_t n = links_.pores;
+  SolveReport report;
+  // Right-hand side b (see the header).
+  for (std::size_t i = 0; i < n; ++i) rhs_[i] = (volume_old[i] - volume_new[i]) * (1.0 + u[i] / kw);
+  for (std::size_t k = 0; k < links_.pipe_pores.size(); ++k) {
+    const int a = links_.pipe_pores[k][0], b = links_.pipe_pores[k][1];
+    const double flow = dt * links_.pipe_conductance[k] * (u[a] - u[b]);
+    rhs_[a] -= flow;
+    rhs_[b] += flow;
+  }
+  for (std::size_t k = 0; k < links_.drain_pore.size(); ++k) {
+    const int i = links_.drain_pore[k];
+    rhs_[i] -= dt * links_.drain_conductance[k] * (u[i] - drain_pressure[links_.drain_side[k]]);
+  }
+
+  if (kind_ == SolverKind::kCholesky) {
+    factorise(volume_new, kw, dt);
+    report.factorised = true;
+    using ConstMap = Eigen::Map<const Eigen::VectorXd>;
+    Eigen::Map<Eigen::VectorXd>(increment_.data(), static_cast<Eigen::Index>(n)) =
+        factor_->ldlt.solve(ConstMap(rhs_.data(), static_cast<Eigen::Index>(n)));
+  } else {
+    if (!have_factor_ || dt != factor_dt_ || kw != factor_kw_) {
+      factorise(volume_new, kw, dt);
+      report.factorised = true;
+    }
+    fill_matrix(volume_new, kw, dt);
+    report.iterations = conjugate_gradient(rhs_, increment_, report.error);
+    if (report.iterations >
+        kRefactorIterations) {  // the factor has aged: renew it for the next steps
+      factorise(volume_new, kw, dt);
+      report.factorised = true;
+    }
+  }
+
+  // Water balance: sum_i (W_i' - W_i) + dt * outflow = 0, restored by a uniform shift of d.
+  double defect = 0.0, storage = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    defect +=
+        (volume_new[i] - volume_old[i]) * (1.0 + u[i] / kw) + volume_new[i] * increment_[i] / kw;
+    storage += volume_new[i] / kw;
+  }
+  for (std::size_t k = 0; k < links_.drain_pore.size(); ++k) {
+    const int i = links_.drain_pore[k];
+    const double c = dt * links_.drain_conductance[k];
+    defect += c * (u[i] + increment_[i] - drain_pressure[links_.drain_side[k]]);
+    storage += c;
+  }
+  const double shift = -defect / storage;
+  for (std::size_t i = 0; i < n; ++i) u[i] += increment_[i] + shift;
+
+  drain_flow.fill(0.0);
+  for (std::size_t k = 0; k < links_.drain_pore.size(); ++k) {
+    const int i = links_.drain_pore[k];
+    const int side = links_.drain_side[k];
+    drain_flow[side] += links_.drain_conductance[k] * (u[i] - drain_pressure[side]);
+  }
+  return report;
+}
+
+}  // namespace polydem

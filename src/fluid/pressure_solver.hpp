@@ -1,0 +1,102 @@
+#pragma once
+// The implicit, water-conserving pressure update of the pore network (PHYSICS.md section 4).
+//
+// Water content of pore i: W_i = V_i (1 + u_i / Kw), u the absolute pore pressure. One step of
+// length dt, backward Euler in the flow, pipes (i, j) of conductance C_ij and drain pipes from
+// pore i to the reservoir of wall r (pressure P_r, conductance C_ir):
+//   V_i' (1 + u_i'/Kw) - V_i (1 + u_i/Kw) = -dt sum_j C_ij (u_i' - u_j') - dt sum_r C_ir (u_i' -
+//   P_r).
+// For the increment d = u' - u this is A d = b with
+//   A = diag(V'/Kw + dt sum_r C_ir) + dt L,   L the Laplacian of the pipe graph (weights C),
+//   b_i = (V_i - V_i')(1 + u_i/Kw) - dt sum_j C_ij (u_i - u_j) - dt sum_r C_ir (u_i - P_r).
+// A is symmetric positive definite for V' > 0: it is stable for any conductance and time step.
+//
+// Solvers (both deterministic: serial loops in a fixed order):
+//  - kConjugateGradient (default): conjugate gradients preconditioned by an LDL^T factor
+//    (Eigen SimplicialLDLT, AMD ordering) of A at the last refactorisation. A changes between
+//    steps only through V'/Kw, so the factor stays a near-exact inverse and a step takes one to
+//    three iterations. Stops when the preconditioned residual (the estimated error of u') is at
+//    most `tolerance` Pa in every pore; refactorises after a step that needed more than
+//    kRefactorIterations, when dt changes, and at every set_links.
+//  - kCholesky: LDL^T factorisation of A every step (the symbolic analysis reused while the
+//    links are unchanged).
+// After either, a uniform shift of d (the one combination that changes the total water) makes
+// the water balance sum_i (W_i' - W_i) = -dt (drain outflow) hold to round-off whatever the
+// residual left: W is conserved exactly, the solver tolerance only affects how the water is
+// distributed among pores.
+#include <array>
+#include <memory>
+#include <vector>
+
+#include "boundary/walls.hpp"
+
+namespace polydem {
+
+enum class SolverKind { kConjugateGradient, kCholesky };
+
+// The pipe graph of one mesh: what the solver needs, fixed between remeshes.
+struct FlowLinks {
+  std::size_t pores = 0;
+  std::vector<std::array<int, 2>> pipe_pores;  // pore pairs, sorted
+  std::vector<double> pipe_conductance;        // m^3 / (Pa s)
+  std::vector<int> drain_pore;                 // pipes from a pore to a wall's reservoir
+  std::vector<int> drain_side;
+  std::vector<double> drain_conductance;
+};
+
+struct SolveReport {
+  int iterations = 0;       // conjugate-gradient iterations (0 for Cholesky)
+  double error = 0.0;       // final max |preconditioned residual| (Pa), CG only
+  bool factorised = false;  // a factorisation was done in this step
+};
+
+class PressureSolver {
+public:
+  static constexpr int kRefactorIterations = 4;
+
+  explicit PressureSolver(SolverKind kind = SolverKind::kConjugateGradient,
+                          double tolerance = 1e-6);
+  ~PressureSolver();
+  PressureSolver(PressureSolver&&) noexcept;
+  PressureSolver& operator=(PressureSolver&&) noexcept;
+
+  // New pipe graph (remesh, drains opened or closed): pattern and symbolic analysis.
+  void set_links(FlowLinks links);
+  const FlowLinks& links() const { return links_; }
+
+  // One step: u in: u_n, out: u_{n+1}. volume_old, volume_new: storage volumes V, V' (> 0).
+  // drain_pressure[s]: reservoir pressure of wall s (used by its drain pipes). drain_flow[s]
+  // gets the flow rate from the pores into reservoir s (m^3/s, at u').
+  SolveReport step(const std::vector<double>& volume_old, const std::vector<double>& volume_new,
+                   std::vector<double>& u, double kw, double dt,
+                   const std::array<double, kWallCount>& drain_pressure,
+                   std::array<double, kWallCount>& drain_flow);
+
+  // Preconditioner state (kConjugateGradient): the storage volumes and dt of the last
+  // factorisation. A restart stores them and calls restore_factor with the same values, so that
+  // the continued run takes the same iterations.
+  const std::vector<double>& factor_volumes() const { return factor_volumes_; }
+  double factor_dt() const { return factor_dt_; }
+  double factor_kw() const { return factor_kw_; }
+  void restore_factor(const std::vector<double>& volumes, double kw, double dt);
+
+private:
+  void fill_matrix(const std::vector<double>& volume, double kw, double dt);
+  void factorise(const std::vector<double>& volume, double kw, double dt);
+  void multiply(const std::vector<double>& x, std::vector<double>& y) const;
+  int conjugate_gradient(const std::vector<double>& b, std::vector<double>& x, double& error);
+
+  struct Factor;  // Eigen's matrix and SimplicialLDLT, out of the header
+  SolverKind kind_;
+  double tolerance_;
+  FlowLinks links_;
+  std::unique_ptr<Factor> factor_;
+  std::vector<double> factor_volumes_;
+  double factor_dt_ = 0.0;
+  double factor_kw_ = 0.0;
+  bool have_factor_ = false;
+  // Work vectors, kept to avoid allocation per step.
+  std::vector<double> rhs_, increment_, r_, z_, p_, ap_;
+};
+
+}  // namespace polydem

@@ -1,0 +1,116 @@
+// The pore mesh: its triangles tile the inside of the walls, one pipe per interior edge, wall
+// faces along the four walls, and it survives degenerate particle positions.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "fluid/packing.hpp"
+#include "fluid/pore_mesh.hpp"
+#include "util/error.hpp"
+
+using namespace polydem;
+using polydem::test::Scene;
+
+namespace {
+
+double total_area(const PoreMesh& mesh, const std::vector<Vec2>& x) {
+  double a = 0.0;
+  for (const auto& t : mesh.triangles) a += 0.5 * twice_signed_area(t, x);
+  return a;
+}
+
+void expect_tiles_box(const PoreMesh& mesh, const std::vector<Vec2>& x, const Walls& walls) {
+  EXPECT_NEAR(total_area(mesh, x), walls.area(), 1e-12 * walls.area());
+  EXPECT_FALSE(has_inverted_pore(mesh, x));
+  // Euler: 3 T = 2 E_interior + E_hull, every hull edge a wall face (corner faces once per wall).
+  EXPECT_EQ(3 * mesh.triangles.size(), 2 * mesh.pipes.size() + mesh.wall_faces.size());
+  double length[kWallCount] = {0, 0, 0, 0};
+  for (const WallFace& f : mesh.wall_faces) length[f.side] += norm(x[f.vertex[1]] - x[f.vertex[0]]);
+  for (int s = 0; s < kWallCount; ++s) EXPECT_NEAR(length[s], walls.length(s), 1e-12) << s;
+}
+
+}  // namespace
+
+TEST(PoreMesh, DensePackingTilesTheBoxWithWallPointsAboutOneGrainApart) {
+  Scene s = test::dense_packing();
+  const double spacing = mean_particle_size(s.particles, s.shapes);
+  EXPECT_GT(spacing, 1.5e-3);
+  EXPECT_LT(spacing, 2.5e-3);
+  const PoreMesh mesh = build_pore_mesh(s.particles, s.walls, spacing);
+  std::vector<Vec2> x;
+  vertex_positions(mesh, s.particles, s.walls, x);
+  expect_tiles_box(mesh, x, s.walls);
+  EXPECT_EQ(mesh.wall_segments[kBottom], std::lround(s.walls.width() / spacing));
+  EXPECT_EQ(mesh.wall_segments[kLeft], std::lround(s.walls.height() / spacing));
+  // Every particle of a consolidated sample is a vertex: wall points plus N centroids.
+  const std::size_t wall_points =
+      2 * (mesh.wall_segments[kBottom] + 1) + 2 * (mesh.wall_segments[kLeft] - 1);
+  EXPECT_EQ(mesh.vertices.size(), wall_points + s.particles.size());
+  // Triangle count of a point set with h points on the hull: 2 n - 2 - h.
+  EXPECT_EQ(mesh.triangles.size(), 2 * mesh.vertices.size() - 2 - wall_points);
+}
+
+TEST(PoreMesh, VerticesFollowParticlesAndWallsAndInversionIsDetected) {
+  Scene s = test::random_fill(60, 0.02, 0.02, 5);
+  PoreMesh mesh = build_pore_mesh(s.particles, s.walls, 2e-3);
+  std::vector<Vec2> x;
+  vertex_positions(mesh, s.particles, s.walls, x);
+  // Stretch the box: wall points keep their fractions, the mesh still tiles it.
+  s.walls.position[kRight] += 1e-3;
+  s.walls.position[kTop] -= 0.5e-3;
+  vertex_positions(mesh, s.particles, s.walls, x);
+  expect_tiles_box(mesh, x, s.walls);
+  // Move one particle across its neighbours: some pore turns over.
+  const int p = mesh.vertices.back().particle;
+  s.particles.position[p] += Vec2{8e-3, 8e-3};
+  vertex_positions(mesh, s.particles, s.walls, x);
+  EXPECT_TRUE(has_inverted_pore(mesh, x));
+}
+
+TEST(PoreMesh, SameParticlesInAnotherStorageOrderGiveTheSameMesh) {
+  Scene s = test::random_fill(80, 0.02, 0.02, 8);
+  const PoreMesh before = build_pore_mesh(s.particles, s.walls, 2e-3);
+  std::vector<int> order(s.particles.size());
+  for (std::size_t k = 0; k < order.size(); ++k) order[k] = static_cast<int>(order.size() - 1 - k);
+  s.particles.permute(order);
+  PoreMesh relabelled = before;
+  relabel_particles(relabelled, order);
+  const PoreMesh after = build_pore_mesh(s.particles, s.walls, 2e-3);
+  ASSERT_EQ(after.triangles, before.triangles);
+  for (std::size_t k = 0; k < after.vertices.size(); ++k) {
+    EXPECT_EQ(after.vertices[k].key, before.vertices[k].key);
+    EXPECT_EQ(after.vertices[k].particle, relabelled.vertices[k].particle);
+  }
+}
+
+TEST(PoreMesh, CoincidentCentroidsAndParticlesOutsideTheWallsAreLeftOutOfTheMesh) {
+  Scene s;
+  s.shapes = test::study_shapes();
+  s.set_box(0.0, 0.01, 0.0, 0.01);
+  s.add(0, {0.003, 0.003}, 0.0);
+  s.add(3, {0.003, 0.003}, 1.0);    // the same centroid
+  s.add(6, {0.0102, 0.005}, 0.0);   // centroid outside the right wall
+  s.add(6, {0.00005, 0.007}, 0.0);  // centroid within the margin of the left wall
+  s.add(1, {0.007, 0.007}, 0.5);
+  const PoreMesh mesh = build_pore_mesh(s.particles, s.walls, 2e-3);
+  std::vector<Vec2> x;
+  vertex_positions(mesh, s.particles, s.walls, x);
+  expect_tiles_box(mesh, x, s.walls);
+  int particles = 0;
+  for (const MeshVertex& v : mesh.vertices) particles += v.particle >= 0;
+  EXPECT_EQ(particles, 2);
+}
+
+TEST(PoreMesh, EmptyBoxIsTwoPoresAndBadWallsAreAnError) {
+  Scene s;
+  s.shapes = test::study_shapes();
+  s.set_box(0.0, 1.0, 0.0, 1.0);
+  const PoreMesh mesh = build_pore_mesh(s.particles, s.walls, 2.0);
+  EXPECT_EQ(mesh.triangles.size(), 2u);
+  EXPECT_EQ(mesh.pipes.size(), 1u);
+  EXPECT_EQ(mesh.wall_faces.size(), 4u);
+  s.walls.active = false;
+  EXPECT_THROW(build_pore_mesh(s.particles, s.walls, 2.0), Error);
+  s.set_box(0.0, 0.0, 0.0, 1.0);
+  EXPECT_THROW(build_pore_mesh(s.particles, s.walls, 2.0), Error);
+}

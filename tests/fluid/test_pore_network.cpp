@@ -1,0 +1,337 @@
+// The pore network as a whole: undrained compression (PHYSICS.md section 5, check 2), the
+// permeameter (Darcy), remeshing that conserves water, degenerate inputs, restarts and the
+// storage sort.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "fluid/packing.hpp"
+#include "fluid/pore_network.hpp"
+#include "fluid/pore_remap.hpp"
+#include "fluid/pore_stiffness.hpp"
+
+using namespace polydem;
+using polydem::test::Scene;
+
+namespace {
+
+PoreNetworkSettings study_settings(double kw = 2.2e9) {
+  PoreNetworkSettings s;
+  s.kw = kw;
+  s.viscosity = 1e-3;
+  s.diameter = 450e-6;
+  s.u0 = 10e3;
+  s.thickness = 1.0;
+  return s;
+}
+
+// Drift of the central-difference scheme: positions and outlines by dt * velocity, walls too.
+void drift(Scene& s, double dt) {
+  for (std::size_t i = 0; i < s.particles.size(); ++i)
+    s.move(i, dt * s.particles.velocity[i], dt * s.particles.omega[i]);
+  s.walls.move(dt);
+}
+
+void expect_finite(const PoreNetwork& net) {
+  for (double u : net.pressure()) ASSERT_TRUE(std::isfinite(u));
+  for (double v : net.storage()) ASSERT_GT(v, 0.0);
+  ASSERT_TRUE(std::isfinite(net.water()));
+}
+
+}  // namespace
+
+// Closed network, grains frozen, the top wall moving down: the water is conserved, so the
+// storage-weighted mean pressure obeys (1 + u'/Kw) V' = (1 + u/Kw) V exactly (to first order
+// u' - u = -Kw dV / V_void) whatever the conductances; the wall sweeps its wet length (the wall
+// line minus the grains cut by it); once the wall stops, the pipes even the pressure out.
+TEST(PoreNetwork, ClosedNetworkUnderImposedVolumeChangeRisesByKwDvOverV) {
+  std::vector<double> means;
+  for (double diameter : {450e-6, 45e-6, 4.5e-6}) {
+    Scene s = test::dense_packing();
+    PoreNetworkSettings settings = study_settings();
+    settings.diameter = diameter;
+    PoreNetwork net(settings);
+    net.start(s.particles, s.shapes, s.walls);
+    const double v0 = net.void_volume(), w0 = net.water();
+    const double wet_length = net.wall_forces()[kTop] / (settings.u0 * s.thickness);
+    EXPECT_GT(wet_length, 0.5 * s.walls.width());
+    EXPECT_LT(wet_length, s.walls.width());
+    s.walls.velocity[kTop] = -1e-3;  // m/s
+    const double dt = 1e-7;
+    for (int step = 0; step < 100; ++step) {
+      drift(s, dt);
+      ASSERT_FALSE(net.advance(s.particles, s.walls, dt));
+    }
+    const double v1 = net.void_volume();
+    const double dv = v1 - v0;
+    EXPECT_NEAR(dv, -1e-3 * 100 * dt * wet_length * s.thickness, 1e-9 * std::fabs(dv));
+    EXPECT_NEAR(net.water(), w0, 1e-14 * w0);
+    const double exact = (1.0 + settings.u0 / settings.kw) * v0 / v1 - 1.0;
+    EXPECT_NEAR(net.mean_pressure() / settings.kw, exact, 1e-12);
+    const double linear = settings.u0 - settings.kw * dv / v0;
+    EXPECT_NEAR(net.mean_pressure(), linear, 1e-3 * (linear - settings.u0));
+    means.push_back(net.mean_pressure());
+    // Wall stopped: long steps (backward Euler: 1 / (1 + dt / tau) per step) even it out.
+    s.walls.velocity[kTop] = 0.0;
+    const double rise = linear - settings.u0;
+    const double spread = net.max_pressure() - net.min_pressure();
+    for (int step = 0; step < 3; ++step) net.advance(s.particles, s.walls, 1e9);  // dt >> tau
+    std::printf(
+        "d = %g m: mean rise %.6g Pa (linear estimate %.6g); spread %.3g Pa after the "
+        "wall, %.3g Pa after the rest\n",
+        diameter, net.mean_pressure() - settings.u0, rise, spread,
+        net.max_pressure() - net.min_pressure());
+    EXPECT_LT(net.max_pressure() - net.min_pressure(), 1e-6 * rise);
+    EXPECT_NEAR(net.mean_pressure(), means.back(), 1e-9 * rise);
+  }
+  EXPECT_NEAR(means[1], means[0], 1e-9 * means[0]);
+  EXPECT_NEAR(means[2], means[0], 1e-9 * means[0]);
+}
+
+// Permeameter: bottom and top drained at different pressures, grains frozen. Steady state
+// (reached in one backward-Euler step of a long dt): the flux through the sample is the same
+// at both ends, proportional to the pressure difference and to d^4. Reports the network's
+// permeability k = Q mu H / (dP W t) against the square-lattice estimate pi d^4 / (128 a t).
+TEST(PoreNetwork, PermeameterFluxIsProportionalToPressureDifferenceAndToD4) {
+  const Scene s = test::dense_packing();
+  double flux[3];
+  const double diameters[3] = {450e-6, 450e-6, 225e-6};
+  const double differences[3] = {1e4, 2e4, 1e4};
+  for (int run = 0; run < 3; ++run) {
+    PoreNetworkSettings settings = study_settings();
+    settings.diameter = diameters[run];
+    PoreNetwork net(settings);
+    net.start(s.particles, s.shapes, s.walls);
+    net.set_drain(kBottom, {true, settings.u0 + differences[run]});
+    net.set_drain(kTop, {true, settings.u0});
+    for (int step = 0; step < 3; ++step) net.advance(s.particles, s.walls, 10.0);
+    const auto q = net.drain_flow();
+    EXPECT_NEAR(q[kBottom], -q[kTop], 1e-9 * std::fabs(q[kTop]));  // steady: what enters leaves
+    EXPECT_EQ(q[kLeft], 0.0);
+    flux[run] = q[kTop];
+    if (run == 0) {
+      const double k = q[kTop] * settings.viscosity * s.walls.height() /
+                       (differences[run] * s.walls.width() * s.thickness);
+      const double a = mean_particle_size(s.particles, s.shapes);
+      const double d = settings.diameter;
+      const double lattice = 3.14159265358979 * d * d * d * d / (128.0 * a * s.thickness);
+      std::printf(
+          "network permeability %.4g m^2, square-lattice estimate (a = %.3g m) %.4g m^2, "
+          "ratio %.3f\n",
+          k, a, lattice, k / lattice);
+      EXPECT_GT(k / lattice, 0.5);  // a triangulation has more and shorter pipes than a lattice
+      EXPECT_LT(k / lattice, 5.0);
+    }
+  }
+  EXPECT_NEAR(flux[1] / flux[0], 2.0, 1e-9);
+  EXPECT_NEAR(flux[0] / flux[2], 16.0, 1e-9);
+}
+
+// The remap alone, on one configuration meshed two ways (wall points 1 and 1.6 grain sizes
+// apart: every pore along the walls changes): water handed over exactly, a uniform pressure
+// stays uniform, a linear field stays in place to within the size of a pore.
+TEST(PoreRemap, WaterIsHandedOverExactlyAndUniformOrLinearFieldsStayInPlace) {
+  const Scene s = test::dense_packing();
+  const double a = mean_particle_size(s.particles, s.shapes);
+  const double kw = 2.2e9, t = s.thickness;
+  const PoreMesh old_mesh = build_pore_mesh(s.particles, s.walls, a);
+  const PoreMesh new_mesh = build_pore_mesh(s.particles, s.walls, 1.6 * a);
+  std::vector<Vec2> xo, xn;
+  vertex_positions(old_mesh, s.particles, s.walls, xo);
+  vertex_positions(new_mesh, s.particles, s.walls, xn);
+  const PoreGeometry go = compute_pore_geometry(old_mesh, xo, s.particles, s.walls, t);
+  const PoreGeometry gn = compute_pore_geometry(new_mesh, xn, s.particles, s.walls, t);
+  std::vector<double> so(old_mesh.pore_count()), sn(new_mesh.pore_count());
+  for (std::size_t j = 0; j < so.size(); ++j)
+    so[j] = std::max(go.void_volume[j] + go.overlap_volume[j],
+                     kMinVoidFraction * t * go.triangle_area[j]);
+  for (std::size_t k = 0; k < sn.size(); ++k)
+    sn[k] = std::max(gn.void_volume[k] + gn.overlap_volume[k],
+                     kMinVoidFraction * t * gn.triangle_area[k]);
+  const Vec2 grad{2e6, -1e6};
+  for (int field = 0; field < 2; ++field) {
+    auto u_at = [&](Vec2 x) { return 1e5 + (field == 1 ? dot(grad, x) : 0.0); };
+    std::vector<double> uo(so.size());
+    double w = 0.0;
+    for (std::size_t j = 0; j < so.size(); ++j) {
+      uo[j] = u_at(pore_centre(old_mesh, xo, j));
+      w += so[j] * (1.0 + uo[j] / kw);
+    }
+    RemapStats stats;
+    double shift = 0.0;
+    const std::vector<double> un = remap_pressures(old_mesh, xo, so, uo, new_mesh, xn, sn,
+                                                   s.particles, s.walls, kw, &stats, &shift);
+    EXPECT_GT(stats.changed_new, 30);
+    EXPECT_GT(stats.unchanged, 200);
+    double w_new = 0.0, worst = 0.0;
+    for (std::size_t k = 0; k < un.size(); ++k) {
+      w_new += sn[k] * (1.0 + un[k] / kw);
+      if (sn[k] > kMinVoidFraction * t * gn.triangle_area[k])  // not at the floor
+        worst = std::max(worst, std::fabs(un[k] - u_at(pore_centre(new_mesh, xn, k))));
+    }
+    EXPECT_NEAR(w_new, w, 1e-14 * w);
+    std::printf("remap %s field: worst deviation %.3g Pa, uniform shift %.3g Pa\n",
+                field == 0 ? "uniform" : "linear", worst, shift);
+    if (field == 0) EXPECT_LT(worst, 1.0);                   // Pa, out of 1e5
+    if (field == 1) EXPECT_LT(worst, 2.0 * a * norm(grad));  // within about one pore
+  }
+}
+
+// A remesh after the grains have moved (rate form) and the triangulation has changed: W is
+// the same to round-off, and the pores that kept their triangle report how far the rate form
+// drifted from the exact volumes (the pressure jump of the remesh is Kw times that).
+TEST(PoreNetwork, RemeshAfterMotionConservesWater) {
+  Scene s = test::dense_packing();
+  PoreNetwork net(study_settings());
+  net.start(s.particles, s.shapes, s.walls);
+  Random rng(6);
+  for (std::size_t i = 0; i < s.particles.size(); ++i) {
+    s.particles.velocity[i] = {rng.uniform(-0.5, 0.5), rng.uniform(-0.5, 0.5)};
+    s.particles.omega[i] = rng.uniform(-200, 200);
+  }
+  const double dt = 1e-7;
+  bool inverted = false;
+  for (int step = 0; step < 200 && !inverted; ++step) {
+    drift(s, dt);
+    inverted = net.advance(s.particles, s.walls, dt);
+  }
+  const double w = net.water();
+  net.remesh(s.particles, s.walls);
+  EXPECT_NEAR(net.water(), w, 1e-13 * w);
+  EXPECT_GT(net.last_remesh().remap.changed_new, 0);
+  expect_finite(net);
+  std::printf(
+      "remesh after 200 steps of 0.5 m/s jiggling: %d pores kept, %d old / %d new by "
+      "overlap; rate-form volume drift max %.3g rms %.3g\n",
+      net.last_remesh().remap.unchanged, net.last_remesh().remap.changed_old,
+      net.last_remesh().remap.changed_new, net.last_remesh().max_volume_drift,
+      net.last_remesh().rms_volume_drift);
+}
+
+TEST(PoreNetwork, DegenerateScenesGiveNoNaN) {
+  // Zero void: one square grain larger than the box.
+  {
+    Scene s;
+    s.shapes = {make_shape("big", {{0, 0}, {0.02, 0}, {0.02, 0.02}, {0, 0.02}})};
+    s.set_box(0.0, 0.01, 0.0, 0.01);
+    s.add(0, {0.005, 0.005}, 0.1);
+    PoreNetwork net(study_settings());
+    net.start(s.particles, s.shapes, s.walls);
+    s.particles.omega[0] = 10.0;
+    for (int step = 0; step < 10; ++step) {
+      drift(s, 1e-6);
+      net.advance(s.particles, s.walls, 1e-6);
+    }
+    expect_finite(net);
+    EXPECT_NEAR(net.mean_pressure(), 10e3, 1e-6);
+  }
+  // Coincident centroids, a grain half outside the walls, grains overlapping deeply.
+  {
+    Scene s = test::random_fill(40, 0.012, 0.012, 2);
+    s.add(1, s.particles.position[0], 0.7);
+    s.add(5, {0.0121, 0.006}, 0.0);
+    s.add(8, s.particles.position[5] + Vec2{1e-4, 1e-4}, 2.0);
+    PoreNetwork net(study_settings());
+    net.start(s.particles, s.shapes, s.walls);
+    Random rng(1);
+    for (std::size_t i = 0; i < s.particles.size(); ++i)
+      s.particles.velocity[i] = {rng.uniform(-1, 1), rng.uniform(-1, 1)};
+    for (int step = 0; step < 50; ++step) {
+      drift(s, 1e-6);
+      if (net.advance(s.particles, s.walls, 1e-6)) net.remesh(s.particles, s.walls);
+      expect_finite(net);
+    }
+  }
+}
+
+TEST(PoreNetwork, RestoredStateAndPermutedStorageContinueBitIdentically) {
+  Scene s = test::dense_packing();
+  PoreNetworkSettings settings = study_settings();
+  settings.spacing = 0.0;
+  Random rng(9);
+  for (std::size_t i = 0; i < s.particles.size(); ++i) {
+    s.particles.velocity[i] = {rng.uniform(-0.02, 0.02), rng.uniform(-0.02, 0.02)};
+    s.particles.omega[i] = rng.uniform(-5, 5);
+  }
+  // Two networks run the same steps; one of them will see its particles sorted.
+  Scene permuted_scene = s;
+  PoreNetwork net(settings), permuted(settings);
+  net.start(s.particles, s.shapes, s.walls);
+  permuted.start(permuted_scene.particles, permuted_scene.shapes, permuted_scene.walls);
+  net.set_drain(kLeft, {true, 2e4});
+  permuted.set_drain(kLeft, {true, 2e4});
+  const double dt = 1e-7;
+  for (int step = 0; step < 20; ++step) {
+    drift(s, dt);
+    drift(permuted_scene, dt);
+    net.advance(s.particles, s.walls, dt);
+    permuted.advance(permuted_scene.particles, permuted_scene.walls, dt);
+  }
+  // Copy 1: from the saved state, with the particles in another storage order.
+  Scene sorted = s;
+  std::vector<int> order(s.particles.size());
+  for (std::size_t k = 0; k < order.size(); ++k)
+    order[k] = static_cast<int>((k * 31) % order.size());
+  sorted.particles.permute(order);
+  PoreNetwork restored =
+      PoreNetwork::from_state(net.state(s.particles), sorted.particles, sorted.walls);
+  // Copy 2: the twin network, its particles sorted in place.
+  permuted_scene.particles.permute(order);
+  permuted.permute_particles(order);
+  for (int step = 0; step < 30; ++step) {
+    drift(s, dt);
+    drift(sorted, dt);
+    drift(permuted_scene, dt);
+    net.advance(s.particles, s.walls, dt);
+    restored.advance(sorted.particles, sorted.walls, dt);
+    permuted.advance(permuted_scene.particles, permuted_scene.walls, dt);
+    if (step == 15) {
+      net.remesh(s.particles, s.walls);
+      restored.remesh(sorted.particles, sorted.walls);
+      permuted.remesh(permuted_scene.particles, permuted_scene.walls);
+    }
+  }
+  EXPECT_EQ(restored.pressure(), net.pressure());
+  EXPECT_EQ(permuted.pressure(), net.pressure());
+  EXPECT_EQ(restored.water(), net.water());
+  std::vector<Vec2> f(s.particles.size()), fr(s.particles.size());
+  std::vector<double> t(s.particles.size(), 0.0), tr(s.particles.size(), 0.0);
+  net.add_particle_forces(0, s.particles.size(), f.data(), t.data());
+  restored.add_particle_forces(0, s.particles.size(), fr.data(), tr.data());
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    EXPECT_EQ(fr[k], f[order[k]]);
+    EXPECT_EQ(tr[k], t[order[k]]);
+  }
+  EXPECT_EQ(restored.wall_forces(), net.wall_forces());
+}
+
+// The cheap stiffness estimate against the exact G^T A^-1 G, and how much the implicit flow
+// relaxes the water's stiffness at the study's parameters and time step.
+TEST(PoreNetwork, AddedStiffnessEstimateBoundsTheExactOne) {
+  const Scene s = test::dense_packing();
+  PoreNetwork net(study_settings());
+  net.start(s.particles, s.shapes, s.walls);
+  const double dt = 1e-7;
+  std::vector<double> k_translation, k_rotation;
+  net.added_stiffness(dt, k_translation, k_rotation);
+  std::vector<int> sample;
+  for (int p = 0; p < static_cast<int>(s.particles.size()); p += 10) sample.push_back(p);
+  const auto with_flow = exact_added_stiffness(net, dt, sample, true);
+  const auto no_flow = exact_added_stiffness(net, dt, sample, false);
+  double worst_ratio = 0.0, max_exact = 0.0, max_no_flow = 0.0, max_estimate = 0.0;
+  for (std::size_t k = 0; k < sample.size(); ++k) {
+    const double exact = with_flow[k].largest_translation();
+    const double estimate = k_translation[sample[k]];
+    EXPECT_LE(exact, no_flow[k].largest_translation() * (1 + 1e-9));
+    worst_ratio = std::max(worst_ratio, exact / estimate);
+    max_exact = std::max(max_exact, exact);
+    max_no_flow = std::max(max_no_flow, no_flow[k].largest_translation());
+    max_estimate = std::max(max_estimate, estimate);
+  }
+  std::printf(
+      "added stiffness at dt = %g s: max exact %.3g N/m, estimate %.3g N/m, without flow "
+      "%.3g N/m; worst exact/estimate %.3f\n",
+      dt, max_exact, max_estimate, max_no_flow, worst_ratio);
+  EXPECT_LT(worst_ratio, 2.0);
+}
