@@ -16,3 +16,10 @@ else()
   message(STATUS "Google Benchmark not found: bench_overlap not built")
 endif()
 # ---- end bench_overlap ---------------------------------------------------------------------
+
+# ---- bench_fluid: measurements of the pore network (owned by the fluid layer) --------------
+# build/bench/bench_fluid --restart FILE ...; see bench_fluid.cpp.
+add_executable(bench_fluid bench_fluid.cpp)
+target_link_libraries(bench_fluid PRIVATE polydem_io)
+target_compile_options(bench_fluid PRIVATE ${POLYDEM_WARNINGS})
+# ---- end bench_fluid -----------------------------------------------------------------------

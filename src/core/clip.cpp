@@ -144,31 +144,4 @@ double convex_intersection_area(const Vec2* a, int na, const Vec2* b, int nb, Ve
   return shape.area;
 }
 
-double pair_area_in_region(const Vec2* a, int na, const Vec2* b, int nb, const Vec2* r, int nr) {
-  if (na < kMinVertices || na > kMaxVertices || nb < kMinVertices || nb > kMaxVertices || nr < 3 ||
-      nr > kMaxClipperVertices)
-    return 0.0;
-  // The lines of b, then of r, all relative to r[0].
-  const Vec2 origin = r[0];
-  double x[kMaxVertices + 1], y[kMaxVertices + 1];
-  double rx[kMaxClipperVertices + 1], ry[kMaxClipperVertices + 1];
-  for (int k = 0; k <= nb; ++k) {
-    x[k] = b[k % nb].x - origin.x;
-    y[k] = b[k % nb].y - origin.y;
-  }
-  for (int k = 0; k <= nr; ++k) {
-    rx[k] = r[k % nr].x - origin.x;
-    ry[k] = r[k % nr].y - origin.y;
-  }
-  ClipPolygon buffers[4];
-  load(a, na, origin, buffers[0]);
-  const ClipPolygon* in_b = clip_by_region(buffers, x, y, nb);
-  if (in_b == nullptr) return 0.0;
-  buffers[2] = *in_b;
-  const ClipPolygon* poly = clip_by_region(&buffers[2], rx, ry, nr);
-  clip_kernel::AreaCentroid shape;
-  if (poly == nullptr || !clip_kernel::area_and_centroid(*poly, shape)) return 0.0;
-  return shape.area;
-}
-
 }  // namespace polydem

@@ -40,11 +40,6 @@ bool clip_polygon_to_triangle(const Vec2* polygon, int n, const Vec2 tri[3], Tri
 double convex_intersection_area(const Vec2* a, int na, const Vec2* b, int nb,
                                 Vec2* centroid = nullptr);
 
-// Area of the intersection of two convex counter-clockwise polygons a and b (each 3 to
-// kMaxVertices vertices) inside the convex counter-clockwise region r (3 to kMaxClipperVertices):
-// the overlap of two grains within a pore. 0 when empty.
-double pair_area_in_region(const Vec2* a, int na, const Vec2* b, int nb, const Vec2* r, int nr);
-
 // The intersection polygon itself: writes its vertices (counter-clockwise, at most
 // na + nb <= kMaxVertices + kMaxClipperVertices) to `out` and returns their count (0 when
 // empty).

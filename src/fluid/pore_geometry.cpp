@@ -53,8 +53,6 @@ struct RowBuilder {
 // solid_a[e] = sum_P int_P (1 - s) ds, solid_b[e] = sum_P int_P s ds (s in [0, 1] along edge e).
 struct TriangleSolid {
   double area = 0.0;
-  double overlap = 0.0;  // sum over pairs of polygons of their common area in the triangle
-  std::vector<int> met;  // the polygons that reach into the triangle
   double solid_a[3] = {0.0, 0.0, 0.0};
   double solid_b[3] = {0.0, 0.0, 0.0};
 };
@@ -70,7 +68,6 @@ void clip_particles(const Vec2 tri[3], const Particles& particles, const Particl
     if (!clip_polygon_to_triangle(particles.outline(i), particles.vertex_count(i), tri, clip))
       return;
     solid.area += clip.area;
-    solid.met.push_back(p);
     // Chord vector D and moment M of the boundary inside the triangle; for a segment a -> b,
     // (|b - c|^2 - |a - c|^2) / 2 = (b - a) . ((a + b) / 2 - c), without the cancellation.
     const Vec2 c = particles.position[i];
@@ -89,20 +86,6 @@ void clip_particles(const Vec2 tri[3], const Particles& particles, const Particl
       solid.solid_b[e] += half_squares;
     }
   });
-}
-
-// Common areas of the pairs of polygons met in the triangle (their boxes tested first).
-void add_overlaps(const Vec2 tri[3], const Particles& particles, TriangleSolid& solid) {
-  for (std::size_t a = 0; a < solid.met.size(); ++a)
-    for (std::size_t b = a + 1; b < solid.met.size(); ++b) {
-      const std::size_t i = static_cast<std::size_t>(solid.met[a]);
-      const std::size_t j = static_cast<std::size_t>(solid.met[b]);
-      if (norm2(particles.position[i] - particles.position[j]) >
-          (particles.radius[i] + particles.radius[j]) * (particles.radius[i] + particles.radius[j]))
-        continue;
-      solid.overlap += pair_area_in_region(particles.outline(i), particles.vertex_count(i),
-                                           particles.outline(j), particles.vertex_count(j), tri, 3);
-    }
 }
 
 // The void part of the edges sweeping as the vertices move (see the header).
@@ -135,7 +118,6 @@ PoreGeometry compute_pore_geometry(const PoreMesh& mesh, const std::vector<Vec2>
   const std::size_t pores = mesh.pore_count();
   out.triangle_area.resize(pores);
   out.void_volume.resize(pores);
-  out.overlap_volume.resize(pores);
   const Vec2 lo{walls.position[kLeft], walls.position[kBottom]};
   const Vec2 hi{walls.position[kRight], walls.position[kTop]};
   const ParticleBins bins(particles, lo, hi);
@@ -144,7 +126,6 @@ PoreGeometry compute_pore_geometry(const PoreMesh& mesh, const std::vector<Vec2>
   g.d_position.reserve(8 * pores);
   g.d_angle.reserve(8 * pores);
   RowBuilder row;
-  TriangleSolid solid;
   for (std::size_t i = 0; i < pores; ++i) {
     const auto& t = mesh.triangles[i];
     const Vec2 tri[3] = {vertex_positions[t[0]], vertex_positions[t[1]], vertex_positions[t[2]]};
@@ -153,18 +134,12 @@ PoreGeometry compute_pore_geometry(const PoreMesh& mesh, const std::vector<Vec2>
     row.clear();
     if (!(area > 0.0)) {  // turned over: no volume, no gradient (the caller remeshes)
       out.void_volume[i] = 0.0;
-      out.overlap_volume[i] = 0.0;
       row.flush(g);
       continue;
     }
-    solid.area = 0.0;
-    solid.overlap = 0.0;
-    solid.met.clear();
-    for (int e = 0; e < 3; ++e) solid.solid_a[e] = solid.solid_b[e] = 0.0;
+    TriangleSolid solid;
     clip_particles(tri, particles, bins, thickness, solid, row);
-    add_overlaps(tri, particles, solid);
     out.void_volume[i] = thickness * (area - solid.area);
-    out.overlap_volume[i] = thickness * solid.overlap;
     add_vertex_terms(mesh, t, tri, solid, thickness, row);
     row.flush(g);
   }

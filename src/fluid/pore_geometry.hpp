@@ -38,11 +38,10 @@
 
 namespace polydem {
 
-// Floor of a pore's storage volume, as a fraction of its triangle's area times t: a pore whose
-// exact void falls below it (overlapping grains fill it, or a sliver triangle) keeps this volume
-// of water storage, so that the pressure equations stay positive definite and no NaN appears.
-// It is a numerical floor, not a physical one: the storage it adds to the sample (and so to the
-// pressure a remesh sees when a pore crosses it) is a millionth of a pore.
+// Floor of a pore's storage coefficient S_i = max(V_i, F_i), as a fraction of its triangle's area
+// times t (fluid/pore_network.hpp): a pore whose void falls below it (overlapping grains fill it,
+// or a sliver triangle) keeps this much compressibility, so that the pressure equations stay
+// positive definite and no NaN appears. It changes no volume: the water balance uses V itself.
 constexpr double kMinVoidFraction = 1e-6;
 
 // dV_i/dq, sparse: one row per pore, one entry per particle that reaches into the pore or is one
@@ -67,9 +66,8 @@ struct VolumeGradient {
 };
 
 struct PoreGeometry {
-  std::vector<double> triangle_area;   // m^2
-  std::vector<double> void_volume;     // V_i, m^3 (t * (triangle - clipped solid); may be <= 0)
-  std::vector<double> overlap_volume;  // Lambda_i, m^3: grain overlaps inside the pore
+  std::vector<double> triangle_area;  // m^2
+  std::vector<double> void_volume;    // V_i, m^3 (t * (triangle - clipped solid); may be <= 0)
   VolumeGradient gradient;
 };
 

@@ -28,16 +28,10 @@ void PoreNetwork::start(const Particles& particles, const std::vector<Shape>& sh
   last_remesh_ = RemeshReport{};
 }
 
-// The storage volumes S = max(V + Lambda, F); the force weights u (0 at the floor).
+// The storage volumes S = max(V, F).
 void PoreNetwork::set_storage() {
-  const std::size_t n = volume_.size();
-  storage_.resize(n);
-  force_pressure_.resize(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const bool open = !at_floor(i);
-    storage_[i] = open ? volume_[i] + overlap_[i] : floor_[i];
-    force_pressure_[i] = open ? pressure_[i] : 0.0;
-  }
+  storage_.resize(volume_.size());
+  for (std::size_t i = 0; i < volume_.size(); ++i) storage_[i] = std::max(volume_[i], floor_[i]);
 }
 
 void PoreNetwork::set_links() {
@@ -71,24 +65,35 @@ std::vector<double> storage_floors(const std::vector<double>& triangle_area, dou
   return floor;
 }
 
-// Rate-form volume minus exact volume, relative, over the pores that kept their triangle and are
-// above their floor in both meshes.
+// Rate-form volume minus exact volume, over t times the triangle area, for the pores that kept
+// their triangle.
 void measure_drift(const std::vector<int>& same_as_old, const std::vector<double>& old_volume,
-                   const std::vector<double>& old_floor, const std::vector<double>& exact,
-                   const std::vector<double>& floor, RemeshReport& report) {
+                   const std::vector<double>& exact, const std::vector<double>& triangle_area,
+                   double thickness, RemeshReport& report) {
   double worst = 0.0, sum2 = 0.0;
   int count = 0;
   for (std::size_t k = 0; k < same_as_old.size(); ++k) {
     if (same_as_old[k] < 0) continue;
-    const std::size_t j = static_cast<std::size_t>(same_as_old[k]);
-    if (!(old_volume[j] > old_floor[j]) || !(exact[k] > floor[k])) continue;
-    const double drift = (old_volume[j] - exact[k]) / exact[k];
+    const double drift = (old_volume[static_cast<std::size_t>(same_as_old[k])] - exact[k]) /
+                         (thickness * triangle_area[k]);
     worst = std::max(worst, std::fabs(drift));
     sum2 += drift * drift;
     ++count;
   }
   report.max_volume_drift = worst;
   report.rms_volume_drift = count > 0 ? std::sqrt(sum2 / count) : 0.0;
+}
+
+double sum_of(const std::vector<double>& v) {
+  double s = 0.0;
+  for (double x : v) s += x;
+  return s;
+}
+
+double weighted_sum(const std::vector<double>& a, const std::vector<double>& b) {
+  double s = 0.0;
+  for (std::size_t i = 0; i < a.size(); ++i) s += a[i] * b[i];
+  return s;
 }
 
 }  // namespace
@@ -103,24 +108,31 @@ void PoreNetwork::remesh(const Particles& particles, const Walls& walls) {
   std::vector<double> floor = storage_floors(geometry.triangle_area, t);
   const std::size_t n = mesh.pore_count();
   std::vector<double> storage(n);
-  for (std::size_t i = 0; i < n; ++i)
-    storage[i] = std::max(geometry.void_volume[i] + geometry.overlap_volume[i], floor[i]);
+  for (std::size_t i = 0; i < n; ++i) storage[i] = std::max(geometry.void_volume[i], floor[i]);
 
+  // Pressures (pore_remap.hpp): averaged onto the new pores, then one shift for exact water:
+  // sum_k S_k shift / Kw = W_old - sum_k (V_k + S_k u_k / Kw), the two volume sums apart.
   std::vector<double> pressure(n, settings_.u0);
   if (!first) {
     std::vector<Vec2> old_positions;
     polydem::vertex_positions(mesh_, particles, walls, old_positions);
-    pressure =
-        remap_pressures(mesh_, old_positions, storage_, pressure_, mesh, positions, storage,
-                        particles, walls, kw, &last_remesh_.remap, &last_remesh_.pressure_shift);
-    measure_drift(last_remesh_.remap.same_as_old, storage_, floor_, storage, floor, last_remesh_);
+    const RemapWeights weights =
+        remap_weights(mesh_, old_positions, mesh, positions, particles, walls, &last_remesh_.remap);
+    pressure = remap_pressures(weights, storage_, pressure_);
+    const double volume_gap = sum_of(volume_) - sum_of(geometry.void_volume);
+    const double excess_gap =
+        (weighted_sum(storage_, pressure_) - weighted_sum(storage, pressure)) / kw;
+    const double shift = kw * (volume_gap + excess_gap) / sum_of(storage);
+    for (double& u : pressure) u += shift;
+    last_remesh_.pressure_shift = shift;
+    measure_drift(last_remesh_.remap.same_as_old, volume_, geometry.void_volume,
+                  geometry.triangle_area, t, last_remesh_);
   }
 
   mesh_ = std::move(mesh);
   positions_ = std::move(positions);
   gradient_ = std::move(geometry.gradient);
   volume_ = std::move(geometry.void_volume);
-  overlap_ = std::move(geometry.overlap_volume);
   floor_ = std::move(floor);
   pressure_ = std::move(pressure);
   set_storage();
@@ -133,6 +145,7 @@ void PoreNetwork::remesh(const Particles& particles, const Walls& walls) {
   face_conductance_.resize(faces.size());
   for (std::size_t k = 0; k < faces.size(); ++k)
     face_conductance_[k] = pipe_conductance(settings_.diameter, settings_.viscosity, faces[k]);
+  wall_drift_.reset(mesh_, positions_, gradient_, particles, walls, t);
   set_links();
   steps_since_remesh_ = 0;
 }
@@ -146,27 +159,28 @@ bool PoreNetwork::advance(const Particles& particles, const Walls& walls, double
   for (std::size_t i = 0; i < n; ++i) {
     // V follows the geometry below the floor too; the storage stays at the floor meanwhile.
     next_volume_[i] = volume_[i] + dt * rate_[i];
-    next_storage_[i] = std::max(next_volume_[i] + overlap_[i], floor_[i]);
   }
+  const bool reached = wall_drift_.correct(particles, walls, next_volume_);
+  for (std::size_t i = 0; i < n; ++i) next_storage_[i] = std::max(next_volume_[i], floor_[i]);
   std::array<double, kWallCount> drain_pressure{};
   for (int s = 0; s < kWallCount; ++s) drain_pressure[s] = drains_[s].pressure;
-  last_solve_ = solver_.step(storage_, next_storage_, pressure_, settings_.kw, dt, drain_pressure,
-                             drain_flow_);
+  last_solve_ = solver_.step(volume_, next_volume_, storage_, next_storage_, pressure_,
+                             settings_.kw, dt, drain_pressure, drain_flow_);
   for (int s = 0; s < kWallCount; ++s) drained_volume_[s] += dt * drain_flow_[s];
   volume_.swap(next_volume_);
   set_storage();
   ++steps_since_remesh_;
   polydem::vertex_positions(mesh_, particles, walls, positions_);
-  return has_inverted_pore(mesh_, positions_);
+  return has_inverted_pore(mesh_, positions_) || reached;
 }
 
 void PoreNetwork::add_particle_forces(std::size_t begin, std::size_t end, Vec2* force,
                                       double* torque) const {
-  add_pressure_forces(gradient_, force_pressure_, begin, end, force, torque);
+  add_pressure_forces(gradient_, pressure_, begin, end, force, torque);
 }
 
 std::array<double, kWallCount> PoreNetwork::wall_forces() const {
-  return wall_pressure_forces(gradient_, force_pressure_);
+  return wall_pressure_forces(gradient_, pressure_);
 }
 
 void PoreNetwork::set_drain(int side, const Drain& drain) {
@@ -179,6 +193,7 @@ void PoreNetwork::set_drain(int side, const Drain& drain) {
 void PoreNetwork::permute_particles(const std::vector<int>& order) {
   relabel_particles(mesh_, order);
   relabel_particles(gradient_, order);
+  wall_drift_.relabel_particles(order);
 }
 
 void PoreNetwork::set_pressure(const std::vector<double>& u) {
@@ -206,24 +221,18 @@ void PoreNetwork::added_stiffness(double dt, std::vector<double>& translation,
   for (std::size_t p = 0; p < particles; ++p)
     for (int k = gradient_.column_begin[p]; k < gradient_.column_begin[p + 1]; ++k) {
       const std::size_t i = static_cast<std::size_t>(gradient_.column_pore[k]);
-      if (at_floor(i)) continue;  // no force, no stiffness
       translation[p] += norm2(gradient_.column_d_position[k]) / compliance[i];
       rotation[p] += gradient_.column_d_angle[k] * gradient_.column_d_angle[k] / compliance[i];
     }
 }
 
 double PoreNetwork::water() const {
-  double w = 0.0;
-  for (std::size_t i = 0; i < storage_.size(); ++i)
-    w += storage_[i] * (1.0 + pressure_[i] / settings_.kw);
-  return w;
+  return sum_of(volume_) + weighted_sum(storage_, pressure_) / settings_.kw;
 }
 
-double PoreNetwork::void_volume() const {
-  double v = 0.0;
-  for (double s : storage_) v += s;
-  return v;
-}
+double PoreNetwork::void_volume() const { return sum_of(volume_); }
+
+double PoreNetwork::storage_volume() const { return sum_of(storage_); }
 
 double PoreNetwork::mean_pressure() const {
   double weighted = 0.0, total = 0.0;

@@ -14,20 +14,21 @@
 //
 // Volumes between remeshes follow the rate form, V_i += dt * sum_q G_iq qdot_q with the
 // velocities of the drift and G = dV/dq cached from the last remesh (exact to first order in the
-// displacement since then); a remesh restores exact volumes. The water of pore i is
-// W_i = S_i (1 + u_i / Kw), S_i = V_i + Lambda_i its storage volume: the void counted once
-// (fluid/pore_geometry.hpp; the grain overlaps Lambda_i are those of the last remesh). W is what
-// is conserved.
+// displacement since then), and the second-order terms of the total void that do not average out
+// (fluid/wall_drift.hpp) exactly: the void inside the walls is exact at every step; a remesh
+// restores exact volumes pore by pore.
 //
-// Degenerate pores: the storage volume is S_i = max(V_i + Lambda_i, F_i), F_i = kMinVoidFraction
-// (1e-6) * t * area of the triangle at the last remesh (at least 1e-3 of the mean triangle's). A
-// pore at its floor (grains filling it: overlapping grains count their common area twice; a sliver
-// triangle; a turned-over triangle before the remesh) stores water at constant volume and
-// exerts no force (its pressure is left out of the forces, and its storage does not follow the
-// rate form, so the power balance holds); its pressure follows its pipes. The water's stiffness
-// of a pore just above the floor is capped by its pipes at (l t)^2 / (dt C) (added_stiffness),
-// whatever its volume. Pipe lengths are floored at kMinPipeLength * spacing. Nothing divides by
-// a void volume that can vanish.
+// Water and degenerate pores: V_i is the void as fluid/pore_geometry.hpp counts it (grain
+// overlaps twice), which is what the forces G^T u need and what can be zero or negative in a
+// triangle that overlapping grains fill. The pressure responds to the storage volume
+// S_i = max(V_i, F_i), F_i = kMinVoidFraction (1e-6) * t * area of the triangle at the last remesh
+// (at least 1e-3 of the mean triangle's), and the water of pore i is W_i = V_i + S_i u_i / Kw,
+// = V_i (1 + u_i / Kw) in every ordinary pore. W = sum_i W_i is what the solver and the remesh
+// conserve; the floor changes no volume, only how compressible a nearly solid pore is. Such a
+// pore follows the rate form like any other, exerts the same forces (the power balance holds for
+// all pores), and its pressure is set by its pipes: its water stiffness is capped by them at
+// (l t)^2 / (dt C) (added_stiffness), whatever its volume. Pipe lengths are floored at
+// kMinPipeLength * spacing. Nothing divides by a void volume that can vanish.
 #include <array>
 #include <cstdint>
 #include <vector>
@@ -39,6 +40,7 @@
 #include "fluid/pore_mesh.hpp"
 #include "fluid/pore_remap.hpp"
 #include "fluid/pressure_solver.hpp"
+#include "fluid/wall_drift.hpp"
 
 namespace polydem {
 
@@ -50,7 +52,9 @@ struct PoreNetworkSettings {
   double thickness = 1.0;     // slab thickness t (m)
   double spacing = 0.0;       // wall-point spacing (m); <= 0: the mean particle size at start
   SolverKind solver = SolverKind::kConjugateGradient;
-  double tolerance = 1e-6;  // conjugate gradients: max estimated pressure error per pore (Pa)
+  // Conjugate gradients: max estimated pressure error per pore (Pa). 1e-3 Pa moves a grain by
+  // 1e-3 Pa * (l t) ~ 1e-6 N next to contact forces of ~100 N; W is exact whatever it is.
+  double tolerance = 1e-3;
 };
 
 // A wall's reservoir: open (pores along the wall exchange water with it at `pressure`) or closed.
@@ -62,8 +66,8 @@ struct Drain {
 // What the last remesh did, for the log and for choosing the remesh interval.
 struct RemeshReport {
   RemapStats remap;
-  // Rate-form volume minus exact volume, over the storage volume, of the pores that kept their
-  // triangle: the pressure jump of the remesh is Kw times this.
+  // Rate-form volume minus exact volume of the pores that kept their triangle, over the
+  // triangle's area times t (a void-fraction error): max and root mean square.
   double max_volume_drift = 0.0;
   double rms_volume_drift = 0.0;
   // Kw (r - 1) of pore_remap.hpp: the shift of every pressure that keeps W (Pa).
@@ -79,7 +83,8 @@ public:
 
   // After the drift (positions x_{n+1} = x_n + dt v): volumes by the rate form with the same
   // velocities, then the implicit pressure solve for u_{n+1}. Returns true when a pore has turned
-  // over at the new positions: remesh before using the forces.
+  // over at the new positions, or a grain not followed by WallDrift has reached a wall: remesh
+  // before using the forces.
   bool advance(const Particles& particles, const Walls& walls, double dt);
 
   // New triangulation at the current positions, exact volumes and gradient, water remapped.
@@ -108,11 +113,12 @@ public:
   // Cheap readings.
   const PoreNetworkSettings& settings() const { return settings_; }
   std::size_t pore_count() const { return mesh_.pore_count(); }
-  double water() const;          // W = sum_i S_i (1 + u_i / Kw), m^3
-  double void_volume() const;    // sum_i S_i, m^3
-  double mean_pressure() const;  // storage-weighted mean of u, Pa (absolute)
-  double min_pressure() const;   // Pa
-  double max_pressure() const;   // Pa
+  double water() const;           // W = sum_i S_i (1 + u_i / Kw), m^3
+  double void_volume() const;     // sum_i V_i, m^3 (the void inside the walls)
+  double storage_volume() const;  // sum_i S_i, m^3
+  double mean_pressure() const;   // storage-weighted mean of u, Pa (absolute)
+  double min_pressure() const;    // Pa
+  double max_pressure() const;    // Pa
   const std::array<double, kWallCount>& drain_flow() const { return drain_flow_; }          // m^3/s
   const std::array<double, kWallCount>& drained_volume() const { return drained_volume_; }  // m^3
   long steps_since_remesh() const { return steps_since_remesh_; }
@@ -126,7 +132,6 @@ public:
   const std::vector<double>& pressure() const { return pressure_; }
   const std::vector<double>& volume() const { return volume_; }    // rate-form V_i (m^3)
   const std::vector<double>& storage() const { return storage_; }  // S_i (m^3)
-  bool at_floor(std::size_t pore) const { return !(volume_[pore] + overlap_[pore] > floor_[pore]); }
   const FlowLinks& links() const { return solver_.links(); }
   const PressureSolver& solver() const { return solver_; }
 
@@ -148,16 +153,15 @@ private:
   VolumeGradient gradient_;
   std::vector<double> floor_;                                // F_i
   std::vector<double> volume_;                               // V_i, rate form
-  std::vector<double> overlap_;                              // Lambda_i of the last remesh
-  std::vector<double> storage_;                              // S_i = max(V_i + Lambda_i, F_i)
+  std::vector<double> storage_;                              // S_i = max(V_i, F_i)
   std::vector<double> pressure_;                             // u_i, absolute (Pa)
-  std::vector<double> force_pressure_;                       // u_i, or 0 at the floor
   std::vector<double> pipe_conductance_, face_conductance_;  // per pipe, per wall face
   std::array<Drain, kWallCount> drains_{};
   bool drains_changed_ = false;
   std::array<double, kWallCount> drain_flow_{};
   std::array<double, kWallCount> drained_volume_{};
   PressureSolver solver_;
+  WallDrift wall_drift_;
   SolveReport last_solve_;
   RemeshReport last_remesh_;
   long steps_since_remesh_ = 0;
@@ -177,14 +181,20 @@ struct PoreNetwork::State {
   std::vector<int> row_begin, row_particle_id, wall_begin, wall_side;
   std::vector<Vec2> d_position;
   std::vector<double> d_angle, d_wall;
-  std::vector<double> floor, overlap, pipe_conductance, face_conductance;
+  std::vector<double> floor, pipe_conductance, face_conductance;
   // Pore state.
   std::vector<double> volume, pressure;
   std::array<Drain, kWallCount> drains{};
   std::array<double, kWallCount> drain_flow{}, drained_volume{};
   long steps_since_remesh = 0;
-  // Solver preconditioner (conjugate gradients).
-  std::vector<double> factor_volumes;
+  // WallDrift, grains by particle id.
+  std::vector<int> drift_particle_id;
+  std::vector<WallDrift::Grain> drift_grains;
+  std::array<double, kWallCount> drift_walls{};
+  std::array<int, 4> drift_corner_pore{{-1, -1, -1, -1}};
+  std::array<double, 4> drift_corner_applied{};
+  // Solver: preconditioner (conjugate gradients) and first guess.
+  std::vector<double> factor_volumes, solver_increment;
   double factor_kw = 0.0, factor_dt = 0.0;
 };
 

@@ -26,7 +26,6 @@ PoreNetwork::State PoreNetwork::state(const Particles& particles) const {
   s.wall_side = gradient_.wall_side;
   s.d_wall = gradient_.d_wall;
   s.floor = floor_;
-  s.overlap = overlap_;
   s.pipe_conductance = pipe_conductance_;
   s.face_conductance = face_conductance_;
   s.volume = volume_;
@@ -38,6 +37,14 @@ PoreNetwork::State PoreNetwork::state(const Particles& particles) const {
   s.factor_volumes = solver_.factor_volumes();
   s.factor_kw = solver_.factor_kw();
   s.factor_dt = solver_.factor_dt();
+  s.solver_increment = solver_.last_increment();
+  for (const WallDrift::Grain& g : wall_drift_.grains) {
+    s.drift_particle_id.push_back(particles.id[static_cast<std::size_t>(g.particle)]);
+    s.drift_grains.push_back(g);
+  }
+  s.drift_walls = wall_drift_.walls_at_reset;
+  s.drift_corner_pore = wall_drift_.corner_pore;
+  s.drift_corner_applied = wall_drift_.corner_applied;
   return s;
 }
 
@@ -48,8 +55,7 @@ PoreNetwork PoreNetwork::from_state(const State& s, const Particles& particles,
       s.vertices.size() == s.vertex_particle_id.size() && s.row_begin.size() == pores + 1 &&
       s.wall_begin.size() == pores + 1 && s.row_particle_id.size() == s.d_position.size() &&
       s.d_angle.size() == s.d_position.size() && s.wall_side.size() == s.d_wall.size() &&
-      s.floor.size() == pores && s.overlap.size() == pores && s.volume.size() == pores &&
-      s.pressure.size() == pores &&
+      s.floor.size() == pores && s.volume.size() == pores && s.pressure.size() == pores &&
       (s.factor_volumes.empty() || s.factor_volumes.size() == pores) &&
       static_cast<std::size_t>(s.row_begin.back()) == s.d_position.size() &&
       static_cast<std::size_t>(s.wall_begin.back()) == s.d_wall.size();
@@ -88,7 +94,6 @@ PoreNetwork PoreNetwork::from_state(const State& s, const Particles& particles,
   g.d_wall = s.d_wall;
   build_columns(g, particles.size());
   net.floor_ = s.floor;
-  net.overlap_ = s.overlap;
   net.pipe_conductance_ = s.pipe_conductance;
   net.face_conductance_ = s.face_conductance;
   net.volume_ = s.volume;
@@ -99,6 +104,23 @@ PoreNetwork PoreNetwork::from_state(const State& s, const Particles& particles,
   net.steps_since_remesh_ = s.steps_since_remesh;
   net.set_storage();
   net.set_links();
+  if (s.drift_grains.size() != s.drift_particle_id.size())
+    throw Error("pore network state: inconsistent wall drift grains");
+  WallDrift& drift = net.wall_drift_;
+  drift.thickness = s.settings.thickness;
+  drift.walls_at_reset = s.drift_walls;
+  drift.corner_pore = s.drift_corner_pore;
+  drift.corner_applied = s.drift_corner_applied;
+  drift.followed.assign(particles.size(), 0);
+  for (std::size_t k = 0; k < s.drift_grains.size(); ++k) {
+    WallDrift::Grain g = s.drift_grains[k];
+    g.particle = index(s.drift_particle_id[k]);
+    if (g.pore < 0 || static_cast<std::size_t>(g.pore) >= pores)
+      throw Error("pore network state: wall drift pore out of range");
+    drift.followed[static_cast<std::size_t>(g.particle)] = 1;
+    drift.grains.push_back(g);
+  }
+  if (!s.solver_increment.empty()) net.solver_.restore_increment(s.solver_increment);
   if (!s.factor_volumes.empty())
     net.solver_.restore_factor(s.factor_volumes, s.factor_kw, s.factor_dt);
   return net;

@@ -86,8 +86,7 @@ void ccw_triangle(const PoreMesh& mesh, const std::vector<Vec2>& x, std::size_t 
 }
 
 // Area and void area of the convex polygon q (n vertices): its area minus the solid of the
-// polygons in it, plus their pairwise overlaps (the void counted once, as the storage volume of
-// a pore), at least 0.
+// polygons in it (counted as in the pore volumes), at least 0.
 struct Piece {
   double area = 0.0;
   double void_area = 0.0;
@@ -99,34 +98,42 @@ Piece piece_of(const Vec2* q, int n, const Particles& particles, const ParticleB
   if (!(piece.area > 0.0)) return Piece{};
   const Box b = box_of(q, n);
   double solid = 0.0;
-  int met[64];
-  int count = 0;
   bins.for_each_near(b.lo, b.hi, [&](int p) {
     const std::size_t i = static_cast<std::size_t>(p);
-    const double a =
-        convex_intersection_area(particles.outline(i), particles.vertex_count(i), q, n);
-    solid += a;
-    if (a > 0.0 && count < 64) met[count++] = p;
+    solid += convex_intersection_area(particles.outline(i), particles.vertex_count(i), q, n);
   });
-  for (int x = 0; x < count; ++x)
-    for (int y = x + 1; y < count; ++y) {
-      const std::size_t i = static_cast<std::size_t>(met[x]), j = static_cast<std::size_t>(met[y]);
-      solid -= pair_area_in_region(particles.outline(i), particles.vertex_count(i),
-                                   particles.outline(j), particles.vertex_count(j), q, n);
-    }
   piece.void_area = std::max(piece.area - solid, 0.0);
   return piece;
 }
 
+// The new pore whose centre is nearest x.
+int nearest_pore(const PoreMesh& mesh, const std::vector<Vec2>& positions, Vec2 x) {
+  int nearest = 0;
+  double best = INFINITY;
+  for (std::size_t k = 0; k < mesh.pore_count(); ++k) {
+    const double d = norm2(pore_centre(mesh, positions, k) - x);
+    if (d < best) {
+      best = d;
+      nearest = static_cast<int>(k);
+    }
+  }
+  return nearest;
+}
+
 }  // namespace
 
-std::vector<double> remap_by_void(const PoreMesh& old_mesh, const std::vector<Vec2>& old_positions,
-                                  const std::vector<double>& old_amount, const PoreMesh& new_mesh,
-                                  const std::vector<Vec2>& new_positions,
-                                  const Particles& particles, const Walls& walls,
-                                  RemapStats* stats) {
+RemapWeights remap_weights(const PoreMesh& old_mesh, const std::vector<Vec2>& old_positions,
+                           const PoreMesh& new_mesh, const std::vector<Vec2>& new_positions,
+                           const Particles& particles, const Walls& walls, RemapStats* stats) {
   const std::size_t old_count = old_mesh.pore_count(), new_count = new_mesh.pore_count();
-  std::vector<double> amount(new_count, 0.0);
+  RemapWeights out;
+  out.old_count = old_count;
+  out.new_count = new_count;
+  auto add = [&out](int from, int to, double fraction) {
+    out.from.push_back(from);
+    out.to.push_back(to);
+    out.fraction.push_back(fraction);
+  };
   // Same vertices, same triangle.
   std::vector<std::pair<Key, int>> new_keys(new_count);
   for (std::size_t k = 0; k < new_count; ++k)
@@ -138,7 +145,7 @@ std::vector<double> remap_by_void(const PoreMesh& old_mesh, const std::vector<Ve
     const Key key = sorted_key(old_mesh, j);
     const auto it = std::lower_bound(new_keys.begin(), new_keys.end(), std::make_pair(key, -1));
     if (it != new_keys.end() && it->first == key && !new_matched[it->second]) {
-      amount[it->second] += old_amount[j];
+      add(static_cast<int>(j), it->second, 1.0);
       new_matched[it->second] = 1;
     } else {
       changed_old.push_back(static_cast<int>(j));
@@ -165,7 +172,7 @@ std::vector<double> remap_by_void(const PoreMesh& old_mesh, const std::vector<Ve
     stats->changed_old = static_cast<int>(changed_old.size());
     stats->changed_new = static_cast<int>(changed_new.size());
   }
-  if (changed_old.empty()) return amount;
+  if (changed_old.empty()) return out;
 
   const Box domain{{walls.position[kLeft], walls.position[kBottom]},
                    {walls.position[kRight], walls.position[kTop]}};
@@ -199,51 +206,39 @@ std::vector<double> remap_by_void(const PoreMesh& old_mesh, const std::vector<Ve
       total_area += piece.area;
     }
     if (total > 0.0) {  // by void
-      for (const Share& share : shares)
-        amount[share.pore] += old_amount[j] * (share.void_area / total);
-      continue;
+      for (const Share& share : shares) add(j, share.pore, share.void_area / total);
+    } else if (total_area > 0.0) {  // an old pore all solid: by area
+      for (const Share& share : shares) add(j, share.pore, share.area / total_area);
+    } else {  // no area: all to the new pore nearest the old centre
+      add(j, nearest_pore(new_mesh, new_positions, (old_tri[0] + old_tri[1] + old_tri[2]) / 3.0),
+          1.0);
     }
-    if (total_area > 0.0) {  // an old pore all solid: by area
-      for (const Share& share : shares)
-        amount[share.pore] += old_amount[j] * (share.area / total_area);
-      continue;
-    }
-    // No area: the water goes to the new pore whose centre is nearest the old centre.
-    const Vec2 centre = (old_tri[0] + old_tri[1] + old_tri[2]) / 3.0;
-    int nearest = 0;
-    double best = INFINITY;
-    for (std::size_t k = 0; k < new_count; ++k) {
-      const double d = norm2(pore_centre(new_mesh, new_positions, k) - centre);
-      if (d < best) {
-        best = d;
-        nearest = static_cast<int>(k);
-      }
-    }
-    amount[nearest] += old_amount[j];
   }
+  return out;
+}
+
+std::vector<double> remap_amounts(const RemapWeights& w, const std::vector<double>& old_amount) {
+  std::vector<double> amount(w.new_count, 0.0);
+  for (std::size_t k = 0; k < w.from.size(); ++k)
+    amount[w.to[k]] += old_amount[w.from[k]] * w.fraction[k];
   return amount;
 }
 
-std::vector<double> remap_pressures(
-    const PoreMesh& old_mesh, const std::vector<Vec2>& old_positions,
-    const std::vector<double>& old_storage, const std::vector<double>& old_pressure,
-    const PoreMesh& new_mesh, const std::vector<Vec2>& new_positions,
-    const std::vector<double>& new_storage, const Particles& particles, const Walls& walls,
-    double kw, RemapStats* stats, double* pressure_shift) {
-  std::vector<double> excess(old_storage.size());
-  double old_total = 0.0, new_total = 0.0;
+std::vector<double> remap_pressures(const RemapWeights& w, const std::vector<double>& old_storage,
+                                    const std::vector<double>& old_pressure) {
+  std::vector<double> weighted(old_storage.size());
+  double sum = 0.0, total = 0.0;
   for (std::size_t j = 0; j < old_storage.size(); ++j) {
-    excess[j] = old_storage[j] * old_pressure[j] / kw;
-    old_total += old_storage[j];
+    weighted[j] = old_storage[j] * old_pressure[j];
+    sum += weighted[j];
+    total += old_storage[j];
   }
-  for (double s : new_storage) new_total += s;
-  const std::vector<double> new_excess = remap_by_void(old_mesh, old_positions, excess, new_mesh,
-                                                       new_positions, particles, walls, stats);
-  const double r_minus_1 = (old_total - new_total) / new_total;
-  std::vector<double> pressure(new_storage.size());
+  const std::vector<double> numerator = remap_amounts(w, weighted);
+  const std::vector<double> denominator = remap_amounts(w, old_storage);
+  const double mean = total > 0.0 ? sum / total : 0.0;
+  std::vector<double> pressure(w.new_count);
   for (std::size_t k = 0; k < pressure.size(); ++k)
-    pressure[k] = kw * (r_minus_1 + new_excess[k] / new_storage[k]);
-  if (pressure_shift != nullptr) *pressure_shift = kw * r_minus_1;
+    pressure[k] = denominator[k] > 0.0 ? numerator[k] / denominator[k] : mean;
   return pressure;
 }
 

@@ -44,7 +44,6 @@ std::vector<ParticleStiffness> exact_added_stiffness(const PoreNetwork& network,
     Eigen::MatrixXd columns = Eigen::MatrixXd::Zero(n, 3);
     for (int k = g.column_begin[p]; k < g.column_begin[p + 1]; ++k) {
       const int i = g.column_pore[k];
-      if (network.at_floor(static_cast<std::size_t>(i))) continue;  // no force there
       columns(i, 0) = g.column_d_position[k].x;
       columns(i, 1) = g.column_d_position[k].y;
       columns(i, 2) = g.column_d_angle[k];

@@ -3,7 +3,7 @@
 // particle p changes the pore volumes by G dq; the implicit step answers with du = -A^-1 G dq
 // (A the flow matrix of fluid/pressure_solver.hpp at the current storage volumes and dt), and
 // the pressure forces change by G^T du, so
-//   K_p = G_p^T A^-1 G_p   (3 x 3 over x, y, theta; pores at their floor left out).
+//   K_p = G_p^T A^-1 G_p   (3 x 3 over x, y, theta).
 // Without flow (C = 0) A = diag(S / Kw) and K is sum_i Kw G_ip G_ip^T / S_i, the Kw (l t)^2 / V of
 // PHYSICS.md; the pipes spread the compression over neighbouring pores within the step and
 // make K smaller. PoreNetwork::added_stiffness is the cheap per-pore estimate of the same; this is

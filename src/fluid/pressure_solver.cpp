@@ -13,6 +13,43 @@ struct PressureSolver::Factor {
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower> ldlt;
   std::vector<int> diagonal_slot;             // value index of A(i, i)
   std::vector<std::array<int, 2>> pipe_slot;  // value indices of A(a, b), A(b, a)
+  // The factor P A P^T = L D L^T as plain arrays, for the solves of every step: L strictly lower
+  // (unit diagonal), column j in l_begin[j] .. l_begin[j + 1]; 1 / D; the permutation P.
+  std::vector<int> l_begin, l_row, permutation;
+  std::vector<double> l_value, inverse_d, work;
+
+  void keep_factor() {
+    const auto& l = ldlt.matrixL().nestedExpression();
+    const Eigen::Index n = l.cols();
+    l_begin.assign(l.outerIndexPtr(), l.outerIndexPtr() + n + 1);
+    l_row.assign(l.innerIndexPtr(), l.innerIndexPtr() + l_begin[n]);
+    l_value.assign(l.valuePtr(), l.valuePtr() + l_begin[n]);
+    const Eigen::VectorXd d = ldlt.vectorD();  // returned by value: copy once
+    inverse_d.resize(n);
+    for (Eigen::Index i = 0; i < n; ++i) inverse_d[i] = 1.0 / d[i];
+    const auto& p = ldlt.permutationP().indices();
+    permutation.assign(p.data(), p.data() + p.size());
+    work.resize(n);
+  }
+
+  // x = A^-1 b with the kept factor: y = P b; solve L y = y; y = D^-1 y; solve L^T y = y;
+  // x = P^T y.
+  void solve(const std::vector<double>& b, std::vector<double>& x) {
+    const std::size_t n = inverse_d.size();
+    double* y = work.data();
+    for (std::size_t i = 0; i < n; ++i) y[permutation[i]] = b[i];
+    for (std::size_t j = 0; j < n; ++j) {
+      const double yj = y[j];
+      for (int k = l_begin[j]; k < l_begin[j + 1]; ++k) y[l_row[k]] -= l_value[k] * yj;
+    }
+    for (std::size_t j = 0; j < n; ++j) y[j] *= inverse_d[j];
+    for (std::size_t j = n; j-- > 0;) {
+      double sum = y[j];
+      for (int k = l_begin[j]; k < l_begin[j + 1]; ++k) sum -= l_value[k] * y[l_row[k]];
+      y[j] = sum;
+    }
+    for (std::size_t i = 0; i < n; ++i) x[i] = y[permutation[i]];
+  }
 };
 
 PressureSolver::PressureSolver(SolverKind kind, double tolerance)
@@ -47,23 +84,30 @@ void PressureSolver::set_links(FlowLinks links) {
   }
   f.ldlt.analyzePattern(f.matrix);
   have_factor_ = false;
+  matrix_dt_ = NAN;
   for (auto* v : {&rhs_, &increment_, &r_, &z_, &p_, &ap_}) v->assign(links_.pores, 0.0);
 }
 
+// The pipes' part (off-diagonals, and dt sum C on the diagonal) depends on dt only: written when
+// dt changes; a step rewrites the diagonal.
 void PressureSolver::fill_matrix(const std::vector<double>& volume, double kw, double dt) {
   Factor& f = *factor_;
   double* value = f.matrix.valuePtr();
-  std::fill(value, value + f.matrix.nonZeros(), 0.0);
-  for (std::size_t i = 0; i < links_.pores; ++i) value[f.diagonal_slot[i]] = volume[i] / kw;
-  for (std::size_t k = 0; k < links_.drain_pore.size(); ++k)
-    value[f.diagonal_slot[links_.drain_pore[k]]] += dt * links_.drain_conductance[k];
-  for (std::size_t k = 0; k < links_.pipe_pores.size(); ++k) {
-    const double c = dt * links_.pipe_conductance[k];
-    value[f.diagonal_slot[links_.pipe_pores[k][0]]] += c;
-    value[f.diagonal_slot[links_.pipe_pores[k][1]]] += c;
-    value[f.pipe_slot[k][0]] = -c;
-    value[f.pipe_slot[k][1]] = -c;
+  if (!(dt == matrix_dt_)) {
+    flow_diagonal_.assign(links_.pores, 0.0);
+    for (std::size_t k = 0; k < links_.drain_pore.size(); ++k)
+      flow_diagonal_[links_.drain_pore[k]] += dt * links_.drain_conductance[k];
+    for (std::size_t k = 0; k < links_.pipe_pores.size(); ++k) {
+      const double c = dt * links_.pipe_conductance[k];
+      flow_diagonal_[links_.pipe_pores[k][0]] += c;
+      flow_diagonal_[links_.pipe_pores[k][1]] += c;
+      value[f.pipe_slot[k][0]] = -c;
+      value[f.pipe_slot[k][1]] = -c;
+    }
+    matrix_dt_ = dt;
   }
+  for (std::size_t i = 0; i < links_.pores; ++i)
+    value[f.diagonal_slot[i]] = volume[i] / kw + flow_diagonal_[i];
 }
 
 void PressureSolver::factorise(const std::vector<double>& volume, double kw, double dt) {
@@ -71,6 +115,7 @@ void PressureSolver::factorise(const std::vector<double>& volume, double kw, dou
   factor_->ldlt.factorize(factor_->matrix);
   if (factor_->ldlt.info() != Eigen::Success)
     throw Error("pore pressure: the flow matrix is not positive definite");
+  factor_->keep_factor();
   factor_volumes_ = volume;
   factor_kw_ = kw;
   factor_dt_ = dt;
@@ -79,6 +124,12 @@ void PressureSolver::factorise(const std::vector<double>& volume, double kw, dou
 
 void PressureSolver::restore_factor(const std::vector<double>& volumes, double kw, double dt) {
   factorise(volumes, kw, dt);
+}
+
+void PressureSolver::restore_increment(const std::vector<double>& increment) {
+  if (increment.size() != links_.pores)
+    throw Error("pore pressure: one increment per pore expected");
+  increment_ = increment;
 }
 
 // y = A x; A symmetric, so column j of the column-major storage is row j.
@@ -94,16 +145,14 @@ void PressureSolver::multiply(const std::vector<double>& x, std::vector<double>&
   }
 }
 
-// Solves A x = b from x = 0, preconditioned by the kept factor. Returns the iteration count.
+// Solves A x = b, preconditioned by the kept factor, from the x given (the last step's increment:
+// in a steady shear the increments change slowly). Returns the iteration count.
 int PressureSolver::conjugate_gradient(const std::vector<double>& b, std::vector<double>& x,
                                        double& error) {
   const std::size_t n = links_.pores;
-  const Eigen::Index size = static_cast<Eigen::Index>(n);
-  using Map = Eigen::Map<Eigen::VectorXd>;
-  using ConstMap = Eigen::Map<const Eigen::VectorXd>;
-  std::fill(x.begin(), x.end(), 0.0);
-  r_ = b;
-  Map(z_.data(), size) = factor_->ldlt.solve(ConstMap(r_.data(), size));
+  multiply(x, ap_);
+  for (std::size_t i = 0; i < n; ++i) r_[i] = b[i] - ap_[i];
+  factor_->solve(r_, z_);
   p_ = z_;
   double rz = 0.0;
   for (std::size_t i = 0; i < n; ++i) rz += r_[i] * z_[i];
@@ -121,7 +170,7 @@ int PressureSolver::conjugate_gradient(const std::vector<double>& b, std::vector
       x[i] += alpha * p_[i];
       r_[i] -= alpha * ap_[i];
     }
-    Map(z_.data(), size) = factor_->ldlt.solve(ConstMap(r_.data(), size));
+    factor_->solve(r_, z_);
     double rz_next = 0.0;
     error = 0.0;
     for (std::size_t i = 0; i < n; ++i) {
@@ -137,14 +186,17 @@ int PressureSolver::conjugate_gradient(const std::vector<double>& b, std::vector
 }
 
 SolveReport PressureSolver::step(const std::vector<double>& volume_old,
-                                 const std::vector<double>& volume_new, std::vector<double>& u,
+                                 const std::vector<double>& volume_new,
+                                 const std::vector<double>& storage_old,
+                                 const std::vector<double>& storage_new, std::vector<double>& u,
                                  double kw, double dt,
                                  const std::array<double, kWallCount>& drain_pressure,
                                  std::array<double, kWallCount>& drain_flow) {
   const std::size_t n = links_.pores;
   SolveReport report;
   // Right-hand side b (see the header).
-  for (std::size_t i = 0; i < n; ++i) rhs_[i] = (volume_old[i] - volume_new[i]) * (1.0 + u[i] / kw);
+  for (std::size_t i = 0; i < n; ++i)
+    rhs_[i] = (volume_old[i] - volume_new[i]) + (storage_old[i] - storage_new[i]) * (u[i] / kw);
   for (std::size_t k = 0; k < links_.pipe_pores.size(); ++k) {
     const int a = links_.pipe_pores[k][0], b = links_.pipe_pores[k][1];
     const double flow = dt * links_.pipe_conductance[k] * (u[a] - u[b]);
@@ -157,21 +209,18 @@ SolveReport PressureSolver::step(const std::vector<double>& volume_old,
   }
 
   if (kind_ == SolverKind::kCholesky) {
-    factorise(volume_new, kw, dt);
+    factorise(storage_new, kw, dt);
     report.factorised = true;
-    using ConstMap = Eigen::Map<const Eigen::VectorXd>;
-    Eigen::Map<Eigen::VectorXd>(increment_.data(), static_cast<Eigen::Index>(n)) =
-        factor_->ldlt.solve(ConstMap(rhs_.data(), static_cast<Eigen::Index>(n)));
+    factor_->solve(rhs_, increment_);
   } else {
     if (!have_factor_ || dt != factor_dt_ || kw != factor_kw_) {
-      factorise(volume_new, kw, dt);
+      factorise(storage_new, kw, dt);
       report.factorised = true;
     }
-    fill_matrix(volume_new, kw, dt);
+    fill_matrix(storage_new, kw, dt);
     report.iterations = conjugate_gradient(rhs_, increment_, report.error);
-    if (report.iterations >
-        kRefactorIterations) {  // the factor has aged: renew it for the next steps
-      factorise(volume_new, kw, dt);
+    if (report.iterations > kRefactorIterations) {  // the factor has aged: renew it
+      factorise(storage_new, kw, dt);
       report.factorised = true;
     }
   }
@@ -179,9 +228,9 @@ SolveReport PressureSolver::step(const std::vector<double>& volume_old,
   // Water balance: sum_i (W_i' - W_i) + dt * outflow = 0, restored by a uniform shift of d.
   double defect = 0.0, storage = 0.0;
   for (std::size_t i = 0; i < n; ++i) {
-    defect +=
-        (volume_new[i] - volume_old[i]) * (1.0 + u[i] / kw) + volume_new[i] * increment_[i] / kw;
-    storage += volume_new[i] / kw;
+    defect += (volume_new[i] - volume_old[i]) + (storage_new[i] - storage_old[i]) * (u[i] / kw) +
+              storage_new[i] * increment_[i] / kw;
+    storage += storage_new[i] / kw;
   }
   for (std::size_t k = 0; k < links_.drain_pore.size(); ++k) {
     const int i = links_.drain_pore[k];

@@ -14,10 +14,10 @@
 // Solvers (both deterministic: serial loops in a fixed order):
 //  - kConjugateGradient (default): conjugate gradients preconditioned by an LDL^T factor
 //    (Eigen SimplicialLDLT, AMD ordering) of A at the last refactorisation. A changes between
-//    steps only through V'/Kw, so the factor stays a near-exact inverse and a step takes one to
-//    three iterations. Stops when the preconditioned residual (the estimated error of u') is at
-//    most `tolerance` Pa in every pore; refactorises after a step that needed more than
-//    kRefactorIterations, when dt changes, and at every set_links.
+//    steps only through S'/Kw, so the factor stays a near-exact inverse. The first guess is the
+//    last step's increment. Stops when the preconditioned residual (the estimated error of u')
+//    is at most `tolerance` Pa in every pore; refactorises after a step that needed more than
+//    kRefactorIterations, when dt or Kw change, and at every set_links.
 //  - kCholesky: LDL^T factorisation of A every step (the symbolic analysis reused while the
 //    links are unchanged).
 // After either, a uniform shift of d (the one combination that changes the total water) makes
@@ -55,7 +55,7 @@ public:
   static constexpr int kRefactorIterations = 4;
 
   explicit PressureSolver(SolverKind kind = SolverKind::kConjugateGradient,
-                          double tolerance = 1e-6);
+                          double tolerance = 1e-3);
   ~PressureSolver();
   PressureSolver(PressureSolver&&) noexcept;
   PressureSolver& operator=(PressureSolver&&) noexcept;
@@ -64,21 +64,26 @@ public:
   void set_links(FlowLinks links);
   const FlowLinks& links() const { return links_; }
 
-  // One step: u in: u_n, out: u_{n+1}. volume_old, volume_new: storage volumes V, V' (> 0).
-  // drain_pressure[s]: reservoir pressure of wall s (used by its drain pipes). drain_flow[s]
-  // gets the flow rate from the pores into reservoir s (m^3/s, at u').
+  // One step: u in: u_n, out: u_{n+1}. volume_old, volume_new: void volumes V, V';
+  // storage_old, storage_new: storage volumes S, S' (> 0). drain_pressure[s]: reservoir pressure
+  // of wall s (used by its drain pipes). drain_flow[s] gets the flow rate from the pores into
+  // reservoir s (m^3/s, at u').
   SolveReport step(const std::vector<double>& volume_old, const std::vector<double>& volume_new,
+                   const std::vector<double>& storage_old, const std::vector<double>& storage_new,
                    std::vector<double>& u, double kw, double dt,
                    const std::array<double, kWallCount>& drain_pressure,
                    std::array<double, kWallCount>& drain_flow);
 
-  // Preconditioner state (kConjugateGradient): the storage volumes and dt of the last
+  // Preconditioner state (kConjugateGradient): the storage volumes, Kw and dt of the last
   // factorisation. A restart stores them and calls restore_factor with the same values, so that
   // the continued run takes the same iterations.
   const std::vector<double>& factor_volumes() const { return factor_volumes_; }
   double factor_dt() const { return factor_dt_; }
   double factor_kw() const { return factor_kw_; }
   void restore_factor(const std::vector<double>& volumes, double kw, double dt);
+  // The last step's pressure increment, the next step's first guess (also saved in restarts).
+  const std::vector<double>& last_increment() const { return increment_; }
+  void restore_increment(const std::vector<double>& increment);
 
 private:
   void fill_matrix(const std::vector<double>& volume, double kw, double dt);
@@ -95,6 +100,8 @@ private:
   double factor_dt_ = 0.0;
   double factor_kw_ = 0.0;
   bool have_factor_ = false;
+  double matrix_dt_ = 0.0;             // dt of the pipes' part now in the matrix (NaN: none)
+  std::vector<double> flow_diagonal_;  // dt sum_j C_ij + dt C_drain,i
   // Work vectors, kept to avoid allocation per step.
   std::vector<double> rhs_, increment_, r_, z_, p_, ap_;
 };

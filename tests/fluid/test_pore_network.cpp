@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "core/clip.hpp"
 #include "fluid/packing.hpp"
 #include "fluid/pore_network.hpp"
 #include "fluid/pore_remap.hpp"
@@ -15,6 +16,12 @@ using namespace polydem;
 using polydem::test::Scene;
 
 namespace {
+
+double sum_of(const std::vector<double>& v) {
+  double s = 0.0;
+  for (double x : v) s += x;
+  return s;
+}
 
 PoreNetworkSettings study_settings(double kw = 2.2e9) {
   PoreNetworkSettings s;
@@ -41,10 +48,11 @@ void expect_finite(const PoreNetwork& net) {
 
 }  // namespace
 
-// Closed network, grains frozen, the top wall moving down: the water is conserved, so the
-// storage-weighted mean pressure obeys (1 + u'/Kw) V' = (1 + u/Kw) V exactly (to first order
-// u' - u = -Kw dV / V_void) whatever the conductances; the wall sweeps its wet length (the wall
-// line minus the grains cut by it); once the wall stops, the pipes even the pressure out.
+// Closed network, grains frozen, the top wall moving down: the water W = V + S u / Kw is
+// conserved, so the storage-weighted mean pressure is (S u0 + Kw (V - V')) / S' exactly (sums
+// over pores; S = V but in the pores at their floor), u' - u = -Kw dV / V_void to first order,
+// whatever the conductances; the wall sweeps its wet length (the wall line minus the grains cut
+// by it); once the wall stops, the pipes even the pressure out.
 TEST(PoreNetwork, ClosedNetworkUnderImposedVolumeChangeRisesByKwDvOverV) {
   std::vector<double> means;
   for (double diameter : {450e-6, 45e-6, 4.5e-6}) {
@@ -53,7 +61,7 @@ TEST(PoreNetwork, ClosedNetworkUnderImposedVolumeChangeRisesByKwDvOverV) {
     settings.diameter = diameter;
     PoreNetwork net(settings);
     net.start(s.particles, s.shapes, s.walls);
-    const double v0 = net.void_volume(), w0 = net.water();
+    const double v0 = net.void_volume(), s0 = net.storage_volume(), w0 = net.water();
     const double wet_length = net.wall_forces()[kTop] / (settings.u0 * s.thickness);
     EXPECT_GT(wet_length, 0.5 * s.walls.width());
     EXPECT_LT(wet_length, s.walls.width());
@@ -65,10 +73,11 @@ TEST(PoreNetwork, ClosedNetworkUnderImposedVolumeChangeRisesByKwDvOverV) {
     }
     const double v1 = net.void_volume();
     const double dv = v1 - v0;
-    EXPECT_NEAR(dv, -1e-3 * 100 * dt * wet_length * s.thickness, 1e-9 * std::fabs(dv));
+    // To first order the wall sweeps its wet length; the grains it cuts add a second-order term.
+    EXPECT_NEAR(dv, -1e-3 * 100 * dt * wet_length * s.thickness, 1e-3 * std::fabs(dv));
     EXPECT_NEAR(net.water(), w0, 1e-14 * w0);
-    const double exact = (1.0 + settings.u0 / settings.kw) * v0 / v1 - 1.0;
-    EXPECT_NEAR(net.mean_pressure() / settings.kw, exact, 1e-12);
+    const double exact = (s0 * settings.u0 + settings.kw * (v0 - v1)) / net.storage_volume();
+    EXPECT_NEAR(net.mean_pressure(), exact, 1e-9 * exact);
     const double linear = settings.u0 - settings.kw * dv / v0;
     EXPECT_NEAR(net.mean_pressure(), linear, 1e-3 * (linear - settings.u0));
     means.push_back(net.mean_pressure());
@@ -87,6 +96,40 @@ TEST(PoreNetwork, ClosedNetworkUnderImposedVolumeChangeRisesByKwDvOverV) {
   }
   EXPECT_NEAR(means[1], means[0], 1e-9 * means[0]);
   EXPECT_NEAR(means[2], means[0], 1e-9 * means[0]);
+}
+
+// The rate form's error in the total void is second order and has one sign while walls push
+// grains (fluid/wall_drift.hpp); with WallDrift the void inside the walls is exact at every step:
+// sum_i V_i = t (W H - sum_p area(P n box)), here with all four walls moving, grains pushed
+// through them and spinning.
+TEST(PoreNetwork, TotalVoidIsExactAtEveryStepWhileWallsPushGrains) {
+  Scene s = test::dense_packing();
+  PoreNetwork net(study_settings());
+  net.start(s.particles, s.shapes, s.walls);
+  Random rng(12);
+  for (std::size_t i = 0; i < s.particles.size(); ++i) {
+    s.particles.velocity[i] = {rng.uniform(-0.05, 0.05), rng.uniform(-0.05, 0.05)};
+    s.particles.omega[i] = rng.uniform(-50, 50);
+  }
+  s.walls.velocity = {0.02, -0.03, 0.05, -0.04};
+  const double dt = 1e-6;
+  double worst = 0.0;
+  for (int step = 0; step < 100; ++step) {
+    drift(s, dt);
+    if (net.advance(s.particles, s.walls, dt)) break;
+    const std::vector<Vec2> box{{s.walls.position[kLeft], s.walls.position[kBottom]},
+                                {s.walls.position[kRight], s.walls.position[kBottom]},
+                                {s.walls.position[kRight], s.walls.position[kTop]},
+                                {s.walls.position[kLeft], s.walls.position[kTop]}};
+    double solid = 0.0;
+    for (std::size_t i = 0; i < s.particles.size(); ++i)
+      solid += convex_intersection_area(s.particles.outline(i), s.particles.vertex_count(i),
+                                        box.data(), 4);
+    const double exact = s.thickness * (s.walls.area() - solid);
+    worst = std::max(worst, std::fabs(net.void_volume() - exact) / exact);
+  }
+  EXPECT_LT(worst, 1e-12);
+  EXPECT_GE(net.steps_since_remesh(), 50);  // it did run
 }
 
 // Permeameter: bottom and top drained at different pressures, grains frozen. Steady state
@@ -129,8 +172,9 @@ TEST(PoreNetwork, PermeameterFluxIsProportionalToPressureDifferenceAndToD4) {
 }
 
 // The remap alone, on one configuration meshed two ways (wall points 1 and 1.6 grain sizes
-// apart: every pore along the walls changes): water handed over exactly, a uniform pressure
-// stays uniform, a linear field stays in place to within the size of a pore.
+// apart: the pores along the walls change): every old pore handed over whole, unchanged pores
+// keep their pressure, a uniform pressure stays uniform, a linear field in place to within the
+// size of a pore.
 TEST(PoreRemap, WaterIsHandedOverExactlyAndUniformOrLinearFieldsStayInPlace) {
   const Scene s = test::dense_packing();
   const double a = mean_particle_size(s.particles, s.shapes);
@@ -141,39 +185,33 @@ TEST(PoreRemap, WaterIsHandedOverExactlyAndUniformOrLinearFieldsStayInPlace) {
   vertex_positions(old_mesh, s.particles, s.walls, xo);
   vertex_positions(new_mesh, s.particles, s.walls, xn);
   const PoreGeometry go = compute_pore_geometry(old_mesh, xo, s.particles, s.walls, t);
-  const PoreGeometry gn = compute_pore_geometry(new_mesh, xn, s.particles, s.walls, t);
-  std::vector<double> so(old_mesh.pore_count()), sn(new_mesh.pore_count());
+  std::vector<double> so(old_mesh.pore_count());
   for (std::size_t j = 0; j < so.size(); ++j)
-    so[j] = std::max(go.void_volume[j] + go.overlap_volume[j],
-                     kMinVoidFraction * t * go.triangle_area[j]);
-  for (std::size_t k = 0; k < sn.size(); ++k)
-    sn[k] = std::max(gn.void_volume[k] + gn.overlap_volume[k],
-                     kMinVoidFraction * t * gn.triangle_area[k]);
+    so[j] = std::max(go.void_volume[j], kMinVoidFraction * t * go.triangle_area[j]);
+  RemapStats stats;
+  const RemapWeights weights =
+      remap_weights(old_mesh, xo, new_mesh, xn, s.particles, s.walls, &stats);
+  EXPECT_GT(stats.changed_new, 30);
+  EXPECT_GT(stats.unchanged, 200);
+  // Every old pore handed out whole.
+  const std::vector<double> ones = remap_amounts(weights, std::vector<double>(so.size(), 1.0));
+  EXPECT_NEAR(sum_of(ones), static_cast<double>(so.size()), 1e-12);
+  const std::vector<double> moved = remap_amounts(weights, so);
+  EXPECT_NEAR(sum_of(moved), sum_of(so), 1e-14 * sum_of(so));
   const Vec2 grad{2e6, -1e6};
   for (int field = 0; field < 2; ++field) {
     auto u_at = [&](Vec2 x) { return 1e5 + (field == 1 ? dot(grad, x) : 0.0); };
     std::vector<double> uo(so.size());
-    double w = 0.0;
-    for (std::size_t j = 0; j < so.size(); ++j) {
-      uo[j] = u_at(pore_centre(old_mesh, xo, j));
-      w += so[j] * (1.0 + uo[j] / kw);
-    }
-    RemapStats stats;
-    double shift = 0.0;
-    const std::vector<double> un = remap_pressures(old_mesh, xo, so, uo, new_mesh, xn, sn,
-                                                   s.particles, s.walls, kw, &stats, &shift);
-    EXPECT_GT(stats.changed_new, 30);
-    EXPECT_GT(stats.unchanged, 200);
-    double w_new = 0.0, worst = 0.0;
+    for (std::size_t j = 0; j < so.size(); ++j) uo[j] = u_at(pore_centre(old_mesh, xo, j));
+    const std::vector<double> un = remap_pressures(weights, so, uo);
+    double worst = 0.0;
     for (std::size_t k = 0; k < un.size(); ++k) {
-      w_new += sn[k] * (1.0 + un[k] / kw);
-      if (sn[k] > kMinVoidFraction * t * gn.triangle_area[k])  // not at the floor
-        worst = std::max(worst, std::fabs(un[k] - u_at(pore_centre(new_mesh, xn, k))));
+      if (stats.same_as_old[k] >= 0) EXPECT_NEAR(un[k], uo[stats.same_as_old[k]], 1e-10 * un[k]);
+      worst = std::max(worst, std::fabs(un[k] - u_at(pore_centre(new_mesh, xn, k))));
     }
-    EXPECT_NEAR(w_new, w, 1e-14 * w);
-    std::printf("remap %s field: worst deviation %.3g Pa, uniform shift %.3g Pa\n",
-                field == 0 ? "uniform" : "linear", worst, shift);
-    if (field == 0) EXPECT_LT(worst, 1.0);                   // Pa, out of 1e5
+    std::printf("remap %s field: worst deviation %.3g Pa\n", field == 0 ? "uniform" : "linear",
+                worst);
+    if (field == 0) EXPECT_LT(worst, 1e-9 * 1e5);
     if (field == 1) EXPECT_LT(worst, 2.0 * a * norm(grad));  // within about one pore
   }
 }
@@ -224,7 +262,8 @@ TEST(PoreNetwork, DegenerateScenesGiveNoNaN) {
       net.advance(s.particles, s.walls, 1e-6);
     }
     expect_finite(net);
-    EXPECT_NEAR(net.mean_pressure(), 10e3, 1e-6);
+    // No void at all: the storage is the floor, and round-off volumes over it move u a little.
+    EXPECT_NEAR(net.mean_pressure(), 10e3, 1e2);
   }
   // Coincident centroids, a grain half outside the walls, grains overlapping deeply.
   {

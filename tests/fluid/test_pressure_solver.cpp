@@ -72,7 +72,7 @@ TEST(PressureSolver, TwoPoresOnePipeDecayAsTheClosedForm) {
       double worst_exp = 0.0;
       for (int n = 1; n <= steps; ++n) {
         std::array<double, kWallCount> flow{};
-        solver.step(v, v, u, kKw, dt, kNoDrain, flow);
+        solver.step(v, v, v, v, u, kKw, dt, kNoDrain, flow);
         const double d = u[0] - u[1];
         EXPECT_NEAR(d / d0, std::pow(1.0 + ratio, -n), 1e-10) << ratio << " " << n;
         EXPECT_NEAR(v1 * u[0] + v2 * u[1], moment0, 1e-14 * moment0);
@@ -106,8 +106,8 @@ TEST(PressureSolver, WaterBalanceWithDrainsHoldsToRoundOffAndSolversAgree) {
     for (double& x : next) x *= 1.0 + rng.uniform(-1e-5, 1e-5);
     std::array<double, kWallCount> flow{}, flow_direct{};
     const double before = water(v, u);
-    const SolveReport report = cg.step(v, next, u, kKw, dt, drains, flow);
-    direct.step(v, next, u_direct, kKw, dt, drains, flow_direct);
+    const SolveReport report = cg.step(v, next, v, next, u, kKw, dt, drains, flow);
+    direct.step(v, next, v, next, u_direct, kKw, dt, drains, flow_direct);
     EXPECT_LE(report.iterations, PressureSolver::kRefactorIterations + 2);
     const double after = water(next, u);
     const double step_outflow = dt * (flow[kLeft] + flow[kRight]);
@@ -130,15 +130,16 @@ TEST(PressureSolver, RestoredFactorRepeatsTheIterationsBitForBit) {
   const std::array<double, kWallCount> drains{1e4, 2e4, 0, 0};
   std::vector<double> next(v);
   for (double& x : next) x *= 1.0 + rng.uniform(-1e-4, 1e-4);
-  a.step(v, next, u, kKw, 1e-7, drains, flow);
+  a.step(v, next, v, next, u, kKw, 1e-7, drains, flow);
   PressureSolver b;
   b.set_links(chain(n, 3));
   b.restore_factor(a.factor_volumes(), a.factor_kw(), a.factor_dt());
+  b.restore_increment(a.last_increment());  // the first guess of the next step
   std::vector<double> ua = u, ub = u;
   std::vector<double> later(next);
   for (double& x : later) x *= 1.0 + rng.uniform(-1e-4, 1e-4);
-  const SolveReport ra = a.step(next, later, ua, kKw, 1e-7, drains, flow);
-  const SolveReport rb = b.step(next, later, ub, kKw, 1e-7, drains, flow);
+  const SolveReport ra = a.step(next, later, next, later, ua, kKw, 1e-7, drains, flow);
+  const SolveReport rb = b.step(next, later, next, later, ub, kKw, 1e-7, drains, flow);
   EXPECT_EQ(ra.iterations, rb.iterations);
   EXPECT_EQ(ua, ub);
 }
