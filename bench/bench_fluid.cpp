@@ -42,7 +42,7 @@ struct Options {
   SolverKind solver = SolverKind::kConjugateGradient;
   double kw = 2.2e9;
   double rate = 1.0;
-  double tolerance = 1e-3;
+  double tolerance = 0.1;
   bool stiffness = false;
 };
 
@@ -126,9 +126,10 @@ public:
       rms_drift = std::max(rms_drift, r.rms_volume_drift);
       max_shift = std::max(max_shift, std::fabs(r.pressure_shift));
       if (std::getenv("BENCH_FLUID_VERBOSE"))
-        std::printf("remesh at step %ld: shift %.4g Pa, drift max %.3g rms %.3g, %d pores remapped\n",
-                    sim.step, r.pressure_shift, r.max_volume_drift, r.rms_volume_drift,
-                    r.remap.changed_new);
+        std::printf(
+            "remesh at step %ld: shift %.4g Pa, drift max %.3g rms %.3g, %d pores remapped\n",
+            sim.step, r.pressure_shift, r.max_volume_drift, r.rms_volume_drift,
+            r.remap.changed_new);
     }
     forces(net_, force_, torque_);
   }
@@ -155,7 +156,10 @@ void stiffness_report(const Simulation& sim, const PoreNetwork& net) {
   for (std::size_t i = 0; i < p.size(); ++i) all[i] = static_cast<int>(i);
   // The time step that the contact stiffness and the water together allow, at a trial dt:
   // safety * 2 min_p sqrt(m_p / (kn + k_p(dt))), and the rotational analogue.
-  auto allowed = [&](double dt, bool exact, double* ratio_max, double* ratio_median) {
+  // water_safety: the fraction of the stability limit 2 sqrt(m / (kn + k_f)) kept (the contacts
+  // keep sim.timestep_safety() of theirs, for accuracy).
+  auto allowed = [&](double dt, bool exact, double water_safety, double* ratio_max,
+                     double* ratio_median) {
     std::vector<double> k(p.size()), kr(p.size());
     if (exact) {
       const auto s = exact_added_stiffness(net, dt, all, true);
@@ -166,19 +170,22 @@ void stiffness_report(const Simulation& sim, const PoreNetwork& net) {
     } else {
       net.added_stiffness(dt, k, kr);
     }
-    double best = INFINITY;
+    double contact = INFINITY, water = INFINITY;
     std::vector<double> ratio(p.size());
     for (std::size_t i = 0; i < p.size(); ++i) {
       const double r = p.radius[i];
-      best = std::min(best, std::sqrt(p.mass[i] / (kn + k[i])));
-      best = std::min(best, std::sqrt(p.inertia[i] / (kn * r * r + kr[i])));
+      contact =
+          std::min({contact, std::sqrt(p.mass[i] / kn), std::sqrt(p.inertia[i] / (kn * r * r))});
+      water = std::min({water, std::sqrt(p.mass[i] / (kn + k[i])),
+                        std::sqrt(p.inertia[i] / (kn * r * r + kr[i]))});
       ratio[i] = k[i] / kn;
     }
     std::sort(ratio.begin(), ratio.end());
     if (ratio_max) *ratio_max = ratio.back();
     if (ratio_median) *ratio_median = ratio[ratio.size() / 2];
-    return sim.timestep_safety() * 2.0 * best;
+    return std::min(sim.timestep_safety() * 2.0 * contact, water_safety * 2.0 * water);
   };
+  const double safety = sim.timestep_safety();
   {
     const auto none = exact_added_stiffness(net, dt0, all, false);
     std::vector<double> r;
@@ -189,30 +196,31 @@ void stiffness_report(const Simulation& sim, const PoreNetwork& net) {
   }
   for (double dt : {dt0, dt0 / 2, dt0 / 4, dt0 / 8, dt0 / 16}) {
     double max_exact, median_exact, max_estimate, median_estimate;
-    const double a_exact = allowed(dt, true, &max_exact, &median_exact);
-    const double a_estimate = allowed(dt, false, &max_estimate, &median_estimate);
+    const double a_exact = allowed(dt, true, safety, &max_exact, &median_exact);
+    const double a_estimate = allowed(dt, false, safety, &max_estimate, &median_estimate);
     std::printf(
         "dt %.4g s: with flow k_f / kn median %.3g max %.3g (estimate median %.3g max %.3g);"
         " allowed dt %.4g s (estimate %.4g s)\n",
         dt, median_exact, max_exact, median_estimate, max_estimate, a_exact, a_estimate);
   }
-  // Fixed point dt = allowed(dt), from the drained step down.
-  double dt = dt0;
-  for (int k = 0; k < 40; ++k) {
-    const double next = std::min(dt0, allowed(dt, true, nullptr, nullptr));
-    if (std::fabs(next - dt) < 1e-3 * dt) break;
-    dt = next;
+  // Fixed points dt = allowed(dt), from the drained step down.
+  auto fixed_point = [&](bool exact, double water_safety) {
+    double dt = dt0;
+    for (int k = 0; k < 40; ++k) {
+      const double next = std::min(dt0, allowed(dt, exact, water_safety, nullptr, nullptr));
+      if (std::fabs(next - dt) < 1e-3 * dt) return next;
+      dt = next;
+    }
+    return dt;
+  };
+  for (double water_safety : {safety, 0.3, 0.5}) {
+    const double exact = fixed_point(true, water_safety),
+                 estimate = fixed_point(false, water_safety);
+    std::printf(
+        "time step with the water, %.2g of its stability limit: %.4g s = drained / %.3g "
+        "(estimate: %.4g s = drained / %.3g)\n",
+        water_safety, exact, dt0 / exact, estimate, dt0 / estimate);
   }
-  std::printf("time step with the water (exact stiffness, fixed point): %.4g s = drained / %.3g\n",
-              dt, dt0 / dt);
-  double dte = dt0;
-  for (int k = 0; k < 40; ++k) {
-    const double next = std::min(dt0, allowed(dte, false, nullptr, nullptr));
-    if (std::fabs(next - dte) < 1e-3 * dte) break;
-    dte = next;
-  }
-  std::printf("time step with the water (estimate, fixed point):       %.4g s = drained / %.3g\n",
-              dte, dt0 / dte);
 }
 
 }  // namespace

@@ -65,6 +65,38 @@ bool inside_with_margin(Vec2 x, const Walls& walls, double margin) {
          x.y - walls.position[kBottom] >= margin && walls.position[kTop] - x.y >= margin;
 }
 
+bool same_vertices(const PoreMesh& a, const PoreMesh& b) {
+  if (a.vertices.size() != b.vertices.size() || a.wall_segments != b.wall_segments) return false;
+  for (std::size_t k = 0; k < a.vertices.size(); ++k)
+    if (a.vertices[k].key != b.vertices[k].key) return false;
+  return true;
+}
+
+// The vertex of triangle t that is neither a nor b.
+int third_vertex(const std::array<int, 3>& t, int a, int b) {
+  for (int v : t)
+    if (v != a && v != b) return v;
+  return t[0];
+}
+
+// Every interior edge clearly locally Delaunay: the vertex across it lies outside the
+// circumcircle, by a margin of 1e-9 of the determinant's scale (a nearly cocircular pair of
+// triangles counts as not Delaunay: the triangulation decides it).
+bool locally_delaunay(const PoreMesh& mesh, const std::vector<Vec2>& x) {
+  for (const Pipe& pipe : mesh.pipes) {
+    const auto& t = mesh.triangles[static_cast<std::size_t>(pipe.pore[0])];
+    const int d = third_vertex(mesh.triangles[static_cast<std::size_t>(pipe.pore[1])],
+                               pipe.vertex[0], pipe.vertex[1]);
+    const Vec2 o = x[d];
+    const Vec2 a = x[t[0]] - o, b = x[t[1]] - o, c = x[t[2]] - o;
+    const double na = norm2(a), nb = norm2(b), nc = norm2(c);
+    const double in_circle = na * cross(b, c) - nb * cross(a, c) + nc * cross(a, b);
+    const double scale = std::max({na, nb, nc});
+    if (!(in_circle < -1e-9 * scale * scale)) return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 // Every edge, keyed by its sorted vertex pair, sorted; a pair seen twice is a pipe.
@@ -178,6 +210,17 @@ PoreMesh build_pore_mesh(const Particles& particles, const Walls& walls, double 
   }
   mesh.vertices.resize(kept);
   points.resize(kept);
+
+  // The previous triangles, while they are still those of a Delaunay triangulation of the same
+  // points: no triangulation, the same pores.
+  if (previous != nullptr && same_vertices(*previous, mesh) &&
+      locally_delaunay(*previous, points)) {
+    mesh.triangles = previous->triangles;
+    mesh.pipes = previous->pipes;
+    mesh.wall_faces = previous->wall_faces;
+    mesh.kept_triangles = true;
+    return mesh;
+  }
 
   mesh.triangles = delaunay_triangulation(points).triangles;
   connect_mesh(mesh);

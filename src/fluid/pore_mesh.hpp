@@ -56,6 +56,9 @@ struct PoreMesh {
   // the wall length allows, so that the wall points stay the same points.
   std::array<int, kWallCount> wall_segments{};
   double spacing = 0.0;  // target distance between wall points (m)
+  // Built from `previous` without a triangulation: the same points, and its triangles still
+  // Delaunay (every interior edge clearly so), so the same pores.
+  bool kept_triangles = false;
 
   std::size_t pore_count() const { return triangles.size(); }
 };
@@ -64,8 +67,9 @@ struct PoreMesh {
 double mean_particle_size(const Particles& particles, const std::vector<Shape>& shapes);
 
 // A new mesh at the current positions. `previous` (may be null) lends its wall segment counts
-// when they stay within 0.6 segment of the walls' length / spacing. Throws polydem::Error for
-// walls that are not active or have no positive width and height, or for a spacing <= 0.
+// when they stay within 0.6 segment of the walls' length / spacing, and its triangles when they
+// are still a Delaunay triangulation of the same points (kept_triangles). Throws polydem::Error
+// for walls that are not active or have no positive width and height, or for a spacing <= 0.
 PoreMesh build_pore_mesh(const Particles& particles, const Walls& walls, double spacing,
                          const PoreMesh* previous = nullptr);
 

@@ -9,7 +9,8 @@
 namespace polydem {
 
 PoreNetwork::PoreNetwork(const PoreNetworkSettings& settings)
-    : settings_(settings), solver_(settings.solver, settings.tolerance) {
+    : settings_(settings),
+      solver_(settings.solver, settings.tolerance, settings.refactor_iterations) {
   if (!(settings.kw > 0.0) || !(settings.viscosity > 0.0) || !(settings.diameter > 0.0) ||
       !(settings.thickness > 0.0) || !std::isfinite(settings.u0))
     throw Error("pore network: kw, viscosity, diameter and thickness must be > 0");
@@ -114,11 +115,20 @@ void PoreNetwork::remesh(const Particles& particles, const Walls& walls) {
   // sum_k S_k shift / Kw = W_old - sum_k (V_k + S_k u_k / Kw), the two volume sums apart.
   std::vector<double> pressure(n, settings_.u0);
   if (!first) {
-    std::vector<Vec2> old_positions;
-    polydem::vertex_positions(mesh_, particles, walls, old_positions);
-    const RemapWeights weights =
-        remap_weights(mesh_, old_positions, mesh, positions, particles, walls, &last_remesh_.remap);
-    pressure = remap_pressures(weights, storage_, pressure_);
+    if (mesh.kept_triangles) {  // the same pores: the pressures stay
+      pressure = pressure_;
+      RemapStats& stats = last_remesh_.remap;
+      stats.same_as_old.resize(n);
+      for (std::size_t k = 0; k < n; ++k) stats.same_as_old[k] = static_cast<int>(k);
+      stats.unchanged = static_cast<int>(n);
+      stats.changed_old = stats.changed_new = 0;
+    } else {
+      std::vector<Vec2> old_positions;
+      polydem::vertex_positions(mesh_, particles, walls, old_positions);
+      const RemapWeights weights = remap_weights(mesh_, old_positions, mesh, positions, particles,
+                                                 walls, &last_remesh_.remap);
+      pressure = remap_pressures(weights, storage_, pressure_);
+    }
     const double volume_gap = sum_of(volume_) - sum_of(geometry.void_volume);
     const double excess_gap =
         (weighted_sum(storage_, pressure_) - weighted_sum(storage, pressure)) / kw;

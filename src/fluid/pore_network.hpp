@@ -52,9 +52,12 @@ struct PoreNetworkSettings {
   double thickness = 1.0;     // slab thickness t (m)
   double spacing = 0.0;       // wall-point spacing (m); <= 0: the mean particle size at start
   SolverKind solver = SolverKind::kConjugateGradient;
-  // Conjugate gradients: max estimated pressure error per pore (Pa). 1e-3 Pa moves a grain by
-  // 1e-3 Pa * (l t) ~ 1e-6 N next to contact forces of ~100 N; W is exact whatever it is.
-  double tolerance = 1e-3;
+  // Conjugate gradients (fluid/pressure_solver.hpp): max estimated pressure error per pore (Pa);
+  // 0.1 Pa moves a grain by 0.1 Pa * (l t) ~ 1e-4 N next to contact forces of ~100 N, and W is
+  // exact whatever it is. The factor is renewed after a step that took more iterations than
+  // refactor_iterations.
+  double tolerance = 0.1;
+  int refactor_iterations = 1;
 };
 
 // A wall's reservoir: open (pores along the wall exchange water with it at `pressure`) or closed.

@@ -14,9 +14,11 @@ struct PressureSolver::Factor {
   std::vector<int> diagonal_slot;             // value index of A(i, i)
   std::vector<std::array<int, 2>> pipe_slot;  // value indices of A(a, b), A(b, a)
   // The factor P A P^T = L D L^T as plain arrays, for the solves of every step: L strictly lower
-  // (unit diagonal), column j in l_begin[j] .. l_begin[j + 1]; 1 / D; the permutation P.
-  std::vector<int> l_begin, l_row, permutation;
-  std::vector<double> l_value, inverse_d, work;
+  // (unit diagonal) by columns (column j in l_begin[j] .. l_begin[j + 1], rows l_row) and by rows
+  // (row i in r_begin[i] .. r_begin[i + 1], columns r_column), so that both triangular solves
+  // are gathers; 1 / D; the permutation P.
+  std::vector<int> l_begin, l_row, r_begin, r_column, permutation;
+  std::vector<double> l_value, r_value, inverse_d, work;
 
   void keep_factor() {
     const auto& l = ldlt.matrixL().nestedExpression();
@@ -24,6 +26,18 @@ struct PressureSolver::Factor {
     l_begin.assign(l.outerIndexPtr(), l.outerIndexPtr() + n + 1);
     l_row.assign(l.innerIndexPtr(), l.innerIndexPtr() + l_begin[n]);
     l_value.assign(l.valuePtr(), l.valuePtr() + l_begin[n]);
+    r_begin.assign(n + 1, 0);
+    for (int k : l_row) ++r_begin[k + 1];
+    for (Eigen::Index i = 0; i < n; ++i) r_begin[i + 1] += r_begin[i];
+    r_column.resize(l_row.size());
+    r_value.resize(l_row.size());
+    std::vector<int> fill(r_begin.begin(), r_begin.end() - 1);
+    for (Eigen::Index j = 0; j < n; ++j)  // columns in order: each row's entries by column
+      for (int k = l_begin[j]; k < l_begin[j + 1]; ++k) {
+        const int slot = fill[l_row[k]]++;
+        r_column[slot] = static_cast<int>(j);
+        r_value[slot] = l_value[k];
+      }
     const Eigen::VectorXd d = ldlt.vectorD();  // returned by value: copy once
     inverse_d.resize(n);
     for (Eigen::Index i = 0; i < n; ++i) inverse_d[i] = 1.0 / d[i];
@@ -38,9 +52,10 @@ struct PressureSolver::Factor {
     const std::size_t n = inverse_d.size();
     double* y = work.data();
     for (std::size_t i = 0; i < n; ++i) y[permutation[i]] = b[i];
-    for (std::size_t j = 0; j < n; ++j) {
-      const double yj = y[j];
-      for (int k = l_begin[j]; k < l_begin[j + 1]; ++k) y[l_row[k]] -= l_value[k] * yj;
+    for (std::size_t i = 0; i < n; ++i) {
+      double sum = y[i];
+      for (int k = r_begin[i]; k < r_begin[i + 1]; ++k) sum -= r_value[k] * y[r_column[k]];
+      y[i] = sum;
     }
     for (std::size_t j = 0; j < n; ++j) y[j] *= inverse_d[j];
     for (std::size_t j = n; j-- > 0;) {
@@ -52,13 +67,25 @@ struct PressureSolver::Factor {
   }
 };
 
-PressureSolver::PressureSolver(SolverKind kind, double tolerance)
-    : kind_(kind), tolerance_(tolerance), factor_(std::make_unique<Factor>()) {}
+PressureSolver::PressureSolver(SolverKind kind, double tolerance, int refactor_iterations)
+    : kind_(kind),
+      tolerance_(tolerance),
+      refactor_iterations_(refactor_iterations),
+      factor_(std::make_unique<Factor>()) {}
 PressureSolver::~PressureSolver() = default;
 PressureSolver::PressureSolver(PressureSolver&&) noexcept = default;
 PressureSolver& PressureSolver::operator=(PressureSolver&&) noexcept = default;
 
 void PressureSolver::set_links(FlowLinks links) {
+  // The same graph (a remesh that kept the triangles): the symbolic analysis and the last
+  // increment stay; the conductances are new, so the factor is renewed at the next step.
+  if (links.pores == links_.pores && links.pipe_pores == links_.pipe_pores &&
+      factor_->matrix.rows() == static_cast<Eigen::Index>(links.pores) && links.pores > 0) {
+    links_ = std::move(links);
+    have_factor_ = false;
+    matrix_dt_ = NAN;
+    return;
+  }
   links_ = std::move(links);
   const int n = static_cast<int>(links_.pores);
   std::vector<Eigen::Triplet<double>> entries;
@@ -219,7 +246,7 @@ SolveReport PressureSolver::step(const std::vector<double>& volume_old,
     }
     fill_matrix(storage_new, kw, dt);
     report.iterations = conjugate_gradient(rhs_, increment_, report.error);
-    if (report.iterations > kRefactorIterations) {  // the factor has aged: renew it
+    if (report.iterations > refactor_iterations_) {  // the factor has aged: renew it
       factorise(storage_new, kw, dt);
       report.factorised = true;
     }

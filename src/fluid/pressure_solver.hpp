@@ -17,7 +17,11 @@
 //    steps only through S'/Kw, so the factor stays a near-exact inverse. The first guess is the
 //    last step's increment. Stops when the preconditioned residual (the estimated error of u')
 //    is at most `tolerance` Pa in every pore; refactorises after a step that needed more than
-//    kRefactorIterations, when dt or Kw change, and at every set_links.
+//    `refactor_iterations`, when dt or Kw change, and after every set_links. Measured on the
+//    study's dense sample (1000 grains, 2144 pores, shear at 1/s, dt 5.6e-7 s): at 0.1 Pa a step
+//    takes 1.02 iterations and the factor is renewed every ~40 steps (one factorisation costs
+//    about six solves); at 1e-3 Pa it takes ~1.7 and the factor would be renewed nearly every
+//    step unless refactor_iterations is raised to 2.
 //  - kCholesky: LDL^T factorisation of A every step (the symbolic analysis reused while the
 //    links are unchanged).
 // After either, a uniform shift of d (the one combination that changes the total water) makes
@@ -52,10 +56,8 @@ struct SolveReport {
 
 class PressureSolver {
 public:
-  static constexpr int kRefactorIterations = 4;
-
-  explicit PressureSolver(SolverKind kind = SolverKind::kConjugateGradient,
-                          double tolerance = 1e-3);
+  explicit PressureSolver(SolverKind kind = SolverKind::kConjugateGradient, double tolerance = 0.1,
+                          int refactor_iterations = 1);
   ~PressureSolver();
   PressureSolver(PressureSolver&&) noexcept;
   PressureSolver& operator=(PressureSolver&&) noexcept;
@@ -94,6 +96,7 @@ private:
   struct Factor;  // Eigen's matrix and SimplicialLDLT, out of the header
   SolverKind kind_;
   double tolerance_;
+  int refactor_iterations_;
   FlowLinks links_;
   std::unique_ptr<Factor> factor_;
   std::vector<double> factor_volumes_;

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/clip.hpp"
+#include "core/overlap.hpp"
 
 namespace polydem {
 namespace {
@@ -22,12 +23,23 @@ double polygon_area(const Vec2* v, int n) {
   return 0.5 * twice;
 }
 
-// Area of the polygon inside the box (its own area when its vertices are all inside).
+// Area of the polygon inside the box: its own area minus its part beyond the one wall it
+// crosses (a half-plane clip); the full clip by the box when it crosses two.
 double area_inside(const Vec2* v, int n, double area, const Vec2 box[4]) {
-  bool inside = true;
-  for (int k = 0; k < n && inside; ++k)
-    inside = v[k].x > box[0].x && v[k].x < box[2].x && v[k].y > box[0].y && v[k].y < box[2].y;
-  return inside ? area : convex_intersection_area(v, n, box, 4);
+  unsigned crossed = 0;
+  for (int k = 0; k < n; ++k)
+    crossed |= (v[k].x <= box[0].x) | (v[k].x >= box[2].x) << 1 | (v[k].y <= box[0].y) << 2 |
+               (v[k].y >= box[2].y) << 3;
+  if (crossed == 0) return area;
+  if (crossed & (crossed - 1)) return convex_intersection_area(v, n, box, 4);
+  const int side = __builtin_ctz(crossed);  // kLeft, kRight, kBottom, kTop
+  const Vec2 point = side == kLeft     ? box[0]
+                     : side == kRight  ? box[2]
+                     : side == kBottom ? box[0]
+                                       : box[2];
+  Overlap beyond;
+  if (!halfplane_overlap(v, n, point, Walls::inward_normal(side), beyond)) return area;
+  return area - beyond.area;
 }
 
 double distance_to_segment(Vec2 x, Vec2 a, Vec2 b) {

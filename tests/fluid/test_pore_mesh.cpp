@@ -67,6 +67,25 @@ TEST(PoreMesh, VerticesFollowParticlesAndWallsAndInversionIsDetected) {
   EXPECT_TRUE(has_inverted_pore(mesh, x));
 }
 
+TEST(PoreMesh, RemeshKeepsTheTrianglesWhileTheyAreStillDelaunay) {
+  Scene s = test::dense_packing();
+  const double spacing = mean_particle_size(s.particles, s.shapes);
+  const PoreMesh a = build_pore_mesh(s.particles, s.walls, spacing);
+  EXPECT_FALSE(a.kept_triangles);
+  const PoreMesh b = build_pore_mesh(s.particles, s.walls, spacing, &a);
+  EXPECT_TRUE(b.kept_triangles);
+  EXPECT_EQ(b.triangles, a.triangles);
+  // Grains moved by a third of their size: some edges flip; the result is the fresh one.
+  Random rng(3);
+  for (std::size_t i = 0; i < s.particles.size(); ++i)
+    s.move(i, {rng.uniform(-0.3, 0.3) * spacing, rng.uniform(-0.3, 0.3) * spacing}, 0.0);
+  const PoreMesh c = build_pore_mesh(s.particles, s.walls, spacing, &a);
+  const PoreMesh fresh = build_pore_mesh(s.particles, s.walls, spacing);
+  EXPECT_FALSE(c.kept_triangles);
+  EXPECT_EQ(c.triangles, fresh.triangles);
+  EXPECT_NE(c.triangles, a.triangles);
+}
+
 TEST(PoreMesh, SameParticlesInAnotherStorageOrderGiveTheSameMesh) {
   Scene s = test::random_fill(80, 0.02, 0.02, 8);
   const PoreMesh before = build_pore_mesh(s.particles, s.walls, 2e-3);

@@ -30,6 +30,8 @@ PoreNetworkSettings study_settings(double kw = 2.2e9) {
   s.diameter = 450e-6;
   s.u0 = 10e3;
   s.thickness = 1.0;
+  s.tolerance = 1e-7;  // closed forms to 1e-9 and better: solve tightly (the default is 0.1 Pa)
+  s.refactor_iterations = 3;
   return s;
 }
 
@@ -288,6 +290,9 @@ TEST(PoreNetwork, RestoredStateAndPermutedStorageContinueBitIdentically) {
   Scene s = test::dense_packing();
   PoreNetworkSettings settings = study_settings();
   settings.spacing = 0.0;
+  // The default solver settings: their refactorisations must repeat after a restore too.
+  settings.tolerance = PoreNetworkSettings{}.tolerance;
+  settings.refactor_iterations = PoreNetworkSettings{}.refactor_iterations;
   Random rng(9);
   for (std::size_t i = 0; i < s.particles.size(); ++i) {
     s.particles.velocity[i] = {rng.uniform(-0.02, 0.02), rng.uniform(-0.02, 0.02)};

@@ -108,7 +108,7 @@ TEST(PressureSolver, WaterBalanceWithDrainsHoldsToRoundOffAndSolversAgree) {
     const double before = water(v, u);
     const SolveReport report = cg.step(v, next, v, next, u, kKw, dt, drains, flow);
     direct.step(v, next, v, next, u_direct, kKw, dt, drains, flow_direct);
-    EXPECT_LE(report.iterations, PressureSolver::kRefactorIterations + 2);
+    EXPECT_LE(report.iterations, 4);
     const double after = water(next, u);
     const double step_outflow = dt * (flow[kLeft] + flow[kRight]);
     EXPECT_NEAR(after - before, -step_outflow, 1e-14 * before);  // round-off of the sums
