@@ -8,9 +8,9 @@
 // particles (the contacts of the penalty model) have their common area subtracted twice, as the
 // solid area of the void ratio counts it twice, and as the pressure forces need: the pressure acts
 // on each grain's whole outline, so that a uniform pressure pushes no grain (not even into its
-// neighbours along the overlap). V_i can be zero or negative where grains fill a triangle. The
-// overlaps inside the pore, Lambda_i = t sum_{P<Q} area(P n Q n T_i), are kept apart: V_i +
-// Lambda_i is the void of the pore counted once (the water it holds), >= 0 but for triple overlaps.
+// neighbours along the overlap), and as the power balance then needs. V_i can be zero or negative
+// where overlapping grains fill a triangle (fluid/pore_network.hpp says how the water is kept
+// there).
 //
 // Volume gradient (the rate form): the coordinates are q = (x_p, y_p, theta_p) of every particle
 // and the four wall positions. The triangle's vertices move with their particle's centroid or

@@ -5,12 +5,19 @@
 // (fluid/pressure_solver.hpp), remap (fluid/pore_remap.hpp). It knows particles, shapes and walls
 // only, never a Simulation.
 //
-// Use in a step of the central-difference loop:
+// Use in a step of the central-difference loop (kick, drift, forces at the new positions):
+//   start(particles, shapes, walls)                  once, when the undrained shear begins
 //   drift: x += dt v, walls move, world outlines updated
-//   bool inverted = network.advance(particles, walls, dt);   // volumes and pressures at x_{n+1}
-//   if (inverted || steps since remesh >= N) network.remesh(particles, walls);
-//   contact forces ...; network.add_particle_forces(begin, end, force, torque)  // before the kick
-//   wall forces += network.wall_forces()
+//   bool due = network.advance(particles, walls, dt);  // volumes and pressures at x_{n+1}
+//   if (due || network.steps_since_remesh() >= N) network.remesh(particles, walls);
+//   network.add_particle_forces(begin, end, force, torque)  // the next kick's forces; any ranges
+//   wall forces += network.wall_forces()                     // (along each wall's axis)
+//   after Particles::permute(order): network.permute_particles(order)
+// advance and remesh are serial; add_particle_forces on disjoint ranges may run on different
+// threads (each particle's sum has a fixed order). Results do not depend on the storage order.
+// N: about 200 to 500 steps (bench_fluid: the rate form then drifts by ~1e-6 to 4e-6 of a pore's
+// area rms; a remesh costs about 7 drained steps of 1000 grains and keeps the triangles when
+// they are still Delaunay).
 //
 // Volumes between remeshes follow the rate form, V_i += dt * sum_q G_iq qdot_q with the
 // velocities of the drift and G = dV/dq cached from the last remesh (exact to first order in the
@@ -73,7 +80,7 @@ struct RemeshReport {
   // triangle's area times t (a void-fraction error): max and root mean square.
   double max_volume_drift = 0.0;
   double rms_volume_drift = 0.0;
-  // Kw (r - 1) of pore_remap.hpp: the shift of every pressure that keeps W (Pa).
+  // The uniform shift of the pressures that made W exact (pore_remap.hpp), Pa.
   double pressure_shift = 0.0;
 };
 
@@ -116,7 +123,7 @@ public:
   // Cheap readings.
   const PoreNetworkSettings& settings() const { return settings_; }
   std::size_t pore_count() const { return mesh_.pore_count(); }
-  double water() const;           // W = sum_i S_i (1 + u_i / Kw), m^3
+  double water() const;           // W = sum_i (V_i + S_i u_i / Kw), m^3
   double void_volume() const;     // sum_i V_i, m^3 (the void inside the walls)
   double storage_volume() const;  // sum_i S_i, m^3
   double mean_pressure() const;   // storage-weighted mean of u, Pa (absolute)
@@ -141,7 +148,8 @@ public:
   // Imposes pressures (tests, restarts): one value per pore.
   void set_pressure(const std::vector<double>& u);
 
-  // Everything a restart needs to continue bit-identically, particles referred to by id.
+  // Everything a restart needs to continue bit-identically, particles referred to by id (so it
+  // does not matter how the particles are sorted when it is read back).
   struct State;
   State state(const Particles& particles) const;
   static PoreNetwork from_state(const State& state, const Particles& particles, const Walls& walls);

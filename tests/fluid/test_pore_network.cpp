@@ -3,6 +3,7 @@
 // storage sort.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -98,6 +99,31 @@ TEST(PoreNetwork, ClosedNetworkUnderImposedVolumeChangeRisesByKwDvOverV) {
   }
   EXPECT_NEAR(means[1], means[0], 1e-9 * means[0]);
   EXPECT_NEAR(means[2], means[0], 1e-9 * means[0]);
+}
+
+// Two pores and one pipe through the whole network (an empty box: two triangles), nothing moving:
+// the backward-Euler closed form of PHYSICS.md section 5 (check 1; the solver's own test covers
+// the time steps from tau/100 to 100 tau).
+TEST(PoreNetwork, EmptyBoxIsTwoPoresWhosePressuresEvenOutAsTheClosedForm) {
+  Scene s;
+  s.shapes = test::study_shapes();
+  s.set_box(0.0, 0.01, 0.0, 0.01);
+  PoreNetwork net(study_settings());
+  net.start(s.particles, s.shapes, s.walls);
+  ASSERT_EQ(net.pore_count(), 2u);
+  net.set_pressure({2e5, 1e4});
+  const double v1 = net.storage()[0], v2 = net.storage()[1];
+  const double c = net.links().pipe_conductance[0];
+  const double tau = 1.0 / (net.settings().kw * c * (1.0 / v1 + 1.0 / v2));
+  const double w = net.water();
+  for (int n = 1; n <= 20; ++n) {
+    net.advance(s.particles, s.walls, 0.5 * tau);
+    const double d = net.pressure()[0] - net.pressure()[1];
+    EXPECT_NEAR(d / 1.9e5, std::pow(1.5, -n), 1e-9);
+  }
+  EXPECT_NEAR(net.water(), w, 1e-15 * w);
+  EXPECT_NEAR(v1 * net.pressure()[0] + v2 * net.pressure()[1], v1 * 2e5 + v2 * 1e4,
+              1e-9 * v1 * 2e5);
 }
 
 // The rate form's error in the total void is second order and has one sign while walls push
@@ -350,32 +376,39 @@ TEST(PoreNetwork, RestoredStateAndPermutedStorageContinueBitIdentically) {
   EXPECT_EQ(restored.wall_forces(), net.wall_forces());
 }
 
-// The cheap stiffness estimate against the exact G^T A^-1 G, and how much the implicit flow
-// relaxes the water's stiffness at the study's parameters and time step.
-TEST(PoreNetwork, AddedStiffnessEstimateBoundsTheExactOne) {
+// The water's stiffness on a grain within one step (fluid/pore_stiffness.hpp): the implicit flow
+// can only soften it (A^-1 <= (S / Kw)^-1), and at the study's parameters and drained time step
+// (5.55e-7 s for these grains at kn = 2e8 N/m) it does so by a large factor; the cheap per-pore
+// estimate of PoreNetwork::added_stiffness stays within a factor 2 of the exact value.
+TEST(PoreNetwork, ImplicitFlowRelaxesTheWaterStiffnessAndTheEstimateFollowsIt) {
   const Scene s = test::dense_packing();
   PoreNetwork net(study_settings());
   net.start(s.particles, s.shapes, s.walls);
-  const double dt = 1e-7;
+  const double dt = 5.55e-7;
   std::vector<double> k_translation, k_rotation;
   net.added_stiffness(dt, k_translation, k_rotation);
-  std::vector<int> sample;
-  for (int p = 0; p < static_cast<int>(s.particles.size()); p += 10) sample.push_back(p);
-  const auto with_flow = exact_added_stiffness(net, dt, sample, true);
-  const auto no_flow = exact_added_stiffness(net, dt, sample, false);
-  double worst_ratio = 0.0, max_exact = 0.0, max_no_flow = 0.0, max_estimate = 0.0;
-  for (std::size_t k = 0; k < sample.size(); ++k) {
-    const double exact = with_flow[k].largest_translation();
-    const double estimate = k_translation[sample[k]];
-    EXPECT_LE(exact, no_flow[k].largest_translation() * (1 + 1e-9));
-    worst_ratio = std::max(worst_ratio, exact / estimate);
-    max_exact = std::max(max_exact, exact);
-    max_no_flow = std::max(max_no_flow, no_flow[k].largest_translation());
-    max_estimate = std::max(max_estimate, estimate);
+  std::vector<int> all(s.particles.size());
+  for (std::size_t p = 0; p < all.size(); ++p) all[p] = static_cast<int>(p);
+  const auto with_flow = exact_added_stiffness(net, dt, all, true);
+  const auto no_flow = exact_added_stiffness(net, dt, all, false);
+  double worst_ratio = 0.0, best_ratio = INFINITY;
+  std::vector<double> exact(all.size()), alone(all.size());
+  for (std::size_t k = 0; k < all.size(); ++k) {
+    exact[k] = with_flow[k].largest_translation();
+    alone[k] = no_flow[k].largest_translation();
+    EXPECT_LE(exact[k], alone[k] * (1 + 1e-9));
+    worst_ratio = std::max(worst_ratio, exact[k] / k_translation[k]);
+    best_ratio = std::min(best_ratio, exact[k] / k_translation[k]);
   }
+  std::sort(exact.begin(), exact.end());
+  std::sort(alone.begin(), alone.end());
+  const double kn = 2e8;
   std::printf(
-      "added stiffness at dt = %g s: max exact %.3g N/m, estimate %.3g N/m, without flow "
-      "%.3g N/m; worst exact/estimate %.3f\n",
-      dt, max_exact, max_estimate, max_no_flow, worst_ratio);
+      "water stiffness / kn at dt = %g s: median %.3g, max %.3g with the flow; median "
+      "%.3g, max %.3g without; exact / estimate in [%.3f, %.3f]\n",
+      dt, exact[exact.size() / 2] / kn, exact.back() / kn, alone[alone.size() / 2] / kn,
+      alone.back() / kn, best_ratio, worst_ratio);
+  EXPECT_LT(exact[exact.size() / 2], 0.2 * alone[alone.size() / 2]);
   EXPECT_LT(worst_ratio, 2.0);
+  EXPECT_GT(best_ratio, 0.5);
 }
