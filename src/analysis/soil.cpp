@@ -159,10 +159,33 @@ double inertial_number(const Simulation& sim) {
 }
 
 double excess_pore_pressure(const Simulation& sim) {
+  if (sim.pores) {
+    const PoreNetwork& net = sim.pores->network();
+    return net.mean_pressure() - net.settings().u0;
+  }
   const Laboratory& lab = sim.lab;
   if (!lab.sheared || lab.shear_drainage != Drainage::ConstantVolume || !sim.walls.active)
     return 0.0;
   return lab.lateral_stress0 - pair_stress(sim.walls, kPairX, sim.thickness);
+}
+
+PoreWaterReading pore_water(const Simulation& sim) {
+  PoreWaterReading r;
+  if (!sim.pores) return r;
+  const PoreNetwork& net = sim.pores->network();
+  const double u0 = net.settings().u0;
+  r.umin = net.min_pressure() - u0;
+  r.umax = net.max_pressure() - u0;
+  r.pores = static_cast<double>(net.pore_count());
+  r.water = net.water();
+  for (double q : net.drain_flow()) r.drain_flow += q;
+  return r;
+}
+
+double total_mean_stress(const Simulation& sim) {
+  require_walls(sim, "the total stress");
+  return 0.5 * (pair_total_stress(sim.walls, kPairX, sim.thickness) +
+                pair_total_stress(sim.walls, kPairY, sim.thickness));
 }
 
 }  // namespace polydem

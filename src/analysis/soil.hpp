@@ -75,8 +75,23 @@ double contact_fabric_anisotropy(const Simulation& sim);
 // rho the mean particle density, p the Love-Weber mean stress); 0 when not shearing or p <= 0.
 double inertial_number(const Simulation& sim);
 
-// Equivalent excess pore pressure of a constant-volume shear: u = s3'(start) - s3', s3' the
-// mean lateral wall stress (total lateral stress taken constant); 0 otherwise.
+// Excess pore pressure u. Constant volume: the equivalent u = s3'(start) - s3', s3' the mean
+// lateral wall stress of the contacts (total lateral stress taken constant). Cylinder method:
+// the storage-weighted (= volume-weighted but for nearly solid pores) mean of u_i - u0 over the
+// pores. 0 otherwise.
 double excess_pore_pressure(const Simulation& sim);
+
+// The pore water of the cylinder method; zeros without a pore network.
+struct PoreWaterReading {
+  double umin = 0.0, umax = 0.0;  // smallest and largest u_i - u0 (Pa)
+  double pores = 0.0;             // number of pores
+  double water = 0.0;             // W = sum_i V_i (1 + u_i / Kw) (m^3)
+  double drain_flow = 0.0;        // net flow into the open reservoirs (m^3/s)
+};
+PoreWaterReading pore_water(const Simulation& sim);
+
+// Mean total stress on the walls, (wall stress of contacts and water, averaged over the four
+// walls by pairs) = (sxx_total + syy_total) / 2 (Pa).
+double total_mean_stress(const Simulation& sim);
 
 }  // namespace polydem

@@ -58,6 +58,13 @@ const std::map<std::string, Getter>& getters() {
       {"dxy", [](const Simulation& s) { return dynamic_stress(s).xy; }},
       {"dyn", [](const Simulation& s) { return dynamic_stress_ratio(s); }},
       {"u", [](const Simulation& s) { return excess_pore_pressure(s); }},
+      // The pore water of the cylinder method (0 without it).
+      {"umin", [](const Simulation& s) { return pore_water(s).umin; }},
+      {"umax", [](const Simulation& s) { return pore_water(s).umax; }},
+      {"npores", [](const Simulation& s) { return pore_water(s).pores; }},
+      {"water", [](const Simulation& s) { return pore_water(s).water; }},
+      {"qdrain", [](const Simulation& s) { return pore_water(s).drain_flow; }},
+      {"ptot", [](const Simulation& s) { return total_mean_stress(s); }},
       {"wxx",
        [](const Simulation& s) { return pair_stress(active_walls(s), kPairX, s.thickness); }},
       {"wyy",

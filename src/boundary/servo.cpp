@@ -8,12 +8,13 @@
 namespace polydem {
 
 double servo_gain(double alpha, double wall_length, double thickness, double kn, int contacts,
-                  double dt, double damping) {
+                  double dt, double damping, double water) {
   if (!(kn > 0.0) || !(wall_length > 0.0) || !(thickness > 0.0) || !(dt > 0.0))
     throw Error("servo: stiffness, wall length, thickness and time step must be positive");
   if (!(damping >= 0.0)) throw Error("servo: the dashpot coefficient must be non-negative");
+  if (!(water >= 0.0)) throw Error("servo: the water's stiffness must be non-negative");
   const int nc = std::max(contacts, 1);
-  return alpha * wall_length * thickness / (nc * (kn * dt + damping));
+  return alpha * wall_length * thickness / (nc * (kn * dt + damping) + water * dt);
 }
 
 double servo_speed(double gain, double measured, double target, double max_speed) {
@@ -26,6 +27,11 @@ double servo_speed(double gain, double measured, double target, double max_speed
 double pair_stress(const Walls& walls, int pair, double thickness) {
   const int a = pair == kPairX ? kLeft : kBottom;
   return 0.5 * (walls.stress(a, thickness) + walls.stress(a + 1, thickness));
+}
+
+double pair_total_stress(const Walls& walls, int pair, double thickness) {
+  const int a = pair == kPairX ? kLeft : kBottom;
+  return 0.5 * (walls.total_stress(a, thickness) + walls.total_stress(a + 1, thickness));
 }
 
 int pair_contacts(const Walls& walls, int pair) {
@@ -43,21 +49,25 @@ void set_pair_outward_speed(Walls& walls, int pair, double outward_speed) {
   walls.velocity[a + 1] = outward_speed;  // right / top
 }
 
-double servo_pair(Walls& walls, int pair, double target, const ServoSettings& s, double* integral) {
+double servo_pair(Walls& walls, int pair, double target, const ServoSettings& s, double* integral,
+                  double feed_forward) {
   const int per_wall = (pair_contacts(walls, pair) + 1) / 2;
-  const double gain =
-      servo_gain(s.alpha, pair_length(walls, pair), s.thickness, s.kn, per_wall, s.dt, s.damping);
-  const double measured = pair_stress(walls, pair, s.thickness);
+  const double gain = servo_gain(s.alpha, pair_length(walls, pair), s.thickness, s.kn, per_wall,
+                                s.dt, s.damping, s.water_stiffness[pair]);
+  const double measured = s.total_stress ? pair_total_stress(walls, pair, s.thickness)
+                                         : pair_stress(walls, pair, s.thickness);
+  const bool integrating = integral && s.integral_steps > 0;
+  const double advanced =
+      integrating ? *integral + (measured - target) / static_cast<double>(s.integral_steps) : 0.0;
+  const double wanted = feed_forward + gain * ((measured + advanced) - target);
   double v;
-  if (integral && s.integral_steps > 0) {
-    const double error = measured - target;
-    const double advanced = *integral + error / static_cast<double>(s.integral_steps);
-    const double wanted = gain * (error + advanced);
-    v = servo_speed(gain, measured + advanced, target, s.max_speed);
-    if (std::isfinite(advanced) && std::fabs(wanted) < s.max_speed) *integral = advanced;
-  } else {
-    v = servo_speed(gain, measured, target, s.max_speed);
-  }
+  if (!std::isfinite(wanted))
+    v = measured > target ? s.max_speed : -s.max_speed;
+  else
+    v = std::clamp(wanted, -s.max_speed, s.max_speed);
+  if (!(s.max_speed > 0.0)) throw Error("servo: the maximum wall speed must be positive");
+  if (integrating && std::isfinite(advanced) && std::fabs(wanted) < s.max_speed)
+    *integral = advanced;
   set_pair_outward_speed(walls, pair, v);
   return v;
 }

@@ -26,6 +26,8 @@
 // speed is G (e + I), I = sum of past errors / n (a stress; the integral time is n steps),
 // which removes the standing error in about n steps. I is not advanced while the speed is
 // capped (anti-windup).
+#include <array>
+
 #include "boundary/walls.hpp"
 
 namespace polydem {
@@ -36,17 +38,22 @@ enum WallPair : int { kPairX = 0, kPairY = 1 };  // left/right, bottom/top
 constexpr double kDefaultServoStepFraction = 2e-4;
 constexpr double kDefaultServoAlpha = 0.5;
 
-// G in (m/s)/Pa; damping is the dashpot coefficient c per contact (N s/m, >= 0). Throws
-// polydem::Error for a non-positive stiffness, length, thickness or step.
+// G in (m/s)/Pa; damping is the dashpot coefficient c per contact (N s/m, >= 0); water the
+// stiffness the pore water adds against the wall's motion (N/m, >= 0: the cylinder method, whose
+// water makes the sample far stiffer in volume than its skeleton), so that
+// G = alpha * L * t / (Nc (kn dt + c) + k_water dt). Throws polydem::Error for a non-positive
+// stiffness, length, thickness or step.
 double servo_gain(double alpha, double wall_length, double thickness, double kn, int contacts,
-                  double dt, double damping = 0.0);
+                  double dt, double damping = 0.0, double water = 0.0);
 
 // Outward speed of each wall (m/s; negative: into the sample), clamped to +-max_speed.
 // max_speed must be positive.
 double servo_speed(double gain, double measured, double target, double max_speed);
 
-// Mean compressive stress of the two walls of a pair (Pa) and their total contact count.
+// Mean compressive stress of the contacts on the two walls of a pair (Pa), of the contacts and
+// the pore water (the total stress), and their total contact count.
 double pair_stress(const Walls& walls, int pair, double thickness);
+double pair_total_stress(const Walls& walls, int pair, double thickness);
 int pair_contacts(const Walls& walls, int pair);
 // Length of the walls of a pair (height for the x pair, width for the y pair).
 double pair_length(const Walls& walls, int pair);
@@ -64,10 +71,16 @@ struct ServoSettings {
   double dt = 0.0;          // s
   double thickness = 1.0;   // m
   long integral_steps = 0;  // integral time in steps; 0: proportional only
+  // The cylinder method: servo on the total stress (contacts plus pore water), with the water's
+  // stiffness per wall of each pair (N/m) in the gain.
+  bool total_stress = false;
+  std::array<double, 2> water_stiffness{};
 };
 // `integral` (Pa): the state of the integral action, advanced by the call; null or
-// integral_steps 0: proportional only.
+// integral_steps 0: proportional only. `feed_forward` (m/s): an outward speed the pair needs
+// whatever the error (the cylinder method: the speed that keeps the area, since the water is
+// nearly incompressible next to the skeleton), added to the servo's correction before the cap.
 double servo_pair(Walls& walls, int pair, double target, const ServoSettings& settings,
-                  double* integral = nullptr);
+                  double* integral = nullptr, double feed_forward = 0.0);
 
 }  // namespace polydem

@@ -49,6 +49,12 @@ VelocityField Walls::imposed_field() const {
   return f;
 }
 
+double Walls::water_stress(int side, double thickness) const {
+  // The axis points into the sample for the left and bottom walls, out of it for the others.
+  const double inward_axis = (side == kLeft || side == kBottom) ? 1.0 : -1.0;
+  return -water[side] * inward_axis / (length(side) * thickness);
+}
+
 void Walls::move(double dt) {
   for (int s = 0; s < kWallCount; ++s) position[s] += velocity[s] * dt;
 }

@@ -37,6 +37,9 @@ struct Walls {
   std::array<Vec2, kWallCount> force{};
   std::array<int, kWallCount> contacts{};
   std::vector<WallContact> touching;  // the contacts themselves, for measurements and dumps
+  // Force of the pore water on each wall along its axis (+x left/right, +y bottom/top), N: set
+  // by the pore network of the cylinder method after each step, 0 without one.
+  std::array<double, kWallCount> water{};
   // Tangential history per particle and wall: tangential[4 * i + side].
   std::vector<double> tangential;
 
@@ -56,8 +59,14 @@ struct Walls {
   // velocity and the strain rates (v_right - v_left) / W and (v_top - v_bottom) / H. At rest
   // when the walls are not active.
   VelocityField imposed_field() const;
-  // Compressive normal stress on a wall: normal force / (length * thickness), Pa.
+  // Compressive normal stress of the contacts on a wall: normal force / (length * thickness),
+  // Pa (the effective stress on the wall).
   double stress(int side, double thickness) const;
+  // Compressive stress of the pore water on a wall, and of both together (the total stress).
+  double water_stress(int side, double thickness) const;
+  double total_stress(int side, double thickness) const {
+    return stress(side, thickness) + water_stress(side, thickness);
+  }
   void move(double dt);
 };
 

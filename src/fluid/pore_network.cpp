@@ -212,10 +212,9 @@ void PoreNetwork::set_pressure(const std::vector<double>& u) {
   set_storage();
 }
 
-void PoreNetwork::added_stiffness(double dt, std::vector<double>& translation,
-                                  std::vector<double>& rotation) const {
+// Per pore: 1 / (S/Kw + dt sum_j C_ij + dt C_drain), the pore's compliance over one implicit step.
+std::vector<double> PoreNetwork::step_compliance(double dt) const {
   const std::size_t n = pore_count();
-  // Per pore: 1 / (S/Kw + dt sum_j C_ij + dt C_drain).
   std::vector<double> compliance(n);
   for (std::size_t i = 0; i < n; ++i) compliance[i] = storage_[i] / settings_.kw;
   const FlowLinks& links = solver_.links();
@@ -225,6 +224,12 @@ void PoreNetwork::added_stiffness(double dt, std::vector<double>& translation,
   }
   for (std::size_t k = 0; k < links.drain_pore.size(); ++k)
     compliance[links.drain_pore[k]] += dt * links.drain_conductance[k];
+  return compliance;
+}
+
+void PoreNetwork::added_stiffness(double dt, std::vector<double>& translation,
+                                  std::vector<double>& rotation) const {
+  const std::vector<double> compliance = step_compliance(dt);
   const std::size_t particles = gradient_.column_begin.size() - 1;
   translation.assign(particles, 0.0);
   rotation.assign(particles, 0.0);
@@ -234,6 +239,26 @@ void PoreNetwork::added_stiffness(double dt, std::vector<double>& translation,
       translation[p] += norm2(gradient_.column_d_position[k]) / compliance[i];
       rotation[p] += gradient_.column_d_angle[k] * gradient_.column_d_angle[k] / compliance[i];
     }
+}
+
+std::array<double, kWallCount> PoreNetwork::wall_stiffness(double dt) const {
+  const std::vector<double> compliance = step_compliance(dt);
+  std::array<double, kWallCount> k{};
+  for (std::size_t i = 0; i < gradient_.pore_count(); ++i)
+    for (int e = gradient_.wall_begin[i]; e < gradient_.wall_begin[i + 1]; ++e)
+      k[gradient_.wall_side[e]] += gradient_.d_wall[e] * gradient_.d_wall[e] / compliance[i];
+  return k;
+}
+
+std::array<double, kWallCount> PoreNetwork::sealed_wall_stiffness() const {
+  std::array<double, kWallCount> sum{};
+  for (std::size_t i = 0; i < gradient_.pore_count(); ++i)
+    for (int e = gradient_.wall_begin[i]; e < gradient_.wall_begin[i + 1]; ++e)
+      sum[gradient_.wall_side[e]] += gradient_.d_wall[e];
+  const double compliance = storage_volume() / settings_.kw;
+  std::array<double, kWallCount> k{};
+  for (int s = 0; s < kWallCount; ++s) k[s] = compliance > 0.0 ? sum[s] * sum[s] / compliance : 0.0;
+  return k;
 }
 
 double PoreNetwork::water() const {

@@ -1,7 +1,7 @@
 #pragma once
 // What a dump writes: a dump kind turns the current state into one VTK polydata snapshot.
 // Kinds are small classes behind a factory keyed by the kind name (`dump ID KIND N FILE`).
-// Adding a kind (for example `pores` of the pore network) is one class in its own file plus one
+// Adding a kind is one class in its own file plus one
 // line in the table of dump_kinds.cpp; the writer, the file names and the .pvd collection are
 // shared by every kind.
 #include <vtkSmartPointer.h>
@@ -35,5 +35,6 @@ std::unique_ptr<DumpKind> make_dump_kind(const std::string& name);
 std::unique_ptr<DumpKind> make_particles_dump();  // dump_particles.cpp
 std::unique_ptr<DumpKind> make_contacts_dump();   // dump_contacts.cpp
 std::unique_ptr<DumpKind> make_walls_dump();      // dump_walls.cpp
+std::unique_ptr<DumpKind> make_pores_dump();      // dump_pores.cpp
 
 }  // namespace polydem

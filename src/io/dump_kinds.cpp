@@ -14,6 +14,7 @@ const std::vector<std::pair<const char*, DumpKindFactory>>& kinds() {
       {"particles", make_particles_dump},
       {"contacts", make_contacts_dump},
       {"walls", make_walls_dump},
+      {"pores", make_pores_dump},
   };
   return table;
 }

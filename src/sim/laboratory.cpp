@@ -25,6 +25,8 @@ const char* drainage_name(Drainage d) {
       return "drained";
     case Drainage::ConstantVolume:
       return "undrained constant_volume";
+    case Drainage::Cylinder:
+      return "undrained cylinder";
   }
   return "?";
 }
@@ -84,6 +86,7 @@ ConsolidationStage::ConsolidationStage(ConsolidationOptions options, Measure unb
 
 void ConsolidationStage::setup(Simulation& sim) {
   require_walls(sim, "consolidate");
+  sim.pores.reset();  // consolidation is drained: the pore water of a cylinder shear goes
   servo_ = make_servo(sim, options_.alpha, options_.max_speed);
   passed_ = 0;
   hold_start_ = -1;
@@ -205,7 +208,13 @@ void ShearStage::setup(Simulation& sim) {
   lab.shear_rate = options_.rate;
   lab.shear_strain = options_.strain;
   lab.shear_max_speed = options_.max_speed;
+  // The lateral target: sigma3 drained; the total lateral stress at the start (contacts plus the
+  // pore water at u0) for the cylinder method.
   lab.sigma3 = options_.drainage == Drainage::Drained ? options_.sigma3 : 0.0;
+  if (options_.drainage == Drainage::Cylinder) {
+    if (!sim.pores) throw Error("a cylinder shear needs its pore network (prepare_shear)");
+    lab.sigma3 = pair_stress(sim.walls, kPairX, sim.thickness) + sim.pores->network().mean_pressure();
+  }
   lab.height0 = sim.walls.height();
   lab.width0 = sim.walls.width();
   lab.area0 = sim.walls.area();
@@ -215,21 +224,64 @@ void ShearStage::setup(Simulation& sim) {
   set_wall_velocities(sim);
 }
 
-void ShearStage::set_wall_velocities(Simulation& sim) const {
+void ShearStage::set_wall_velocities(Simulation& sim) {
   Walls& w = sim.walls;
   w.velocity[kBottom] = axial_speed_;
   w.velocity[kTop] = -axial_speed_;
-  if (options_.drainage == Drainage::Drained) {
-    servo_pair(w, kPairX, options_.sigma3, servo_, &sim.lab.servo_integral);
-    return;
-  }
   // Constant volume: the width of the next step follows from the next height, W' = A0 / H'.
   const double dt = servo_.dt;
   const double next_height =
       (w.position[kTop] + w.velocity[kTop] * dt) - (w.position[kBottom] + w.velocity[kBottom] * dt);
-  const double next_width = sim.lab.area0 / next_height;
-  const double outward = 0.5 * (next_width - w.width()) / dt;
-  set_pair_outward_speed(w, kPairX, outward);
+  const double keep_area = 0.5 * (w.area() / next_height - w.width()) / dt;
+  switch (options_.drainage) {
+    case Drainage::ConstantVolume: {
+      const double next_width = sim.lab.area0 / next_height;
+      set_pair_outward_speed(w, kPairX, 0.5 * (next_width - w.width()) / dt);
+      return;
+    }
+    case Drainage::Cylinder: {
+      // The total lateral stress: the contacts' stress on the walls plus the mean pore pressure,
+      // held at its value at the start. The mean pressure (storage-weighted) follows the total
+      // void at once, since the pipes only move water between pores, whereas the pressure in the
+      // pores along a wall follows a wall's motion only after the pipes have spread it over the
+      // sample (a few hundred steps): a servo on the wall's own water force oscillates with that
+      // delay. The water's stiffness against the pair is then that of the sealed sample (both
+      // walls move: twice a wall's), and the speed that keeps the current area is fed forward:
+      // the water is nearly incompressible next to the skeleton, so the servo corrects only what
+      // the skeleton and the water's own compressibility change. All of it is a function of the
+      // current state (restarts continue bit-identically).
+      const PoreNetwork& net = sim.pores->network();
+      const auto sealed = net.sealed_wall_stiffness();
+      servo_.water_stiffness[kPairX] = sealed[kLeft] + sealed[kRight];
+      const double effective_target = sim.lab.sigma3 - net.mean_pressure();
+      servo_pair(w, kPairX, effective_target, servo_, &sim.lab.servo_integral, keep_area);
+      return;
+    }
+    case Drainage::Drained:
+      break;
+  }
+  servo_pair(w, kPairX, sim.lab.sigma3, servo_, &sim.lab.servo_integral);
+}
+
+void prepare_shear(Simulation& sim, const ShearOptions& options) {
+  if (options.drainage != Drainage::Cylinder) {
+    if (!options.resume) sim.pores.reset();
+    return;
+  }
+  if (options.resume && sim.pores) return;
+  if (options.resume)
+    throw Error("shear resume: the restart file has no pore network for this cylinder shear");
+  require_walls(sim, "shear");
+  const CylinderSettings& c = sim.lab.cylinder;
+  PoreNetworkSettings settings;
+  settings.kw = c.kw;
+  settings.viscosity = c.viscosity;
+  settings.diameter = c.diameter;
+  settings.u0 = c.u0;
+  settings.thickness = sim.thickness;
+  sim.update_outlines();
+  sim.pores = std::make_unique<PorePressure>(settings, c.remesh_every);
+  sim.pores->start(sim.particles, sim.shapes, sim.walls, sim.lab.drains);
 }
 
 void ShearStage::end_of_step(Simulation& sim) {

@@ -3,20 +3,31 @@
 // drainage mode, the reference state of the current shear) and the two stages that drive the
 // walls, isotropic consolidation and axial shear. The stages do O(1) work per step (walls
 // only); anything over particles or contacts runs only every `check_every` steps.
+#include <array>
 #include <functional>
 #include <string>
 
 #include "boundary/servo.hpp"
+#include "fluid/pore_network.hpp"
 #include "sim/component.hpp"
 
 namespace polydem {
 
 class Simulation;
 
-// Drainage mode of a shear. A pore-pressure mode (the cylinder method, PHYSICS.md 4) joins as
-// a third value with its own settings.
-enum class Drainage { Drained, ConstantVolume };
+// Drainage mode of a shear: drained, undrained by constant volume, or undrained by the
+// cylinder method (a pore network of compressible water, PHYSICS.md 4).
+enum class Drainage { Drained, ConstantVolume, Cylinder };
 const char* drainage_name(Drainage d);
+
+// `undrained cylinder kw KW viscosity MU diameter D u0 U0 [remesh N]`.
+struct CylinderSettings {
+  double kw = 2.2e9;          // bulk modulus of the water (Pa)
+  double viscosity = 1.0e-3;  // Pa s
+  double diameter = 450e-6;   // pipe diameter (m)
+  double u0 = 10e3;           // initial pore pressure (Pa, absolute)
+  long remesh_every = 200;    // steps between remeshes (and whenever a pore turns over)
+};
 
 // Lab state. Every field is state: a restart must save and restore all of them.
 struct Laboratory {
@@ -36,6 +47,9 @@ struct Laboratory {
   double area0 = 0.0;
   double lateral_stress0 = 0.0;  // s3' (lateral wall stress) at the start (Pa)
   double servo_integral = 0.0;   // integral term of the lateral servo (Pa, boundary/servo.hpp)
+  CylinderSettings cylinder;     // of the last `undrained cylinder`
+  // The walls' reservoirs (`drain WALL pressure P | none`), applied to the pore network.
+  std::array<Drain, kWallCount> drains{};
 };
 
 // Mean particle size d: mean equivalent-disk diameter 2 sqrt(A/pi) of the particles (m);
@@ -129,8 +143,16 @@ ShearOptions resume_options(const Simulation& sim);
 
 // Axial shear: top and bottom walls move towards each other at R * H0 / 2 each (so the axial
 // strain ea = (H0 - H)/H0 grows as R t) until ea >= S. Lateral walls: drained, servo at
-// sigma3; constant volume, moved each step so that W * H stays A0.
-// setup() records the reference state in sim.lab and sets sim.lab.shearing.
+// sigma3; constant volume, moved each step so that W * H stays A0; cylinder, servo of the total
+// stress (contacts plus pore water) at its value at the start (sim.lab.sigma3), with the water's
+// stiffness in the gain. setup() records the reference state in sim.lab and sets
+// sim.lab.shearing. A cylinder shear needs the pore network (prepare_shear).
+// What a shear needs before its steps are counted: for the cylinder method the pore network
+// (started at the current state, every pore at u0, when there is none yet or the shear is not
+// resumed; the water then changes the time step). Removes a network left by an earlier cylinder
+// shear when this one is drained or at constant volume.
+void prepare_shear(Simulation& sim, const ShearOptions& options);
+
 class ShearStage : public Stage {
 public:
   explicit ShearStage(ShearOptions options);
@@ -142,7 +164,7 @@ public:
   double progress(const Simulation& sim) const override;
 
 private:
-  void set_wall_velocities(Simulation& sim) const;
+  void set_wall_velocities(Simulation& sim);
   ShearOptions options_;
   ServoSettings servo_;
   double axial_speed_ = 0.0;

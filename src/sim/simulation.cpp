@@ -38,6 +38,7 @@ void Simulation::clear() {
   lab = Laboratory{};
   contacts.clear();
   grid = NeighborGrid{};
+  pores.reset();
   rng = Random{};
   step = 0;
   time = 0.0;
@@ -116,6 +117,33 @@ double Simulation::critical_timestep() const {
   return dt;
 }
 
+// The stiffness k_p the water adds to particle p through one implicit step of length dt falls
+// as dt grows (more water flows away within the step), so the limit is a fixed point: start
+// from the contacts' step and shorten it until it is within the water's limit for itself.
+double Simulation::water_limited_timestep(double dt) const {
+  if (!pores || particles.empty() || !(dt > 0.0)) return dt;
+  std::vector<double> translation, rotation;
+  for (int iteration = 0; iteration < 8; ++iteration) {
+    pores->network().added_stiffness(dt, translation, rotation);
+    double limit = dt / kWaterStepFraction;  // no water: no limit below dt
+    for (std::size_t i = 0; i < particles.size() && i < translation.size(); ++i) {
+      const Material& m = materials[particles.material[i]];
+      const Shape& s = shapes[particles.shape[i]];
+      const double k = std::max(effective_normal_stiffness(contact, m.kn, 2.0 * s.radius), m.ks);
+      const double r = s.radius;
+      if (translation[i] > 0.0)
+        limit = std::min(limit, 2.0 * std::sqrt(particles.mass[i] / (k + translation[i])));
+      if (rotation[i] > 0.0)
+        limit = std::min(limit,
+                         2.0 * std::sqrt(particles.inertia[i] / (k * r * r + rotation[i])));
+    }
+    const double allowed = kWaterStepFraction * limit;
+    if (allowed >= dt * (1.0 - 1e-3)) return std::min(dt, allowed);
+    dt = allowed;
+  }
+  return dt;
+}
+
 void Simulation::set_timestep(double dt) {
   if (!(dt > 0.0) || !std::isfinite(dt)) throw Error("time step must be positive");
   dt_fixed_ = dt;
@@ -137,7 +165,7 @@ void Simulation::set_timestep_auto(double safety) {
 
 double Simulation::timestep() const {
   if (!dt_auto_) return dt_fixed_;
-  return dt_safety_ * critical_timestep();
+  return water_limited_timestep(dt_safety_ * critical_timestep());
 }
 
 // ---------------------------------------------------------------- components
@@ -244,6 +272,9 @@ void Simulation::compute_forces(double dt, ForceMode mode) {
   }
   if (step) walls.move(dt);
   timer_.lap(Section::Update);
+  if (pores && step) pores->after_drift(particles, walls, dt);
+  walls.water = pores ? pores->wall_forces() : std::array<double, kWallCount>{};
+  timer_.lap(Section::Pore);
 
   // Serial: the few wall contacts in particle order (parts are consecutive ranges), the flags
   // of the parts, and the deepest overlaps, the first on a tie.

@@ -17,6 +17,7 @@
 #include "sim/component.hpp"
 #include "sim/laboratory.hpp"
 #include "sim/particle_pass.hpp"
+#include "sim/pore_pressure.hpp"
 #include "sim/work_split.hpp"
 #include "util/random.hpp"
 #include "util/section_timer.hpp"
@@ -26,6 +27,8 @@ namespace polydem {
 class Log;
 
 constexpr long kDefaultSortEvery = 1000;  // steps between storage sorts (LAMMPS's default)
+// The automatic time step with pore water: this fraction of the water's stability limit.
+constexpr double kWaterStepFraction = 0.3;
 
 struct RunSummary {
   long steps = 0;
@@ -62,6 +65,8 @@ public:
   Laboratory lab;
   ContactList contacts;
   NeighborGrid grid;
+  // The force compute of the cylinder method (sim/pore_pressure.hpp); null without pore water.
+  std::unique_ptr<PorePressure> pores;
   Random rng;
   long step = 0;
   double time = 0.0;
@@ -75,8 +80,13 @@ public:
   void set_timestep_auto(double safety);
   double timestep() const;  // the step in force now (auto: recomputed from the model)
   // Critical time step estimate 2 min(sqrt(m/k), sqrt(I/(k r^2))) over particles and
-  // materials; 0 when there are no particles.
+  // materials; 0 when there are no particles. With pore water (the cylinder method) the
+  // automatic step is also at most kWaterStepFraction of the water's own limit,
+  // 2 sqrt(m / (k + k_water)) with k_water the stiffness the water adds to each particle
+  // through one implicit step (PoreNetwork::added_stiffness; it depends on the step, so the
+  // step is found by a few fixed-point iterations).
   double critical_timestep() const;
+  double water_limited_timestep(double dt) const;
   bool timestep_is_auto() const { return dt_auto_; }
   double timestep_safety() const { return dt_safety_; }
   double timestep_fixed() const { return dt_fixed_; }
@@ -102,6 +112,8 @@ public:
   RunSummary run(long steps, Stage* stage = nullptr);
   // Evaluates forces for the current state without changing it (for output at run start).
   void setup_forces();
+  // Recomputes every particle's world outline from its shape, position and angle.
+  void update_outlines();
   // Largest particle-particle or particle-wall depth / radius of the last force evaluation.
   double last_max_depth_ratio() const { return max_depth_ratio_; }
 
@@ -126,7 +138,6 @@ private:
   // Throws when the deepest overlap of the last evaluation exceeds max_depth_ratio_allowed.
   void check_depth(const PairForceStats& pair_worst, const WallForceStats& wall_worst);
   void check_motion() const;  // throws for the particle the last step found too fast
-  void update_outlines();
   void prepare_run();
   void log_section_table(const RunSummary& summary) const;
 

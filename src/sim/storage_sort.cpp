@@ -58,6 +58,7 @@ void Simulation::sort_particles() {
     walls.tangential.swap(moved);
   }
   contacts.renumber(new_index);
+  if (pores) pores->permute(order);
   // The wall contacts of the last evaluation (for measurements until the next one), renamed
   // and put back in particle order.
   for (WallContact& w : walls.touching)

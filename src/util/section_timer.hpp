@@ -8,10 +8,11 @@
 
 namespace polydem {
 
-enum class Section { Neigh, Pair, Update, Stage, Output, Other };
-constexpr std::size_t kSectionCount = 6;
-constexpr std::array<const char*, kSectionCount> kSectionNames = {"Neigh", "Pair",   "Update",
-                                                                  "Stage", "Output", "Other"};
+// Pore: the pore network of the cylinder method (volumes, pressure solve, remesh, forces).
+enum class Section { Neigh, Pair, Update, Pore, Stage, Output, Other };
+constexpr std::size_t kSectionCount = 7;
+constexpr std::array<const char*, kSectionCount> kSectionNames = {
+    "Neigh", "Pair", "Update", "Pore", "Stage", "Output", "Other"};
 
 class SectionTimer {
 public:

@@ -49,7 +49,7 @@ TEST_F(DeckTest, WriteDumpOfADumpIdUsesItsKindAndLeavesItsSeriesAlone) {
 TEST_F(DeckTest, WriteDumpRejectsBadArgumentsAndTheDeckBeingRead) {
   expect_error("write_dump grains out/x\n",
                R"(write_dump: 'grains' is neither a dump ID nor a dump kind \(available: )"
-               R"(particles, contacts, walls\))");
+               R"(particles, contacts, walls, pores\))");
   expect_error("dump mine walls 10 out/w\nwrite_dump mne out/x\n", "did you mean 'mine'");
   expect_error("write_dump particles\n", R"(expected 2 arguments: write_dump ID\|KIND FILE)");
   expect_error("write_dump particles a b\n", "unexpected argument 'b'");

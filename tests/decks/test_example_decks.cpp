@@ -114,23 +114,52 @@ TEST(ExampleDecks, QuickstartRunsABiaxialTestAndWritesItsFiles) {
   EXPECT_GT(last[6], 0.0);
 }
 
-TEST(ExampleDecks, CylinderDeckDoesNotRunYetStopsCleanlyAndIsNotListedAsRunning) {
-  const std::string readme = read_text(fs::path(POLYDEM_SOURCE_DIR) / "README.md");
-  EXPECT_NE(readme.find("`biaxial/in.cylinder` does not run yet"), std::string::npos);
+TEST(ExampleDecks, CylinderDeckRunsAsWrittenOnASmallSample) {
   const fs::path dir = scratch_directory();
   copy_example("biaxial", dir);
-  // The restart it reads: a few grains, enough to reach the deck's own lines.
-  std::ofstream(dir / "biaxial" / "in.small")
-      << "shape sq vertices 0 0 2 0 2 2 0 2 scale 1e-3\n"
-         "material m density 2650 kn 1e8 ks 5e7 friction 0.5\n"
-         "walls box 0 0.008 0 0.008\n"
-         "create_particles random 6 shapes sq material m seed 3\n"
+  const fs::path run_dir = dir / "biaxial";
+  // The restart it reads: a small dense sample, consolidated as in.drained does.
+  std::ofstream(run_dir / "in.small")
+      << "include shapes.in\n"
+         "material sand density 2650 kn 2.0e8 ks 1.0e8 friction 0.5\n"
+         "contact linear damping local 0.7\n"
+         "walls box 0 0.025 0 0.05 friction 0.0\n"
+         "create_particles random 120 shapes A10 A08 A06 B10 B08 B06 C10 C08 C06 "
+         "material sand seed 7\n"
+         "timestep auto 0.1\n"
+         "consolidate 200e3 friction 0.0 hold 1000\n"
          "write_restart out/dense_200e3.h5\n";
-  expect_clean_exit(run_polydem({"-in", "in.small", "-log", "none"}, dir / "biaxial"));
-  const auto r = run_polydem({"-in", "in.cylinder", "-log", "none"}, dir / "biaxial");
-  EXPECT_FALSE(r.signaled);
-  EXPECT_EQ(r.exit_code, 1);
-  EXPECT_NE(r.err.find("ERROR: in.cylinder:7: thermo_style: unknown thermo keyword 'npores'"),
-            std::string::npos)
-      << r.err;
+  expect_clean_exit(run_polydem({"-in", "in.small", "-log", "none"}, run_dir));
+  // The deck itself, but to 1% axial strain (the deck shears to 40%).
+  std::string deck = read_text(run_dir / "in.cylinder");
+  const auto at = deck.find("strain 0.40");
+  ASSERT_NE(at, std::string::npos);
+  deck.replace(at, 11, "strain 0.01");
+  const auto thermo_at = deck.find("thermo       2000");
+  ASSERT_NE(thermo_at, std::string::npos);
+  deck.replace(thermo_at, 17, "thermo 500");
+  std::ofstream(run_dir / "in.cylinder_short") << deck;
+  const auto r = run_polydem({"-in", "in.cylinder_short", "-log", "none"}, run_dir);
+  expect_clean_exit(r);
+  EXPECT_NE(r.out.find("sheared (undrained cylinder) to axial strain"), std::string::npos);
+  // step time ea ev e p q u s1 s3 cn npores water
+  const auto rows = thermo_rows(r.out, 13);
+  ASSERT_GT(rows.size(), 5u);
+  const double water0 = rows.front()[12];
+  EXPECT_GT(water0, 0.0);
+  bool pressure_moved = false;
+  for (const auto& row : rows) {
+    EXPECT_GT(row[11], 50.0) << "a pore network of some 200 pores";
+    EXPECT_NEAR(row[12], water0, 1e-12 * water0) << "sealed: the water is conserved";
+    EXPECT_TRUE(std::isfinite(row[7]));
+    pressure_moved = pressure_moved || std::fabs(row[7]) > 1e3;
+  }
+  EXPECT_TRUE(pressure_moved) << "shearing a sealed sample changes its pore pressure";
+  EXPECT_NEAR(rows.back()[2], 0.01, 1e-4);
+  // The pores dump: a collection and its first and last snapshots.
+  EXPECT_TRUE(fs::exists(run_dir / "out/cylinder_200e3_pores.pvd"));
+  std::size_t snapshots = 0;
+  for (const auto& entry : fs::directory_iterator(run_dir / "out"))
+    if (entry.path().filename().string().rfind("cylinder_200e3_pores_", 0) == 0) ++snapshots;
+  EXPECT_GE(snapshots, 2u);
 }

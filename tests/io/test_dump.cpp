@@ -244,7 +244,7 @@ TEST_F(DumpTest, UnknownKindListsTheKnownOnes) {
     make_dump_kind("grains");
     FAIL() << "expected an error";
   } catch (const Error& e) {
-    EXPECT_STREQ(e.what(), "unknown dump kind 'grains' (available: particles, contacts, walls)");
+    EXPECT_STREQ(e.what(), "unknown dump kind 'grains' (available: particles, contacts, walls, pores)");
   }
 }
 

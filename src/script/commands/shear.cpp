@@ -44,7 +44,7 @@ ShearOptions parse_shear(Context& ctx, const Args& args) {
     options.sigma3 = kw.number("sigma3", sim.lab.consolidation_pressure);
     if (!(options.sigma3 > 0.0))
       throw Error("a drained shear needs sigma3: give 'sigma3 P' or consolidate first");
-  } else {
+  } else if (options.drainage == Drainage::ConstantVolume) {
     // Constant volume moves the lateral walls to hold the area: no lateral stress target and
     // no lateral servo, so these words would be silently dropped.
     for (const char* unused : {"sigma3", "vmax"})
@@ -52,6 +52,11 @@ ShearOptions parse_shear(Context& ctx, const Args& args) {
         throw Error(std::string("'") + unused +
                     "' has no meaning in an undrained constant_volume shear (the lateral walls "
                     "hold the area, not a stress): remove it, or give `drained` first");
+  } else if (kw.has("sigma3")) {
+    throw Error(
+        "'sigma3' has no meaning in an undrained cylinder shear (the lateral walls hold the "
+        "total stress of the start, the consolidation pressure plus u0): remove it, or give "
+        "`drained` first");
   }
   return options;
 }
@@ -64,6 +69,7 @@ void shear_command(Context& ctx, const Args& args) {
   if (sim.particles.empty()) throw Error("no particles to shear");
 
   ShearStage stage(options);
+  prepare_shear(sim, options);  // the pore network of the cylinder method
   // The number of steps the strain needs, plus margin; the stage stops at the strain.
   const double dt = sim.timestep();
   if (!(dt > 0.0)) throw Error("the time step is zero");
