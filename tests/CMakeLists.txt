@@ -5,7 +5,9 @@ include(GoogleTest)
 set(POLYDEM_TEST_DEFS
     POLYDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     POLYDEM_BINARY_DIR="${PROJECT_BINARY_DIR}"
-    POLYDEM_EXECUTABLE="$<TARGET_FILE:polydem>")
+    POLYDEM_EXECUTABLE="$<TARGET_FILE:polydem>"
+    POLYDEM_HAVE_MPI=${POLYDEM_HAVE_MPI}
+    POLYDEM_MPIEXEC="${MPIEXEC_EXECUTABLE}")
 
 function(polydem_test_layer folder library)
   file(GLOB _sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cpp)
@@ -44,3 +46,12 @@ polydem_test_layer(io polydem_io)
 polydem_test_layer(script polydem_script)
 polydem_test_layer(commands polydem_script)
 polydem_test_layer(decks polydem_script)
+
+# The post-processing tools (tools/*.py) are tested with pytest on Debian's Python (numpy,
+# matplotlib and python3-pytest, installed by scripts/setup.sh), in the source tree without
+# writing into it (no cache, no bytecode).
+add_test(NAME tools_pytest
+         COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider tests/tools
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(tools_pytest PROPERTIES LABELS tools TIMEOUT 600
+                     ENVIRONMENT "MPLBACKEND=Agg;PYTHONDONTWRITEBYTECODE=1;POLYDEM_EXECUTABLE=$<TARGET_FILE:polydem>;OMP_NUM_THREADS=1")

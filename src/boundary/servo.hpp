@@ -12,6 +12,22 @@
 // step is well below alpha.
 // The speed is then clamped to [-max_speed, max_speed] whatever the gain: the cap is a hard
 // bound on how far a wall moves in one step (max_speed * dt).
+//
+// A contact with a normal dashpot c (viscous damping) answers a change of wall speed at once:
+// its force changes by c dv in the same step, on top of the spring's kn dv dt. The gain takes
+// both, G = alpha * L * t / (Nc (kn dt + c)), so that the loop stays stable (without c in it,
+// the dashpot feeds back alpha c / (kn dt) of the speed each step, about 1.5 for zeta = 0.3 at
+// the automatic time step, and the wall oscillates at its cap).
+//
+// Integral action (optional): a proportional servo needs a standing error to keep a wall
+// moving, (required speed) / G, which is large where G is small (a dashpot, a soft sample
+// behind stiff contacts): the lateral wall of a drained shear, which must keep moving as the
+// sample dilates, then runs several per cent above sigma3. With `integral_steps` = n > 0 the
+// speed is G (e + I), I = sum of past errors / n (a stress; the integral time is n steps),
+// which removes the standing error in about n steps. I is not advanced while the speed is
+// capped (anti-windup).
+#include <array>
+
 #include "boundary/walls.hpp"
 
 namespace polydem {
@@ -22,16 +38,22 @@ enum WallPair : int { kPairX = 0, kPairY = 1 };  // left/right, bottom/top
 constexpr double kDefaultServoStepFraction = 2e-4;
 constexpr double kDefaultServoAlpha = 0.5;
 
-// G in (m/s)/Pa. Throws polydem::Error for a non-positive stiffness, length, thickness or step.
+// G in (m/s)/Pa; damping is the dashpot coefficient c per contact (N s/m, >= 0); water the
+// stiffness the pore water adds against the wall's motion (N/m, >= 0: the cylinder method, whose
+// water makes the sample far stiffer in volume than its skeleton), so that
+// G = alpha * L * t / (Nc (kn dt + c) + k_water dt). Throws polydem::Error for a non-positive
+// stiffness, length, thickness or step.
 double servo_gain(double alpha, double wall_length, double thickness, double kn, int contacts,
-                  double dt);
+                  double dt, double damping = 0.0, double water = 0.0);
 
 // Outward speed of each wall (m/s; negative: into the sample), clamped to +-max_speed.
 // max_speed must be positive.
 double servo_speed(double gain, double measured, double target, double max_speed);
 
-// Mean compressive stress of the two walls of a pair (Pa) and their total contact count.
+// Mean compressive stress of the contacts on the two walls of a pair (Pa), of the contacts and
+// the pore water (the total stress), and their total contact count.
 double pair_stress(const Walls& walls, int pair, double thickness);
+double pair_total_stress(const Walls& walls, int pair, double thickness);
 int pair_contacts(const Walls& walls, int pair);
 // Length of the walls of a pair (height for the x pair, width for the y pair).
 double pair_length(const Walls& walls, int pair);
@@ -43,11 +65,22 @@ void set_pair_outward_speed(Walls& walls, int pair, double outward_speed);
 // Returns the outward speed set.
 struct ServoSettings {
   double alpha = kDefaultServoAlpha;
-  double kn = 0.0;         // N/m
-  double max_speed = 0.0;  // m/s
-  double dt = 0.0;         // s
-  double thickness = 1.0;  // m
+  double kn = 0.0;          // N/m
+  double damping = 0.0;     // dashpot coefficient per contact, N s/m
+  double max_speed = 0.0;   // m/s
+  double dt = 0.0;          // s
+  double thickness = 1.0;   // m
+  long integral_steps = 0;  // integral time in steps; 0: proportional only
+  // The cylinder method: servo on the total stress (contacts plus pore water), with the water's
+  // stiffness per wall of each pair (N/m) in the gain.
+  bool total_stress = false;
+  std::array<double, 2> water_stiffness{};
 };
-double servo_pair(Walls& walls, int pair, double target, const ServoSettings& settings);
+// `integral` (Pa): the state of the integral action, advanced by the call; null or
+// integral_steps 0: proportional only. `feed_forward` (m/s): an outward speed the pair needs
+// whatever the error (the cylinder method: the speed that keeps the area, since the water is
+// nearly incompressible next to the skeleton), added to the servo's correction before the cap.
+double servo_pair(Walls& walls, int pair, double target, const ServoSettings& settings,
+                  double* integral = nullptr, double feed_forward = 0.0);
 
 }  // namespace polydem

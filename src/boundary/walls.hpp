@@ -37,6 +37,9 @@ struct Walls {
   std::array<Vec2, kWallCount> force{};
   std::array<int, kWallCount> contacts{};
   std::vector<WallContact> touching;  // the contacts themselves, for measurements and dumps
+  // Force of the pore water on each wall along its axis (+x left/right, +y bottom/top), N: set
+  // by the pore network of the cylinder method after each step, 0 without one.
+  std::array<double, kWallCount> water{};
   // Tangential history per particle and wall: tangential[4 * i + side].
   std::vector<double> tangential;
 
@@ -52,8 +55,18 @@ struct Walls {
     return !(x.x - position[kLeft] >= r && position[kRight] - x.x >= r &&
              x.y - position[kBottom] >= r && position[kTop] - x.y >= r);
   }
-  // Compressive normal stress on a wall: normal force / (length * thickness), Pa.
+  // The homogeneous deformation the walls impose (physics/damping.hpp): the box centre, its
+  // velocity and the strain rates (v_right - v_left) / W and (v_top - v_bottom) / H. At rest
+  // when the walls are not active.
+  VelocityField imposed_field() const;
+  // Compressive normal stress of the contacts on a wall: normal force / (length * thickness),
+  // Pa (the effective stress on the wall).
   double stress(int side, double thickness) const;
+  // Compressive stress of the pore water on a wall, and of both together (the total stress).
+  double water_stress(int side, double thickness) const;
+  double total_stress(int side, double thickness) const {
+    return stress(side, thickness) + water_stress(side, thickness);
+  }
   void move(double dt);
 };
 
@@ -67,12 +80,13 @@ struct WallForceStats {
 // forces to (force, torque), advances the particle's four histories history[0..3] (when
 // update_history; a wall it does not touch gets 0), appends one WallContact per touching wall,
 // in side order, to `out`, and updates `stats` (the first deepest, as a serial loop would).
-// Reads the walls only, so different particles can be done on different threads.
+// Reads the walls only, so different particles can be done on different threads. `field` is
+// walls.imposed_field(), for a dashpot in the relative frame.
 void particle_wall_contacts(const Particles& p, std::size_t i,
                             const std::vector<Material>& materials, const ContactSettings& settings,
-                            double dt, bool update_history, const Walls& walls, double* history,
-                            Vec2& force, double& torque, std::vector<WallContact>& out,
-                            WallForceStats& stats);
+                            const VelocityField& field, double dt, bool update_history,
+                            const Walls& walls, double* history, Vec2& force, double& torque,
+                            std::vector<WallContact>& out, WallForceStats& stats);
 
 // Sets the wall forces and contact counts from walls.touching, summed in its order.
 void collect_wall_forces(Walls& walls);

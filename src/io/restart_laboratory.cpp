@@ -1,7 +1,10 @@
 // Restart section /laboratory: the biaxial lab's memory between commands (sim/laboratory.hpp),
 // so that a deck can `read_restart` a consolidated sample and shear it. Added through the
 // extension API (optional: a file without it gives the lab of a new simulation).
+#include <array>
 #include <cmath>
+#include <string>
+#include <vector>
 
 #include "io/restart_checks.hpp"
 #include "io/restart_state_sections.hpp"
@@ -11,8 +14,12 @@ namespace polydem {
 
 namespace {
 
+// Larger than any remesh interval a run uses, and exact as a double and as a long.
+constexpr double kMaxRemeshEvery = 1e15;
+
 // Every drainage mode, for reading the names back; a new mode adds itself here.
-constexpr Drainage kDrainageModes[] = {Drainage::Drained, Drainage::ConstantVolume};
+constexpr Drainage kDrainageModes[] = {Drainage::Drained, Drainage::ConstantVolume,
+                                       Drainage::Cylinder};
 
 Drainage read_drainage(const RestartGroup& g, const std::string& name) {
   const std::string text = g.get_string(name);
@@ -36,6 +43,51 @@ void write_laboratory(const Simulation& sim, const RestartGroup& g) {
   g.set_double("width0", lab.width0);
   g.set_double("area0", lab.area0);
   g.set_double("lateral_stress0", lab.lateral_stress0);
+  g.set_double("servo_integral", lab.servo_integral);
+  const CylinderSettings& c = lab.cylinder;
+  g.set_doubles("cylinder", {c.kw, c.viscosity, c.diameter, c.u0, static_cast<double>(c.remesh_every)});
+  std::vector<double> drains;
+  for (const Drain& d : lab.drains) {
+    drains.push_back(d.open ? 1.0 : 0.0);
+    drains.push_back(d.pressure);
+  }
+  g.set_doubles("drains", drains);
+}
+
+// The ranges of `undrained cylinder` (script/commands/undrained.cpp): kw, viscosity and
+// diameter positive and finite, u0 finite, remesh a whole number of steps >= 1 (checked before
+// it becomes an integer: a NaN or a huge double does not convert).
+CylinderSettings read_cylinder(const RestartGroup& g) {
+  const std::vector<double> c = g.get_doubles("cylinder", 5);
+  const char* positive[] = {"kw", "viscosity", "diameter"};
+  for (int k = 0; k < 3; ++k)
+    if (!(c[k] > 0.0) || !std::isfinite(c[k]))
+      g.fail("cylinder", std::string(positive[k]) + " must be positive and finite (got " +
+                             value_text(c[k]) + ")");
+  if (!std::isfinite(c[3])) g.fail("cylinder", "u0 must be finite (got " + value_text(c[3]) + ")");
+  if (!(c[4] >= 1.0 && c[4] <= kMaxRemeshEvery) || c[4] != std::floor(c[4]))
+    g.fail("cylinder",
+           "remesh must be a whole number of steps from 1 to 1e15 (got " + value_text(c[4]) + ")");
+  return {c[0], c[1], c[2], c[3], static_cast<long>(c[4])};
+}
+
+// Per wall (left, right, bottom, top): open 0 or 1, then a finite reservoir pressure, as `drain`
+// sets them.
+std::array<Drain, kWallCount> read_drains(const RestartGroup& g) {
+  const std::vector<double> d = g.get_doubles("drains", 2 * kWallCount);
+  std::array<Drain, kWallCount> drains;
+  for (int s = 0; s < kWallCount; ++s) {
+    const double open = d[2 * s], pressure = d[2 * s + 1];
+    if (!(open == 0.0 || open == 1.0))
+      g.fail("drains", std::string("the ") + wall_name(s) +
+                           " wall's open flag must be 0 or 1 (got " + value_text(open) + ")");
+    if (!std::isfinite(pressure))
+      g.fail("drains", std::string("the ") + wall_name(s) +
+                           " wall's reservoir pressure must be finite (got " +
+                           value_text(pressure) + ")");
+    drains[s] = {open == 1.0, pressure};
+  }
+  return drains;
 }
 
 // Finite values in the ranges `consolidate` and `shear` give them; a shear that has started
@@ -53,7 +105,8 @@ void check_laboratory(const RestartGroup& g, const Laboratory& lab) {
                 {"height0", lab.height0, true},
                 {"width0", lab.width0, true},
                 {"area0", lab.area0, true},
-                {"lateral_stress0", lab.lateral_stress0, false}};
+                {"lateral_stress0", lab.lateral_stress0, false},
+                {"servo_integral", lab.servo_integral, false}};
   for (const auto& v : values) {
     if (!std::isfinite(v.value)) g.fail(v.name, "must be finite (got " + value_text(v.value) + ")");
     if (v.started && lab.sheared && !(v.value > 0.0))
@@ -92,6 +145,10 @@ RestartInstall read_laboratory(const RestartGroup& g) {
   lab.width0 = g.get_double("width0");
   lab.area0 = g.get_double("area0");
   lab.lateral_stress0 = g.get_double("lateral_stress0");
+  if (g.has_attribute("servo_integral")) lab.servo_integral = g.get_double("servo_integral");
+  // Added with the cylinder method: absent means the defaults and closed walls.
+  if (g.has_attribute("cylinder")) lab.cylinder = read_cylinder(g);
+  if (g.has_attribute("drains")) lab.drains = read_drains(g);
   check_laboratory(g, lab);
   return [lab](Simulation& sim) { sim.lab = lab; };
 }

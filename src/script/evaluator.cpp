@@ -5,6 +5,7 @@
 #include "analysis/thermo.hpp"
 #include "script/numbers.hpp"
 #include "util/error.hpp"
+#include "util/suggest.hpp"
 
 namespace polydem::script {
 
@@ -43,7 +44,9 @@ double Evaluator::variable_value(const std::string& name) {
   count_reference(name);
   const Variable& variable = find(name);
   if (variable.style == VariableStyle::equal) return evaluate_formula(name, variable);
-  if (variable.style == VariableStyle::loop) return static_cast<double>(variable.loop_current);
+  if (variable.style == VariableStyle::loop || variable.style == VariableStyle::uloop) {
+    return static_cast<double>(variable.loop_current);
+  }
   std::string text = current_text(variable);
   std::optional<double> value = read_number(text);
   if (!value) {
@@ -78,6 +81,10 @@ double Evaluator::evaluate_formula(const std::string& name, const Variable& vari
 
 bool Evaluator::name_value(const std::string& name, double& value) {
   return thermo_value(sim_, name, value);
+}
+
+std::string Evaluator::unknown_name_hint(const std::string& name) {
+  return available_words(name, thermo_keywords());
 }
 
 }  // namespace polydem::script

@@ -6,8 +6,10 @@
 #include "script/deck_text.hpp"
 #include "script/evaluator.hpp"
 #include "script/substitution.hpp"
+#include "script/sweep_variables.hpp"
 #include "util/error.hpp"
 #include "util/log.hpp"
+#include "util/suggest.hpp"
 
 namespace polydem::script {
 
@@ -137,12 +139,17 @@ void Interpreter::execute(const std::string& raw_line) {
 
 void Interpreter::dispatch(const std::string& raw_line) {
   Evaluator evaluator(variables_, sim_, options_.max_references);
-  std::string line = script::substitute(strip_comment(raw_line), evaluator, Quotes::respect,
-                                        options_.max_line_length);
+  const std::string stripped = strip_comment(raw_line);
+  std::string line =
+      script::substitute(stripped, evaluator, Quotes::respect, options_.max_line_length);
+  // As LAMMPS: a line that substitution changed is echoed again, as it runs.
+  if (line != stripped) echo_line(line.substr(0, line.find_last_not_of(" \t\r\n\f\v") + 1));
   Args words = split_words(line);
   if (words.empty()) return;
   const Command* command = registry_.find(words[0]);
-  if (command == nullptr) throw Error("unknown command '" + words[0] + "'");
+  if (command == nullptr)
+    throw Error("unknown command '" + words[0] + "'" +
+                available_words(words[0], registry_.names()));
   Args args(words.begin() + 1, words.end());
   Context context{*this, sim_, log_};
   command_ = words[0];
@@ -207,6 +214,10 @@ void Interpreter::jump(const std::string& file, const std::string& label) {
 
 void Interpreter::next(const std::vector<std::string>& names) {
   if (names.empty()) throw Error("next needs at least one variable name");
+  if (names_sweep_variable(variables_, names)) {
+    if (!next_in_sweep(variables_, *universe_, names)) skip_next_jump_ = true;
+    return;
+  }
   for (const std::string& name : names) {
     if (!variables_.advance(name)) skip_next_jump_ = true;
   }
@@ -223,6 +234,12 @@ void Interpreter::warning(const std::string& text) {
     where = frames_.back()->name + ":" + std::to_string(frames_.back()->line_number) + ": ";
   if (!command_.empty()) where += command_ + ": ";
   log_.warning(where + text);
+}
+
+std::vector<std::string> Interpreter::decks_being_read() const {
+  std::vector<std::string> names;
+  for (const Frame* frame : frames_) names.push_back(frame->name);
+  return names;
 }
 
 void Interpreter::require_file_access(const std::string& what) const {

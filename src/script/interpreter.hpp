@@ -11,13 +11,16 @@
 //   in.main:5: include: language_included.in:1: print: undefined variable 'a'
 // Commands run by `if` add the if: in.main:9: if: print: undefined variable 'x'.
 #include <cstddef>
+#include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "script/deck_text.hpp"
 #include "script/lexer.hpp"
 #include "script/registry.hpp"
+#include "script/universe.hpp"
 #include "script/variables.hpp"
 
 namespace polydem::script {
@@ -68,8 +71,12 @@ public:
   // which then replaces the current one, as in LAMMPS. An empty label means the file's start.
   // Skipped once after a `next` exhausted a variable, so that loops end.
   void jump(const std::string& file, const std::string& label);
-  // Advances index/loop variables; an exhausted one is deleted and the next jump is skipped.
+  // Advances index/loop variables, or the universe/uloop variables of a sweep
+  // (sweep_variables.hpp); an exhausted one is deleted and the next jump is skipped.
   void next(const std::vector<std::string>& names);
+  // The partitions of this run (-partition); one partition unless main() sets others.
+  Universe& universe() { return *universe_; }
+  void set_universe(std::shared_ptr<Universe> universe) { universe_ = std::move(universe); }
   // Stops the run after the current command; main() exits with `status`.
   void quit(int status);
   void set_echo(Echo echo) { echo_ = echo; }
@@ -78,6 +85,8 @@ public:
   void warning(const std::string& text);
   // Throws polydem::Error "<what> is disabled: ..." when file access is not allowed.
   void require_file_access(const std::string& what) const;
+  // The names of the deck files being read now, outermost first (the main deck, includes).
+  std::vector<std::string> decks_being_read() const;
 
   // ---- state ----
   bool quit_requested() const { return quit_requested_; }
@@ -109,6 +118,7 @@ private:
   Log& log_;
   InterpreterOptions options_;
   Variables variables_;
+  std::shared_ptr<Universe> universe_ = std::make_shared<Universe>();
   std::vector<Frame*> frames_;  // the files being run, outermost first
   int nesting_ = 0;             // include and if levels now open
   std::string command_;         // the command running now (for warnings)

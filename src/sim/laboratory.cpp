@@ -25,6 +25,8 @@ const char* drainage_name(Drainage d) {
       return "drained";
     case Drainage::ConstantVolume:
       return "undrained constant_volume";
+    case Drainage::Cylinder:
+      return "undrained cylinder";
   }
   return "?";
 }
@@ -35,6 +37,14 @@ double mean_particle_size(const Simulation& sim) {
   double sum = 0.0;
   for (std::size_t i = 0; i < p.size(); ++i)
     sum += 2.0 * std::sqrt(sim.shapes[p.shape[i]].area / kPi);
+  return sum / static_cast<double>(p.size());
+}
+
+double mean_particle_mass(const Simulation& sim) {
+  const Particles& p = sim.particles;
+  if (p.empty()) return 0.0;
+  double sum = 0.0;
+  for (double m : p.mass) sum += m;
   return sum / static_cast<double>(p.size());
 }
 
@@ -58,6 +68,7 @@ ServoSettings make_servo(const Simulation& sim, double alpha, double max_speed) 
   s.alpha = alpha;
   s.dt = sim.timestep();
   s.kn = servo_stiffness(sim);
+  s.damping = dashpot_coefficient(sim.contact, mean_particle_mass(sim), s.kn);
   s.max_speed = servo_max_speed(sim, max_speed, s.dt);
   s.thickness = sim.thickness;
   return s;
@@ -75,12 +86,15 @@ ConsolidationStage::ConsolidationStage(ConsolidationOptions options, Measure unb
 
 void ConsolidationStage::setup(Simulation& sim) {
   require_walls(sim, "consolidate");
+  sim.pores.reset();  // consolidation is drained: the pore water of a cylinder shear goes
   servo_ = make_servo(sim, options_.alpha, options_.max_speed);
   passed_ = 0;
+  hold_start_ = -1;
+  restarts_ = 0;
   converged_ = false;
 }
 
-bool ConsolidationStage::check(const Simulation& sim) const {
+bool ConsolidationStage::stresses_within_tolerance(const Simulation& sim) const {
   const double t = sim.thickness;
   const double p = options_.pressure;
   for (int pair : {kPairX, kPairY})
@@ -91,15 +105,21 @@ bool ConsolidationStage::check(const Simulation& sim) const {
 void ConsolidationStage::end_of_step(Simulation& sim) {
   // The wall forces are those of this step's force evaluation.
   if (sim.step % options_.check_every == 0) {
-    const bool stress_ok = check(sim);
     last_ufr_ = ufr_ ? ufr_(sim) : 0.0;
-    if (stress_ok && last_ufr_ < options_.ufr_limit) {
-      if (++passed_ >= options_.checks_needed) converged_ = true;
-    } else {
+    if (first_ufr_ < 0.0) first_ufr_ = last_ufr_;
+    const bool passes = stresses_within_tolerance(sim) && last_ufr_ < options_.ufr_limit;
+    if (!passes) {
       passed_ = 0;
+      if (holding()) ++restarts_;
+      hold_start_ = -1;
+    } else if (holding()) {
+      converged_ = sim.step - hold_start_ >= options_.hold_steps;
+    } else if (++passed_ >= options_.checks_needed) {
+      hold_start_ = sim.step;
+      converged_ = options_.hold_steps <= 0;
     }
   }
-  if (converged_) {
+  if (holding() || converged_) {
     sim.walls.velocity.fill(0.0);
     return;
   }
@@ -107,10 +127,22 @@ void ConsolidationStage::end_of_step(Simulation& sim) {
 }
 
 double ConsolidationStage::progress(const Simulation& sim) const {
+  if (converged_) return 1.0;
   const double t = sim.thickness;
   const double reached =
       std::min(pair_stress(sim.walls, kPairX, t), pair_stress(sim.walls, kPairY, t));
-  return std::clamp(reached / options_.pressure, 0.0, 1.0);
+  const double stress = std::clamp(reached / options_.pressure, 0.0, 1.0);
+  // The ratio falls roughly exponentially: progress on a log scale from the first check.
+  double settling = 0.0;
+  if (last_ufr_ >= 0.0 && first_ufr_ > options_.ufr_limit && last_ufr_ > 0.0)
+    settling = std::log(first_ufr_ / last_ufr_) / std::log(first_ufr_ / options_.ufr_limit);
+  else if (last_ufr_ >= 0.0 && last_ufr_ < options_.ufr_limit)
+    settling = 1.0;
+  settling = std::clamp(settling, 0.0, 1.0);
+  double hold = 0.0;
+  if (holding() && options_.hold_steps > 0)
+    hold = std::clamp(static_cast<double>(sim.step - hold_start_) / options_.hold_steps, 0.0, 1.0);
+  return 0.5 * stress + 0.3 * settling + 0.2 * hold;
 }
 
 std::string ConsolidationStage::report(const Simulation& sim) const {
@@ -124,6 +156,12 @@ std::string ConsolidationStage::report(const Simulation& sim) const {
   else
     os << "not checked";
   os << " (limit " << options_.ufr_limit << ")";
+  if (converged_ && options_.hold_steps > 0) {
+    os << ", held " << options_.hold_steps << " steps with the walls still";
+    if (restarts_ > 0) os << " (after " << restarts_ << " failed holds)";
+  } else if (!converged_ && restarts_ > 0) {
+    os << ", " << restarts_ << " holds failed";
+  }
   return os.str();
 }
 
@@ -155,6 +193,7 @@ ShearOptions resume_options(const Simulation& sim) {
 void ShearStage::setup(Simulation& sim) {
   require_walls(sim, "shear");
   servo_ = make_servo(sim, options_.alpha, options_.max_speed);
+  servo_.integral_steps = kShearServoIntegralSteps;
   Laboratory& lab = sim.lab;
   if (options_.resume) {
     // The saved wall velocities are the ones the interrupted run set at the end of its last
@@ -169,30 +208,80 @@ void ShearStage::setup(Simulation& sim) {
   lab.shear_rate = options_.rate;
   lab.shear_strain = options_.strain;
   lab.shear_max_speed = options_.max_speed;
+  // The lateral target: sigma3 drained; the total lateral stress at the start (contacts plus the
+  // pore water at u0) for the cylinder method.
   lab.sigma3 = options_.drainage == Drainage::Drained ? options_.sigma3 : 0.0;
+  if (options_.drainage == Drainage::Cylinder) {
+    if (!sim.pores) throw Error("a cylinder shear needs its pore network (prepare_shear)");
+    lab.sigma3 = pair_stress(sim.walls, kPairX, sim.thickness) + sim.pores->network().mean_pressure();
+  }
   lab.height0 = sim.walls.height();
   lab.width0 = sim.walls.width();
   lab.area0 = sim.walls.area();
   lab.lateral_stress0 = pair_stress(sim.walls, kPairX, sim.thickness);
+  lab.servo_integral = 0.0;
   axial_speed_ = 0.5 * options_.rate * lab.height0;
   set_wall_velocities(sim);
 }
 
-void ShearStage::set_wall_velocities(Simulation& sim) const {
+void ShearStage::set_wall_velocities(Simulation& sim) {
   Walls& w = sim.walls;
   w.velocity[kBottom] = axial_speed_;
   w.velocity[kTop] = -axial_speed_;
-  if (options_.drainage == Drainage::Drained) {
-    servo_pair(w, kPairX, options_.sigma3, servo_);
-    return;
-  }
   // Constant volume: the width of the next step follows from the next height, W' = A0 / H'.
   const double dt = servo_.dt;
   const double next_height =
       (w.position[kTop] + w.velocity[kTop] * dt) - (w.position[kBottom] + w.velocity[kBottom] * dt);
-  const double next_width = sim.lab.area0 / next_height;
-  const double outward = 0.5 * (next_width - w.width()) / dt;
-  set_pair_outward_speed(w, kPairX, outward);
+  const double keep_area = 0.5 * (w.area() / next_height - w.width()) / dt;
+  switch (options_.drainage) {
+    case Drainage::ConstantVolume: {
+      const double next_width = sim.lab.area0 / next_height;
+      set_pair_outward_speed(w, kPairX, 0.5 * (next_width - w.width()) / dt);
+      return;
+    }
+    case Drainage::Cylinder: {
+      // The total lateral stress: the contacts' stress on the walls plus the mean pore pressure,
+      // held at its value at the start. The mean pressure (storage-weighted) follows the total
+      // void at once, since the pipes only move water between pores, whereas the pressure in the
+      // pores along a wall follows a wall's motion only after the pipes have spread it over the
+      // sample (a few hundred steps): a servo on the wall's own water force oscillates with that
+      // delay. The water's stiffness against the pair is then that of the sealed sample (both
+      // walls move: twice a wall's), and the speed that keeps the current area is fed forward:
+      // the water is nearly incompressible next to the skeleton, so the servo corrects only what
+      // the skeleton and the water's own compressibility change. All of it is a function of the
+      // current state (restarts continue bit-identically).
+      const PoreNetwork& net = sim.pores->network();
+      const auto sealed = net.sealed_wall_stiffness();
+      servo_.water_stiffness[kPairX] = sealed[kLeft] + sealed[kRight];
+      const double effective_target = sim.lab.sigma3 - net.mean_pressure();
+      servo_pair(w, kPairX, effective_target, servo_, &sim.lab.servo_integral, keep_area);
+      return;
+    }
+    case Drainage::Drained:
+      break;
+  }
+  servo_pair(w, kPairX, sim.lab.sigma3, servo_, &sim.lab.servo_integral);
+}
+
+void prepare_shear(Simulation& sim, const ShearOptions& options) {
+  if (options.drainage != Drainage::Cylinder) {
+    if (!options.resume) sim.pores.reset();
+    return;
+  }
+  if (options.resume && sim.pores) return;
+  if (options.resume)
+    throw Error("shear resume: the restart file has no pore network for this cylinder shear");
+  require_walls(sim, "shear");
+  const CylinderSettings& c = sim.lab.cylinder;
+  PoreNetworkSettings settings;
+  settings.kw = c.kw;
+  settings.viscosity = c.viscosity;
+  settings.diameter = c.diameter;
+  settings.u0 = c.u0;
+  settings.thickness = sim.thickness;
+  sim.update_outlines();
+  sim.pores = std::make_unique<PorePressure>(settings, c.remesh_every);
+  sim.pores->start(sim.particles, sim.shapes, sim.walls, sim.lab.drains);
 }
 
 void ShearStage::end_of_step(Simulation& sim) {

@@ -16,6 +16,8 @@
 #include "physics/material.hpp"
 #include "sim/component.hpp"
 #include "sim/laboratory.hpp"
+#include "sim/particle_pass.hpp"
+#include "sim/pore_pressure.hpp"
 #include "sim/work_split.hpp"
 #include "util/random.hpp"
 #include "util/section_timer.hpp"
@@ -25,6 +27,8 @@ namespace polydem {
 class Log;
 
 constexpr long kDefaultSortEvery = 1000;  // steps between storage sorts (LAMMPS's default)
+// The automatic time step with pore water: this fraction of the water's stability limit.
+constexpr double kWaterStepFraction = 0.3;
 
 struct RunSummary {
   long steps = 0;
@@ -61,6 +65,8 @@ public:
   Laboratory lab;
   ContactList contacts;
   NeighborGrid grid;
+  // The force compute of the cylinder method (sim/pore_pressure.hpp); null without pore water.
+  std::unique_ptr<PorePressure> pores;
   Random rng;
   long step = 0;
   double time = 0.0;
@@ -75,8 +81,13 @@ public:
   void set_timestep_auto(double safety);
   double timestep() const;  // the step in force now (auto: recomputed from the model)
   // Critical time step estimate 2 min(sqrt(m/k), sqrt(I/(k r^2))) over particles and
-  // materials; 0 when there are no particles.
+  // materials; 0 when there are no particles. With pore water (the cylinder method) the
+  // automatic step is also at most kWaterStepFraction of the water's own limit,
+  // 2 sqrt(m / (k + k_water)) with k_water the stiffness the water adds to each particle
+  // through one implicit step (PoreNetwork::added_stiffness; it depends on the step, so the
+  // step is found by a few fixed-point iterations).
   double critical_timestep() const;
+  double water_limited_timestep(double dt) const;
   bool timestep_is_auto() const { return dt_auto_; }
   double timestep_safety() const { return dt_safety_; }
   double timestep_fixed() const { return dt_fixed_; }
@@ -91,6 +102,10 @@ public:
   void add_writer(std::unique_ptr<Writer> writer);  // replaces one with the same id
   bool remove_writer(const std::string& id);
   Writer* find_writer(const std::string& id) const;
+  const std::vector<std::unique_ptr<Writer>>& writers() const { return writers_; }
+  // The stage of the run in progress: null in a plain `run` and between runs. Writers label
+  // their output with it (the thermo table's `stage` column).
+  const Stage* stage() const { return stage_; }
 
   // ---- running ----
   // Runs `steps` steps, or fewer when the stage says it is finished (stage may be null).
@@ -98,6 +113,8 @@ public:
   RunSummary run(long steps, Stage* stage = nullptr);
   // Evaluates forces for the current state without changing it (for output at run start).
   void setup_forces();
+  // Recomputes every particle's world outline from its shape, position and angle.
+  void update_outlines();
   // Largest particle-particle or particle-wall depth / radius of the last force evaluation.
   double last_max_depth_ratio() const { return max_depth_ratio_; }
 
@@ -116,14 +133,12 @@ public:
 
 private:
   void step_once();
-  // Forces at the current positions. With update_history false (run setup, run 0) the
-  // tangential springs are evaluated but not advanced, so the state is left unchanged. With
-  // full_check the neighbour list is checked against every particle; in the step loop the
-  // previous step has done that check, part by part (moved_beyond_skin_). With advance, each
-  // particle is also moved by dt (kick and drift) as soon as its force is known.
-  void compute_forces(double dt, bool update_history, bool full_check, bool advance);
+  // Forces at the current positions (ForceMode::Measure: nothing changes), or one time step
+  // (ForceMode::Step: each particle is moved by dt as soon as its force is known).
+  void compute_forces(double dt, ForceMode mode);
+  // Throws when the deepest overlap of the last evaluation exceeds max_depth_ratio_allowed.
+  void check_depth(const PairForceStats& pair_worst, const WallForceStats& wall_worst);
   void check_motion() const;  // throws for the particle the last step found too fast
-  void update_outlines();
   void prepare_run();
   void log_section_table(const RunSummary& summary) const;
 
@@ -136,14 +151,13 @@ private:
   PairTable pair_table_;
   std::vector<PairIndex> fresh_pairs_;
   std::vector<std::unique_ptr<Writer>> writers_;
+  const Stage* stage_ = nullptr;
   SectionTimer timer_;
   WorkSplit split_;  // who computes what (one part per thread)
   // What one part of a step found, each part in its own cache lines (one part per thread).
   struct alignas(64) PartResult {
-    PairForceStats pairs;                    // deepest pair overlap
-    WallForceStats walls;                    // deepest wall overlap
-    std::vector<WallContact> wall_contacts;  // in particle order
-    long too_fast = -1;                      // the too-fast particle with the smallest id
+    PairForceStats pairs;          // deepest pair overlap
+    ParticlePassResult particles;  // deepest wall overlap, wall contacts, too-fast particle
     bool moved_beyond_skin = false;
   };
   std::vector<PartResult> part_results_;

@@ -1,33 +1,74 @@
-// Restart files on a full disk (a file size limit, which fails a write with EFBIG the way a
-// full disk fails it with ENOSPC): `write_restart` and the checkpoints of `restart N FILE`
-// stop the deck with a clear error naming the file, exit 1, keep the previous file intact,
-// leave no temporary file and do not crash at exit (before: a segmentation fault inside
-// HDF5's shutdown, an HDF5 file object having been left open by the failed write).
+// Writers on a full disk: the executable runs with a file-size limit (file_size_limit.hpp:
+// RLIMIT_FSIZE, which holds for root too, with SIGXFSZ ignored so that a write beyond it fails
+// with EFBIG, as a full disk fails it with ENOSPC). Every writer must stop the run with an error
+// naming its file and exit 1 -- never a crash, never exit 0 with a silently truncated file --
+// and leave no temporary file behind. `write_restart` and the checkpoints of `restart N FILE`
+// also keep the previous file intact and do not crash at exit (before: a segmentation fault
+// inside HDF5's shutdown, an HDF5 file object having been left open by the failed write).
 #include <gtest/gtest.h>
+#include <vtkNew.h>
+#include <vtkPolyData.h>
+#include <vtkXMLPolyDataReader.h>
 
 #include <filesystem>
 #include <fstream>
 #include <regex>
+#include <sstream>
 
 #include "file_size_limit.hpp"
 #include "run_polydem.hpp"
 
+namespace {
+
+namespace fs = std::filesystem;
 using polydem_test::ProcessResult;
 using polydem_test::read_text;
 using polydem_test::run_polydem;
 using polydem_test::run_polydem_with_file_limit;
 using polydem_test::ScratchDirectory;
 
-namespace {
-
+// 40 polygons settling under gravity in a box: many steps, some contacts.
 const char* const kSample =
+    "shape sq vertices 0 0 2 0 2 2 0 2 scale 1e-3\n"
+    "material m density 2650 kn 1e8 ks 5e7 friction 0.5\n"
+    "contact linear damping local 0.7\n"
+    "walls box 0 0.02 0 0.02\n"
+    "create_particles random 40 shapes sq material m seed 5\n"
+    "gravity 0 -9.81\n"
+    "timestep auto 0.1\n";
+
+void expect_error_exit(const ProcessResult& r, const std::string& message) {
+  EXPECT_FALSE(r.signaled) << "killed by signal " << r.signal;
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_NE(r.err.find("ERROR: "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(message), std::string::npos) << r.err;
+}
+
+void expect_no_temporaries(const fs::path& dir) {
+  for (const auto& entry : fs::recursive_directory_iterator(dir))
+    EXPECT_NE(entry.path().extension(), ".tmp") << "temporary left: " << entry.path();
+}
+
+std::vector<std::vector<std::string>> rows_of(const fs::path& path) {
+  std::vector<std::vector<std::string>> rows;
+  std::istringstream lines(read_text(path));
+  for (std::string line; std::getline(lines, line);) {
+    std::istringstream words(line);
+    rows.emplace_back();
+    for (std::string w; words >> w;) rows.back().push_back(w);
+  }
+  return rows;
+}
+
+const char* const kRestartSample =
     "shape sq vertices -0.0005 -0.0005 0.0005 -0.0005 0.0005 0.0005 -0.0005 0.0005\n"
     "material sand density 2650 kn 2e8 ks 1e8 friction 0.5\n"
     "walls box 0 0.02 0 0.02\n"
     "create_particles random 100 shapes sq material sand seed 1\n"
     "thermo 0\n";
 
-// A restart of this sample is about 80 kB; the limit lets polydem start but not write it.
+// 100 squares in a box. A restart of this sample is about 80 kB; the limit lets polydem start but
+// not write it.
 constexpr rlim_t kLimit = 16 * 1024;
 
 void expect_clean_failure(const ProcessResult& result, const std::string& message_regex) {
@@ -39,14 +80,87 @@ void expect_clean_failure(const ProcessResult& result, const std::string& messag
 
 }  // namespace
 
+TEST(FullDisk, ThermoTableStopsTheRunWithItsNameAndKeepsOnlyCompleteRows) {
+  ScratchDirectory dir;
+  std::ofstream(dir / "in.table") << kSample
+                                  << "thermo 10\nthermo_style custom step time ke ncontacts "
+                                     "cn ufr wxx wyy\nthermo_modify table out/t.txt\nrun 20000\n";
+  const auto r = run_polydem_with_file_limit({"-in", "in.table", "-log", "none", "-screen", "none"},
+                                             dir, 16384);
+  expect_error_exit(r, "cannot write thermo table 'out/t.txt'");
+  const auto rows = rows_of(dir / "out/t.txt");
+  ASSERT_GT(rows.size(), 10u);
+  for (const auto& row : rows) EXPECT_EQ(row.size(), rows.front().size()) << "a cut row";
+  EXPECT_LE(fs::file_size(dir / "out/t.txt"), 16384u);
+}
+
+TEST(FullDisk, LogStopsTheRunWithItsName) {
+  ScratchDirectory dir;
+  std::ofstream(dir / "in.log") << kSample
+                                << "thermo 10\nthermo_style custom step time ke ncontacts\n"
+                                   "run 20000\n";
+  const auto r = run_polydem_with_file_limit(
+      {"-in", "in.log", "-log", "log.txt", "-screen", "none"}, dir, 16384);
+  expect_error_exit(r, "cannot write log file 'log.txt'");
+}
+
+TEST(FullDisk, DumpStopsTheRunWithoutATruncatedSnapshotOrCollection) {
+  ScratchDirectory dir;
+  // A snapshot of one particle (about 6 kB) fits the limit; one of 40 particles does not.
+  std::ofstream(dir / "in.dump") << "shape sq vertices 0 0 2 0 2 2 0 2 scale 1e-3\n"
+                                    "material m density 2650 kn 1e8 ks 5e7 friction 0.5\n"
+                                    "create_particles single sq 0 0\n"
+                                    "dump d particles 10 out/d\nrun 0\n"
+                                    "create_particles random 40 shapes sq material m seed 5 "
+                                    "region 0.01 0.03 0 0.02\nrun 10\n";
+  const auto r =
+      run_polydem_with_file_limit({"-in", "in.dump", "-log", "none", "-screen", "none"}, dir, 9000);
+  expect_error_exit(r, "cannot write VTK file 'out/d_0000000010.vtp': File too large\n");
+  EXPECT_FALSE(fs::exists(dir / "out/d_0000000010.vtp"));
+  vtkNew<vtkXMLPolyDataReader> reader;
+  reader->SetFileName((dir / "out/d_0000000000.vtp").c_str());
+  reader->Update();
+  EXPECT_EQ(reader->GetOutput()->GetNumberOfCells(), 1) << "the earlier snapshot is intact";
+  EXPECT_NE(read_text(dir / "out/d.pvd").find("d_0000000000.vtp"), std::string::npos);
+  expect_no_temporaries(dir);
+}
+
+TEST(FullDisk, DumpCollectionThatNoLongerFitsKeepsItsLastCompleteVersion) {
+  ScratchDirectory dir;
+  // The walls snapshots are small (about 4.4 kB); the .pvd grows by one line per snapshot
+  // until it no longer fits.
+  std::ofstream(dir / "in.pvd") << kSample << "dump w walls 1 out/w\nrun 200\n";
+  const auto r =
+      run_polydem_with_file_limit({"-in", "in.pvd", "-log", "none", "-screen", "none"}, dir, 6000);
+  expect_error_exit(r, "cannot write ParaView collection 'out/w.pvd'");
+  const std::string pvd = read_text(dir / "out/w.pvd");
+  EXPECT_NE(pvd.find("</VTKFile>"), std::string::npos) << "the collection is complete";
+  expect_no_temporaries(dir);
+}
+
+TEST(CollidingFiles, LogFileThatIsTheInputDeckIsRefusedAndTheDeckKept) {
+  ScratchDirectory dir;
+  const std::string deck = "print hello\n";
+  std::ofstream(dir / "d.in") << deck;
+  for (const std::string& log : {"d.in", "./d.in"}) {
+    const auto r = run_polydem({"-in", "d.in", "-log", log}, dir);
+    EXPECT_EQ(r.exit_code, 1);
+    EXPECT_NE(r.err.find("ERROR: the log file '" + log + "' is the input deck (d.in)"),
+              std::string::npos)
+        << r.err;
+    EXPECT_EQ(read_text(dir / "d.in"), deck);
+  }
+}
+
 TEST(FullDisk, WriteRestartFailsCleanlyAndKeepsTheOldFile) {
   ScratchDirectory dir;
-  std::ofstream(dir / "in.first") << kSample << "write_restart state.h5\n";
+  std::ofstream(dir / "in.first") << kRestartSample << "write_restart state.h5\n";
   ASSERT_EQ(run_polydem({"-in", "in.first", "-log", "none"}, dir).exit_code, 0);
   const std::string old_file = read_text(dir / "state.h5");
   ASSERT_GT(old_file.size(), 2 * kLimit);
 
-  std::ofstream(dir / "in.second") << kSample << "run 10\nwrite_restart state.h5\nprint never\n";
+  std::ofstream(dir / "in.second")
+      << kRestartSample << "run 10\nwrite_restart state.h5\nprint never\n";
   const ProcessResult result =
       run_polydem_with_file_limit({"-in", "in.second", "-log", "none"}, dir, kLimit);
   expect_clean_failure(
@@ -59,12 +173,12 @@ TEST(FullDisk, WriteRestartFailsCleanlyAndKeepsTheOldFile) {
 
 TEST(FullDisk, CheckpointFailsCleanlyAndKeepsThePreviousCheckpoint) {
   ScratchDirectory dir;
-  std::ofstream(dir / "in.first") << kSample << "restart 5 ckpt.h5\nrun 5\n";
+  std::ofstream(dir / "in.first") << kRestartSample << "restart 5 ckpt.h5\nrun 5\n";
   ASSERT_EQ(run_polydem({"-in", "in.first", "-log", "none"}, dir).exit_code, 0);
   const std::string previous = read_text(dir / "ckpt.h5");
   ASSERT_GT(previous.size(), 2 * kLimit);
 
-  std::ofstream(dir / "in.second") << kSample << "restart 5 ckpt.h5\nrun 20\n";
+  std::ofstream(dir / "in.second") << kRestartSample << "restart 5 ckpt.h5\nrun 20\n";
   const ProcessResult result =
       run_polydem_with_file_limit({"-in", "in.second", "-log", "none"}, dir, kLimit);
   expect_clean_failure(result,

@@ -101,6 +101,9 @@ const std::map<std::string, Legal>& legal_values() {
       {"/laboratory@width0", {true, false}},
       {"/laboratory@area0", {true, false}},
       {"/laboratory@lateral_stress0", {true, true}},
+      {"/laboratory@servo_integral", {true, true}},
+      {"/laboratory@cylinder", {false, false}},  // kw, viscosity, diameter, u0, remesh
+      {"/laboratory@drains", {true, false}},     // per wall: open 0 or 1, reservoir pressure
   };
   return table;
 }

@@ -4,7 +4,6 @@
 
 #include "io/thermo_writer.hpp"
 #include "script/args.hpp"
-#include "script/interpreter.hpp"
 #include "sim/laboratory.hpp"
 #include "sim/motion_guard.hpp"
 #include "sim/simulation.hpp"
@@ -49,8 +48,19 @@ ShearOptions parse_shear(Context& ctx, const Args& args) {
       throw Error("sigma3 must be positive (got " + value_text(options.sigma3) + ")");
     if (!(options.sigma3 > 0.0))
       throw Error("a drained shear needs sigma3: give 'sigma3 P' or consolidate first");
+  } else if (options.drainage == Drainage::ConstantVolume) {
+    // Constant volume moves the lateral walls to hold the area: no lateral stress target and
+    // no lateral servo, so these words would be silently dropped.
+    for (const char* unused : {"sigma3", "vmax"})
+      if (kw.has(unused))
+        throw Error(std::string("'") + unused +
+                    "' has no meaning in an undrained constant_volume shear (the lateral walls "
+                    "hold the area, not a stress): remove it, or give `drained` first");
   } else if (kw.has("sigma3")) {
-    ctx.interpreter.warning("sigma3 is ignored by an undrained constant_volume shear");
+    throw Error(
+        "'sigma3' has no meaning in an undrained cylinder shear (the lateral walls hold the "
+        "total stress of the start, the consolidation pressure plus u0): remove it, or give "
+        "`drained` first");
   }
   return options;
 }
@@ -76,6 +86,7 @@ void shear_command(Context& ctx, const Args& args) {
   if (sim.particles.empty()) throw Error("no particles to shear");
 
   ShearStage stage(options);
+  prepare_shear(sim, options);  // the pore network of the cylinder method
   // The number of steps the strain needs, plus margin; the stage stops at the strain.
   const double dt = sim.timestep();
   if (!(dt > 0.0)) throw Error("the time step is zero");

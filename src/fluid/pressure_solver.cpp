@@ -1,0 +1,280 @@
+#include "fluid/pressure_solver.hpp"
+
+#include <Eigen/SparseCholesky>
+#include <algorithm>
+#include <cmath>
+
+#include "util/error.hpp"
+
+namespace polydem {
+
+struct PressureSolver::Factor {
+  Eigen::SparseMatrix<double> matrix;  // full symmetric A, column-major
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower> ldlt;
+  std::vector<int> diagonal_slot;             // value index of A(i, i)
+  std::vector<std::array<int, 2>> pipe_slot;  // value indices of A(a, b), A(b, a)
+  // The factor P A P^T = L D L^T as plain arrays, for the solves of every step: L strictly lower
+  // (unit diagonal) by columns (column j in l_begin[j] .. l_begin[j + 1], rows l_row) and by rows
+  // (row i in r_begin[i] .. r_begin[i + 1], columns r_column), so that both triangular solves
+  // are gathers; 1 / D; the permutation P.
+  std::vector<int> l_begin, l_row, r_begin, r_column, permutation;
+  std::vector<double> l_value, r_value, inverse_d, work;
+
+  void keep_factor() {
+    const auto& l = ldlt.matrixL().nestedExpression();
+    const Eigen::Index n = l.cols();
+    l_begin.assign(l.outerIndexPtr(), l.outerIndexPtr() + n + 1);
+    l_row.assign(l.innerIndexPtr(), l.innerIndexPtr() + l_begin[n]);
+    l_value.assign(l.valuePtr(), l.valuePtr() + l_begin[n]);
+    r_begin.assign(n + 1, 0);
+    for (int k : l_row) ++r_begin[k + 1];
+    for (Eigen::Index i = 0; i < n; ++i) r_begin[i + 1] += r_begin[i];
+    r_column.resize(l_row.size());
+    r_value.resize(l_row.size());
+    std::vector<int> fill(r_begin.begin(), r_begin.end() - 1);
+    for (Eigen::Index j = 0; j < n; ++j)  // columns in order: each row's entries by column
+      for (int k = l_begin[j]; k < l_begin[j + 1]; ++k) {
+        const int slot = fill[l_row[k]]++;
+        r_column[slot] = static_cast<int>(j);
+        r_value[slot] = l_value[k];
+      }
+    const Eigen::VectorXd d = ldlt.vectorD();  // returned by value: copy once
+    inverse_d.resize(n);
+    for (Eigen::Index i = 0; i < n; ++i) inverse_d[i] = 1.0 / d[i];
+    const auto& p = ldlt.permutationP().indices();
+    permutation.assign(p.data(), p.data() + p.size());
+    work.resize(n);
+  }
+
+  // x = A^-1 b with the kept factor: y = P b; solve L y = y; y = D^-1 y; solve L^T y = y;
+  // x = P^T y.
+  void solve(const std::vector<double>& b, std::vector<double>& x) {
+    const std::size_t n = inverse_d.size();
+    double* y = work.data();
+    for (std::size_t i = 0; i < n; ++i) y[permutation[i]] = b[i];
+    for (std::size_t i = 0; i < n; ++i) {
+      double sum = y[i];
+      for (int k = r_begin[i]; k < r_begin[i + 1]; ++k) sum -= r_value[k] * y[r_column[k]];
+      y[i] = sum;
+    }
+    for (std::size_t j = 0; j < n; ++j) y[j] *= inverse_d[j];
+    for (std::size_t j = n; j-- > 0;) {
+      double sum = y[j];
+      for (int k = l_begin[j]; k < l_begin[j + 1]; ++k) sum -= l_value[k] * y[l_row[k]];
+      y[j] = sum;
+    }
+    for (std::size_t i = 0; i < n; ++i) x[i] = y[permutation[i]];
+  }
+};
+
+PressureSolver::PressureSolver(SolverKind kind, double tolerance, int refactor_iterations)
+    : kind_(kind),
+      tolerance_(tolerance),
+      refactor_iterations_(refactor_iterations),
+      factor_(std::make_unique<Factor>()) {}
+PressureSolver::~PressureSolver() = default;
+PressureSolver::PressureSolver(PressureSolver&&) noexcept = default;
+PressureSolver& PressureSolver::operator=(PressureSolver&&) noexcept = default;
+
+void PressureSolver::set_links(FlowLinks links) {
+  // The same graph (a remesh that kept the triangles): the symbolic analysis and the last
+  // increment stay; the conductances are new, so the factor is renewed at the next step.
+  if (links.pores == links_.pores && links.pipe_pores == links_.pipe_pores &&
+      factor_->matrix.rows() == static_cast<Eigen::Index>(links.pores) && links.pores > 0) {
+    links_ = std::move(links);
+    have_factor_ = false;
+    matrix_dt_ = NAN;
+    return;
+  }
+  links_ = std::move(links);
+  const int n = static_cast<int>(links_.pores);
+  std::vector<Eigen::Triplet<double>> entries;
+  entries.reserve(links_.pores + 2 * links_.pipe_pores.size());
+  for (int i = 0; i < n; ++i) entries.emplace_back(i, i, 1.0);
+  for (const auto& pair : links_.pipe_pores) {
+    entries.emplace_back(pair[0], pair[1], 1.0);
+    entries.emplace_back(pair[1], pair[0], 1.0);
+  }
+  Factor& f = *factor_;
+  f.matrix.resize(n, n);
+  f.matrix.setFromTriplets(entries.begin(), entries.end());
+  f.matrix.makeCompressed();
+  const double* base = f.matrix.valuePtr();
+  f.diagonal_slot.resize(links_.pores);
+  for (int i = 0; i < n; ++i)
+    f.diagonal_slot[i] = static_cast<int>(&f.matrix.coeffRef(i, i) - base);
+  f.pipe_slot.resize(links_.pipe_pores.size());
+  for (std::size_t k = 0; k < links_.pipe_pores.size(); ++k) {
+    const auto& pair = links_.pipe_pores[k];
+    f.pipe_slot[k] = {static_cast<int>(&f.matrix.coeffRef(pair[0], pair[1]) - base),
+                      static_cast<int>(&f.matrix.coeffRef(pair[1], pair[0]) - base)};
+  }
+  f.ldlt.analyzePattern(f.matrix);
+  have_factor_ = false;
+  matrix_dt_ = NAN;
+  for (auto* v : {&rhs_, &increment_, &r_, &z_, &p_, &ap_}) v->assign(links_.pores, 0.0);
+}
+
+// The pipes' part (off-diagonals, and dt sum C on the diagonal) depends on dt only: written when
+// dt changes; a step rewrites the diagonal.
+void PressureSolver::fill_matrix(const std::vector<double>& volume, double kw, double dt) {
+  Factor& f = *factor_;
+  double* value = f.matrix.valuePtr();
+  if (!(dt == matrix_dt_)) {
+    flow_diagonal_.assign(links_.pores, 0.0);
+    for (std::size_t k = 0; k < links_.drain_pore.size(); ++k)
+      flow_diagonal_[links_.drain_pore[k]] += dt * links_.drain_conductance[k];
+    for (std::size_t k = 0; k < links_.pipe_pores.size(); ++k) {
+      const double c = dt * links_.pipe_conductance[k];
+      flow_diagonal_[links_.pipe_pores[k][0]] += c;
+      flow_diagonal_[links_.pipe_pores[k][1]] += c;
+      value[f.pipe_slot[k][0]] = -c;
+      value[f.pipe_slot[k][1]] = -c;
+    }
+    matrix_dt_ = dt;
+  }
+  for (std::size_t i = 0; i < links_.pores; ++i)
+    value[f.diagonal_slot[i]] = volume[i] / kw + flow_diagonal_[i];
+}
+
+void PressureSolver::factorise(const std::vector<double>& volume, double kw, double dt) {
+  fill_matrix(volume, kw, dt);
+  factor_->ldlt.factorize(factor_->matrix);
+  if (factor_->ldlt.info() != Eigen::Success)
+    throw Error("pore pressure: the flow matrix is not positive definite");
+  factor_->keep_factor();
+  factor_volumes_ = volume;
+  factor_kw_ = kw;
+  factor_dt_ = dt;
+  have_factor_ = true;
+}
+
+void PressureSolver::restore_factor(const std::vector<double>& volumes, double kw, double dt) {
+  factorise(volumes, kw, dt);
+}
+
+void PressureSolver::restore_increment(const std::vector<double>& increment) {
+  if (increment.size() != links_.pores)
+    throw Error("pore pressure: one increment per pore expected");
+  increment_ = increment;
+}
+
+// y = A x; A symmetric, so column j of the column-major storage is row j.
+void PressureSolver::multiply(const std::vector<double>& x, std::vector<double>& y) const {
+  const Factor& f = *factor_;
+  const int* outer = f.matrix.outerIndexPtr();
+  const int* inner = f.matrix.innerIndexPtr();
+  const double* value = f.matrix.valuePtr();
+  for (std::size_t j = 0; j < links_.pores; ++j) {
+    double sum = 0.0;
+    for (int k = outer[j]; k < outer[j + 1]; ++k) sum += value[k] * x[inner[k]];
+    y[j] = sum;
+  }
+}
+
+// Solves A x = b, preconditioned by the kept factor, from the x given (the last step's increment:
+// in a steady shear the increments change slowly). Returns the iteration count.
+int PressureSolver::conjugate_gradient(const std::vector<double>& b, std::vector<double>& x,
+                                       double& error) {
+  const std::size_t n = links_.pores;
+  multiply(x, ap_);
+  for (std::size_t i = 0; i < n; ++i) r_[i] = b[i] - ap_[i];
+  factor_->solve(r_, z_);
+  p_ = z_;
+  double rz = 0.0;
+  for (std::size_t i = 0; i < n; ++i) rz += r_[i] * z_[i];
+  constexpr int kMaxIterations = 200;
+  int iteration = 0;
+  error = 0.0;
+  for (double zi : z_) error = std::max(error, std::fabs(zi));
+  while (error > tolerance_ && iteration < kMaxIterations && rz > 0.0) {
+    multiply(p_, ap_);
+    double pap = 0.0;
+    for (std::size_t i = 0; i < n; ++i) pap += p_[i] * ap_[i];
+    if (!(pap > 0.0)) break;
+    const double alpha = rz / pap;
+    for (std::size_t i = 0; i < n; ++i) {
+      x[i] += alpha * p_[i];
+      r_[i] -= alpha * ap_[i];
+    }
+    factor_->solve(r_, z_);
+    double rz_next = 0.0;
+    error = 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
+      rz_next += r_[i] * z_[i];
+      error = std::max(error, std::fabs(z_[i]));
+    }
+    const double beta = rz_next / rz;
+    rz = rz_next;
+    for (std::size_t i = 0; i < n; ++i) p_[i] = z_[i] + beta * p_[i];
+    ++iteration;
+  }
+  return iteration;
+}
+
+SolveReport PressureSolver::step(const std::vector<double>& volume_old,
+                                 const std::vector<double>& volume_new,
+                                 const std::vector<double>& storage_old,
+                                 const std::vector<double>& storage_new, std::vector<double>& u,
+                                 double kw, double dt,
+                                 const std::array<double, kWallCount>& drain_pressure,
+                                 std::array<double, kWallCount>& drain_flow) {
+  const std::size_t n = links_.pores;
+  SolveReport report;
+  // Right-hand side b (see the header).
+  for (std::size_t i = 0; i < n; ++i)
+    rhs_[i] = (volume_old[i] - volume_new[i]) + (storage_old[i] - storage_new[i]) * (u[i] / kw);
+  for (std::size_t k = 0; k < links_.pipe_pores.size(); ++k) {
+    const int a = links_.pipe_pores[k][0], b = links_.pipe_pores[k][1];
+    const double flow = dt * links_.pipe_conductance[k] * (u[a] - u[b]);
+    rhs_[a] -= flow;
+    rhs_[b] += flow;
+  }
+  for (std::size_t k = 0; k < links_.drain_pore.size(); ++k) {
+    const int i = links_.drain_pore[k];
+    rhs_[i] -= dt * links_.drain_conductance[k] * (u[i] - drain_pressure[links_.drain_side[k]]);
+  }
+
+  if (kind_ == SolverKind::kCholesky) {
+    factorise(storage_new, kw, dt);
+    report.factorised = true;
+    factor_->solve(rhs_, increment_);
+  } else {
+    if (!have_factor_ || dt != factor_dt_ || kw != factor_kw_) {
+      factorise(storage_new, kw, dt);
+      report.factorised = true;
+    }
+    fill_matrix(storage_new, kw, dt);
+    report.iterations = conjugate_gradient(rhs_, increment_, report.error);
+    if (report.iterations > refactor_iterations_) {  // the factor has aged: renew it
+      factorise(storage_new, kw, dt);
+      report.factorised = true;
+    }
+  }
+
+  // Water balance: sum_i (W_i' - W_i) + dt * outflow = 0, restored by a uniform shift of d.
+  double defect = 0.0, storage = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    defect += (volume_new[i] - volume_old[i]) + (storage_new[i] - storage_old[i]) * (u[i] / kw) +
+              storage_new[i] * increment_[i] / kw;
+    storage += storage_new[i] / kw;
+  }
+  for (std::size_t k = 0; k < links_.drain_pore.size(); ++k) {
+    const int i = links_.drain_pore[k];
+    const double c = dt * links_.drain_conductance[k];
+    defect += c * (u[i] + increment_[i] - drain_pressure[links_.drain_side[k]]);
+    storage += c;
+  }
+  const double shift = -defect / storage;
+  for (std::size_t i = 0; i < n; ++i) u[i] += increment_[i] + shift;
+
+  drain_flow.fill(0.0);
+  for (std::size_t k = 0; k < links_.drain_pore.size(); ++k) {
+    const int i = links_.drain_pore[k];
+    const int side = links_.drain_side[k];
+    drain_flow[side] += links_.drain_conductance[k] * (u[i] - drain_pressure[side]);
+  }
+  return report;
+}
+
+}  // namespace polydem
