@@ -114,6 +114,8 @@ TEST_F(RestartTest, RoundTripRestoresModelAndStateExactly) {
   sim.lab.area0 = 0.0098;
   sim.lab.lateral_stress0 = 1.99e5;
   sim.lab.servo_integral = -123.5;
+  sim.lab.cylinder = {2.2e8, 2e-3, 300e-6, -5e3, 150};
+  sim.lab.drains[kTop] = {true, 12.5e3};
   const std::string file = folder_ / "sub/state.h5";  // the folder is created
   write_restart(sim, file);
 
@@ -159,6 +161,15 @@ TEST_F(RestartTest, RoundTripRestoresModelAndStateExactly) {
   EXPECT_EQ(back.lab.height0, 0.14);
   EXPECT_EQ(back.lab.lateral_stress0, 1.99e5);
   EXPECT_EQ(back.lab.servo_integral, -123.5);
+  EXPECT_EQ(back.lab.cylinder.kw, 2.2e8);
+  EXPECT_EQ(back.lab.cylinder.viscosity, 2e-3);
+  EXPECT_EQ(back.lab.cylinder.diameter, 300e-6);
+  EXPECT_EQ(back.lab.cylinder.u0, -5e3);
+  EXPECT_EQ(back.lab.cylinder.remesh_every, 150);
+  for (int s = 0; s < kWallCount; ++s) {
+    EXPECT_EQ(back.lab.drains[s].open, s == kTop) << wall_name(s);
+    EXPECT_EQ(back.lab.drains[s].pressure, s == kTop ? 12.5e3 : 0.0) << wall_name(s);
+  }
   EXPECT_FALSE(back.timestep_is_auto());
   EXPECT_EQ(back.timestep(), 1.25e-7);
   expect_identical_state(sim, back);

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <hdf5.h>
 
+#include <limits>
 #include <regex>
 #include <string>
 #include <vector>
@@ -54,6 +55,18 @@ protected:
     const hid_t g = H5Gopen2(f, group.c_str(), H5P_DEFAULT);
     const hid_t a = H5Aopen(g, name.c_str(), H5P_DEFAULT);
     const herr_t written = H5Awrite(a, H5T_NATIVE_DOUBLE, &value);
+    H5Aclose(a);
+    H5Gclose(g);
+    H5Fclose(f);
+    ASSERT_GE(written, 0) << group << " " << name;
+  }
+  // Replaces the values of an array attribute (same count).
+  void write_attribute_values(const std::string& group, const std::string& name,
+                              const std::vector<double>& values) {
+    const hid_t f = H5Fopen(file_.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    const hid_t g = H5Gopen2(f, group.c_str(), H5P_DEFAULT);
+    const hid_t a = H5Aopen(g, name.c_str(), H5P_DEFAULT);
+    const herr_t written = H5Awrite(a, H5T_NATIVE_DOUBLE, values.data());
     H5Aclose(a);
     H5Gclose(g);
     H5Fclose(f);
@@ -176,6 +189,42 @@ TEST_F(RestartValuesTest, SkinThatMakesEveryPairACandidateIsRefused) {
   write_attribute("/model", "neighbor_skin", 1.0);
   expect_refused(R"(/model/neighbor_skin: the skin 1 m is more than twice the largest bounding )"
                  R"(radius)");
+}
+
+TEST_F(RestartValuesTest, CylinderSettingsOutOfRangeAreRefused) {
+  // kw, viscosity, diameter, u0, remesh: the remesh interval is checked before it becomes an
+  // integer (a NaN or 1e300 converted to long is undefined).
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
+  write_attribute_values("/laboratory", "cylinder", {2.2e9, 1e-3, 450e-6, 10e3, nan});
+  expect_refused(R"(/laboratory/cylinder: remesh must be a whole number of steps from 1 to 1e15 )"
+                 R"(\(got nan\))");
+  write_attribute_values("/laboratory", "cylinder", {2.2e9, 1e-3, 450e-6, 10e3, 1e300});
+  expect_refused(R"(/laboratory/cylinder: remesh must be a whole number .*\(got 1e\+300\))");
+  write_attribute_values("/laboratory", "cylinder", {2.2e9, 1e-3, 450e-6, 10e3, 2.5});
+  expect_refused(R"(/laboratory/cylinder: remesh must be a whole number .*\(got 2.5\))");
+  write_attribute_values("/laboratory", "cylinder", {2.2e9, 1e-3, inf, 10e3, 200});
+  expect_refused(R"(/laboratory/cylinder: diameter must be positive and finite \(got inf\))");
+  write_attribute_values("/laboratory", "cylinder", {2.2e9, 1e-3, 450e-6, -inf, 200});
+  expect_refused(R"(/laboratory/cylinder: u0 must be finite \(got -inf\))");
+}
+
+TEST_F(RestartValuesTest, DrainsOutOfRangeAreRefused) {
+  // Per wall (left, right, bottom, top): open flag, reservoir pressure.
+  std::vector<double> drains(8, 0.0);
+  drains[4] = 0.5;
+  write_attribute_values("/laboratory", "drains", drains);
+  expect_refused(R"(/laboratory/drains: the bottom wall's open flag must be 0 or 1 \(got 0.5\))");
+  drains[4] = 1.0;
+  drains[7] = std::numeric_limits<double>::quiet_NaN();
+  write_attribute_values("/laboratory", "drains", drains);
+  expect_refused(
+      R"(/laboratory/drains: the top wall's reservoir pressure must be finite \(got nan\))");
+}
+
+TEST_F(RestartValuesTest, ServoIntegralMustBeFinite) {
+  write_attribute("/laboratory", "servo_integral", std::numeric_limits<double>::infinity());
+  expect_refused(R"(/laboratory/servo_integral: must be finite \(got inf\))");
 }
 
 TEST_F(RestartValuesTest, AnUneditedFileStillReads) {
