@@ -1,4 +1,5 @@
 // thermo_modify: the thermo table (the file tools/ and numpy read), flushing, number formats.
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -100,8 +101,13 @@ TEST_F(DeckTest, ThermoTableKeepsItsColumnsWhenThermoStyleChanges) {
   const auto table = table_of(path);
   ASSERT_EQ(table.size(), 1u + 5u);                         // steps 0, 5, 10, 15, 20
   for (const auto& row : table) EXPECT_EQ(row.size(), 3u);  // step ke stage: never ragged
-  EXPECT_NE(output().find("WARNING: thermo_style: the thermo table " + path + " keeps its columns"),
-            std::string::npos);
+  // Named by the deck line of the second thermo_style.
+  const std::string deck = std::string(kSample) + "thermo 5\n";
+  const long line = std::count(deck.begin(), deck.end(), '\n') + 4;
+  EXPECT_NE(output().find("WARNING: test.in:" + std::to_string(line) +
+                          ": thermo_style: the thermo table " + path + " keeps its columns"),
+            std::string::npos)
+      << output();
   EXPECT_NE(output().find("ncontacts"), std::string::npos);  // the screen has the new columns
 }
 

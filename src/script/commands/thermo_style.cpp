@@ -4,7 +4,6 @@
 #include "script/interpreter.hpp"
 #include "sim/simulation.hpp"
 #include "util/error.hpp"
-#include "util/log.hpp"
 
 namespace polydem::script {
 
@@ -39,9 +38,9 @@ void thermo_style_command(Context& ctx, const Args& args) {
   thermo.set_keywords(Args(args.begin() + 1, args.end()));
   thermo.set_variables(std::make_unique<DeckVariables>(ctx.interpreter));
   if (thermo.table_keeps_other_columns())
-    ctx.log.warning("thermo_style: the thermo table " + thermo.table()->path() +
-                    " keeps its columns; the new ones go to the screen and the log (give "
-                    "`thermo_modify table FILE` for a table with them)");
+    ctx.interpreter.warning("the thermo table " + thermo.table()->path() +
+                            " keeps its columns; the new ones go to the screen and the log (give "
+                            "`thermo_modify table FILE` for a table with them)");
 }
 
 }  // namespace
