@@ -63,8 +63,8 @@ void add_budget(polydem::Simulation& sim) {
 
 // The commands that name files: their file names stay in the scratch directory.
 bool names_files(const std::string& command) {
-  return command == "dump" || command == "write_restart" || command == "read_restart" ||
-         command == "restart" || command == "thermo_modify";
+  return command == "dump" || command == "write_dump" || command == "write_restart" ||
+         command == "read_restart" || command == "restart" || command == "thermo_modify";
 }
 
 // Every command of polydem, some behind a guard of the harness.
