@@ -34,7 +34,9 @@ PoreNetwork::State PoreNetwork::state(const Particles& particles) const {
   s.drain_flow = drain_flow_;
   s.drained_volume = drained_volume_;
   s.steps_since_remesh = steps_since_remesh_;
-  s.factor_volumes = solver_.factor_volumes();
+  // A factor that the next step renews anyway (after a remesh) is not saved: the continued run
+  // must renew it at the same step.
+  if (solver_.has_factor()) s.factor_volumes = solver_.factor_volumes();
   s.factor_kw = solver_.factor_kw();
   s.factor_dt = solver_.factor_dt();
   s.solver_increment = solver_.last_increment();

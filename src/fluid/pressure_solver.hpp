@@ -80,6 +80,7 @@ public:
   // factorisation. A restart stores them and calls restore_factor with the same values, so that
   // the continued run takes the same iterations.
   const std::vector<double>& factor_volumes() const { return factor_volumes_; }
+  bool has_factor() const { return have_factor_; }  // false: renewed at the next step
   double factor_dt() const { return factor_dt_; }
   double factor_kw() const { return factor_kw_; }
   void restore_factor(const std::vector<double>& volumes, double kw, double dt);

@@ -191,9 +191,10 @@ std::vector<RestartSection> restart_sections() {
   };
   for (RestartSection& s : state_restart_sections()) sections.push_back(std::move(s));
   // Parts added later append their section here, optional (required = false) so that files
-  // of version 1 without them still read; e.g. the pore network:
-  //   sections.push_back(pore_network_restart_section());
+  // of version 1 without them still read. The pore network refers to particles by id and
+  // reads the laboratory's drains: after both.
   sections.push_back(laboratory_restart_section());
+  sections.push_back(pore_network_restart_section());
   return sections;
 }
 

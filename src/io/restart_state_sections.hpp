@@ -10,6 +10,7 @@ namespace polydem {
 
 std::vector<RestartSection> state_restart_sections();
 
-RestartSection laboratory_restart_section();  // restart_laboratory.cpp
+RestartSection laboratory_restart_section();    // restart_laboratory.cpp
+RestartSection pore_network_restart_section();  // restart_pore_network.cpp
 
 }  // namespace polydem

@@ -6,6 +6,7 @@
 
 #include "sim/simulation.hpp"
 #include "util/error.hpp"
+#include "util/log.hpp"
 
 namespace polydem {
 
@@ -282,6 +283,16 @@ void prepare_shear(Simulation& sim, const ShearOptions& options) {
   sim.update_outlines();
   sim.pores = std::make_unique<PorePressure>(settings, c.remesh_every);
   sim.pores->start(sim.particles, sim.shapes, sim.walls, sim.lab.drains);
+  // The water's stiffness may need a shorter step than the contacts' (timestep auto only).
+  const double contacts = sim.timestep();
+  const double limited = sim.water_limited_timestep(contacts);
+  if (limited < contacts) {
+    sim.pores->set_step_limit(limited);
+    std::ostringstream os;
+    os << "the pore water's stiffness shortens the time step from " << contacts << " s to "
+       << limited << " s";
+    sim.log().warning(os.str());
+  }
 }
 
 void ShearStage::end_of_step(Simulation& sim) {

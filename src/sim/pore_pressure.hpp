@@ -11,6 +11,7 @@
 // water-conserving), remeshes when due, and computes the forces of the next kick. So the forces
 // of a step are known before its kick, and the step stays one parallel region.
 #include <array>
+#include <limits>
 #include <vector>
 
 #include "boundary/walls.hpp"
@@ -41,6 +42,12 @@ public:
   // Opens or closes a wall's reservoir.
   void set_drain(int side, const Drain& drain) { network_.set_drain(side, drain); }
 
+  // The longest time step the water allows (s; infinity: no limit below the contacts' step),
+  // fixed at the start of the shear (Simulation::water_limited_timestep) and kept in restarts,
+  // so that a resumed shear runs with the step of the uninterrupted one.
+  double step_limit() const { return step_limit_; }
+  void set_step_limit(double dt) { step_limit_ = dt; }
+
   std::size_t particle_count() const { return force_.size(); }
   long remesh_every() const { return remesh_every_; }
   long remeshes() const { return remeshes_; }  // since start (or the restart), for reports
@@ -52,6 +59,7 @@ private:
   PoreNetwork network_;
   long remesh_every_;
   long remeshes_ = 0;
+  double step_limit_ = std::numeric_limits<double>::infinity();
   std::vector<Vec2> force_;
   std::vector<double> torque_;
   std::array<double, kWallCount> wall_forces_{};

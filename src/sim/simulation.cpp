@@ -165,7 +165,8 @@ void Simulation::set_timestep_auto(double safety) {
 
 double Simulation::timestep() const {
   if (!dt_auto_) return dt_fixed_;
-  return water_limited_timestep(dt_safety_ * critical_timestep());
+  const double dt = dt_safety_ * critical_timestep();
+  return pores ? std::min(dt, pores->step_limit()) : dt;
 }
 
 // ---------------------------------------------------------------- components

@@ -80,12 +80,14 @@ public:
   void set_timestep_auto(double safety);
   double timestep() const;  // the step in force now (auto: recomputed from the model)
   // Critical time step estimate 2 min(sqrt(m/k), sqrt(I/(k r^2))) over particles and
-  // materials; 0 when there are no particles. With pore water (the cylinder method) the
-  // automatic step is also at most kWaterStepFraction of the water's own limit,
-  // 2 sqrt(m / (k + k_water)) with k_water the stiffness the water adds to each particle
-  // through one implicit step (PoreNetwork::added_stiffness; it depends on the step, so the
-  // step is found by a few fixed-point iterations).
+  // materials; 0 when there are no particles.
   double critical_timestep() const;
+  // With pore water (the cylinder method): the step dt shortened, where needed, to
+  // kWaterStepFraction of the water's own limit 2 sqrt(m / (k + k_water)), k_water the stiffness
+  // the water adds to each particle through one implicit step (PoreNetwork::added_stiffness; it
+  // depends on the step, so the step is found by a few fixed-point iterations). Evaluated once,
+  // at the start of a cylinder shear, and kept as PorePressure::step_limit, which bounds the
+  // automatic step from then on.
   double water_limited_timestep(double dt) const;
   bool timestep_is_auto() const { return dt_auto_; }
   double timestep_safety() const { return dt_safety_; }

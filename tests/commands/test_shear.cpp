@@ -69,12 +69,16 @@ std::vector<double> kinematics(const polydem::Simulation& s) {
     out.push_back(s.particles.omega[i]);
   }
   for (double w : s.walls.position) out.push_back(w);
+  if (s.pores)
+    for (double u : s.pores->network().pressure()) out.push_back(u);
   return out;
 }
 }  // namespace
 
 TEST_F(DeckTest, ShearResumedFromACheckpointEndsBitIdenticalToTheUninterruptedShear) {
-  for (const char* mode : {"drained", "undrained constant_volume"}) {
+  for (const char* mode :
+       {"drained", "undrained constant_volume",
+        "undrained cylinder kw 2.2e8 viscosity 1e-3 diameter 450e-6 u0 10e3 remesh 50"}) {
     const std::string checkpoint = write_file("placeholder", "") + ".h5";
     run("clear\n" + std::string(kSample) + "consolidate 100e3\n" + mode + "\n" + "restart 300 " +
         checkpoint +
@@ -89,6 +93,7 @@ TEST_F(DeckTest, ShearResumedFromACheckpointEndsBitIdenticalToTheUninterruptedSh
     run("shear resume\n");
     EXPECT_EQ(sim().step, end_step) << mode;
     EXPECT_EQ(kinematics(sim()), uninterrupted) << mode;
+    EXPECT_EQ(sim().pores != nullptr, std::string(mode).find("cylinder") != std::string::npos);
   }
   expect_error("clear\n" + std::string(kSample) + "shear resume\n", "no shear to resume");
 }

@@ -1,0 +1,364 @@
+// Restart section /pore_network: the pore network of a cylinder shear (sim/pore_pressure.hpp,
+// fluid/pore_network.hpp PoreNetwork::State), so that `shear resume` after `read_restart`
+// continues it bit-identically. Added through the extension API, optional: a file without it (or
+// with `present` = 0) has no network. Particles are referred to by id, so the storage order of
+// the file does not matter. Layout in manual/formats.md.
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "io/restart_state_sections.hpp"
+#include "sim/simulation.hpp"
+
+namespace polydem {
+
+namespace {
+
+constexpr std::size_t kGrainColumns = 13;  // area inside d_position(2) d_angle d_wall(4)
+                                           // position(2) angle applied
+
+template <typename T>
+std::vector<std::int64_t> widen(const std::vector<T>& values) {
+  return {values.begin(), values.end()};
+}
+
+std::vector<double> flatten(const std::vector<Vec2>& v) {
+  std::vector<double> out;
+  out.reserve(2 * v.size());
+  for (const Vec2& x : v) {
+    out.push_back(x.x);
+    out.push_back(x.y);
+  }
+  return out;
+}
+
+template <std::size_t N>
+std::vector<double> as_doubles(const std::array<double, N>& a) {
+  return {a.begin(), a.end()};
+}
+
+// A dataset that may be empty: written only when it has rows, its row count in an attribute.
+void write_optional(const RestartGroup& g, const std::string& name, const std::vector<double>& v,
+                    std::size_t columns, const std::string& units) {
+  g.set_integer(name + "_rows", static_cast<std::int64_t>(v.size() / columns));
+  if (!v.empty()) g.write_doubles(name, v, columns, units);
+}
+
+std::vector<double> read_optional(const RestartGroup& g, const std::string& name,
+                                  std::size_t columns) {
+  const std::int64_t rows = g.get_integer(name + "_rows");
+  if (rows < 0) g.fail(name + "_rows", "negative row count");
+  if (rows == 0) return {};
+  return g.read_doubles(name, columns, static_cast<std::size_t>(rows));
+}
+
+void write_pore_network(const Simulation& sim, const RestartGroup& g) {
+  g.set_integer("present", sim.pores ? 1 : 0);
+  if (!sim.pores) return;
+  const PoreNetwork::State s = sim.pores->network().state(sim.particles);
+  const PoreNetworkSettings& c = s.settings;
+  g.set_doubles("settings", {c.kw, c.viscosity, c.diameter, c.u0, c.thickness, c.spacing,
+                             c.tolerance, static_cast<double>(c.refactor_iterations)});
+  g.set_string("solver", c.solver == SolverKind::kCholesky ? "cholesky" : "conjugate_gradient");
+  g.set_integer("remesh_every", sim.pores->remesh_every());
+  const double limit = sim.pores->step_limit();
+  g.set_double("step_limit", std::isfinite(limit) ? limit : 0.0);  // 0: no limit
+  g.set_integer("steps_since_remesh", s.steps_since_remesh);
+  g.set_double("spacing", s.spacing);
+  g.set_doubles("wall_segments", {static_cast<double>(s.wall_segments[0]),
+                                  static_cast<double>(s.wall_segments[1]),
+                                  static_cast<double>(s.wall_segments[2]),
+                                  static_cast<double>(s.wall_segments[3])});
+  std::vector<double> drains;
+  for (const Drain& d : s.drains) {
+    drains.push_back(d.open ? 1.0 : 0.0);
+    drains.push_back(d.pressure);
+  }
+  g.set_doubles("drains", drains);
+  g.set_doubles("drain_flow", as_doubles(s.drain_flow));
+  g.set_doubles("drained_volume", as_doubles(s.drained_volume));
+  g.set_doubles("drift_walls", as_doubles(s.drift_walls));
+  g.set_doubles("drift_corner_pore", {static_cast<double>(s.drift_corner_pore[0]),
+                                      static_cast<double>(s.drift_corner_pore[1]),
+                                      static_cast<double>(s.drift_corner_pore[2]),
+                                      static_cast<double>(s.drift_corner_pore[3])});
+  g.set_doubles("drift_corner_applied", as_doubles(s.drift_corner_applied));
+  g.set_doubles("factor", {s.factor_kw, s.factor_dt});
+
+  // Mesh vertices.
+  std::vector<double> wx, wy;
+  std::vector<std::int64_t> walls, keys;
+  for (const MeshVertex& v : s.vertices) {
+    wx.insert(wx.end(), v.wx.begin(), v.wx.end());
+    wy.insert(wy.end(), v.wy.begin(), v.wy.end());
+    walls.push_back(static_cast<std::int64_t>(v.walls));
+    keys.push_back(v.key);
+  }
+  g.write_integers("vertex_particle_id", widen(s.vertex_particle_id));
+  g.write_doubles("vertex_wx", wx, kWallCount, "");
+  g.write_doubles("vertex_wy", wy, kWallCount, "");
+  g.write_integers("vertex_walls", walls);
+  g.write_integers("vertex_key", keys);
+  std::vector<std::int64_t> triangles;
+  for (const auto& t : s.triangles) triangles.insert(triangles.end(), t.begin(), t.end());
+  g.write_integers("triangles", triangles, 3);
+
+  // Volume gradient.
+  g.write_integers("row_begin", widen(s.row_begin));
+  g.write_integers("row_particle_id", widen(s.row_particle_id));
+  g.write_doubles("d_position", flatten(s.d_position), 2, "m");
+  g.write_doubles("d_angle", s.d_angle, 1, "m^3/rad");
+  g.write_integers("wall_begin", widen(s.wall_begin));
+  write_optional(g, "d_wall", s.d_wall, 1, "m^2");
+  if (!s.wall_side.empty()) g.write_integers("wall_side", widen(s.wall_side));
+
+  // Pores and pipes.
+  g.write_doubles("floor", s.floor, 1, "m^3");
+  write_optional(g, "pipe_conductance", s.pipe_conductance, 1, "m^3/(Pa s)");
+  write_optional(g, "face_conductance", s.face_conductance, 1, "m^3/(Pa s)");
+  g.write_doubles("volume", s.volume, 1, "m^3");
+  g.write_doubles("pressure", s.pressure, 1, "Pa");
+  write_optional(g, "factor_volumes", s.factor_volumes, 1, "m^3");
+  write_optional(g, "solver_increment", s.solver_increment, 1, "Pa");
+
+  // Grains cut by walls (WallDrift).
+  std::vector<double> grains;
+  std::vector<std::int64_t> grain_ids, grain_pores;
+  for (std::size_t k = 0; k < s.drift_grains.size(); ++k) {
+    const WallDrift::Grain& gr = s.drift_grains[k];
+    grain_ids.push_back(s.drift_particle_id[k]);
+    grain_pores.push_back(gr.pore);
+    const double row[kGrainColumns] = {gr.area,       gr.inside,     gr.d_position.x, gr.d_position.y,
+                                       gr.d_angle,    gr.d_wall[0],  gr.d_wall[1],    gr.d_wall[2],
+                                       gr.d_wall[3],  gr.position.x, gr.position.y,   gr.angle,
+                                       gr.applied};
+    grains.insert(grains.end(), row, row + kGrainColumns);
+  }
+  write_optional(g, "drift_grains", grains, kGrainColumns, "");
+  if (!grain_ids.empty()) {
+    g.write_integers("drift_particle_id", grain_ids);
+    g.write_integers("drift_pore", grain_pores);
+  }
+}
+
+void require_finite(const RestartGroup& g, const std::string& name, const std::vector<double>& v) {
+  for (std::size_t i = 0; i < v.size(); ++i)
+    if (!std::isfinite(v[i])) g.fail(name, "value " + std::to_string(i + 1) + " is not finite");
+}
+
+template <typename T>
+std::vector<int> to_int(const RestartGroup& g, const std::string& name, const std::vector<T>& v,
+                        std::int64_t lo, std::int64_t hi) {
+  std::vector<int> out;
+  out.reserve(v.size());
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    const std::int64_t x = static_cast<std::int64_t>(v[i]);
+    if (static_cast<double>(x) != static_cast<double>(v[i]) || x < lo || x > hi)
+      g.fail(name, "row " + std::to_string(i + 1) + ": " + std::to_string(x) + " is not in [" +
+                       std::to_string(lo) + ", " + std::to_string(hi) + "]");
+    out.push_back(static_cast<int>(x));
+  }
+  return out;
+}
+
+// An index array that starts at 0, never decreases and ends at `total`.
+void require_offsets(const RestartGroup& g, const std::string& name, const std::vector<int>& v,
+                     std::size_t total) {
+  if (v.empty() || v.front() != 0 || static_cast<std::size_t>(v.back()) != total)
+    g.fail(name, "offsets must run from 0 to " + std::to_string(total));
+  for (std::size_t i = 1; i < v.size(); ++i)
+    if (v[i] < v[i - 1]) g.fail(name, "offsets must not decrease");
+}
+
+RestartInstall read_pore_network(const RestartGroup& g) {
+  if (g.get_integer("present") == 0) return [](Simulation& sim) { sim.pores.reset(); };
+  const RestartGroup particles = g.root().group("particles");
+  const std::int64_t n_particles = static_cast<std::int64_t>(particles.rows("position"));
+  constexpr std::int64_t kMaxIndex = 1'000'000'000;
+
+  PoreNetwork::State s;
+  const std::vector<double> c = g.get_doubles("settings", 8);
+  require_finite(g, "settings", c);
+  s.settings.kw = c[0];
+  s.settings.viscosity = c[1];
+  s.settings.diameter = c[2];
+  s.settings.u0 = c[3];
+  s.settings.thickness = c[4];
+  s.settings.spacing = c[5];
+  s.settings.tolerance = c[6];
+  s.settings.refactor_iterations = static_cast<int>(c[7]);
+  if (!(c[0] > 0.0) || !(c[1] > 0.0) || !(c[2] > 0.0) || !(c[4] > 0.0) || !(c[6] > 0.0) ||
+      !(c[7] >= 0.0) || c[7] > 1e6)
+    g.fail("settings", "kw, viscosity, diameter, thickness and tolerance must be positive");
+  const std::string solver = g.get_string("solver");
+  if (solver == "cholesky")
+    s.settings.solver = SolverKind::kCholesky;
+  else if (solver == "conjugate_gradient")
+    s.settings.solver = SolverKind::kConjugateGradient;
+  else
+    g.fail("solver", "unknown solver '" + solver + "'");
+  const std::int64_t remesh_every = g.get_integer("remesh_every");
+  if (remesh_every < 1) g.fail("remesh_every", "must be at least 1");
+  double step_limit = g.get_double("step_limit");
+  if (step_limit == 0.0)
+    step_limit = std::numeric_limits<double>::infinity();
+  else if (!(step_limit > 0.0) || !std::isfinite(step_limit))
+    g.fail("step_limit", "must be positive (or 0 for no limit)");
+  s.steps_since_remesh = static_cast<long>(g.get_integer("steps_since_remesh"));
+  if (s.steps_since_remesh < 0) g.fail("steps_since_remesh", "must not be negative");
+  s.spacing = g.get_double("spacing");
+  if (!(s.spacing > 0.0) || !std::isfinite(s.spacing)) g.fail("spacing", "must be positive");
+  const std::vector<int> segments =
+      to_int(g, "wall_segments", g.get_doubles("wall_segments", kWallCount), 0, kMaxIndex);
+  for (int k = 0; k < kWallCount; ++k) s.wall_segments[k] = segments[k];
+  const std::vector<double> drains = g.get_doubles("drains", 2 * kWallCount);
+  require_finite(g, "drains", drains);
+  for (int k = 0; k < kWallCount; ++k) s.drains[k] = {drains[2 * k] != 0.0, drains[2 * k + 1]};
+  auto read_array = [&](const std::string& name, std::array<double, kWallCount>& out) {
+    const std::vector<double> v = g.get_doubles(name, kWallCount);
+    require_finite(g, name, v);
+    for (int k = 0; k < kWallCount; ++k) out[k] = v[k];
+  };
+  read_array("drain_flow", s.drain_flow);
+  read_array("drained_volume", s.drained_volume);
+  read_array("drift_walls", s.drift_walls);
+  read_array("drift_corner_applied", s.drift_corner_applied);
+  const std::vector<double> factor = g.get_doubles("factor", 2);
+  require_finite(g, "factor", factor);
+  s.factor_kw = factor[0];
+  s.factor_dt = factor[1];
+
+  // Mesh.
+  const std::size_t n_vertices = g.rows("vertex_particle_id");
+  s.vertex_particle_id =
+      to_int(g, "vertex_particle_id", g.read_integers("vertex_particle_id", 1, n_vertices), 0,
+             n_particles);
+  const std::vector<double> wx = g.read_doubles("vertex_wx", kWallCount, n_vertices);
+  const std::vector<double> wy = g.read_doubles("vertex_wy", kWallCount, n_vertices);
+  require_finite(g, "vertex_wx", wx);
+  require_finite(g, "vertex_wy", wy);
+  const std::vector<std::int64_t> walls = g.read_integers("vertex_walls", 1, n_vertices);
+  const std::vector<std::int64_t> keys = g.read_integers("vertex_key", 1, n_vertices);
+  s.vertices.resize(n_vertices);
+  for (std::size_t v = 0; v < n_vertices; ++v) {
+    for (int k = 0; k < kWallCount; ++k) {
+      s.vertices[v].wx[k] = wx[v * kWallCount + k];
+      s.vertices[v].wy[k] = wy[v * kWallCount + k];
+    }
+    if (walls[v] < 0 || walls[v] >= (1 << kWallCount)) g.fail("vertex_walls", "bad wall bits");
+    s.vertices[v].walls = static_cast<unsigned>(walls[v]);
+    s.vertices[v].key = keys[v];
+  }
+  const std::size_t n_pores = g.rows("triangles");
+  if (n_pores == 0) g.fail("triangles", "a pore network has at least one pore");
+  const std::vector<int> tri =
+      to_int(g, "triangles", g.read_integers("triangles", 3, n_pores), 0,
+             static_cast<std::int64_t>(n_vertices) - 1);
+  s.triangles.resize(n_pores);
+  for (std::size_t i = 0; i < n_pores; ++i) s.triangles[i] = {tri[3 * i], tri[3 * i + 1], tri[3 * i + 2]};
+  const std::vector<int> corner_pore =
+      to_int(g, "drift_corner_pore", g.get_doubles("drift_corner_pore", 4), -1,
+             static_cast<std::int64_t>(n_pores) - 1);
+  for (int k = 0; k < 4; ++k) s.drift_corner_pore[k] = corner_pore[k];
+
+  // Gradient.
+  s.row_begin = to_int(g, "row_begin", g.read_integers("row_begin", 1, n_pores + 1), 0, kMaxIndex);
+  const std::size_t n_rows = g.rows("row_particle_id");
+  require_offsets(g, "row_begin", s.row_begin, n_rows);
+  s.row_particle_id =
+      to_int(g, "row_particle_id", g.read_integers("row_particle_id", 1, n_rows), 1, n_particles);
+  const std::vector<double> dp = g.read_doubles("d_position", 2, n_rows);
+  require_finite(g, "d_position", dp);
+  for (std::size_t k = 0; k < n_rows; ++k) s.d_position.push_back({dp[2 * k], dp[2 * k + 1]});
+  s.d_angle = g.read_doubles("d_angle", 1, n_rows);
+  require_finite(g, "d_angle", s.d_angle);
+  s.wall_begin =
+      to_int(g, "wall_begin", g.read_integers("wall_begin", 1, n_pores + 1), 0, kMaxIndex);
+  s.d_wall = read_optional(g, "d_wall", 1);
+  require_finite(g, "d_wall", s.d_wall);
+  require_offsets(g, "wall_begin", s.wall_begin, s.d_wall.size());
+  if (!s.d_wall.empty())
+    s.wall_side = to_int(g, "wall_side", g.read_integers("wall_side", 1, s.d_wall.size()), 0,
+                         kWallCount - 1);
+
+  // Pores.
+  auto pore_values = [&](const std::string& name) {
+    std::vector<double> v = g.read_doubles(name, 1, n_pores);
+    require_finite(g, name, v);
+    return v;
+  };
+  s.floor = pore_values("floor");
+  for (double f : s.floor)
+    if (!(f > 0.0)) g.fail("floor", "storage floors must be positive");
+  s.volume = pore_values("volume");
+  s.pressure = pore_values("pressure");
+  s.pipe_conductance = read_optional(g, "pipe_conductance", 1);
+  s.face_conductance = read_optional(g, "face_conductance", 1);
+  for (const auto* v : {&s.pipe_conductance, &s.face_conductance})
+    for (double x : *v)
+      if (!(x > 0.0) || !std::isfinite(x)) g.fail("pipe_conductance", "conductances must be positive");
+  s.factor_volumes = read_optional(g, "factor_volumes", 1);
+  require_finite(g, "factor_volumes", s.factor_volumes);
+  if (!s.factor_volumes.empty() && s.factor_volumes.size() != n_pores)
+    g.fail("factor_volumes", "one value per pore");
+  s.solver_increment = read_optional(g, "solver_increment", 1);
+  require_finite(g, "solver_increment", s.solver_increment);
+  if (!s.solver_increment.empty() && s.solver_increment.size() != n_pores)
+    g.fail("solver_increment", "one value per pore");
+
+  // Grains cut by walls.
+  const std::vector<double> grains = read_optional(g, "drift_grains", kGrainColumns);
+  require_finite(g, "drift_grains", grains);
+  const std::size_t n_grains = grains.size() / kGrainColumns;
+  if (n_grains > 0) {
+    s.drift_particle_id = to_int(g, "drift_particle_id",
+                                 g.read_integers("drift_particle_id", 1, n_grains), 1, n_particles);
+    const std::vector<int> pores = to_int(g, "drift_pore", g.read_integers("drift_pore", 1, n_grains),
+                                          0, static_cast<std::int64_t>(n_pores) - 1);
+    for (std::size_t k = 0; k < n_grains; ++k) {
+      const double* r = &grains[k * kGrainColumns];
+      WallDrift::Grain gr;
+      gr.pore = pores[k];
+      gr.area = r[0];
+      gr.inside = r[1];
+      gr.d_position = {r[2], r[3]};
+      gr.d_angle = r[4];
+      gr.d_wall = {r[5], r[6], r[7], r[8]};
+      gr.position = {r[9], r[10]};
+      gr.angle = r[11];
+      gr.applied = r[12];
+      s.drift_grains.push_back(gr);
+    }
+  }
+  // The pipes and wall faces follow from the triangles: their conductances must match them.
+  {
+    PoreMesh mesh;
+    mesh.vertices = s.vertices;
+    mesh.triangles = s.triangles;
+    connect_mesh(mesh);
+    if (s.pipe_conductance.size() != mesh.pipes.size())
+      g.fail("pipe_conductance", "one value per interior edge of the triangles (" +
+                                     std::to_string(mesh.pipes.size()) + ")");
+    if (s.face_conductance.size() != mesh.wall_faces.size())
+      g.fail("face_conductance", "one value per wall face of the triangles (" +
+                                     std::to_string(mesh.wall_faces.size()) + ")");
+  }
+  return [s = std::move(s), remesh_every, step_limit](Simulation& sim) {
+    // Every size, index and id that from_state checks was checked above against this file
+    // (ids against its particles, which are installed before this section).
+    sim.pores = std::make_unique<PorePressure>(PoreNetwork::from_state(s, sim.particles, sim.walls),
+                                               static_cast<long>(remesh_every), sim.particles);
+    sim.pores->set_step_limit(step_limit);
+  };
+}
+
+}  // namespace
+
+RestartSection pore_network_restart_section() {
+  return {"pore_network", false, write_pore_network, read_pore_network,
+          [](Simulation& sim) { sim.pores.reset(); }};
+}
+
+}  // namespace polydem

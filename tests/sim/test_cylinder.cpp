@@ -1,0 +1,147 @@
+// The cylinder method in the step loop (sim/pore_pressure.hpp, the cylinder branch of
+// ShearStage): a sealed sample conserves its water through a shear with remeshes; the lateral
+// walls hold the total lateral stress (contacts plus the mean pore pressure) at its start value;
+// with stiff water the method approaches the constant-volume method, and a softer water lets the
+// volume change and the pore pressure build more slowly; one and two threads give the same bits.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <memory>
+
+#include "analysis/soil.hpp"
+#include "boundary/servo.hpp"
+#include "test_laboratory_scene.hpp"
+#include "util/error.hpp"
+
+using namespace polydem;
+using namespace polydem::test;
+
+namespace {
+
+constexpr double kPressure = 200e3;
+constexpr double kU0 = 10e3;
+
+// One dense 300-grain sample (above the threads' threshold) consolidated at 200 kPa.
+const Simulation& consolidated_sample() {
+  static LabSample* lab = [] {
+    auto* made = new LabSample;
+    make_study_sample(made->sim, 300, 5);
+    if (!consolidate(made->sim, kPressure, 0.0)) throw Error("the test sample did not consolidate");
+    return made;
+  }();
+  return lab->sim;
+}
+
+struct Row {
+  double ea, ev, u, wxx, water, total_lateral;
+  long remeshes;
+};
+
+// Shears a copy of the sample undrained to `strain` at 1/s (the decks' rate) with the given
+// drainage (Kw for the cylinder method), recording a row every `every` steps and at the end.
+std::vector<Row> undrained_shear(LabSample& lab, Drainage drainage, double kw, double strain,
+                                 long every) {
+  Simulation& sim = lab.sim;
+  copy_state(consolidated_sample(), sim);
+  sim.lab.cylinder.kw = kw;
+  sim.lab.cylinder.u0 = kU0;
+  ShearOptions options;
+  options.rate = 1.0;
+  options.strain = strain;
+  options.drainage = drainage;
+  prepare_shear(sim, options);
+  auto row = [](const Simulation& s) {
+    Row r{};
+    r.ea = lab_strains(s).axial;
+    r.ev = lab_strains(s).volumetric;
+    r.u = excess_pore_pressure(s);
+    r.wxx = pair_stress(s.walls, kPairX, s.thickness);
+    if (s.pores) {
+      r.water = s.pores->network().water();
+      r.total_lateral = r.wxx + s.pores->network().mean_pressure();
+      r.remeshes = s.pores->remeshes();
+    }
+    return r;
+  };
+  std::vector<Row> rows{row(sim)};
+  long steps = 0;
+  sim.add_writer(std::make_unique<StepWatcher>([&](const Simulation& s) {
+    if (++steps % every == 0) rows.push_back(row(s));
+  }));
+  shear(sim, options);
+  rows.push_back(row(sim));
+  return rows;
+}
+
+}  // namespace
+
+TEST(Cylinder, SealedSampleConservesItsWaterAndHoldsTheTotalLateralStress) {
+  LabSample lab;
+  const auto rows = undrained_shear(lab, Drainage::Cylinder, 2.2e9, 0.01, 500);
+  ASSERT_GT(rows.size(), 10u);
+  const Row& start = rows.front();
+  const Row& end = rows.back();
+  EXPECT_NEAR(end.ea, 0.01, 2e-4);
+  EXPECT_GE(end.remeshes, 50) << "the shear remeshes every 200 steps or sooner";
+  EXPECT_NEAR(start.total_lateral, kPressure + kU0, 0.02 * kPressure)
+      << "consolidated at 200 kPa with the water at u0";
+  double largest_u = 0.0, largest_water = 0.0, largest_lateral = 0.0;
+  for (const Row& r : rows) {
+    EXPECT_NEAR(r.water, start.water, 1e-12 * start.water) << "at ea " << r.ea;
+    EXPECT_NEAR(r.total_lateral, start.total_lateral, 0.01 * start.total_lateral) << "at ea " << r.ea;
+    largest_u = std::max(largest_u, std::fabs(r.u));
+    largest_water = std::max(largest_water, std::fabs(r.water / start.water - 1.0));
+    largest_lateral =
+        std::max(largest_lateral, std::fabs(r.total_lateral / start.total_lateral - 1.0));
+  }
+  std::printf("water drift %.2e, total lateral stress within %.2e, |u| up to %.0f Pa, ev %.2e, "
+              "%ld remeshes\n",
+              largest_water, largest_lateral, largest_u, end.ev, end.remeshes);
+  EXPECT_GT(largest_u, 20e3) << "shearing a sealed dense sample moves its pore pressure";
+  // The water is nearly incompressible next to the skeleton: the area changes by the water's own
+  // compressibility, |u| / Kw of the void, and by what the grains' overlaps take.
+  EXPECT_LT(std::fabs(end.ev), 5e-4);
+}
+
+TEST(Cylinder, StiffWaterApproachesTheConstantVolumeMethodAndSoftWaterLetsTheVolumeChange) {
+  LabSample cv_lab, stiff_lab, soft_lab;
+  const double strain = 0.01;
+  const auto cv = undrained_shear(cv_lab, Drainage::ConstantVolume, 0.0, strain, 1000000);
+  const auto stiff = undrained_shear(stiff_lab, Drainage::Cylinder, 2.2e9, strain, 1000000);
+  const auto soft = undrained_shear(soft_lab, Drainage::Cylinder, 2.2e7, strain, 1000000);
+  const double u_cv = cv.back().u, u_stiff = stiff.back().u, u_soft = soft.back().u;
+  ASSERT_GT(std::fabs(u_cv), 20e3);
+  // Measured (300 grains, 1% strain): u 47.2 kPa constant volume, 46.3 kPa at Kw 2.2e9 (2%),
+  // 42.2 kPa at Kw 2.2e7 (10%), ev 6.6e-5 and 3.8e-4; q within 0.2%. The cylinder's u within a few per cent of the constant
+  // volume's at Kw = 2.2e9, and the softer water's further away, its area changing more.
+  EXPECT_NEAR(u_stiff, u_cv, 0.05 * std::fabs(u_cv));
+  EXPECT_LT(std::fabs(u_stiff - u_cv), std::fabs(u_soft - u_cv));
+  EXPECT_GT(std::fabs(soft.back().ev), std::fabs(stiff.back().ev));
+  const double q_cv = deviator_stress(love_weber_stress(cv_lab.sim));
+  const double q_stiff = deviator_stress(love_weber_stress(stiff_lab.sim));
+  EXPECT_NEAR(q_stiff, q_cv, 0.05 * q_cv);
+  std::printf("u: constant volume %.0f, Kw 2.2e9 %.0f, Kw 2.2e7 %.0f Pa; ev %.2e / %.2e; q %.0f / "
+              "%.0f Pa\n",
+              u_cv, u_stiff, u_soft, stiff.back().ev, soft.back().ev, q_cv, q_stiff);
+}
+
+TEST(Cylinder, OneAndTwoThreadsGiveBitIdenticalStatesAndPressures) {
+  std::vector<double> states[2];
+  for (int threads : {1, 2}) {
+    LabSample lab;
+    ThreadCount count(threads);
+    undrained_shear(lab, Drainage::Cylinder, 2.2e9, 0.002, 1000000);
+    const Simulation& s = lab.sim;
+    auto& out = states[threads - 1];
+    for (std::size_t i = 0; i < s.particles.size(); ++i) {
+      out.push_back(s.particles.position[i].x);
+      out.push_back(s.particles.position[i].y);
+      out.push_back(s.particles.angle[i]);
+    }
+    for (double w : s.walls.position) out.push_back(w);
+    ASSERT_TRUE(s.pores);
+    for (double u : s.pores->network().pressure()) out.push_back(u);
+  }
+  EXPECT_EQ(states[0], states[1]);
+}
