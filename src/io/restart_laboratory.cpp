@@ -3,6 +3,7 @@
 // extension API (optional: a file without it gives the lab of a new simulation).
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -52,6 +53,12 @@ void write_laboratory(const Simulation& sim, const RestartGroup& g) {
     drains.push_back(d.pressure);
   }
   g.set_doubles("drains", drains);
+}
+
+bool read_flag(const RestartGroup& g, const std::string& name) {
+  const std::int64_t flag = g.get_integer(name);
+  if (flag != 0 && flag != 1) g.fail(name, "must be 0 or 1 (got " + std::to_string(flag) + ")");
+  return flag == 1;
 }
 
 // The ranges of `undrained cylinder` (script/commands/undrained.cpp): kw, viscosity and
@@ -133,8 +140,8 @@ RestartInstall read_laboratory(const RestartGroup& g) {
   Laboratory lab;
   lab.drainage = read_drainage(g, "drainage");
   lab.consolidation_pressure = g.get_double("consolidation_pressure");
-  lab.sheared = g.get_integer("sheared") != 0;
-  lab.shearing = g.get_integer("shearing") != 0;
+  lab.sheared = read_flag(g, "sheared");
+  lab.shearing = read_flag(g, "shearing");
   lab.shear_drainage = read_drainage(g, "shear_drainage");
   lab.shear_rate = g.get_double("shear_rate");
   // Added after the first files were written: absent means no resumable shear target.

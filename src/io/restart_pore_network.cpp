@@ -11,6 +11,7 @@
 
 #include "io/restart_state_sections.hpp"
 #include "sim/simulation.hpp"
+#include "sim/value_checks.hpp"
 
 namespace polydem {
 
@@ -154,10 +155,12 @@ std::vector<int> to_int(const RestartGroup& g, const std::string& name, const st
   std::vector<int> out;
   out.reserve(v.size());
   for (std::size_t i = 0; i < v.size(); ++i) {
-    const std::int64_t x = static_cast<std::int64_t>(v[i]);
-    if (static_cast<double>(x) != static_cast<double>(v[i]) || x < lo || x > hi)
-      g.fail(name, "row " + std::to_string(i + 1) + ": " + std::to_string(x) + " is not in [" +
-                       std::to_string(lo) + ", " + std::to_string(hi) + "]");
+    // In double first: a NaN or a huge double does not convert to an integer.
+    const double x = static_cast<double>(v[i]);
+    if (!(x >= static_cast<double>(lo) && x <= static_cast<double>(hi)) || x != std::floor(x))
+      g.fail(name, "row " + std::to_string(i + 1) + ": " + value_text(x) +
+                       " is not a whole number in [" + std::to_string(lo) + ", " +
+                       std::to_string(hi) + "]");
     out.push_back(static_cast<int>(x));
   }
   return out;
@@ -172,8 +175,32 @@ void require_offsets(const RestartGroup& g, const std::string& name, const std::
     if (v[i] < v[i - 1]) g.fail(name, "offsets must not decrease");
 }
 
+// Particle centroids (id > 0) lie on no wall and carry their id as key; wall points (id 0) lie
+// on a wall, carry a negative key, and are as many as the wall segments make (corners shared).
+void check_vertices(const RestartGroup& g, const PoreNetwork::State& s) {
+  std::size_t wall_points = 0;
+  for (std::size_t v = 0; v < s.vertices.size(); ++v) {
+    const bool wall_point = s.vertex_particle_id[v] == 0;
+    wall_points += wall_point ? 1 : 0;
+    if (wall_point != (s.vertices[v].walls != 0))
+      g.fail("vertex_walls",
+             "vertex " + std::to_string(v + 1) +
+                 ": a wall point (particle id 0) lies on a wall, a centroid on none");
+    if (wall_point ? s.vertices[v].key >= 0 : s.vertices[v].key != s.vertex_particle_id[v])
+      g.fail("vertex_key", "vertex " + std::to_string(v + 1) +
+                               ": the key is the particle id, or negative for a wall point");
+  }
+  std::size_t expected = 0;
+  for (int n : s.wall_segments) expected += static_cast<std::size_t>(n);
+  if (wall_points != expected)
+    g.fail("wall_segments", "the walls' " + std::to_string(expected) + " segments make as many " +
+                                "wall points, the mesh has " + std::to_string(wall_points));
+}
+
 RestartInstall read_pore_network(const RestartGroup& g) {
-  if (g.get_integer("present") == 0) return [](Simulation& sim) { sim.pores.reset(); };
+  const std::int64_t present = g.get_integer("present");
+  if (present != 0 && present != 1) g.fail("present", "must be 0 or 1");
+  if (present == 0) return [](Simulation& sim) { sim.pores.reset(); };
   const RestartGroup particles = g.root().group("particles");
   const std::int64_t n_particles = static_cast<std::int64_t>(particles.rows("position"));
   constexpr std::int64_t kMaxIndex = 1'000'000'000;
@@ -188,10 +215,10 @@ RestartInstall read_pore_network(const RestartGroup& g) {
   s.settings.thickness = c[4];
   s.settings.spacing = c[5];
   s.settings.tolerance = c[6];
-  s.settings.refactor_iterations = static_cast<int>(c[7]);
   if (!(c[0] > 0.0) || !(c[1] > 0.0) || !(c[2] > 0.0) || !(c[4] > 0.0) || !(c[6] > 0.0) ||
       !(c[7] >= 0.0) || c[7] > 1e6)
     g.fail("settings", "kw, viscosity, diameter, thickness and tolerance must be positive");
+  s.settings.refactor_iterations = static_cast<int>(c[7]);
   const std::string solver = g.get_string("solver");
   if (solver == "cholesky")
     s.settings.solver = SolverKind::kCholesky;
@@ -211,11 +238,15 @@ RestartInstall read_pore_network(const RestartGroup& g) {
   s.spacing = g.get_double("spacing");
   if (!(s.spacing > 0.0) || !std::isfinite(s.spacing)) g.fail("spacing", "must be positive");
   const std::vector<int> segments =
-      to_int(g, "wall_segments", g.get_doubles("wall_segments", kWallCount), 0, kMaxIndex);
+      to_int(g, "wall_segments", g.get_doubles("wall_segments", kWallCount), 1, kMaxIndex);
   for (int k = 0; k < kWallCount; ++k) s.wall_segments[k] = segments[k];
   const std::vector<double> drains = g.get_doubles("drains", 2 * kWallCount);
   require_finite(g, "drains", drains);
-  for (int k = 0; k < kWallCount; ++k) s.drains[k] = {drains[2 * k] != 0.0, drains[2 * k + 1]};
+  for (int k = 0; k < kWallCount; ++k) {
+    if (drains[2 * k] != 0.0 && drains[2 * k] != 1.0)
+      g.fail("drains", "a wall's open flag must be 0 or 1");
+    s.drains[k] = {drains[2 * k] != 0.0, drains[2 * k + 1]};
+  }
   auto read_array = [&](const std::string& name, std::array<double, kWallCount>& out) {
     const std::vector<double> v = g.get_doubles(name, kWallCount);
     require_finite(g, name, v);
@@ -251,6 +282,7 @@ RestartInstall read_pore_network(const RestartGroup& g) {
     s.vertices[v].walls = static_cast<unsigned>(walls[v]);
     s.vertices[v].key = keys[v];
   }
+  check_vertices(g, s);
   const std::size_t n_pores = g.rows("triangles");
   if (n_pores == 0) g.fail("triangles", "a pore network has at least one pore");
   const std::vector<int> tri =
@@ -296,13 +328,18 @@ RestartInstall read_pore_network(const RestartGroup& g) {
   s.pressure = pore_values("pressure");
   s.pipe_conductance = read_optional(g, "pipe_conductance", 1);
   s.face_conductance = read_optional(g, "face_conductance", 1);
-  for (const auto* v : {&s.pipe_conductance, &s.face_conductance})
-    for (double x : *v)
-      if (!(x > 0.0) || !std::isfinite(x)) g.fail("pipe_conductance", "conductances must be positive");
+  for (const char* name : {"pipe_conductance", "face_conductance"})
+    for (double x : name[0] == 'p' ? s.pipe_conductance : s.face_conductance)
+      if (!(x > 0.0) || !std::isfinite(x)) g.fail(name, "conductances must be positive");
   s.factor_volumes = read_optional(g, "factor_volumes", 1);
   require_finite(g, "factor_volumes", s.factor_volumes);
   if (!s.factor_volumes.empty() && s.factor_volumes.size() != n_pores)
     g.fail("factor_volumes", "one value per pore");
+  // The factor is remade from these on reading: storages S = max(V, floor) > 0, kw > 0, dt > 0.
+  for (double v : s.factor_volumes)
+    if (!(v > 0.0)) g.fail("factor_volumes", "the storages of the factor must be positive");
+  if (!s.factor_volumes.empty() && !(s.factor_kw > 0.0 && s.factor_dt > 0.0))
+    g.fail("factor", "the factor's kw and time step must be positive");
   s.solver_increment = read_optional(g, "solver_increment", 1);
   require_finite(g, "solver_increment", s.solver_increment);
   if (!s.solver_increment.empty() && s.solver_increment.size() != n_pores)
@@ -329,6 +366,10 @@ RestartInstall read_pore_network(const RestartGroup& g) {
       gr.position = {r[9], r[10]};
       gr.angle = r[11];
       gr.applied = r[12];
+      if (!(gr.area > 0.0) || !(gr.inside >= 0.0 && gr.inside <= gr.area * (1.0 + 1e-9)))
+        g.fail("drift_grains", "row " + std::to_string(k + 1) +
+                                   ": the area must be positive and the part inside the walls "
+                                   "within it");
       s.drift_grains.push_back(gr);
     }
   }

@@ -3,8 +3,10 @@
 // wrong shape. NaN, inf and a wrong shape are always refused with an error that names the file
 // and the dataset; 0 and -1 are refused the same way unless they are legal values of that
 // quantity (a velocity of 0, a gravity of -1), and then the state read runs a few steps to a
-// finite state or to a clean polydem::Error. The table below lists every quantity of the file
-// (a new one fails the test until it is added) with what is legal for it.
+// finite state or to a clean polydem::Error. The table below lists every quantity of the files
+// (a new one fails the test until it is added) with what is legal for it. Two files: a jostled
+// pack, and one written during a cylinder shear (its /pore_network: mesh, gradient, pipes, wall
+// faces, grains cut by the walls).
 #include <gtest/gtest.h>
 #include <hdf5.h>
 
@@ -18,6 +20,7 @@
 
 #include "io/restart.hpp"
 #include "io_scene.hpp"
+#include "sim/laboratory.hpp"
 #include "util/error.hpp"
 #include "util/log.hpp"
 
@@ -91,7 +94,7 @@ const std::map<std::string, Legal>& legal_values() {
       {"/clock@sort_bin", {true, false}},
       {"/random/state", {false, true}},  // unsigned: -1 is 2^64 - 1
       {"/laboratory@consolidation_pressure", {true, true}},
-      {"/laboratory@sheared", {true, false, {"/laboratory/height0"}}},
+      {"/laboratory@sheared", {true, false, {"/laboratory/height0", "/laboratory/shearing"}}},
       {"/laboratory@shearing", {true, false, {"/laboratory/shear_rate"}}},
       {"/laboratory@shear_rate", {true, false}},
       {"/laboratory@shear_strain", {true, false}},
@@ -104,6 +107,53 @@ const std::map<std::string, Legal>& legal_values() {
       {"/laboratory@servo_integral", {true, true}},
       {"/laboratory@cylinder", {false, false}},  // kw, viscosity, diameter, u0, remesh
       {"/laboratory@drains", {true, false}},     // per wall: open 0 or 1, reservoir pressure
+      // The pore network of a cylinder shear (restart_pore_network.cpp). Values that the reader
+      // cannot tell from other legal ones without rebuilding the geometry (the gradient, the wall
+      // drift's reference) are legal at 0 and -1; counts, indices, ids and positive quantities
+      // are not.
+      {"/pore_network@present", {true, false}},  // 0: no network
+      {"/pore_network@settings", {false, false}},
+      {"/pore_network@remesh_every", {false, false}},
+      {"/pore_network@step_limit", {true, false}},  // 0: no limit
+      {"/pore_network@steps_since_remesh", {true, false}},
+      {"/pore_network@spacing", {false, false}},
+      {"/pore_network@wall_segments", {false, false}},
+      {"/pore_network@drains", {true, false}},
+      {"/pore_network@drain_flow", {true, true}},
+      {"/pore_network@drained_volume", {true, true}},
+      {"/pore_network@drift_walls", {true, true}},
+      {"/pore_network@drift_corner_pore", {true, true}},  // -1: no pore at that corner
+      {"/pore_network@drift_corner_applied", {true, true}},
+      {"/pore_network@factor", {false, false}},
+      {"/pore_network/vertex_particle_id", {false, false, {"/pore_network/vertex_walls"}}},
+      {"/pore_network/vertex_wx", {true, true}},
+      {"/pore_network/vertex_wy", {true, true}},
+      {"/pore_network/vertex_walls", {false, false}},
+      {"/pore_network/vertex_key", {false, false}},
+      {"/pore_network/triangles", {false, false, {"/pore_network/pipe_conductance"}}},
+      {"/pore_network/row_begin", {false, false}},
+      {"/pore_network/row_particle_id", {false, false}},
+      {"/pore_network/d_position", {true, true}},
+      {"/pore_network/d_angle", {true, true}},
+      {"/pore_network/wall_begin", {false, false}},
+      {"/pore_network@d_wall_rows", {false, false, {"/pore_network/wall_begin"}}},
+      {"/pore_network/d_wall", {true, true}},
+      {"/pore_network/wall_side", {true, false}},
+      {"/pore_network/floor", {false, false}},
+      {"/pore_network@pipe_conductance_rows", {false, false, {"/pore_network/pipe_conductance"}}},
+      {"/pore_network/pipe_conductance", {false, false}},
+      {"/pore_network@face_conductance_rows", {false, false, {"/pore_network/face_conductance"}}},
+      {"/pore_network/face_conductance", {false, false}},
+      {"/pore_network/volume", {true, true}},
+      {"/pore_network/pressure", {true, true}},
+      {"/pore_network@factor_volumes_rows", {true, false}},  // 0: the factor is renewed
+      {"/pore_network/factor_volumes", {false, false}},
+      {"/pore_network@solver_increment_rows", {true, false}},  // 0: no first guess
+      {"/pore_network/solver_increment", {true, true}},
+      {"/pore_network@drift_grains_rows", {true, false}},
+      {"/pore_network/drift_grains", {false, false}},
+      {"/pore_network/drift_particle_id", {false, false}},
+      {"/pore_network/drift_pore", {true, false}},
   };
   return table;
 }
@@ -267,31 +317,28 @@ bool finite_state(const Simulation& sim) {
       return false;
   for (double x : sim.walls.position)
     if (!std::isfinite(x)) return false;
-  return true;
+  // A NaN in any pore makes the storage-weighted mean NaN.
+  return !sim.pores || std::isfinite(sim.pores->network().mean_pressure());
 }
 
-}  // namespace
-
-TEST(RestartMutation, EveryValueOfTheFileIsCheckedBeforeItIsUsed) {
-  Log log;
-  log.set_screen(false);
-  ScratchFolder folder;
-  Simulation original(log);
-  jostled_pack(original, 5, 4);
-  original.run(20);  // contacts with tangential histories
-  const std::string valid = folder / "valid.h5";
-  write_restart(original, valid);
-
-  const std::vector<Target> targets = numeric_targets(valid);
-  std::set<std::string> found;
-  for (const Target& t : targets) found.insert(t.label());
-  std::set<std::string> listed;
-  for (const auto& entry : legal_values()) listed.insert(entry.first);
-  EXPECT_EQ(found, listed) << "every quantity of the file has its row in legal_values()";
-
+struct SweepCounts {
   int refused = 0, accepted = 0;
-  for (const Target& t : targets) {
+};
+
+std::set<std::string> labels_of(const std::string& file) {
+  std::set<std::string> labels;
+  for (const Target& t : numeric_targets(file)) labels.insert(t.label());
+  return labels;
+}
+
+// Each numeric quantity of `valid` in turn set to NaN, inf, 0, -1 and given a wrong shape: a
+// refusal names the file and the quantity and installs nothing; an accepted value is a legal one
+// and runs a few steps to a finite state or a clean error.
+SweepCounts mutate_each_quantity(const std::string& valid, const ScratchFolder& folder, Log& log) {
+  SweepCounts counts;
+  for (const Target& t : numeric_targets(valid)) {
     const auto row = legal_values().find(t.label());
+    EXPECT_NE(row, legal_values().end()) << t.label() << " has no row in legal_values()";
     if (row == legal_values().end()) continue;
     for (Mutation m :
          {Mutation::NaN, Mutation::Inf, Mutation::Zero, Mutation::MinusOne, Mutation::WrongShape}) {
@@ -303,13 +350,13 @@ TEST(RestartMutation, EveryValueOfTheFileIsCheckedBeforeItIsUsed) {
       try {
         read_restart(sim, file);
       } catch (const Error& e) {
-        ++refused;
+        ++counts.refused;
         EXPECT_NE(std::string(e.what()).find(file), std::string::npos) << what << ": " << e.what();
         EXPECT_TRUE(names_target(e.what(), t, row->second)) << what << ": " << e.what();
         EXPECT_TRUE(sim.particles.empty()) << what << ": a refused file installs nothing";
         continue;
       }
-      ++accepted;
+      ++counts.accepted;
       EXPECT_TRUE(legal(row->second, m)) << what << " was accepted";
       try {
         sim.run(3);
@@ -319,6 +366,74 @@ TEST(RestartMutation, EveryValueOfTheFileIsCheckedBeforeItIsUsed) {
       }
     }
   }
-  EXPECT_GT(refused, 150);
-  EXPECT_GT(accepted, 20);
+  return counts;
+}
+
+std::string jostled_restart(const ScratchFolder& folder, Log& log) {
+  Simulation sim(log);
+  jostled_pack(sim, 5, 4);
+  sim.run(20);  // contacts with tangential histories
+  const std::string file = folder / "valid.h5";
+  write_restart(sim, file);
+  return file;
+}
+
+// The jostled pack, still, then 20 steps of a cylinder shear with the top wall drained: the
+// network has pores along every wall and grains that the walls cut.
+std::string cylinder_restart(const ScratchFolder& folder, Log& log) {
+  Simulation sim(log);
+  jostled_pack(sim, 5, 4);
+  sim.walls.velocity.fill(0.0);
+  sim.run(20);
+  ShearOptions options;
+  options.rate = 1.0;
+  options.strain = 0.1;
+  options.drainage = Drainage::Cylinder;
+  sim.lab.drainage = Drainage::Cylinder;
+  sim.lab.drains[kTop] = {true, 5e3};
+  prepare_shear(sim, options);
+  ShearStage stage(options);
+  sim.run(20, &stage);
+  const std::string file = folder / "cylinder.h5";
+  write_restart(sim, file);
+  return file;
+}
+
+}  // namespace
+
+TEST(RestartMutation, TheTableListsEveryQuantityOfTheFiles) {
+  Log log;
+  log.set_screen(false);
+  ScratchFolder folder;
+  std::set<std::string> found = labels_of(jostled_restart(folder, log));
+  for (const std::string& label : labels_of(cylinder_restart(folder, log))) found.insert(label);
+  std::set<std::string> listed;
+  for (const auto& entry : legal_values()) listed.insert(entry.first);
+  std::string missing, extra;
+  for (const std::string& label : found)
+    if (!listed.count(label)) missing += " " + label;
+  for (const std::string& label : listed)
+    if (!found.count(label)) extra += " " + label;
+  EXPECT_EQ(missing, "") << "quantities of the files without a row in legal_values()";
+  EXPECT_EQ(extra, "") << "rows of legal_values() that no file has";
+}
+
+TEST(RestartMutation, EveryValueOfTheFileIsCheckedBeforeItIsUsed) {
+  Log log;
+  log.set_screen(false);
+  ScratchFolder folder;
+  const SweepCounts counts = mutate_each_quantity(jostled_restart(folder, log), folder, log);
+  EXPECT_GT(counts.refused, 150);
+  EXPECT_GT(counts.accepted, 20);
+}
+
+TEST(RestartMutation, EveryValueOfAPoreNetworkIsCheckedBeforeItIsUsed) {
+  Log log;
+  log.set_screen(false);
+  ScratchFolder folder;
+  const std::string valid = cylinder_restart(folder, log);
+  ASSERT_GT(labels_of(valid).count("/pore_network/pressure"), 0u);
+  const SweepCounts counts = mutate_each_quantity(valid, folder, log);
+  EXPECT_GT(counts.refused, 300);
+  EXPECT_GT(counts.accepted, 20);
 }
