@@ -6,7 +6,6 @@
 
 #include "sim/simulation.hpp"
 #include "util/error.hpp"
-#include "util/log.hpp"
 
 namespace polydem {
 
@@ -264,12 +263,12 @@ void ShearStage::set_wall_velocities(Simulation& sim) {
   servo_pair(w, kPairX, sim.lab.sigma3, servo_, &sim.lab.servo_integral);
 }
 
-void prepare_shear(Simulation& sim, const ShearOptions& options) {
+std::string prepare_shear(Simulation& sim, const ShearOptions& options) {
   if (options.drainage != Drainage::Cylinder) {
     if (!options.resume) sim.pores.reset();
-    return;
+    return "";
   }
-  if (options.resume && sim.pores) return;
+  if (options.resume && sim.pores) return "";
   if (options.resume)
     throw Error("shear resume: the restart file has no pore network for this cylinder shear");
   require_walls(sim, "shear");
@@ -286,13 +285,12 @@ void prepare_shear(Simulation& sim, const ShearOptions& options) {
   // The water's stiffness may need a shorter step than the contacts' (timestep auto only).
   const double contacts = sim.timestep();
   const double limited = sim.water_limited_timestep(contacts);
-  if (limited < contacts) {
-    sim.pores->set_step_limit(limited);
-    std::ostringstream os;
-    os << "the pore water's stiffness shortens the time step from " << contacts << " s to "
-       << limited << " s";
-    sim.log().warning(os.str());
-  }
+  if (!(limited < contacts)) return "";
+  sim.pores->set_step_limit(limited);
+  std::ostringstream os;
+  os << "the pore water's stiffness shortens the time step from " << contacts << " s to " << limited
+     << " s";
+  return os.str();
 }
 
 void ShearStage::end_of_step(Simulation& sim) {

@@ -150,8 +150,9 @@ ShearOptions resume_options(const Simulation& sim);
 // What a shear needs before its steps are counted: for the cylinder method the pore network
 // (started at the current state, every pore at u0, when there is none yet or the shear is not
 // resumed; the water then changes the time step). Removes a network left by an earlier cylinder
-// shear when this one is drained or at constant volume.
-void prepare_shear(Simulation& sim, const ShearOptions& options);
+// shear when this one is drained or at constant volume. Returns a warning (empty if none) when
+// the water shortens the time step; the caller shows it.
+std::string prepare_shear(Simulation& sim, const ShearOptions& options);
 
 class ShearStage : public Stage {
 public:

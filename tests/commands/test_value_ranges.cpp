@@ -126,6 +126,18 @@ TEST_F(DeckTest, WarningsOfCommandsNameTheFileAndLine) {
       << output();
 }
 
+TEST_F(DeckTest, WaterThatShortensTheTimeStepIsAWarningNamingTheShear) {
+  // Stiff water (100 times that of water) shortens the automatic step of a cylinder shear.
+  run(
+      with_box("create_particles random 12 shapes sq material sand seed 3\ntimestep auto 0.5\n"
+               "undrained cylinder kw 2.2e11 viscosity 1e-3 diameter 450e-6 u0 10e3\n"
+               "shear axial rate 10 strain 0.0005\n"));
+  EXPECT_NE(output().find("WARNING: test.in:7: shear: the pore water's stiffness shortens the "
+                          "time step from "),
+            std::string::npos)
+      << output();
+}
+
 TEST_F(DeckTest, RestartFileNameWithTwoStarsIsRefused) {
   run(std::string(kModel) + "create_particles single sq 0 0\n");
   expect_error("write_restart a*b*.h5\n",

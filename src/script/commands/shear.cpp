@@ -4,6 +4,7 @@
 
 #include "io/thermo_writer.hpp"
 #include "script/args.hpp"
+#include "script/interpreter.hpp"
 #include "sim/laboratory.hpp"
 #include "sim/motion_guard.hpp"
 #include "sim/simulation.hpp"
@@ -45,7 +46,7 @@ ShearOptions parse_shear(Context& ctx, const Args& args) {
   if (options.drainage == Drainage::Drained) {
     options.sigma3 = kw.number("sigma3", sim.lab.consolidation_pressure);
     if (kw.has("sigma3") && !(options.sigma3 > 0.0))
-      throw Error("sigma3 must be positive (got " + value_text(options.sigma3) + ")");
+      throw Error("sigma3 must be positive (got " + polydem::value_text(options.sigma3) + ")");
     if (!(options.sigma3 > 0.0))
       throw Error("a drained shear needs sigma3: give 'sigma3 P' or consolidate first");
   } else if (options.drainage == Drainage::ConstantVolume) {
@@ -86,7 +87,9 @@ void shear_command(Context& ctx, const Args& args) {
   if (sim.particles.empty()) throw Error("no particles to shear");
 
   ShearStage stage(options);
-  prepare_shear(sim, options);  // the pore network of the cylinder method
+  // The pore network of the cylinder method; the water may shorten the time step.
+  const std::string water_warning = prepare_shear(sim, options);
+  if (!water_warning.empty()) ctx.interpreter.warning(water_warning);
   // The number of steps the strain needs, plus margin; the stage stops at the strain.
   const double dt = sim.timestep();
   if (!(dt > 0.0)) throw Error("the time step is zero");
