@@ -7,7 +7,8 @@
 # Resumable: run it again after an interruption and it finishes only what is missing (samples
 # whose restart exists and members whose .done file exists are skipped).
 # Output in examples/study/out/: samples/, members/ (thermo tables), study.jsonl (the manifest),
-# csl.txt and csl.json (the critical state line), figures/*.png, and log.polydem* per phase.
+# csl.txt and csl.json (the critical state line), figures/*.png, and out/log.samples* and
+# out/log.members* (one log per partition and phase).
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 np=2
