@@ -286,6 +286,13 @@ void prepare_shear(Simulation& sim, const ShearOptions& options) {
   // The water's stiffness may need a shorter step than the contacts' (timestep auto only).
   const double contacts = sim.timestep();
   const double limited = sim.water_limited_timestep(contacts);
+  {
+    std::ostringstream os;
+    os << "pore network: " << sim.pores->network().pore_count() << " pores, Kw " << c.kw
+       << " Pa; the water allows a step of " << sim.water_step_bound(contacts)
+       << " s, the contacts' step is " << contacts << " s";
+    sim.log().line(os.str());
+  }
   if (limited < contacts) {
     sim.pores->set_step_limit(limited);
     std::ostringstream os;

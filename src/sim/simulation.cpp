@@ -1,6 +1,7 @@
 #include "sim/simulation.hpp"
 
 #include <algorithm>
+#include <limits>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
@@ -120,25 +121,29 @@ double Simulation::critical_timestep() const {
 // The stiffness k_p the water adds to particle p through one implicit step of length dt falls
 // as dt grows (more water flows away within the step), so the limit is a fixed point: start
 // from the contacts' step and shorten it until it is within the water's limit for itself.
+double Simulation::water_step_bound(double dt) const {
+  double limit = std::numeric_limits<double>::infinity();
+  if (!pores || particles.empty() || !(dt > 0.0)) return limit;
+  std::vector<double> translation, rotation;
+  pores->network().added_stiffness(dt, translation, rotation);
+  for (std::size_t i = 0; i < particles.size() && i < translation.size(); ++i) {
+    const Material& m = materials[particles.material[i]];
+    const Shape& s = shapes[particles.shape[i]];
+    const double k = std::max(effective_normal_stiffness(contact, m.kn, 2.0 * s.radius), m.ks);
+    const double r = s.radius;
+    if (translation[i] > 0.0)
+      limit = std::min(limit, 2.0 * std::sqrt(particles.mass[i] / (k + translation[i])));
+    if (rotation[i] > 0.0)
+      limit = std::min(limit, 2.0 * std::sqrt(particles.inertia[i] / (k * r * r + rotation[i])));
+  }
+  return kWaterStepFraction * limit;
+}
+
 double Simulation::water_limited_timestep(double dt) const {
   if (!pores || particles.empty() || !(dt > 0.0)) return dt;
-  std::vector<double> translation, rotation;
   for (int iteration = 0; iteration < 8; ++iteration) {
-    pores->network().added_stiffness(dt, translation, rotation);
-    double limit = dt / kWaterStepFraction;  // no water: no limit below dt
-    for (std::size_t i = 0; i < particles.size() && i < translation.size(); ++i) {
-      const Material& m = materials[particles.material[i]];
-      const Shape& s = shapes[particles.shape[i]];
-      const double k = std::max(effective_normal_stiffness(contact, m.kn, 2.0 * s.radius), m.ks);
-      const double r = s.radius;
-      if (translation[i] > 0.0)
-        limit = std::min(limit, 2.0 * std::sqrt(particles.mass[i] / (k + translation[i])));
-      if (rotation[i] > 0.0)
-        limit = std::min(limit,
-                         2.0 * std::sqrt(particles.inertia[i] / (k * r * r + rotation[i])));
-    }
-    const double allowed = kWaterStepFraction * limit;
-    if (allowed >= dt * (1.0 - 1e-3)) return std::min(dt, allowed);
+    const double allowed = water_step_bound(dt);
+    if (allowed >= dt * (1.0 - 1e-3)) return dt;
     dt = allowed;
   }
   return dt;

@@ -89,6 +89,8 @@ public:
   // at the start of a cylinder shear, and kept as PorePressure::step_limit, which bounds the
   // automatic step from then on.
   double water_limited_timestep(double dt) const;
+  // kWaterStepFraction of the water's limit at step dt, whatever dt (infinity without water).
+  double water_step_bound(double dt) const;
   bool timestep_is_auto() const { return dt_auto_; }
   double timestep_safety() const { return dt_safety_; }
   double timestep_fixed() const { return dt_fixed_; }

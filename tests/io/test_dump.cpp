@@ -12,12 +12,15 @@
 #include <vtkXMLDataElement.h>
 #include <vtkXMLPolyDataReader.h>
 #include <vtkXMLUtilities.h>
+#include <vtkCellType.h>
 
 #include <cstdlib>
 #include <filesystem>
 
 #include "analysis/particle_stress.hpp"
+#include "io/dump_kind.hpp"
 #include "io/dump_writer.hpp"
+#include "sim/pore_pressure.hpp"
 #include "io/vtk_polydata.hpp"
 #include "io_scene.hpp"
 #include "util/error.hpp"
@@ -264,4 +267,50 @@ TEST_F(DumpTest, UnwritableFileIsAnErrorNamingIt) {
               std::string::npos)
         << e.what();
   }
+}
+
+TEST_F(DumpTest, PoresSnapshotHasThePipesThenThePoresOfTheNetwork) {
+  jostled_pack(sim_);
+  ASSERT_TRUE(sim_.walls.active);
+  PoreNetworkSettings settings;
+  settings.u0 = 10e3;
+  sim_.update_outlines();
+  sim_.pores = std::make_unique<PorePressure>(settings, 200);
+  sim_.pores->start(sim_.particles, sim_.shapes, sim_.walls, {});
+  add_dump("pores", 1000, folder_ / "pores");
+  sim_.run(0);
+  vtkSmartPointer<vtkPolyData> data = read_vtp(folder_ / "pores_0000000000.vtp");
+  const PoreNetwork& net = sim_.pores->network();
+  const std::size_t pipes = net.links().pipe_pores.size(), pores = net.pore_count();
+  ASSERT_GT(pipes, 0u);
+  ASSERT_EQ(static_cast<std::size_t>(data->GetNumberOfCells()), pipes + pores);
+  vtkDataArray* kind = cell_array(data, "kind");
+  vtkDataArray* pressure = cell_array(data, "pressure");
+  vtkDataArray* excess = cell_array(data, "excess_pressure");
+  vtkDataArray* volume = cell_array(data, "void");
+  vtkDataArray* flow = cell_array(data, "flow");
+  vtkDataArray* conductance = cell_array(data, "conductance");
+  double void_sum = 0.0;
+  for (std::size_t c = 0; c < pipes + pores; ++c) {
+    const auto id = static_cast<vtkIdType>(c);
+    const bool pipe = c < pipes;
+    EXPECT_EQ(kind->GetTuple1(id), pipe ? 0.0 : 1.0);
+    EXPECT_EQ(data->GetCellType(id), pipe ? VTK_LINE : VTK_TRIANGLE);
+    EXPECT_EQ(excess->GetTuple1(id), pressure->GetTuple1(id) - 10e3);
+    if (pipe) {
+      EXPECT_EQ(conductance->GetTuple1(id), net.links().pipe_conductance[c]);
+      EXPECT_EQ(flow->GetTuple1(id), 0.0) << "a uniform pressure drives no flow";
+    } else {
+      EXPECT_EQ(pressure->GetTuple1(id), net.pressure()[c - pipes]);
+      void_sum += volume->GetTuple1(id);
+    }
+  }
+  EXPECT_NEAR(void_sum, net.void_volume(), 1e-12 * net.void_volume());
+}
+
+TEST_F(DumpTest, PoresSnapshotIsEmptyWithoutANetwork) {
+  jostled_pack(sim_);
+  add_dump("pores", 1, folder_ / "none");
+  sim_.run(0);
+  EXPECT_EQ(read_vtp(folder_ / "none_0000000000.vtp")->GetNumberOfCells(), 0);
 }
