@@ -116,6 +116,47 @@ TEST(LaboratoryConsolidation, ServoWallNeverMovesFasterThanTheCap) {
   EXPECT_NEAR(fastest, 0.05, 1e-12) << "an empty box must approach at the cap";
 }
 
+// The progress (and so the ETA) follows what the stage waits for: the stress, the unbalanced
+// force ratio and the hold. It used to be the stress fraction alone, which read 98% or more
+// through the whole hold and the settling before it.
+TEST(LaboratoryConsolidation, ProgressFollowsTheHoldAndReachesOneOnlyWhenConverged) {
+  LabSample lab;
+  Simulation& sim = lab.sim;
+  make_study_sample(sim, 100, 3, 0.0);
+  ConsolidationOptions options;
+  options.pressure = 200e3;
+  options.hold_steps = 2000;
+  ConsolidationStage stage(options, unbalanced_force_ratio);
+  long steps = 0, near_done = 0, holding = 0;
+  double before_hold = 0.0, last = 0.0;
+  bool converged_at_one = false;
+  sim.add_writer(std::make_unique<StepWatcher>([&](const Simulation& s) {
+    ++steps;
+    const double p = stage.progress(s);
+    EXPECT_GE(p, 0.0);
+    EXPECT_LE(p, 1.0);
+    if (stage.converged()) {
+      converged_at_one = p == 1.0;
+      return;
+    }
+    EXPECT_LT(p, 1.0) << "step " << s.step;
+    if (stage.holding())
+      ++holding;
+    else
+      before_hold = std::max(before_hold, p);
+    if (p >= 0.98) ++near_done;
+    last = p;
+  }));
+  sim.run(400000, &stage);
+  ASSERT_TRUE(stage.converged());
+  EXPECT_TRUE(converged_at_one);
+  EXPECT_GE(holding, options.hold_steps);
+  EXPECT_LE(before_hold, 0.8 + 1e-12) << "the hold's share is still to come";
+  EXPECT_GT(last, 0.95) << "the last step of the hold is nearly done";
+  // At 98% or more only in the last tenth of each hold.
+  EXPECT_LE(near_done, (stage.restarts() + 1) * (options.hold_steps / 10 + 1));
+}
+
 TEST(LaboratoryShear, DrainedKeepsSigma3WithinTwoPercentAndStopsAtTheStrain) {
   LabSample lab;
   Simulation& sim = lab.sim;
