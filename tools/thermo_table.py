@@ -310,4 +310,8 @@ def main(argv=None):
 
 
 if __name__ == "__main__":
+    # Piped into head: stop quietly when the reader goes away, as command-line tools do.
+    import signal
+
+    signal.signal(signal.SIGPIPE, signal.SIG_DFL)
     sys.exit(main())
