@@ -4,6 +4,7 @@
 
 #include <cerrno>
 #include <cstring>
+#include <filesystem>
 #include <iostream>
 
 #include "util/error.hpp"
@@ -20,6 +21,10 @@ Log::~Log() {
 void Log::open_file(const std::string& path, bool append) {
   close_file();
   if (path == "none") return;
+  // A missing folder is created, as every other writer does (dump, restart, thermo table).
+  const std::filesystem::path parent = std::filesystem::path(path).parent_path();
+  std::error_code ignored;  // a failure shows as the open's error below
+  if (!parent.empty()) std::filesystem::create_directories(parent, ignored);
   errno = 0;
   auto file = std::make_unique<std::ofstream>(path, append ? std::ios::app : std::ios::trunc);
   if (!*file)

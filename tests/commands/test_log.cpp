@@ -43,8 +43,9 @@ TEST_F(DeckTest, LogRejectsBadArguments) {
   expect_error("log\n", R"(test\.in:1: log: expected 1 argument)");
   expect_error("log x.log sometimes\n", R"(test\.in:1: log: unknown keyword 'sometimes')");
   expect_error("log none extra\n", R"(unexpected argument 'extra')");
-  expect_error("log /nonexistent_dir_polydem/x.log\n",
-               R"(log: cannot open log file '/nonexistent_dir_polydem/x\.log')");
+  // A folder that cannot be made (its parent is a file).
+  const std::string plain = write_file("plain", "");
+  expect_error("log " + plain + "/x.log\n", "log: cannot open log file '.*plain/x\\.log'");
 }
 
 TEST_F(DeckTest, LogRefusesTheDeckBeingReadAndTheThermoTable) {
@@ -68,4 +69,16 @@ TEST_F(DeckTest, LogRefusesTheDeckBeingReadAndTheThermoTable) {
   const std::string table = write_file("t.txt", "");
   expect_error("thermo_modify table " + table + "\nlog " + table + "\n",
                "the log file '.*t\\.txt' is the thermo table");
+}
+
+TEST_F(DeckTest, LogAndPrintCreateAMissingFolderAsEveryWriterDoes) {
+  const std::string base = write_file("placeholder", "");
+  const std::string folder = base + ".d/out";
+  run("log " + folder + "/run.log\nprint one file " + folder + "/a.txt\nprint two append " + folder +
+      "/b/c.txt\nprint three\nlog none\n");
+  EXPECT_EQ(read(folder + "/a.txt"), "one\n");
+  EXPECT_EQ(read(folder + "/b/c.txt"), "two\n");
+  EXPECT_NE(read(folder + "/run.log").find("three"), std::string::npos);
+  std::error_code ignored;
+  std::filesystem::remove_all(base + ".d", ignored);
 }

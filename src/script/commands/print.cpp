@@ -1,6 +1,7 @@
 // print TEXT [screen yes|no] [file FILE] [append FILE]
 #include <fstream>
 
+#include "io/files.hpp"
 #include "script/args.hpp"
 #include "script/interpreter.hpp"
 #include "script/output_files.hpp"
@@ -14,6 +15,7 @@ namespace {
 const char* const kUsage = "print TEXT [screen yes|no] [file FILE] [append FILE]";
 
 void write_to_file(const std::string& path, bool append, const std::string& text) {
+  ensure_parent_directory(path);  // as every other writer
   std::ofstream file(path, append ? std::ios::app : std::ios::trunc);
   if (!file) throw Error("cannot open '" + path + "' for writing");
   file << text << '\n';
