@@ -149,8 +149,9 @@ double ConsolidationStage::progress(const Simulation& sim) const {
 std::string ConsolidationStage::report(const Simulation& sim) const {
   std::ostringstream os;
   const double t = sim.thickness;
-  os << "wall stresses x " << pair_stress(sim.walls, kPairX, t) << " Pa, y "
-     << pair_stress(sim.walls, kPairY, t) << " Pa (target " << options_.pressure << " Pa +- "
+  // + 0.0: a stress of -0 (no contact on a wall) prints as 0.
+  os << "wall stresses x " << pair_stress(sim.walls, kPairX, t) + 0.0 << " Pa, y "
+     << pair_stress(sim.walls, kPairY, t) + 0.0 << " Pa (target " << options_.pressure << " Pa +- "
      << options_.tolerance * 100.0 << "%), unbalanced force ratio ";
   if (last_ufr_ >= 0.0)
     os << last_ufr_;

@@ -97,3 +97,10 @@ TEST_F(DeckTest, ShearResumedFromACheckpointEndsBitIdenticalToTheUninterruptedSh
   }
   expect_error("clear\n" + std::string(kSample) + "shear resume\n", "no shear to resume");
 }
+
+TEST_F(DeckTest, ARefusedCylinderShearLeavesNoPoreNetwork) {
+  run(std::string(kSample) + "consolidate 100e3\n" +
+      "undrained cylinder kw 2.2e9 viscosity 1e-3 diameter 450e-6 u0 10e3\n");
+  expect_error("shear axial rate 1e9 strain 0.5\n", "shear: ");
+  EXPECT_EQ(sim().pores, nullptr);
+}

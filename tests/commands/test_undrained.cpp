@@ -13,9 +13,15 @@ TEST_F(DeckTest, UndrainedCylinderTakesItsSettingsAndChecksThem) {
   EXPECT_EQ(sim().lab.cylinder.remesh_every, 150);
   expect_error("undrained cylinder viscosity 1e-3 diameter 450e-6 u0 10e3\n", "'kw' is required");
   expect_error("undrained cylinder kw 0 viscosity 1e-3 diameter 450e-6 u0 10e3\n",
-               "kw .*must be positive");
+               "kw \\(the bulk modulus of the water, Pa\\) must be in \\[1000, 1e\\+13\\], got 0");
+  expect_error("undrained cylinder kw 1e-300 viscosity 1e-3 diameter 450e-6 u0 10e3\n",
+               "kw .* must be in");
+  expect_error("undrained cylinder kw 2.2e9 viscosity 1e-3 diameter 1e300 u0 10e3\n",
+               "diameter .* must be in");
+  expect_error("undrained cylinder kw 2.2e9 viscosity 1e-3 diameter 450e-6 u0 1e300\n",
+               "u0 .* must be in");
   expect_error("undrained cylinder kw 2.2e9 viscosity -1 diameter 450e-6 u0 10e3\n",
-               "viscosity must be positive");
+               "viscosity .* must be in");
   expect_error("undrained cylinder kw 2.2e9 viscosity 1e-3 diameter inf u0 10e3\n",
                "expected a number for 'diameter', got 'inf'");
   expect_error("undrained cylinder kw 2.2e9 viscosity 1e-3 diameter 4e-4 u0 nan\n",

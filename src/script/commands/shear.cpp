@@ -92,8 +92,14 @@ void shear_command(Context& ctx, const Args& args) {
   if (!water_warning.empty()) ctx.interpreter.warning(water_warning);
   // The number of steps the strain needs, plus margin; the stage stops at the strain.
   const double dt = sim.timestep();
-  if (!(dt > 0.0)) throw Error("the time step is zero");
-  check_shear_speeds(sim, options, dt);
+  try {
+    if (!(dt > 0.0)) throw Error("the time step is zero");
+    check_shear_speeds(sim, options, dt);
+  } catch (const Error&) {
+    // A refused shear leaves no pore network of its own behind.
+    if (!options.resume && options.drainage == Drainage::Cylinder) sim.pores.reset();
+    throw;
+  }
   const double done =
       options.resume ? (sim.lab.height0 - sim.walls.height()) / sim.lab.height0 : 0.0;
   const double steps = std::max(0.0, options.strain - done) / (options.rate * dt);

@@ -1,5 +1,6 @@
 // undrained constant_volume | undrained cylinder kw KW viscosity MU diameter D u0 U0 [remesh N]
 #include <cmath>
+#include <sstream>
 
 #include "script/args.hpp"
 #include "sim/simulation.hpp"
@@ -25,13 +26,20 @@ CylinderSettings parse_cylinder(const Args& args) {
   c.diameter = kw.number("diameter", 0.0);
   c.u0 = kw.number("u0", 0.0);
   c.remesh_every = kw.integer("remesh", c.remesh_every);
-  if (!(c.kw > 0.0) || !std::isfinite(c.kw))
-    throw Error("kw (the bulk modulus of the water) must be positive, got " + kw.word("kw", ""));
-  if (!(c.viscosity > 0.0) || !std::isfinite(c.viscosity))
-    throw Error("viscosity must be positive, got " + kw.word("viscosity", ""));
-  if (!(c.diameter > 0.0) || !std::isfinite(c.diameter))
-    throw Error("diameter (of the pipes) must be positive, got " + kw.word("diameter", ""));
-  if (!std::isfinite(c.u0)) throw Error("u0 must be a finite pressure");
+  // Ranges wide enough for any water, air-water mixture or pipe a study would use, narrow
+  // enough that W = V (1 + u/Kw) and C = pi d^4 / (128 mu L) stay far from overflow.
+  auto in_range = [&](const char* name, double value, double lo, double hi, const char* what) {
+    if (!(value >= lo && value <= hi)) {
+      std::ostringstream os;
+      os << name << " (" << what << ") must be in [" << lo << ", " << hi << "], got "
+         << kw.word(name, "");
+      throw Error(os.str());
+    }
+  };
+  in_range("kw", c.kw, 1e3, 1e13, "the bulk modulus of the water, Pa");
+  in_range("viscosity", c.viscosity, 1e-7, 1e6, "Pa s");
+  in_range("diameter", c.diameter, 1e-9, 1.0, "of the pipes, m");
+  in_range("u0", c.u0, -1e9, 1e9, "Pa");
   if (c.remesh_every < 1) throw Error("remesh must be at least 1 step");
   return c;
 }
