@@ -98,6 +98,13 @@ int run(const std::vector<std::string>& args, polydem::Log& log,
   std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - start;
   log.line(polydem::script::wall_time_line(elapsed.count()));
   log.flush();
+  // The screen output goes to a file with -screen FILE: a full disk must not end in exit 0.
+  std::cout.flush();
+  if (std::cout.fail())
+    throw polydem::Error("cannot write the screen output" +
+                         (options.screen_file.empty() ? std::string(" (standard output)")
+                                                      : " to '" + options.screen_file + "'") +
+                         ": the output is incomplete");
   return interpreter.exit_status();
 }
 

@@ -104,6 +104,27 @@ TEST(FullDisk, LogStopsTheRunWithItsName) {
   expect_error_exit(r, "cannot write log file 'log.txt'");
 }
 
+TEST(FullDisk, PrintToAFileStopsWithItsName) {
+  ScratchDirectory dir;
+  std::string deck = "label again\nvariable i loop 2000\n"
+                     "print \"a line of some forty characters, row ${i}\" append out/p.txt "
+                     "screen no\nnext i\njump SELF again\n";
+  std::ofstream(dir / "in.print") << deck;
+  const auto r = run_polydem_with_file_limit(
+      {"-in", "in.print", "-log", "none", "-screen", "none"}, dir, 16384);
+  expect_error_exit(r, "cannot write to 'out/p.txt'");
+}
+
+TEST(FullDisk, ScreenFileThatFillsUpIsAnErrorNotExitZero) {
+  ScratchDirectory dir;
+  std::ofstream(dir / "in.screen") << kSample
+                                   << "thermo 10\nthermo_style custom step time ke ncontacts\n"
+                                      "run 20000\n";
+  const auto r = run_polydem_with_file_limit(
+      {"-in", "in.screen", "-log", "none", "-screen", "screen.txt"}, dir, 16384);
+  expect_error_exit(r, "cannot write the screen output to 'screen.txt'");
+}
+
 TEST(FullDisk, DumpStopsTheRunWithoutATruncatedSnapshotOrCollection) {
   ScratchDirectory dir;
   // A snapshot of one particle (about 6 kB) fits the limit; one of 40 particles does not.

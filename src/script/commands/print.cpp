@@ -19,7 +19,8 @@ void write_to_file(const std::string& path, bool append, const std::string& text
   std::ofstream file(path, append ? std::ios::app : std::ios::trunc);
   if (!file) throw Error("cannot open '" + path + "' for writing");
   file << text << '\n';
-  if (!file) throw Error("cannot write to '" + path + "'");
+  file.close();  // the write reaches the disk (a full disk fails here, not in the destructor)
+  if (file.fail()) throw Error("cannot write to '" + path + "'");
 }
 
 void execute_print(Context& context, const Args& args) {
