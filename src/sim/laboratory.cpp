@@ -295,8 +295,14 @@ std::string prepare_shear(Simulation& sim, const ShearOptions& options) {
     sim.log().line(os.str());
   }
   if (!(limited < contacts)) return "";
-  sim.pores->set_step_limit(limited);
   std::ostringstream os;
+  if (!sim.timestep_is_auto()) {
+    os << "the fixed time step " << contacts << " s is longer than the " << limited
+       << " s the pore water's stiffness allows: the run may be unstable (timestep auto "
+          "shortens it)";
+    return os.str();
+  }
+  sim.pores->set_step_limit(limited);
   os << "the pore water's stiffness shortens the time step from " << contacts << " s to " << limited
      << " s";
   return os.str();
