@@ -54,8 +54,7 @@ double servo_pair(Walls& walls, int pair, double target, const ServoSettings& s,
   const int per_wall = (pair_contacts(walls, pair) + 1) / 2;
   const double gain = servo_gain(s.alpha, pair_length(walls, pair), s.thickness, s.kn, per_wall,
                                 s.dt, s.damping, s.water_stiffness[pair]);
-  const double measured = s.total_stress ? pair_total_stress(walls, pair, s.thickness)
-                                         : pair_stress(walls, pair, s.thickness);
+  const double measured = pair_stress(walls, pair, s.thickness);
   const bool integrating = integral && s.integral_steps > 0;
   const double advanced =
       integrating ? *integral + (measured - target) / static_cast<double>(s.integral_steps) : 0.0;

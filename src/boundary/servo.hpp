@@ -71,9 +71,7 @@ struct ServoSettings {
   double dt = 0.0;          // s
   double thickness = 1.0;   // m
   long integral_steps = 0;  // integral time in steps; 0: proportional only
-  // The cylinder method: servo on the total stress (contacts plus pore water), with the water's
-  // stiffness per wall of each pair (N/m) in the gain.
-  bool total_stress = false;
+  // The cylinder method: the water's stiffness against each pair (N/m) in the gain.
   std::array<double, 2> water_stiffness{};
 };
 // `integral` (Pa): the state of the integral action, advanced by the call; null or

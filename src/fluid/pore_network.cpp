@@ -241,15 +241,6 @@ void PoreNetwork::added_stiffness(double dt, std::vector<double>& translation,
     }
 }
 
-std::array<double, kWallCount> PoreNetwork::wall_stiffness(double dt) const {
-  const std::vector<double> compliance = step_compliance(dt);
-  std::array<double, kWallCount> k{};
-  for (std::size_t i = 0; i < gradient_.pore_count(); ++i)
-    for (int e = gradient_.wall_begin[i]; e < gradient_.wall_begin[i + 1]; ++e)
-      k[gradient_.wall_side[e]] += gradient_.d_wall[e] * gradient_.d_wall[e] / compliance[i];
-  return k;
-}
-
 std::array<double, kWallCount> PoreNetwork::sealed_wall_stiffness() const {
   std::array<double, kWallCount> sum{};
   for (std::size_t i = 0; i < gradient_.pore_count(); ++i)

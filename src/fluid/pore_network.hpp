@@ -120,13 +120,10 @@ public:
   void added_stiffness(double dt, std::vector<double>& translation,
                        std::vector<double>& rotation) const;
 
-  // The same for each wall's normal coordinate (N/m): the stiffness the water adds against a
-  // wall's motion, k_w = sum_i (dV_i/dx_wall)^2 / (S_i/Kw + dt sum_j C_ij + dt C_drain,i).
-  std::array<double, kWallCount> wall_stiffness(double dt) const;
   // The stiffness of the whole water against one wall's motion once the pressure has evened out
   // (sealed sample, no flow to a reservoir): (sum_i dV_i/dx_wall)^2 / sum_i (S_i / Kw), about
   // Kw (L t)^2 / V_void, N/m. The pipes spread a wall's squeeze over the sample in a few hundred
-  // steps, so a wall servo must be stable against this, not only against wall_stiffness.
+  // steps, so a wall servo must be stable against this.
   std::array<double, kWallCount> sealed_wall_stiffness() const;
 
   // Cheap readings.
