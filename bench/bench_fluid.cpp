@@ -2,7 +2,7 @@
 // will drive it: cost of the per-step path and of a remesh, the rate form's volume drift against
 // the remesh interval, the pressure solver's iterations, and the stiffness the water adds.
 //
-//   build/bench/bench_fluid --restart FILE [--steps S] [--remesh N] [--solver cg|cholesky]
+//   build/bench/bench_fluid --restart FILE [--steps S] [--remesh N] [--solver kept|cholesky]
 //                           [--kw KW] [--rate R] [--tolerance PA] [--stiffness]
 //
 // FILE is a restart of a consolidated sample (write_restart, or polydem_bench --tile). The DEM
@@ -39,7 +39,7 @@ struct Options {
   std::string restart;
   long steps = 1000;
   long remesh = 100;
-  SolverKind solver = SolverKind::kConjugateGradient;
+  SolverKind solver = SolverKind::kKeptFactor;
   double kw = 2.2e9;
   double rate = 1.0;
   double tolerance = 0.1;
@@ -71,12 +71,12 @@ Options parse(int argc, char** argv) {
       o.rate = std::atof(value);
     else if (a == "--solver")
       o.solver =
-          std::strcmp(value, "cholesky") ? SolverKind::kConjugateGradient : SolverKind::kCholesky;
+          std::strcmp(value, "cholesky") ? SolverKind::kKeptFactor : SolverKind::kCholesky;
   }
   if (o.restart.empty()) {
     std::fprintf(stderr,
                  "usage: bench_fluid --restart FILE [--steps S] [--remesh N] "
-                 "[--solver cg|cholesky] [--kw KW] [--rate R] [--stiffness]\n");
+                 "[--solver kept|cholesky] [--kw KW] [--rate R] [--stiffness]\n");
     std::exit(1);
   }
   return o;

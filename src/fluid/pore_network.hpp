@@ -58,11 +58,10 @@ struct PoreNetworkSettings {
   double u0 = 10e3;           // initial absolute pore pressure (Pa)
   double thickness = 1.0;     // slab thickness t (m)
   double spacing = 0.0;       // wall-point spacing (m); <= 0: the mean particle size at start
-  SolverKind solver = SolverKind::kConjugateGradient;
-  // Conjugate gradients (fluid/pressure_solver.hpp): max estimated pressure error per pore (Pa);
-  // 0.1 Pa moves a grain by 0.1 Pa * (l t) ~ 1e-4 N next to contact forces of ~100 N, and W is
-  // exact whatever it is. The factor is renewed after a step that took more iterations than
-  // refactor_iterations.
+  SolverKind solver = SolverKind::kKeptFactor;
+  // Kept factor (fluid/pressure_solver.hpp): bound on every pore's pressure error (Pa); 0.1 Pa
+  // moves a grain by 0.1 Pa * (l t) ~ 1e-4 N next to contact forces of ~100 N, and W is exact
+  // whatever it is. The factor is renewed when refactor_iterations corrections do not reach it.
   double tolerance = 0.1;
   int refactor_iterations = 1;
 };
@@ -211,7 +210,8 @@ struct PoreNetwork::State {
   std::array<double, kWallCount> drift_walls{};
   std::array<int, 4> drift_corner_pore{{-1, -1, -1, -1}};
   std::array<double, 4> drift_corner_applied{};
-  // Solver: preconditioner (conjugate gradients) and first guess.
+  // Solver: the kept factor's storage volumes (empty: renewed at the next step) and the last
+  // increment (the next step's first guess).
   std::vector<double> factor_volumes, solver_increment;
   double factor_kw = 0.0, factor_dt = 0.0;
 };

@@ -8,6 +8,26 @@
 
 namespace polydem {
 
+namespace {
+
+// sum_k value[k] y[index[k]] over k in [begin, end), in four partial sums: the triangular solves
+// are bound by the latency of this chain (a row has ~8 entries), not by the arithmetic.
+inline double gather_dot(const double* value, const int* index, const double* y, int begin,
+                         int end) {
+  double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
+  int k = begin;
+  for (; k + 4 <= end; k += 4) {
+    s0 += value[k] * y[index[k]];
+    s1 += value[k + 1] * y[index[k + 1]];
+    s2 += value[k + 2] * y[index[k + 2]];
+    s3 += value[k + 3] * y[index[k + 3]];
+  }
+  for (; k < end; ++k) s0 += value[k] * y[index[k]];
+  return (s0 + s1) + (s2 + s3);
+}
+
+}  // namespace
+
 struct PressureSolver::Factor {
   Eigen::SparseMatrix<double> matrix;  // full symmetric A, column-major
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower> ldlt;
@@ -52,17 +72,11 @@ struct PressureSolver::Factor {
     const std::size_t n = inverse_d.size();
     double* y = work.data();
     for (std::size_t i = 0; i < n; ++i) y[permutation[i]] = b[i];
-    for (std::size_t i = 0; i < n; ++i) {
-      double sum = y[i];
-      for (int k = r_begin[i]; k < r_begin[i + 1]; ++k) sum -= r_value[k] * y[r_column[k]];
-      y[i] = sum;
-    }
+    for (std::size_t i = 0; i < n; ++i)
+      y[i] -= gather_dot(r_value.data(), r_column.data(), y, r_begin[i], r_begin[i + 1]);
     for (std::size_t j = 0; j < n; ++j) y[j] *= inverse_d[j];
-    for (std::size_t j = n; j-- > 0;) {
-      double sum = y[j];
-      for (int k = l_begin[j]; k < l_begin[j + 1]; ++k) sum -= l_value[k] * y[l_row[k]];
-      y[j] = sum;
-    }
+    for (std::size_t j = n; j-- > 0;)
+      y[j] -= gather_dot(l_value.data(), l_row.data(), y, l_begin[j], l_begin[j + 1]);
     for (std::size_t i = 0; i < n; ++i) x[i] = y[permutation[i]];
   }
 };
@@ -112,7 +126,7 @@ void PressureSolver::set_links(FlowLinks links) {
   f.ldlt.analyzePattern(f.matrix);
   have_factor_ = false;
   matrix_dt_ = NAN;
-  for (auto* v : {&rhs_, &increment_, &r_, &z_, &p_, &ap_}) v->assign(links_.pores, 0.0);
+  for (auto* v : {&rhs_, &increment_, &r_, &z_}) v->assign(links_.pores, 0.0);
 }
 
 // The pipes' part (off-diagonals, and dt sum C on the diagonal) depends on dt only: written when
@@ -172,44 +186,27 @@ void PressureSolver::multiply(const std::vector<double>& x, std::vector<double>&
   }
 }
 
-// Solves A x = b, preconditioned by the kept factor, from the x given (the last step's increment:
-// in a steady shear the increments change slowly). Returns the iteration count.
-int PressureSolver::conjugate_gradient(const std::vector<double>& b, std::vector<double>& x,
-                                       double& error) {
-  const std::size_t n = links_.pores;
-  multiply(x, ap_);
-  for (std::size_t i = 0; i < n; ++i) r_[i] = b[i] - ap_[i];
+// The kept factor is that of A0 = diag(S0/Kw) + (the pipes' part), S0 the storage volumes at the
+// factorisation; this step's matrix is A = A0 + D, D = diag((S' - S0)/Kw). After a correction
+// x += z, z = A0^-1 r, the residual is r - A z = -D z, a diagonal product; it is put in r_. A is
+// an M-matrix (positive diagonal, off-diagonals -dt C <= 0, rows dominated by S'/Kw > 0), so
+// A^-1 >= 0 elementwise and A^-1 (S'/Kw) <= 1: every pore's error of x, A^-1 r, is at most
+// max_i |r_i| / (S'_i/Kw) = max_i |S'_i - S0_i| / S'_i |z_i|. Returns that bound (Pa).
+double PressureSolver::correct(const std::vector<double>& storage, double kw) {
   factor_->solve(r_, z_);
-  p_ = z_;
-  double rz = 0.0;
-  for (std::size_t i = 0; i < n; ++i) rz += r_[i] * z_[i];
-  constexpr int kMaxIterations = 200;
-  int iteration = 0;
-  error = 0.0;
-  for (double zi : z_) error = std::max(error, std::fabs(zi));
-  while (error > tolerance_ && iteration < kMaxIterations && rz > 0.0) {
-    multiply(p_, ap_);
-    double pap = 0.0;
-    for (std::size_t i = 0; i < n; ++i) pap += p_[i] * ap_[i];
-    if (!(pap > 0.0)) break;
-    const double alpha = rz / pap;
-    for (std::size_t i = 0; i < n; ++i) {
-      x[i] += alpha * p_[i];
-      r_[i] -= alpha * ap_[i];
-    }
-    factor_->solve(r_, z_);
-    double rz_next = 0.0;
-    error = 0.0;
-    for (std::size_t i = 0; i < n; ++i) {
-      rz_next += r_[i] * z_[i];
-      error = std::max(error, std::fabs(z_[i]));
-    }
-    const double beta = rz_next / rz;
-    rz = rz_next;
-    for (std::size_t i = 0; i < n; ++i) p_[i] = z_[i] + beta * p_[i];
-    ++iteration;
+  for (std::size_t i = 0; i < links_.pores; ++i) increment_[i] += z_[i];
+  return residual_bound(storage, z_, kw);
+}
+
+double PressureSolver::residual_bound(const std::vector<double>& storage,
+                                      const std::vector<double>& z, double kw) {
+  double bound = 0.0;
+  for (std::size_t i = 0; i < links_.pores; ++i) {
+    const double change = storage[i] - factor_volumes_[i];
+    r_[i] = -(change / kw) * z[i];
+    bound = std::max(bound, std::fabs(change / storage[i] * z[i]));
   }
-  return iteration;
+  return bound;
 }
 
 SolveReport PressureSolver::step(const std::vector<double>& volume_old,
@@ -240,16 +237,29 @@ SolveReport PressureSolver::step(const std::vector<double>& volume_old,
     report.factorised = true;
     factor_->solve(rhs_, increment_);
   } else {
+    // From the last step's increment x (the increments of a steady shear change slowly): one
+    // correction x += A0^-1 (b - A x), then more while the bound on the error exceeds the
+    // tolerance; a factor too old for refactor_iterations further corrections is renewed at S'
+    // and the step solved exactly with it.
     if (!have_factor_ || dt != factor_dt_ || kw != factor_kw_) {
       factorise(storage_new, kw, dt);
       report.factorised = true;
     }
     fill_matrix(storage_new, kw, dt);
-    report.iterations = conjugate_gradient(rhs_, increment_, report.error);
-    if (report.iterations > refactor_iterations_) {  // the factor has aged: renew it
+    multiply(increment_, r_);
+    for (std::size_t i = 0; i < n; ++i) r_[i] = rhs_[i] - r_[i];
+    double bound = correct(storage_new, kw);
+    while (bound > tolerance_ && report.iterations < refactor_iterations_) {
+      bound = correct(storage_new, kw);
+      ++report.iterations;
+    }
+    if (bound > tolerance_) {
       factorise(storage_new, kw, dt);
       report.factorised = true;
+      factor_->solve(rhs_, increment_);
+      bound = 0.0;
     }
+    report.error = bound;
   }
 
   // Water balance: sum_i (W_i' - W_i) + dt * outflow = 0, restored by a uniform shift of d.

@@ -12,16 +12,17 @@
 // A is symmetric positive definite for V' > 0: it is stable for any conductance and time step.
 //
 // Solvers (both deterministic: serial loops in a fixed order):
-//  - kConjugateGradient (default): conjugate gradients preconditioned by an LDL^T factor
-//    (Eigen SimplicialLDLT, AMD ordering) of A at the last refactorisation. A changes between
-//    steps only through S'/Kw, so the factor stays a near-exact inverse. The first guess is the
-//    last step's increment. Stops when the preconditioned residual (the estimated error of u')
-//    is at most `tolerance` Pa in every pore; refactorises after a step that needed more than
-//    `refactor_iterations`, when dt or Kw change, and after every set_links. Measured on the
-//    study's dense sample (1000 grains, 2144 pores, shear at 1/s, dt 5.6e-7 s): at 0.1 Pa a step
-//    takes 1.02 iterations and the factor is renewed every ~40 steps (one factorisation costs
-//    about six solves); at 1e-3 Pa it takes ~1.7 and the factor would be renewed nearly every
-//    step unless refactor_iterations is raised to 2.
+//  - kKeptFactor (default): an LDL^T factor (Eigen SimplicialLDLT, AMD ordering) of A0, the
+//    matrix at the last refactorisation, is kept. From the last step's increment x, a correction
+//    z = A0^-1 (b - A x) is added. A differs from A0 only in the diagonal S'/Kw, so the residual
+//    left is -diag((S' - S0)/Kw) z, known without a matrix product, and A being an M-matrix
+//    bounds every pore's error of x + z by max_i |S'_i - S0_i| / S'_i |z_i| (residual_bound).
+//    While that bound exceeds `tolerance` Pa, a further correction follows (at most
+//    `refactor_iterations`); if the bound is still above it, A is refactorised at S' and the
+//    step solved exactly. So every step's error is at most `tolerance` in every pore, at one
+//    matrix product and one pair of triangular solves in most steps (a stationary iteration
+//    preconditioned by the kept factor). Refactorised also when dt or Kw change and after every
+//    set_links.
 //  - kCholesky: LDL^T factorisation of A every step (the symbolic analysis reused while the
 //    links are unchanged).
 // After either, a uniform shift of d (the one combination that changes the total water) makes
@@ -36,7 +37,7 @@
 
 namespace polydem {
 
-enum class SolverKind { kConjugateGradient, kCholesky };
+enum class SolverKind { kKeptFactor, kCholesky };
 
 // The pipe graph of one mesh: what the solver needs, fixed between remeshes.
 struct FlowLinks {
@@ -49,14 +50,14 @@ struct FlowLinks {
 };
 
 struct SolveReport {
-  int iterations = 0;       // conjugate-gradient iterations (0 for Cholesky)
-  double error = 0.0;       // final max |preconditioned residual| (Pa), CG only
+  int iterations = 0;       // corrections after the first solve (0 for Cholesky)
+  double error = 0.0;       // bound on every pore's error of u' (Pa), kKeptFactor only
   bool factorised = false;  // a factorisation was done in this step
 };
 
 class PressureSolver {
 public:
-  explicit PressureSolver(SolverKind kind = SolverKind::kConjugateGradient, double tolerance = 0.1,
+  explicit PressureSolver(SolverKind kind = SolverKind::kKeptFactor, double tolerance = 0.1,
                           int refactor_iterations = 1);
   ~PressureSolver();
   PressureSolver(PressureSolver&&) noexcept;
@@ -76,9 +77,9 @@ public:
                    const std::array<double, kWallCount>& drain_pressure,
                    std::array<double, kWallCount>& drain_flow);
 
-  // Preconditioner state (kConjugateGradient): the storage volumes, Kw and dt of the last
-  // factorisation. A restart stores them and calls restore_factor with the same values, so that
-  // the continued run takes the same iterations.
+  // Kept factor (kKeptFactor): the storage volumes, Kw and dt of the last factorisation. A
+  // restart stores them and calls restore_factor with the same values, so that the continued run
+  // solves with the same factor.
   const std::vector<double>& factor_volumes() const { return factor_volumes_; }
   bool has_factor() const { return have_factor_; }  // false: renewed at the next step
   double factor_dt() const { return factor_dt_; }
@@ -92,7 +93,10 @@ private:
   void fill_matrix(const std::vector<double>& volume, double kw, double dt);
   void factorise(const std::vector<double>& volume, double kw, double dt);
   void multiply(const std::vector<double>& x, std::vector<double>& y) const;
-  int conjugate_gradient(const std::vector<double>& b, std::vector<double>& x, double& error);
+  // x += A0^-1 r, r = the new residual; returns the bound on the error of x (Pa).
+  double correct(const std::vector<double>& storage, double kw);
+  double residual_bound(const std::vector<double>& storage, const std::vector<double>& z,
+                        double kw);
 
   struct Factor;  // Eigen's matrix and SimplicialLDLT, out of the header
   SolverKind kind_;
@@ -107,7 +111,7 @@ private:
   double matrix_dt_ = 0.0;             // dt of the pipes' part now in the matrix (NaN: none)
   std::vector<double> flow_diagonal_;  // dt sum_j C_ij + dt C_drain,i
   // Work vectors, kept to avoid allocation per step.
-  std::vector<double> rhs_, increment_, r_, z_, p_, ap_;
+  std::vector<double> rhs_, increment_, r_, z_;
 };
 
 }  // namespace polydem

@@ -62,7 +62,7 @@ void write_pore_network(const Simulation& sim, const RestartGroup& g) {
   const PoreNetworkSettings& c = s.settings;
   g.set_doubles("settings", {c.kw, c.viscosity, c.diameter, c.u0, c.thickness, c.spacing,
                              c.tolerance, static_cast<double>(c.refactor_iterations)});
-  g.set_string("solver", c.solver == SolverKind::kCholesky ? "cholesky" : "conjugate_gradient");
+  g.set_string("solver", c.solver == SolverKind::kCholesky ? "cholesky" : "kept_factor");
   g.set_integer("remesh_every", sim.pores->remesh_every());
   const double limit = sim.pores->step_limit();
   g.set_double("step_limit", std::isfinite(limit) ? limit : 0.0);  // 0: no limit
@@ -222,8 +222,8 @@ RestartInstall read_pore_network(const RestartGroup& g) {
   const std::string solver = g.get_string("solver");
   if (solver == "cholesky")
     s.settings.solver = SolverKind::kCholesky;
-  else if (solver == "conjugate_gradient")
-    s.settings.solver = SolverKind::kConjugateGradient;
+  else if (solver == "kept_factor" || solver == "conjugate_gradient")  // the name until 2026-12
+    s.settings.solver = SolverKind::kKeptFactor;
   else
     g.fail("solver", "unknown solver '" + solver + "'");
   const std::int64_t remesh_every = g.get_integer("remesh_every");

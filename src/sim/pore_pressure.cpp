@@ -22,12 +22,15 @@ void PorePressure::start(const Particles& particles, const std::vector<Shape>& s
                          const Walls& walls, const std::array<Drain, kWallCount>& drains) {
   network_.start(particles, shapes, walls);
   for (int s = 0; s < kWallCount; ++s) network_.set_drain(s, drains[s]);
-  remeshes_ = 0;
+  remeshes_ = steps_ = corrections_ = factorisations_ = 0;
   update_forces(particles.size());
 }
 
 void PorePressure::after_drift(const Particles& particles, const Walls& walls, double dt) {
   const bool turned_over = network_.advance(particles, walls, dt);
+  ++steps_;
+  corrections_ += network_.last_solve().iterations;
+  if (network_.last_solve().factorised) ++factorisations_;
   if (turned_over || network_.steps_since_remesh() >= remesh_every_) {
     network_.remesh(particles, walls);
     ++remeshes_;

@@ -50,7 +50,12 @@ public:
 
   std::size_t particle_count() const { return force_.size(); }
   long remesh_every() const { return remesh_every_; }
-  long remeshes() const { return remeshes_; }  // since start (or the restart), for reports
+  // Since start (or the restart), for reports: remeshes, steps, the solver's corrections and
+  // factorisations (fluid/pressure_solver.hpp).
+  long remeshes() const { return remeshes_; }
+  long steps() const { return steps_; }
+  long corrections() const { return corrections_; }
+  long factorisations() const { return factorisations_; }
   const PoreNetwork& network() const { return network_; }
 
 private:
@@ -58,7 +63,7 @@ private:
 
   PoreNetwork network_;
   long remesh_every_;
-  long remeshes_ = 0;
+  long remeshes_ = 0, steps_ = 0, corrections_ = 0, factorisations_ = 0;
   double step_limit_ = std::numeric_limits<double>::infinity();
   std::vector<Vec2> force_;
   std::vector<double> torque_;

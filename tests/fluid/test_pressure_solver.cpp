@@ -59,7 +59,7 @@ double water(const std::vector<double>& v, const std::vector<double>& u) {
 TEST(PressureSolver, TwoPoresOnePipeDecayAsTheClosedForm) {
   const double v1 = 3e-7, v2 = 1e-7, c = 1e-9;
   const double tau = 1.0 / (kKw * c * (1.0 / v1 + 1.0 / v2));
-  for (SolverKind kind : {SolverKind::kConjugateGradient, SolverKind::kCholesky}) {
+  for (SolverKind kind : {SolverKind::kKeptFactor, SolverKind::kCholesky}) {
     for (double ratio : {0.01, 0.1, 1.0, 10.0, 100.0}) {
       PressureSolver solver(kind, 1e-9);
       solver.set_links(two_pores(c));
@@ -86,7 +86,7 @@ TEST(PressureSolver, TwoPoresOnePipeDecayAsTheClosedForm) {
 
 TEST(PressureSolver, WaterBalanceWithDrainsHoldsToRoundOffAndSolversAgree) {
   const int n = 300;
-  PressureSolver cg(SolverKind::kConjugateGradient, 1e-6), direct(SolverKind::kCholesky);
+  PressureSolver cg(SolverKind::kKeptFactor, 1e-6), direct(SolverKind::kCholesky);
   cg.set_links(chain(n, 1));
   direct.set_links(chain(n, 1));
   Random rng(2);

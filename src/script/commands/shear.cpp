@@ -114,6 +114,15 @@ void shear_command(Context& ctx, const Args& args) {
   os << "sheared (" << drainage_name(options.drainage) << ") to axial strain "
      << (sim.lab.height0 - sim.walls.height()) / sim.lab.height0;
   ctx.log.line(os.str());
+  if (sim.pores && sim.pores->steps() > 0) {
+    const PorePressure& pores = *sim.pores;
+    const double per_1000 = 1000.0 / static_cast<double>(pores.steps());
+    std::ostringstream net;
+    net << "pore network: " << pores.remeshes() << " remeshes in " << pores.steps()
+        << " steps; per 1000 steps the pressure solve took " << pores.corrections() * per_1000
+        << " corrections and " << pores.factorisations() * per_1000 << " factorisations";
+    ctx.log.line(net.str());
+  }
 }
 
 }  // namespace
