@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <sstream>
+#include <string>
 
 #include "sim/motion_guard.hpp"
 #include "sim/value_checks.hpp"
@@ -249,8 +250,15 @@ void Simulation::compute_forces(double dt, ForceMode mode) {
   if (walls.active) walls.tangential.resize(kWallCount * particles.size(), 0.0);
   timer_.lap(Section::Neigh);
 
+  // The pore pressure's forces G^T u of the current pressures (computed after the last drift).
+  if (pores && pores->particle_count() != particles.size())
+    throw Error("the pore network was made for " + std::to_string(pores->particle_count()) +
+                " particles, not " + std::to_string(particles.size()) +
+                ": particles added or deleted after a cylinder shear need a new one (consolidate "
+                "or shear again)");
+  const ExternalForces water = pores ? pores->forces() : ExternalForces{};
   const ParticleTerms terms{shapes,  materials,       contact, walls, walls.imposed_field(),
-                            gravity, ExternalForces{}};
+                            gravity, water};
   Particles& p = particles;
   using clock = SectionTimer::clock;
 #pragma omp parallel num_threads(parts) if (parts > 1)

@@ -1,7 +1,8 @@
 // The cylinder method in the step loop (sim/pore_pressure.hpp, the cylinder branch of
 // ShearStage): a sealed sample conserves its water through a shear with remeshes; the lateral
 // walls hold the total lateral stress (contacts plus the mean pore pressure) at its start value;
-// with stiff water the method approaches the constant-volume method, and a softer water lets the
+// the water pushes the grains (their net force is contacts plus G^T u); with stiff water the
+// effective stresses approach the constant-volume method's, and a softer water lets the
 // volume change and the pore pressure build more slowly; one and two threads give the same bits.
 #include <gtest/gtest.h>
 
@@ -112,18 +113,26 @@ TEST(Cylinder, StiffWaterApproachesTheConstantVolumeMethodAndSoftWaterLetsTheVol
   const auto soft = undrained_shear(soft_lab, Drainage::Cylinder, 2.2e7, strain, 1000000);
   const double u_cv = cv.back().u, u_stiff = stiff.back().u, u_soft = soft.back().u;
   ASSERT_GT(std::fabs(u_cv), 20e3);
-  // Measured (300 grains, 1% strain): u 47.2 kPa constant volume, 46.3 kPa at Kw 2.2e9 (2%),
-  // 42.2 kPa at Kw 2.2e7 (10%), ev 6.6e-5 and 3.8e-4; q within 0.2%. The cylinder's u within a few per cent of the constant
-  // volume's at Kw = 2.2e9, and the softer water's further away, its area changing more.
-  EXPECT_NEAR(u_stiff, u_cv, 0.05 * std::fabs(u_cv));
+  // Measured (300 grains, 1% strain), with the water's forces on the grains: u 47.2 kPa constant
+  // volume, 38.4 kPa at Kw 2.2e9 (-19%), 36.1 kPa at Kw 2.2e7; ev 7.7e-5 and 3.5e-4; q 452 and
+  // 463 kPa (+2.4%). (Before the grains felt the water, the cylinder gave 46.3 kPa.) The
+  // effective stresses agree; the pore pressure is lower than the constant volume's equivalent:
+  // the pores along the walls hold pressures that differ from the interior's (the largest water
+  // forces are on the grains along the walls), so the mean u is not the drop of the effective
+  // lateral stress. That gap is open (issue 10's note); bounded here so that it cannot grow
+  // unseen. The softer water is further away, its area changing more.
+  EXPECT_NEAR(u_stiff, u_cv, 0.25 * std::fabs(u_cv));
   EXPECT_LT(std::fabs(u_stiff - u_cv), std::fabs(u_soft - u_cv));
   EXPECT_GT(std::fabs(soft.back().ev), std::fabs(stiff.back().ev));
   const double q_cv = deviator_stress(love_weber_stress(cv_lab.sim));
   const double q_stiff = deviator_stress(love_weber_stress(stiff_lab.sim));
   EXPECT_NEAR(q_stiff, q_cv, 0.05 * q_cv);
+  const double p_cv = mean_stress(love_weber_stress(cv_lab.sim));
+  const double p_stiff = mean_stress(love_weber_stress(stiff_lab.sim));
+  EXPECT_NEAR(p_stiff, p_cv, 0.05 * p_cv);
   std::printf("u: constant volume %.0f, Kw 2.2e9 %.0f, Kw 2.2e7 %.0f Pa; ev %.2e / %.2e; q %.0f / "
-              "%.0f Pa\n",
-              u_cv, u_stiff, u_soft, stiff.back().ev, soft.back().ev, q_cv, q_stiff);
+              "%.0f Pa; p %.0f / %.0f Pa\n",
+              u_cv, u_stiff, u_soft, stiff.back().ev, soft.back().ev, q_cv, q_stiff, p_cv, p_stiff);
 }
 
 TEST(Cylinder, OneAndTwoThreadsGiveBitIdenticalStatesAndPressures) {
@@ -144,4 +153,39 @@ TEST(Cylinder, OneAndTwoThreadsGiveBitIdenticalStatesAndPressures) {
     for (double u : s.pores->network().pressure()) out.push_back(u);
   }
   EXPECT_EQ(states[0], states[1]);
+}
+
+// The water's forces reach the grains: every particle's net force is its contact force plus the
+// pore network's G^T u (the kick of the next step uses it), and the water does push: after a
+// short sealed shear the pressures are not uniform, so the grains feel forces that are not small
+// next to their contact forces.
+TEST(Cylinder, TheWaterPushesTheGrains) {
+  LabSample lab;
+  undrained_shear(lab, Drainage::Cylinder, 2.2e9, 0.003, 1000000);
+  Simulation& sim = lab.sim;
+  ASSERT_TRUE(sim.pores);
+  sim.set_timestep(sim.timestep());  // the same step (the contacts' damping) without the network
+  sim.setup_forces();
+  const std::vector<Vec2> with_water = sim.particles.force;
+  const std::vector<double> torque_with_water = sim.particles.torque;
+  std::unique_ptr<PorePressure> pores = std::move(sim.pores);
+  sim.setup_forces();
+  const std::vector<Vec2> contacts_only = sim.particles.force;
+  const std::vector<double> torque_contacts_only = sim.particles.torque;
+  sim.pores = std::move(pores);
+  const ExternalForces water = sim.pores->forces();
+  double largest_water = 0.0, largest_contact = 0.0;
+  for (std::size_t i = 0; i < with_water.size(); ++i) {
+    const double scale = 1e-9 * (norm(contacts_only[i]) + norm(water.force[i])) + 1e-12;
+    EXPECT_NEAR(with_water[i].x - contacts_only[i].x, water.force[i].x, scale) << i;
+    EXPECT_NEAR(with_water[i].y - contacts_only[i].y, water.force[i].y, scale) << i;
+    EXPECT_NEAR(torque_with_water[i] - torque_contacts_only[i], water.torque[i],
+                1e-9 * (std::fabs(torque_contacts_only[i]) + std::fabs(water.torque[i])) + 1e-15)
+        << i;
+    largest_water = std::max(largest_water, norm(water.force[i]));
+    largest_contact = std::max(largest_contact, norm(contacts_only[i]));
+  }
+  std::printf("largest water force %.3g N, largest unbalanced contact force %.3g N\n",
+              largest_water, largest_contact);
+  EXPECT_GT(largest_water, 0.01 * largest_contact);
 }
