@@ -114,22 +114,22 @@ TEST(Cylinder, StiffWaterApproachesTheConstantVolumeMethodAndSoftWaterLetsTheVol
   const double u_cv = cv.back().u, u_stiff = stiff.back().u, u_soft = soft.back().u;
   ASSERT_GT(std::fabs(u_cv), 20e3);
   // Measured (300 grains, 1% strain), with the water's forces on the grains: u 47.2 kPa constant
-  // volume, 38.4 kPa at Kw 2.2e9 (-19%), 36.1 kPa at Kw 2.2e7; ev 7.7e-5 and 3.5e-4; q 452 and
-  // 463 kPa (+2.4%). (Before the grains felt the water, the cylinder gave 46.3 kPa.) The
-  // effective stresses agree; the pore pressure is lower than the constant volume's equivalent:
-  // the pores along the walls hold pressures that differ from the interior's (the largest water
-  // forces are on the grains along the walls), so the mean u is not the drop of the effective
-  // lateral stress. That gap is open (issue 10's note); bounded here so that it cannot grow
-  // unseen. The softer water is further away, its area changing more.
-  EXPECT_NEAR(u_stiff, u_cv, 0.25 * std::fabs(u_cv));
+  // volume, 38.4 kPa at Kw 2.2e9, 36.1 kPa at Kw 2.2e7; ev 7.7e-5 and 3.5e-4; p 379 and 382 kPa
+  // (+0.7%), q 452 and 463 kPa (+2.4%). (Before the grains felt the water, the cylinder gave 46.3
+  // kPa.) The gap in u, 2.3% of p', is a rate effect of the pipes' finite conductance: at 1/s
+  // neighbouring pores differ by about 50 kPa (standard deviation, 1000 grains at 1%), and at a
+  // quarter of the rate the pressure range narrows by about 2.5 times and the gap in u falls to
+  // 1.4% of p'. So u is compared on the scale of the effective stress. The softer water is
+  // further away, its area changing more.
+  const double p_cv = mean_stress(love_weber_stress(cv_lab.sim));
+  const double p_stiff = mean_stress(love_weber_stress(stiff_lab.sim));
+  EXPECT_NEAR(u_stiff, u_cv, 0.04 * p_cv);
   EXPECT_LT(std::fabs(u_stiff - u_cv), std::fabs(u_soft - u_cv));
   EXPECT_GT(std::fabs(soft.back().ev), std::fabs(stiff.back().ev));
   const double q_cv = deviator_stress(love_weber_stress(cv_lab.sim));
   const double q_stiff = deviator_stress(love_weber_stress(stiff_lab.sim));
   EXPECT_NEAR(q_stiff, q_cv, 0.05 * q_cv);
-  const double p_cv = mean_stress(love_weber_stress(cv_lab.sim));
-  const double p_stiff = mean_stress(love_weber_stress(stiff_lab.sim));
-  EXPECT_NEAR(p_stiff, p_cv, 0.05 * p_cv);
+  EXPECT_NEAR(p_stiff, p_cv, 0.03 * p_cv);
   std::printf("u: constant volume %.0f, Kw 2.2e9 %.0f, Kw 2.2e7 %.0f Pa; ev %.2e / %.2e; q %.0f / "
               "%.0f Pa; p %.0f / %.0f Pa\n",
               u_cv, u_stiff, u_soft, stiff.back().ev, soft.back().ev, q_cv, q_stiff, p_cv, p_stiff);
