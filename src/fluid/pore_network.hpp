@@ -13,8 +13,9 @@
 //   network.add_particle_forces(begin, end, force, torque)  // the next kick's forces; any ranges
 //   wall forces += network.wall_forces()                     // (along each wall's axis)
 //   after Particles::permute(order): network.permute_particles(order)
-// advance and remesh are serial; add_particle_forces on disjoint ranges may run on different
-// threads (each particle's sum has a fixed order). Results do not depend on the storage order.
+// remesh and the pressure solve are serial; the volume rates, the inversion check and
+// add_particle_forces share their loops among the threads (one slot per pore or particle, each a
+// sum in a fixed order), so results depend neither on the thread count nor on the storage order.
 // N: about 200 to 500 steps (bench_fluid: the rate form then drifts by ~1e-6 to 4e-6 of a pore's
 // area rms; a remesh costs about 7 drained steps of 1000 grains and keeps the triangles when
 // they are still Delaunay).
