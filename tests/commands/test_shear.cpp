@@ -104,3 +104,13 @@ TEST_F(DeckTest, ARefusedCylinderShearLeavesNoPoreNetwork) {
   expect_error("shear axial rate 1e9 strain 0.5\n", "shear: ");
   EXPECT_EQ(sim().pores, nullptr);
 }
+
+TEST_F(DeckTest, ParticlesAddedAfterACylinderShearNeedANewPoreNetwork) {
+  run(std::string(kSample) + "consolidate 100e3\n" +
+      "undrained cylinder kw 2.2e9 viscosity 1e-3 diameter 450e-6 u0 10e3\n" +
+      "shear axial rate 5.0 strain 0.002\n");
+  ASSERT_NE(sim().pores, nullptr);
+  // The network persists after the shear; a grain it does not know must not run without water.
+  expect_error("create_particles single sq 0.004 0.004\nrun 10\n",
+               "the pore network was made for 6 particles, not 7");
+}
