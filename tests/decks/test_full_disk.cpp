@@ -220,3 +220,13 @@ TEST(FullDisk, ARestartThatFitsIsWrittenUnderTheSameLimit) {
   EXPECT_EQ(result.exit_code, 0) << result.err;
   EXPECT_TRUE(std::filesystem::exists(dir / "small.h5"));
 }
+
+TEST(FullDisk, WriteDumpStopsWithItsNameAndLeavesNoTruncatedFile) {
+  ScratchDirectory dir;
+  std::ofstream(dir / "in.write_dump") << kSample << "run 10\nwrite_dump particles out/w.vtp\n";
+  const auto r = run_polydem_with_file_limit(
+      {"-in", "in.write_dump", "-log", "none", "-screen", "none"}, dir, 9000);
+  expect_error_exit(r, "cannot write VTK file 'out/w.vtp': File too large\n");
+  EXPECT_FALSE(fs::exists(dir / "out/w.vtp"));
+  expect_no_temporaries(dir);
+}
