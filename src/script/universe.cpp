@@ -1,5 +1,6 @@
 #include "script/universe.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <map>
 #include <sstream>
@@ -14,6 +15,16 @@ namespace {
 
 const char* const kHandoutHeader =
     "polydem handout of universe/uloop values (safe to delete when no run uses it)";
+
+// A whole number of at most 12 digits (a sweep or value index); false for anything else.
+bool parse_long(const std::string& text, long& value) {
+  if (text.empty() || text.size() > 12) return false;
+  for (char c : text) {
+    if (!std::isdigit(static_cast<unsigned char>(c))) return false;
+  }
+  value = std::stol(text);
+  return true;
+}
 
 // A positive count of partitions or processes; 0 for anything else.
 int positive_count(const std::string& text) {
@@ -46,32 +57,57 @@ std::vector<int> parse_partition_sizes(const std::vector<std::string>& words) {
 
 HandoutStep take_from_handout(const std::string& text, const std::string& run_id, long sweep,
                               long partitions) {
-  std::map<long, long> next_free;  // sweep -> its lowest value index not yet taken
+  // Every run's sweeps, in the order the runs first appear (the oldest first).
+  std::vector<std::string> runs;
+  std::map<std::string, std::map<long, long>> next_free;  // run -> sweep -> lowest free index
+  auto add = [&](const std::string& run, long number, long index) {
+    if (next_free.find(run) == next_free.end()) runs.push_back(run);
+    next_free[run][number] = index;
+  };
+  auto damaged = [](const std::string& line) {
+    return Error(std::string("the handout file ") + kHandoutFile + " is damaged (line '" + line +
+                 "'): stop every partition, delete it and start again");
+  };
   std::istringstream lines(text);
-  std::string header, run;
-  std::getline(lines, header);
-  std::getline(lines, run);
-  if (run == "run " + run_id) {
-    for (std::string line; std::getline(lines, line);) {
-      std::istringstream words(line);
-      std::string sweep_word, next_word, extra;
-      long number = 0, index = 0;
-      if (!(words >> sweep_word >> number >> next_word >> index) || words >> extra ||
-          sweep_word != "sweep" || next_word != "next") {
-        throw Error(std::string("the handout file ") + kHandoutFile + " is damaged (line '" + line +
-                    "'): stop every partition, delete it and start again");
+  std::string line, current_run;
+  std::getline(lines, line);  // the header
+  while (std::getline(lines, line)) {
+    std::istringstream words(line);
+    std::vector<std::string> w;
+    for (std::string word; words >> word;) w.push_back(word);
+    if (w.empty()) continue;
+    std::string run = current_run;
+    std::size_t at = 0;
+    if (w[0] == "run" && w.size() >= 2) {
+      run = w[1];
+      at = 2;
+      if (w.size() == 2) {  // the older form: the run's sweeps follow on lines of their own
+        current_run = run;
+        continue;
       }
-      next_free[number] = index;
     }
+    long number = 0, index = 0;
+    const bool parsed = w.size() == at + 4 && w[at] == "sweep" && w[at + 2] == "next" &&
+                        parse_long(w[at + 1], number) && parse_long(w[at + 3], index);
+    if (!parsed || run.empty()) throw damaged(line);
+    add(run, number, index);
   }
-  auto found = next_free.find(sweep);
+  if (next_free.find(run_id) == next_free.end()) runs.push_back(run_id);
+  std::map<long, long>& mine = next_free[run_id];
+  auto found = mine.find(sweep);
   HandoutStep step;
-  step.index = found == next_free.end() ? partitions : found->second;
-  next_free[sweep] = step.index + 1;
+  step.index = found == mine.end() ? partitions : found->second;
+  mine[sweep] = step.index + 1;
+  // This run last (the most recent), after the newest kHandoutRunsKept - 1 others.
+  runs.erase(std::find(runs.begin(), runs.end(), run_id));
+  if (runs.size() >= kHandoutRunsKept)
+    runs.erase(runs.begin(), runs.end() - static_cast<long>(kHandoutRunsKept - 1));
+  runs.push_back(run_id);
   std::ostringstream out;
-  out << kHandoutHeader << "\nrun " << run_id << '\n';
-  for (const auto& [number, index] : next_free)
-    out << "sweep " << number << " next " << index << '\n';
+  out << kHandoutHeader << '\n';
+  for (const std::string& run : runs)
+    for (const auto& [number, index] : next_free[run])
+      out << "run " << run << " sweep " << number << " next " << index << '\n';
   step.text = out.str();
   return step;
 }

@@ -10,13 +10,15 @@
 // yet, so a partition that finishes early takes the next member. The handout is a small text
 // file in the working directory (tmp.polydem.variable, as LAMMPS's tmp.lammps.variable) changed
 // under an exclusive lock (util/locked_file.hpp); it works under mpirun on one machine and under
-// srun on the nodes of a cluster that share the directory. Its text:
+// srun on the nodes of a cluster that share the directory. Its text, one line per run and sweep:
 //   polydem handout of universe/uloop values (safe to delete when no run uses it)
-//   run RUN_ID
-//   sweep 1 next 5
+//   run RUN_ID sweep 1 next 5
 // RUN_ID is the same in all partitions of one run and new in every run, so a file left by an
-// interrupted run starts afresh. Sweeps are counted in each partition (every partition runs the
-// same deck, so the k-th sweep is the same variables everywhere).
+// interrupted run does not count for the next. Two runs in the same directory at once (two
+// mpirun of different decks) each keep their own lines and leave the other's alone; the lines of
+// the last kHandoutRunsKept runs are kept. (A file of the older form, a line `run RUN_ID` and
+// then `sweep S next I` lines, is read too.) Sweeps are counted in each partition (every
+// partition runs the same deck, so the k-th sweep is the same variables everywhere).
 //
 // Without -partition there is one partition and no file: uloop counts 1..N like loop, universe
 // steps through its words like index, as LAMMPS does with one partition.
@@ -33,6 +35,7 @@ std::vector<int> parse_partition_sizes(const std::vector<std::string>& words);
 
 // The handout file name, in the working directory of every partition.
 constexpr const char* kHandoutFile = "tmp.polydem.variable";
+constexpr std::size_t kHandoutRunsKept = 32;
 
 class Universe {
 public:

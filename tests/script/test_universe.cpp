@@ -93,8 +93,36 @@ TEST(HandoutText, ANewRunStartsAfterTheValuesThePartitionsBeganWith) {
   auto other_sweep = take_from_handout(second.text, "run-1", 2, 2);
   EXPECT_EQ(other_sweep.index, 2);
   EXPECT_EQ(take_from_handout(other_sweep.text, "run-1", 1, 2).index, 4);
-  EXPECT_NE(other_sweep.text.find("run run-1\nsweep 1 next 4\nsweep 2 next 3\n"), std::string::npos)
+  EXPECT_NE(other_sweep.text.find("\nrun run-1 sweep 1 next 4\nrun run-1 sweep 2 next 3\n"),
+            std::string::npos)
       << other_sweep.text;
+}
+
+// Two runs in one directory at once (two mpirun of different decks, as a study split by hand):
+// each keeps its own counters, neither restarts the other's sweep.
+TEST(HandoutText, TwoRunsInOneDirectoryKeepTheirOwnCounters) {
+  std::string text;
+  auto take = [&](const std::string& run) {
+    polydem::script::HandoutStep step = take_from_handout(text, run, 1, 2);
+    text = step.text;
+    return step.index;
+  };
+  EXPECT_EQ(take("run-a"), 2);
+  EXPECT_EQ(take("run-b"), 2);
+  EXPECT_EQ(take("run-a"), 3);
+  EXPECT_EQ(take("run-b"), 3);
+  EXPECT_EQ(take("run-b"), 4);
+  EXPECT_EQ(take("run-a"), 4);
+  // A file of the older form (a run line, then its sweeps) is read as that run's.
+  text = "header\nrun run-c\nsweep 1 next 7\nsweep 2 next 3\n";
+  EXPECT_EQ(take("run-c"), 7);
+  EXPECT_NE(text.find("run run-c sweep 2 next 3"), std::string::npos) << text;
+  // Only the newest runs are kept.
+  for (int k = 0; k < 40; ++k) take("run-" + std::to_string(k));
+  EXPECT_EQ(text.find("run run-c "), std::string::npos);
+  EXPECT_NE(text.find("run run-39 "), std::string::npos);
+  EXPECT_NE(text.find("run run-8 "), std::string::npos);  // 32 runs: 8 .. 39
+  EXPECT_EQ(text.find("run run-7 "), std::string::npos);
 }
 
 TEST(HandoutText, AFileLeftByAnotherRunIsIgnored) {
@@ -103,7 +131,21 @@ TEST(HandoutText, AFileLeftByAnotherRunIsIgnored) {
   EXPECT_EQ(take_from_handout("any old text\n", "run-2", 1, 2).index, 2);
 }
 
-TEST(HandoutText, ADamagedFileOfThisRunIsAnError) {
+void expect_damaged(const std::string& text, const std::string& line) {
+  try {
+    take_from_handout(text, "run-1", 1, 2);
+    ADD_FAILURE() << "no error for " << text;
+  } catch (const polydem::Error& error) {
+    EXPECT_NE(std::string(error.what()).find("is damaged (line '" + line + "')"), std::string::npos)
+        << error.what();
+  }
+}
+
+TEST(HandoutText, ADamagedFileIsAnError) {
+  expect_damaged(take_from_handout("", "run-1", 1, 2).text + "run run-1 sweep 2 nxt 7\n",
+                 "run run-1 sweep 2 nxt 7");
+  expect_damaged(take_from_handout("", "run-1", 1, 2).text + "run run-2 sweep two next 7\n",
+                 "run run-2 sweep two next 7");
   std::string text = take_from_handout("", "run-1", 1, 2).text + "sweep 2 nxt 7\n";
   try {
     take_from_handout(text, "run-1", 1, 2);
