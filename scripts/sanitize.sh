@@ -21,4 +21,12 @@ ninja -C "$build" -j "$jobs"
 # halt_on_error: the first report fails the test.
 export ASAN_OPTIONS="${ASAN_OPTIONS:-halt_on_error=1:detect_leaks=1}"
 export UBSAN_OPTIONS="${UBSAN_OPTIONS:-halt_on_error=1:print_stacktrace=1}"
-ctest --test-dir "$build" --output-on-failure -j "$jobs" -LE "validation|fuzz-short"
+# The sweep decks run polydem under mpirun: OpenMPI keeps allocations of its own (and of the
+# components it loads and unloads) at MPI_Finalize, which LeakSanitizer reports as leaks that
+# are not polydem's. Those tests run with the leak check off; memory errors and undefined
+# behaviour are still fatal in them.
+mpi_tests='^SweepDeck\.(TwoPartitions|AnErrorStops|PartitionsWithout)'
+ctest --test-dir "$build" --output-on-failure -j "$jobs" -LE "validation|fuzz-short" -E "$mpi_tests"
+ASAN_OPTIONS="$ASAN_OPTIONS:detect_leaks=0" \
+  ctest --test-dir "$build" --output-on-failure -j "$jobs" -LE "validation|fuzz-short" -R "$mpi_tests"
+
