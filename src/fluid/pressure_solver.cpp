@@ -34,11 +34,12 @@ struct PressureSolver::Factor {
   std::vector<int> diagonal_slot;             // value index of A(i, i)
   std::vector<std::array<int, 2>> pipe_slot;  // value indices of A(a, b), A(b, a)
   // The factor P A P^T = L D L^T as plain arrays, for the solves of every step: L strictly lower
-  // (unit diagonal) by columns (column j in l_begin[j] .. l_begin[j + 1], rows l_row) and by rows
-  // (row i in r_begin[i] .. r_begin[i + 1], columns r_column), so that both triangular solves
-  // are gathers; 1 / D; the permutation P.
-  std::vector<int> l_begin, l_row, r_begin, r_column, permutation;
-  std::vector<double> l_value, r_value, inverse_d, work;
+  // (unit diagonal) by columns (column j in l_begin[j] .. l_begin[j + 1], rows l_row), 1 / D and
+  // the permutation P. One copy only: the factor is the largest array the network reads every
+  // step (16,020 entries at 2,142 pores), and what it reads evicts the particles' data from the
+  // cache before the next pair loop.
+  std::vector<int> l_begin, l_row, permutation;
+  std::vector<double> l_value, inverse_d, work;
 
   void keep_factor() {
     const auto& l = ldlt.matrixL().nestedExpression();
@@ -46,18 +47,6 @@ struct PressureSolver::Factor {
     l_begin.assign(l.outerIndexPtr(), l.outerIndexPtr() + n + 1);
     l_row.assign(l.innerIndexPtr(), l.innerIndexPtr() + l_begin[n]);
     l_value.assign(l.valuePtr(), l.valuePtr() + l_begin[n]);
-    r_begin.assign(n + 1, 0);
-    for (int k : l_row) ++r_begin[k + 1];
-    for (Eigen::Index i = 0; i < n; ++i) r_begin[i + 1] += r_begin[i];
-    r_column.resize(l_row.size());
-    r_value.resize(l_row.size());
-    std::vector<int> fill(r_begin.begin(), r_begin.end() - 1);
-    for (Eigen::Index j = 0; j < n; ++j)  // columns in order: each row's entries by column
-      for (int k = l_begin[j]; k < l_begin[j + 1]; ++k) {
-        const int slot = fill[l_row[k]]++;
-        r_column[slot] = static_cast<int>(j);
-        r_value[slot] = l_value[k];
-      }
     const Eigen::VectorXd d = ldlt.vectorD();  // returned by value: copy once
     inverse_d.resize(n);
     for (Eigen::Index i = 0; i < n; ++i) inverse_d[i] = 1.0 / d[i];
@@ -66,17 +55,21 @@ struct PressureSolver::Factor {
     work.resize(n);
   }
 
-  // x = A^-1 b with the kept factor: y = P b; solve L y = y; y = D^-1 y; solve L^T y = y;
-  // x = P^T y.
+  // x = A^-1 b with the kept factor: y = P b; L y = y by columns (once y_j is final, column j is
+  // subtracted from the rows below it, and y_j becomes y_j / D_j); L^T y = y by columns (each y_j
+  // a gather of the rows below it); x = P^T y.
   void solve(const std::vector<double>& b, std::vector<double>& x) {
     const std::size_t n = inverse_d.size();
     double* y = work.data();
+    const int* row = l_row.data();
+    const double* value = l_value.data();
     for (std::size_t i = 0; i < n; ++i) y[permutation[i]] = b[i];
-    for (std::size_t i = 0; i < n; ++i)
-      y[i] -= gather_dot(r_value.data(), r_column.data(), y, r_begin[i], r_begin[i + 1]);
-    for (std::size_t j = 0; j < n; ++j) y[j] *= inverse_d[j];
-    for (std::size_t j = n; j-- > 0;)
-      y[j] -= gather_dot(l_value.data(), l_row.data(), y, l_begin[j], l_begin[j + 1]);
+    for (std::size_t j = 0; j < n; ++j) {
+      const double yj = y[j];
+      for (int k = l_begin[j]; k < l_begin[j + 1]; ++k) y[row[k]] -= value[k] * yj;
+      y[j] = yj * inverse_d[j];
+    }
+    for (std::size_t j = n; j-- > 0;) y[j] -= gather_dot(value, row, y, l_begin[j], l_begin[j + 1]);
     for (std::size_t i = 0; i < n; ++i) x[i] = y[permutation[i]];
   }
 };
@@ -130,33 +123,34 @@ void PressureSolver::set_links(FlowLinks links) {
 }
 
 // The pipes' part (off-diagonals, and dt sum C on the diagonal) depends on dt only: written when
-// dt changes; a step rewrites the diagonal.
-void PressureSolver::fill_matrix(const std::vector<double>& volume, double kw, double dt) {
+// dt changes.
+void PressureSolver::set_flow(double dt) {
+  if (dt == matrix_dt_) return;
   Factor& f = *factor_;
   double* value = f.matrix.valuePtr();
-  if (!(dt == matrix_dt_)) {
-    flow_diagonal_.assign(links_.pores, 0.0);
-    for (std::size_t k = 0; k < links_.drain_pore.size(); ++k)
-      flow_diagonal_[links_.drain_pore[k]] += dt * links_.drain_conductance[k];
-    for (std::size_t k = 0; k < links_.pipe_pores.size(); ++k) {
-      const double c = dt * links_.pipe_conductance[k];
-      flow_diagonal_[links_.pipe_pores[k][0]] += c;
-      flow_diagonal_[links_.pipe_pores[k][1]] += c;
-      value[f.pipe_slot[k][0]] = -c;
-      value[f.pipe_slot[k][1]] = -c;
-    }
-    matrix_dt_ = dt;
+  flow_diagonal_.assign(links_.pores, 0.0);
+  for (std::size_t k = 0; k < links_.drain_pore.size(); ++k)
+    flow_diagonal_[links_.drain_pore[k]] += dt * links_.drain_conductance[k];
+  for (std::size_t k = 0; k < links_.pipe_pores.size(); ++k) {
+    const double c = dt * links_.pipe_conductance[k];
+    flow_diagonal_[links_.pipe_pores[k][0]] += c;
+    flow_diagonal_[links_.pipe_pores[k][1]] += c;
+    value[f.pipe_slot[k][0]] = -c;
+    value[f.pipe_slot[k][1]] = -c;
   }
-  for (std::size_t i = 0; i < links_.pores; ++i)
-    value[f.diagonal_slot[i]] = volume[i] / kw + flow_diagonal_[i];
+  matrix_dt_ = dt;
 }
 
 void PressureSolver::factorise(const std::vector<double>& volume, double kw, double dt) {
-  fill_matrix(volume, kw, dt);
-  factor_->ldlt.factorize(factor_->matrix);
-  if (factor_->ldlt.info() != Eigen::Success)
+  set_flow(dt);
+  Factor& f = *factor_;
+  double* value = f.matrix.valuePtr();
+  for (std::size_t i = 0; i < links_.pores; ++i)
+    value[f.diagonal_slot[i]] = volume[i] / kw + flow_diagonal_[i];
+  f.ldlt.factorize(f.matrix);
+  if (f.ldlt.info() != Eigen::Success)
     throw Error("pore pressure: the flow matrix is not positive definite");
-  factor_->keep_factor();
+  f.keep_factor();
   factor_volumes_ = volume;
   factor_kw_ = kw;
   factor_dt_ = dt;
@@ -171,19 +165,6 @@ void PressureSolver::restore_increment(const std::vector<double>& increment) {
   if (increment.size() != links_.pores)
     throw Error("pore pressure: one increment per pore expected");
   increment_ = increment;
-}
-
-// y = A x; A symmetric, so column j of the column-major storage is row j.
-void PressureSolver::multiply(const std::vector<double>& x, std::vector<double>& y) const {
-  const Factor& f = *factor_;
-  const int* outer = f.matrix.outerIndexPtr();
-  const int* inner = f.matrix.innerIndexPtr();
-  const double* value = f.matrix.valuePtr();
-  for (std::size_t j = 0; j < links_.pores; ++j) {
-    double sum = 0.0;
-    for (int k = outer[j]; k < outer[j + 1]; ++k) sum += value[k] * x[inner[k]];
-    y[j] = sum;
-  }
 }
 
 // The kept factor is that of A0 = diag(S0/Kw) + (the pipes' part), S0 the storage volumes at the
@@ -218,18 +199,35 @@ SolveReport PressureSolver::step(const std::vector<double>& volume_old,
                                  std::array<double, kWallCount>& drain_flow) {
   const std::size_t n = links_.pores;
   SolveReport report;
-  // Right-hand side b (see the header).
+  const bool kept = kind_ == SolverKind::kKeptFactor;
+  if (kept && (!have_factor_ || dt != factor_dt_ || kw != factor_kw_)) {
+    factorise(storage_new, kw, dt);
+    report.factorised = true;
+  }
+  set_flow(dt);
+  // Right-hand side b (see the header) and, for the kept factor, the residual r = b - A x of the
+  // last step's increment x, A = diag(S'/Kw + dt sum C) - (dt C off the diagonal): a pass over
+  // the pores and one over the pipes, without the matrix.
+  const std::vector<double>& x = increment_;
   for (std::size_t i = 0; i < n; ++i)
     rhs_[i] = (volume_old[i] - volume_new[i]) + (storage_old[i] - storage_new[i]) * (u[i] / kw);
-  for (std::size_t k = 0; k < links_.pipe_pores.size(); ++k) {
-    const int a = links_.pipe_pores[k][0], b = links_.pipe_pores[k][1];
-    const double flow = dt * links_.pipe_conductance[k] * (u[a] - u[b]);
-    rhs_[a] -= flow;
-    rhs_[b] += flow;
-  }
   for (std::size_t k = 0; k < links_.drain_pore.size(); ++k) {
     const int i = links_.drain_pore[k];
     rhs_[i] -= dt * links_.drain_conductance[k] * (u[i] - drain_pressure[links_.drain_side[k]]);
+  }
+  if (kept)
+    for (std::size_t i = 0; i < n; ++i)
+      r_[i] = rhs_[i] - (storage_new[i] / kw + flow_diagonal_[i]) * x[i];
+  for (std::size_t k = 0; k < links_.pipe_pores.size(); ++k) {
+    const int a = links_.pipe_pores[k][0], b = links_.pipe_pores[k][1];
+    const double c = dt * links_.pipe_conductance[k];
+    const double flow = c * (u[a] - u[b]);
+    rhs_[a] -= flow;
+    rhs_[b] += flow;
+    if (kept) {
+      r_[a] += c * x[b] - flow;
+      r_[b] += c * x[a] + flow;
+    }
   }
 
   if (kind_ == SolverKind::kCholesky) {
@@ -241,13 +239,6 @@ SolveReport PressureSolver::step(const std::vector<double>& volume_old,
     // correction x += A0^-1 (b - A x), then more while the bound on the error exceeds the
     // tolerance; a factor too old for refactor_iterations further corrections is renewed at S'
     // and the step solved exactly with it.
-    if (!have_factor_ || dt != factor_dt_ || kw != factor_kw_) {
-      factorise(storage_new, kw, dt);
-      report.factorised = true;
-    }
-    fill_matrix(storage_new, kw, dt);
-    multiply(increment_, r_);
-    for (std::size_t i = 0; i < n; ++i) r_[i] = rhs_[i] - r_[i];
     double bound = correct(storage_new, kw);
     while (bound > tolerance_ && report.iterations < refactor_iterations_) {
       bound = correct(storage_new, kw);

@@ -20,8 +20,8 @@
 //    While that bound exceeds `tolerance` Pa, a further correction follows (at most
 //    `refactor_iterations`); if the bound is still above it, A is refactorised at S' and the
 //    step solved exactly. So every step's error is at most `tolerance` in every pore, at one
-//    matrix product and one pair of triangular solves in most steps (a stationary iteration
-//    preconditioned by the kept factor). Refactorised also when dt or Kw change and after every
+//    pass over the pipes (b - A x from the pipe list, without the matrix) and one pair of
+//    triangular solves in most steps (a stationary iteration preconditioned by the kept factor). Refactorised also when dt or Kw change and after every
 //    set_links.
 //  - kCholesky: LDL^T factorisation of A every step (the symbolic analysis reused while the
 //    links are unchanged).
@@ -90,9 +90,8 @@ public:
   void restore_increment(const std::vector<double>& increment);
 
 private:
-  void fill_matrix(const std::vector<double>& volume, double kw, double dt);
+  void set_flow(double dt);
   void factorise(const std::vector<double>& volume, double kw, double dt);
-  void multiply(const std::vector<double>& x, std::vector<double>& y) const;
   // x += A0^-1 r, r = the new residual; returns the bound on the error of x (Pa).
   double correct(const std::vector<double>& storage, double kw);
   double residual_bound(const std::vector<double>& storage, const std::vector<double>& z,
