@@ -94,14 +94,25 @@ TEST(FullDisk, ThermoTableStopsTheRunWithItsNameAndKeepsOnlyCompleteRows) {
   EXPECT_LE(fs::file_size(dir / "out/t.txt"), 16384u);
 }
 
-TEST(FullDisk, LogStopsTheRunWithItsName) {
+namespace {
+
+// The log and the screen file (-log FILE, -screen FILE): a run of kSample that writes more rows
+// than the limit lets through must stop with the file's name.
+void expect_output_file_stops_the_run(const std::string& option, const std::string& message) {
   ScratchDirectory dir;
-  std::ofstream(dir / "in.log") << kSample
-                                << "thermo 10\nthermo_style custom step time ke ncontacts\n"
-                                   "run 20000\n";
-  const auto r = run_polydem_with_file_limit(
-      {"-in", "in.log", "-log", "log.txt", "-screen", "none"}, dir, 16384);
-  expect_error_exit(r, "cannot write log file 'log.txt'");
+  std::ofstream(dir / "in.rows") << kSample
+                                 << "thermo 10\nthermo_style custom step time ke ncontacts\n"
+                                    "run 20000\n";
+  std::vector<std::string> args{"-in", "in.rows", "-log", "none", "-screen", "none"};
+  for (std::size_t k = 0; k + 1 < args.size(); ++k)
+    if (args[k] == option) args[k + 1] = "out.txt";
+  expect_error_exit(run_polydem_with_file_limit(args, dir, 16384), message);
+}
+
+}  // namespace
+
+TEST(FullDisk, LogStopsTheRunWithItsName) {
+  expect_output_file_stops_the_run("-log", "cannot write log file 'out.txt'");
 }
 
 TEST(FullDisk, PrintToAFileStopsWithItsName) {
@@ -116,13 +127,7 @@ TEST(FullDisk, PrintToAFileStopsWithItsName) {
 }
 
 TEST(FullDisk, ScreenFileThatFillsUpIsAnErrorNotExitZero) {
-  ScratchDirectory dir;
-  std::ofstream(dir / "in.screen") << kSample
-                                   << "thermo 10\nthermo_style custom step time ke ncontacts\n"
-                                      "run 20000\n";
-  const auto r = run_polydem_with_file_limit(
-      {"-in", "in.screen", "-log", "none", "-screen", "screen.txt"}, dir, 16384);
-  expect_error_exit(r, "cannot write the screen output to 'screen.txt'");
+  expect_output_file_stops_the_run("-screen", "cannot write the screen output to 'out.txt'");
 }
 
 TEST(FullDisk, DumpStopsTheRunWithoutATruncatedSnapshotOrCollection) {
