@@ -21,8 +21,8 @@
 //    `refactor_iterations`); if the bound is still above it, A is refactorised at S' and the
 //    step solved exactly. So every step's error is at most `tolerance` in every pore, at one
 //    pass over the pipes (b - A x from the pipe list, without the matrix) and one pair of
-//    triangular solves in most steps (a stationary iteration preconditioned by the kept factor). Refactorised also when dt or Kw change and after every
-//    set_links.
+//    triangular solves in most steps (a stationary iteration preconditioned by the kept
+//    factor). Refactorised also when dt or Kw change and after every set_links.
 //  - kCholesky: LDL^T factorisation of A every step (the symbolic analysis reused while the
 //    links are unchanged).
 // After either, a uniform shift of d (the one combination that changes the total water) makes

@@ -117,12 +117,13 @@ TEST(FullDisk, LogStopsTheRunWithItsName) {
 
 TEST(FullDisk, PrintToAFileStopsWithItsName) {
   ScratchDirectory dir;
-  std::string deck = "label again\nvariable i loop 2000\n"
-                     "print \"a line of some forty characters, row ${i}\" append out/p.txt "
-                     "screen no\nnext i\njump SELF again\n";
+  std::string deck =
+      "label again\nvariable i loop 2000\n"
+      "print \"a line of some forty characters, row ${i}\" append out/p.txt "
+      "screen no\nnext i\njump SELF again\n";
   std::ofstream(dir / "in.print") << deck;
-  const auto r = run_polydem_with_file_limit(
-      {"-in", "in.print", "-log", "none", "-screen", "none"}, dir, 16384);
+  const auto r = run_polydem_with_file_limit({"-in", "in.print", "-log", "none", "-screen", "none"},
+                                             dir, 16384);
   expect_error_exit(r, "cannot write to 'out/p.txt'");
 }
 
