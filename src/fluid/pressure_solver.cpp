@@ -36,8 +36,8 @@ struct PressureSolver::Factor {
   // The factor P A P^T = L D L^T as plain arrays, for the solves of every step: L strictly lower
   // (unit diagonal) by columns (column j in l_begin[j] .. l_begin[j + 1], rows l_row), 1 / D and
   // the permutation P. One copy only: the factor is the largest array the network reads every
-  // step (16,020 entries at 2,142 pores), and what it reads evicts the particles' data from the
-  // cache before the next pair loop.
+  // step (16,020 entries at 2,142 pores); the forward solve by columns instead of a second copy
+  // by rows made a 1,000-grain cylinder step 2-3% faster (README).
   std::vector<int> l_begin, l_row, permutation;
   std::vector<double> l_value, inverse_d, work;
 
