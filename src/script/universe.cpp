@@ -26,13 +26,10 @@ bool parse_long(const std::string& text, long& value) {
   return true;
 }
 
-// A positive count of partitions or processes; 0 for anything else.
+// A positive count of partitions or processes (at most 6 digits); 0 for anything else.
 int positive_count(const std::string& text) {
-  if (text.empty() || text.size() > 6) return 0;
-  for (char c : text) {
-    if (!std::isdigit(static_cast<unsigned char>(c))) return 0;
-  }
-  return std::stoi(text);
+  long value = 0;
+  return text.size() <= 6 && parse_long(text, value) ? static_cast<int>(value) : 0;
 }
 
 }  // namespace

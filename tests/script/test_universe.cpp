@@ -131,6 +131,8 @@ TEST(HandoutText, AFileLeftByAnotherRunIsIgnored) {
   EXPECT_EQ(take_from_handout("any old text\n", "run-2", 1, 2).index, 2);
 }
 
+namespace {
+
 void expect_damaged(const std::string& text, const std::string& line) {
   try {
     take_from_handout(text, "run-1", 1, 2);
@@ -141,20 +143,14 @@ void expect_damaged(const std::string& text, const std::string& line) {
   }
 }
 
+}  // namespace
+
 TEST(HandoutText, ADamagedFileIsAnError) {
   expect_damaged(take_from_handout("", "run-1", 1, 2).text + "run run-1 sweep 2 nxt 7\n",
                  "run run-1 sweep 2 nxt 7");
   expect_damaged(take_from_handout("", "run-1", 1, 2).text + "run run-2 sweep two next 7\n",
                  "run run-2 sweep two next 7");
-  std::string text = take_from_handout("", "run-1", 1, 2).text + "sweep 2 nxt 7\n";
-  try {
-    take_from_handout(text, "run-1", 1, 2);
-    ADD_FAILURE() << "no error";
-  } catch (const polydem::Error& error) {
-    EXPECT_NE(std::string(error.what()).find("is damaged (line 'sweep 2 nxt 7')"),
-              std::string::npos)
-        << error.what();
-  }
+  expect_damaged(take_from_handout("", "run-1", 1, 2).text + "sweep 2 nxt 7\n", "sweep 2 nxt 7");
 }
 
 TEST(OnePartition, ASweepCountsThroughEveryValueWithoutAFile) {
