@@ -10,7 +10,7 @@
 # scripts/bench.sh; the study's dense sample examples/study/out/samples/dense_200e3.h5 is the
 # realistic case).
 # Why the repeats and the pinning: on this VM the two cores do not run at the same speed (one
-# was 22% slower than the other for the same run on 2026-12-16, and which one changes with the
+# was 18-28% slower than the other for the same run on 2026-12-16, and which one changes with the
 # host's load), and a run's speed drifts by 10-20% from one minute to the next. The methods run
 # in turn, each on the same core (CPU, 1-thread runs; taskset), and the fastest of the repeats
 # is compared, so that a ratio compares the code and not the moment.
@@ -60,9 +60,9 @@ for threads in 1 2; do
         [ "$mode" = cylinder ] && fastest_cylinder="$work/out.$mode.$threads.$r"
       fi
     done
-    declare "best_$mode=$best"
+    [ "$mode" = drained ] && reference=$best  # the first mode: the ratios' denominator
     particles=$(awk '/^Loop time/{print $(NF-1)}' "$work/out.$mode.$threads.1")
-    awk -v m="$mode" -v t="$best" -v s="$steps" -v n="$particles" -v d="${best_drained:-$best}" \
+    awk -v m="$mode" -v t="$best" -v s="$steps" -v n="$particles" -v d="$reference" \
       'BEGIN{printf "%-16s %8.3f s  %.3e particle-steps/s  %.2fx drained\n", m, t, n*s/t, t/d}'
   done
   grep -E "^(Section|Neigh|Pair|Update|Pore|Stage|Output|Other)" "$fastest_cylinder"
