@@ -70,8 +70,7 @@ Options parse(int argc, char** argv) {
     else if (a == "--rate")
       o.rate = std::atof(value);
     else if (a == "--solver")
-      o.solver =
-          std::strcmp(value, "cholesky") ? SolverKind::kKeptFactor : SolverKind::kCholesky;
+      o.solver = std::strcmp(value, "cholesky") ? SolverKind::kKeptFactor : SolverKind::kCholesky;
   }
   if (o.restart.empty()) {
     std::fprintf(stderr,
@@ -98,7 +97,7 @@ bool follow_sort(const Simulation& sim, std::vector<int>& ids, PoreNetwork& net)
 void forces(const PoreNetwork& net, std::vector<Vec2>& force, std::vector<double>& torque) {
   std::fill(force.begin(), force.end(), Vec2{});
   std::fill(torque.begin(), torque.end(), 0.0);
-  net.add_particle_forces(0, force.size(), force.data(), torque.data());
+  net.add_particle_forces(force.data(), torque.data());
   const auto walls = net.wall_forces();
   if (!std::isfinite(walls[0])) std::abort();
 }

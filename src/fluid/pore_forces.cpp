@@ -1,46 +1,51 @@
 #include "fluid/pore_forces.hpp"
 
-#include "util/parallel.hpp"
-
 namespace polydem {
 
-// Both loops write one slot per pore or per particle, each a sum in a fixed order: the result
-// does not depend on the number of threads.
+// All serial: in a 1,000-grain cylinder step each loop is 10 to 25 us of work, and as OpenMP
+// loops they made the pore section of a 2-thread step 12% slower than serial (0.87-0.88 s
+// against 0.76-0.79 s for 6,000 steps, 2026-12-16).
+
+namespace {
+
+// dV_i/dt of row i.
+inline double row_rate(const VolumeGradient& g, const Particles& particles, const Walls& walls,
+                       std::size_t i) {
+  double sum = 0.0;
+  for (int k = g.row_begin[i]; k < g.row_begin[i + 1]; ++k) {
+    const std::size_t p = static_cast<std::size_t>(g.particle[k]);
+    sum += dot(g.d_position[k], particles.velocity[p]) + g.d_angle[k] * particles.omega[p];
+  }
+  for (int k = g.wall_begin[i]; k < g.wall_begin[i + 1]; ++k)
+    sum += g.d_wall[k] * walls.velocity[g.wall_side[k]];
+  return sum;
+}
+
+}  // namespace
 
 void volume_rates(const VolumeGradient& g, const Particles& particles, const Walls& walls,
                   std::vector<double>& rate) {
-  const std::size_t pores = g.pore_count();
-  rate.resize(pores);
-  const long count = static_cast<long>(pores);
-#pragma omp parallel for schedule(static) if (count > kParallelThreshold)
-  for (long row = 0; row < count; ++row) {
-    const auto i = static_cast<std::size_t>(row);
-    double sum = 0.0;
-    for (int k = g.row_begin[i]; k < g.row_begin[i + 1]; ++k) {
-      const std::size_t p = static_cast<std::size_t>(g.particle[k]);
-      sum += dot(g.d_position[k], particles.velocity[p]) + g.d_angle[k] * particles.omega[p];
-    }
-    for (int k = g.wall_begin[i]; k < g.wall_begin[i + 1]; ++k)
-      sum += g.d_wall[k] * walls.velocity[g.wall_side[k]];
-    rate[i] = sum;
-  }
+  rate.resize(g.pore_count());
+  for (std::size_t i = 0; i < rate.size(); ++i) rate[i] = row_rate(g, particles, walls, i);
 }
 
-void add_pressure_forces(const VolumeGradient& g, const std::vector<double>& pressure,
-                         std::size_t begin, std::size_t end, Vec2* force, double* torque) {
-  const long first = static_cast<long>(begin), last = static_cast<long>(end);
-#pragma omp parallel for schedule(static) if (last - first > kParallelThreshold)
-  for (long column = first; column < last; ++column) {
-    const auto p = static_cast<std::size_t>(column);
-    Vec2 f;
-    double t = 0.0;
-    for (int k = g.column_begin[p]; k < g.column_begin[p + 1]; ++k) {
-      const double u = pressure[static_cast<std::size_t>(g.column_pore[k])];
-      f += u * g.column_d_position[k];
-      t += u * g.column_d_angle[k];
+void advance_volumes(const VolumeGradient& g, const Particles& particles, const Walls& walls,
+                     double dt, const std::vector<double>& volume, std::vector<double>& next) {
+  next.resize(g.pore_count());
+  for (std::size_t i = 0; i < next.size(); ++i)
+    next[i] = volume[i] + dt * row_rate(g, particles, walls, i);
+}
+
+void add_pressure_forces(const VolumeGradient& g, const std::vector<double>& pressure, Vec2* force,
+                         double* torque) {
+  const std::size_t pores = g.pore_count();
+  for (std::size_t i = 0; i < pores; ++i) {
+    const double u = pressure[i];
+    for (int k = g.row_begin[i]; k < g.row_begin[i + 1]; ++k) {
+      const std::size_t p = static_cast<std::size_t>(g.particle[k]);
+      force[p] += u * g.d_position[k];
+      torque[p] += u * g.d_angle[k];
     }
-    force[p] += f;
-    torque[p] += t;
   }
 }
 

@@ -17,13 +17,19 @@ namespace polydem {
 // dV_i/dt (m^3/s) for every pore from the particles' velocity and spin and the walls' velocity.
 void volume_rates(const VolumeGradient& g, const Particles& particles, const Walls& walls,
                   std::vector<double>& rate);
+// next[i] = volume[i] + dt dV_i/dt, the same bits as from volume_rates (one array fewer to pass
+// over in every step).
+void advance_volumes(const VolumeGradient& g, const Particles& particles, const Walls& walls,
+                     double dt, const std::vector<double>& volume, std::vector<double>& next);
 
-// Adds the pressure force and torque of the pores, pressure[i] (Pa) in pore i, to particles
-// begin .. end - 1 (storage indices): force[p] += sum_i pressure_i dV_i/dx_p,
-// torque[p] += sum_i pressure_i dV_i/dtheta_p, each in the fixed order of the particle's column.
-// Different ranges can run on different threads.
-void add_pressure_forces(const VolumeGradient& g, const std::vector<double>& pressure,
-                         std::size_t begin, std::size_t end, Vec2* force, double* torque);
+// Adds the pressure force and torque of the pores, pressure[i] (Pa) in pore i, to every particle
+// (force and torque by storage index): force[p] += pressure_i dV_i/dx_p and
+// torque[p] += pressure_i dV_i/dtheta_p for the pores i in increasing order. Serial: a scatter
+// along the rows (one pass over the gradient; a thread split would change the order of the
+// sums). Starting from zero, each particle's force is the sum in pore order of its terms, the
+// same bits whatever the storage order.
+void add_pressure_forces(const VolumeGradient& g, const std::vector<double>& pressure, Vec2* force,
+                         double* torque);
 
 // Force of the water on each wall along its axis (+x for left and right, +y for bottom and top),
 // N: sum_i pressure_i dV_i/d(wall position). A uniform u pushes each wall outwards with u times

@@ -143,26 +143,24 @@ PoreGeometry compute_pore_geometry(const PoreMesh& mesh, const std::vector<Vec2>
     add_vertex_terms(mesh, t, tri, solid, thickness, row);
     row.flush(g);
   }
-  build_columns(g, particles.size());
   return out;
 }
 
-void build_columns(VolumeGradient& g, std::size_t particles) {
-  g.column_begin.assign(particles + 1, 0);
-  for (int p : g.particle) ++g.column_begin[static_cast<std::size_t>(p) + 1];
-  for (std::size_t p = 1; p <= particles; ++p) g.column_begin[p] += g.column_begin[p - 1];
-  const std::size_t n = g.particle.size();
-  g.column_pore.resize(n);
-  g.column_d_position.resize(n);
-  g.column_d_angle.resize(n);
-  std::vector<int> fill(g.column_begin.begin(), g.column_begin.end() - 1);
-  for (std::size_t i = 0; i + 1 < g.row_begin.size(); ++i)
+GradientColumns gradient_columns(const VolumeGradient& g, std::size_t particles) {
+  GradientColumns c;
+  c.begin.assign(particles + 1, 0);
+  for (int p : g.particle) ++c.begin[static_cast<std::size_t>(p) + 1];
+  for (std::size_t p = 1; p <= particles; ++p) c.begin[p] += c.begin[p - 1];
+  c.pore.resize(g.particle.size());
+  c.entry.resize(g.particle.size());
+  std::vector<int> fill(c.begin.begin(), c.begin.end() - 1);
+  for (std::size_t i = 0; i < g.pore_count(); ++i)
     for (int k = g.row_begin[i]; k < g.row_begin[i + 1]; ++k) {
       const int slot = fill[static_cast<std::size_t>(g.particle[k])]++;
-      g.column_pore[slot] = static_cast<int>(i);
-      g.column_d_position[slot] = g.d_position[k];
-      g.column_d_angle[slot] = g.d_angle[k];
+      c.pore[slot] = static_cast<int>(i);
+      c.entry[slot] = k;
     }
+  return c;
 }
 
 void relabel_particles(VolumeGradient& g, const std::vector<int>& order) {
@@ -170,25 +168,6 @@ void relabel_particles(VolumeGradient& g, const std::vector<int>& order) {
   for (std::size_t k = 0; k < order.size(); ++k)
     new_index[static_cast<std::size_t>(order[k])] = static_cast<int>(k);
   for (int& p : g.particle) p = new_index[static_cast<std::size_t>(p)];
-  // Columns: new column k is old column order[k], entries in the same order.
-  std::vector<int> begin(g.column_begin.size(), 0);
-  std::vector<int> pore(g.column_pore.size());
-  std::vector<Vec2> d_position(g.column_d_position.size());
-  std::vector<double> d_angle(g.column_d_angle.size());
-  for (std::size_t k = 0; k < order.size(); ++k) {
-    const std::size_t from = static_cast<std::size_t>(order[k]);
-    const int count = g.column_begin[from + 1] - g.column_begin[from];
-    for (int m = 0; m < count; ++m) {
-      pore[begin[k] + m] = g.column_pore[g.column_begin[from] + m];
-      d_position[begin[k] + m] = g.column_d_position[g.column_begin[from] + m];
-      d_angle[begin[k] + m] = g.column_d_angle[g.column_begin[from] + m];
-    }
-    begin[k + 1] = begin[k] + count;
-  }
-  g.column_begin.swap(begin);
-  g.column_pore.swap(pore);
-  g.column_d_position.swap(d_position);
-  g.column_d_angle.swap(d_angle);
 }
 
 Vec2 pore_centre(const PoreMesh& mesh, const std::vector<Vec2>& vertex_positions,

@@ -45,8 +45,11 @@ namespace polydem {
 constexpr double kMinVoidFraction = 1e-6;
 
 // dV_i/dq, sparse: one row per pore, one entry per particle that reaches into the pore or is one
-// of its vertices, plus the walls that carry one of its vertices. Kept also by particle (columns)
-// for the forces, so that each particle's force is a sum in a fixed order.
+// of its vertices, plus the walls that carry one of its vertices. Kept by rows only: the rates
+// gather along a row, the forces scatter along the rows in pore order, so that each particle's
+// force is a sum in pore order whatever the storage order. One copy: with the factor, the rows
+// are the largest arrays the network reads every step (6,169 entries, 173 KB at 2,142 pores of
+// 1,000 grains), and all of it competes with the contacts for the second-level cache (README).
 struct VolumeGradient {
   // Rows: pore i has entries row_begin[i] .. row_begin[i + 1].
   std::vector<int> row_begin{0};
@@ -56,13 +59,17 @@ struct VolumeGradient {
   std::vector<int> wall_begin{0};  // pore i: wall entries wall_begin[i] .. wall_begin[i + 1]
   std::vector<int> wall_side;
   std::vector<double> d_wall;  // dV_i/d(wall position), m^3 / m
-  // Columns: particle p has column_begin[p] .. column_begin[p + 1], in pore order.
-  std::vector<int> column_begin;
-  std::vector<int> column_pore;
-  std::vector<Vec2> column_d_position;
-  std::vector<double> column_d_angle;
 
   std::size_t pore_count() const { return row_begin.size() - 1; }
+};
+
+// The particle-major view of the rows, for the work done at a remesh (the wall-cut grains, the
+// stiffness of a particle): particle p has begin[p] .. begin[p + 1], in pore order; pore[k] is
+// the row and entry[k] the index of the entry in the rows' arrays.
+struct GradientColumns {
+  std::vector<int> begin;
+  std::vector<int> pore;
+  std::vector<int> entry;
 };
 
 struct PoreGeometry {
@@ -79,11 +86,11 @@ PoreGeometry compute_pore_geometry(const PoreMesh& mesh, const std::vector<Vec2>
                                    const Particles& particles, const Walls& walls,
                                    double thickness);
 
-// Fills the particle-major copy of the rows (for `particles` particles).
-void build_columns(VolumeGradient& g, std::size_t particles);
+// The columns of g, for `particles` particles.
+GradientColumns gradient_columns(const VolumeGradient& g, std::size_t particles);
 
-// After Particles::permute(order): new particle indices; each column moves with its particle and
-// keeps its order, so the sums stay the same.
+// After Particles::permute(order): new particle indices. The rows keep their order, so every
+// particle's sums stay the same.
 void relabel_particles(VolumeGradient& g, const std::vector<int>& order);
 
 // Pore centre: the mean of the triangle's three vertices (always inside the triangle).

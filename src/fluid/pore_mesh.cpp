@@ -7,7 +7,6 @@
 
 #include "fluid/triangulation.hpp"
 #include "util/error.hpp"
-#include "util/parallel.hpp"
 
 namespace polydem {
 namespace {
@@ -229,12 +228,9 @@ PoreMesh build_pore_mesh(const Particles& particles, const Walls& walls, double 
 }
 
 bool has_inverted_pore(const PoreMesh& mesh, const std::vector<Vec2>& positions) {
-  const long count = static_cast<long>(mesh.triangles.size());
-  int inverted = 0;
-#pragma omp parallel for schedule(static) reduction(| : inverted) if (count > kParallelThreshold)
-  for (long k = 0; k < count; ++k)
-    inverted |= !(twice_signed_area(mesh.triangles[static_cast<std::size_t>(k)], positions) > 0.0);
-  return inverted != 0;
+  bool inverted = false;
+  for (const auto& t : mesh.triangles) inverted |= !(twice_signed_area(t, positions) > 0.0);
+  return inverted;
 }
 
 void relabel_particles(PoreMesh& mesh, const std::vector<int>& order) {

@@ -141,7 +141,7 @@ void PoreNetwork::remesh(const Particles& particles, const Walls& walls) {
 
   mesh_ = std::move(mesh);
   positions_ = std::move(positions);
-  gradient_ = std::move(geometry.gradient);
+  set_gradient(std::move(geometry.gradient), particles.size());
   volume_ = std::move(geometry.void_volume);
   floor_ = std::move(floor);
   pressure_ = std::move(pressure);
@@ -163,13 +163,9 @@ void PoreNetwork::remesh(const Particles& particles, const Walls& walls) {
 bool PoreNetwork::advance(const Particles& particles, const Walls& walls, double dt) {
   if (drains_changed_) set_links();
   const std::size_t n = volume_.size();
-  volume_rates(gradient_, particles, walls, rate_);
-  next_volume_.resize(n);
+  // V follows the geometry below the floor too; the storage stays at the floor meanwhile.
+  advance_volumes(gradient_, particles, walls, dt, volume_, next_volume_);
   next_storage_.resize(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    // V follows the geometry below the floor too; the storage stays at the floor meanwhile.
-    next_volume_[i] = volume_[i] + dt * rate_[i];
-  }
   const bool reached = wall_drift_.correct(particles, walls, next_volume_);
   for (std::size_t i = 0; i < n; ++i) next_storage_[i] = std::max(next_volume_[i], floor_[i]);
   std::array<double, kWallCount> drain_pressure{};
@@ -184,9 +180,8 @@ bool PoreNetwork::advance(const Particles& particles, const Walls& walls, double
   return has_inverted_pore(mesh_, positions_) || reached;
 }
 
-void PoreNetwork::add_particle_forces(std::size_t begin, std::size_t end, Vec2* force,
-                                      double* torque) const {
-  add_pressure_forces(gradient_, pressure_, begin, end, force, torque);
+void PoreNetwork::add_particle_forces(Vec2* force, double* torque) const {
+  add_pressure_forces(gradient_, pressure_, force, torque);
 }
 
 std::array<double, kWallCount> PoreNetwork::wall_forces() const {
@@ -230,22 +225,28 @@ std::vector<double> PoreNetwork::step_compliance(double dt) const {
 void PoreNetwork::added_stiffness(double dt, std::vector<double>& translation,
                                   std::vector<double>& rotation) const {
   const std::vector<double> compliance = step_compliance(dt);
-  const std::size_t particles = gradient_.column_begin.size() - 1;
-  translation.assign(particles, 0.0);
-  rotation.assign(particles, 0.0);
-  for (std::size_t p = 0; p < particles; ++p)
-    for (int k = gradient_.column_begin[p]; k < gradient_.column_begin[p + 1]; ++k) {
-      const std::size_t i = static_cast<std::size_t>(gradient_.column_pore[k]);
-      translation[p] += norm2(gradient_.column_d_position[k]) / compliance[i];
-      rotation[p] += gradient_.column_d_angle[k] * gradient_.column_d_angle[k] / compliance[i];
+  translation.assign(particle_count_, 0.0);
+  rotation.assign(particle_count_, 0.0);
+  const VolumeGradient& g = gradient_;
+  for (std::size_t i = 0; i < g.pore_count(); ++i)
+    for (int k = g.row_begin[i]; k < g.row_begin[i + 1]; ++k) {
+      const std::size_t p = static_cast<std::size_t>(g.particle[k]);
+      translation[p] += norm2(g.d_position[k]) / compliance[i];
+      rotation[p] += g.d_angle[k] * g.d_angle[k] / compliance[i];
     }
 }
 
-std::array<double, kWallCount> PoreNetwork::sealed_wall_stiffness() const {
-  std::array<double, kWallCount> sum{};
+void PoreNetwork::set_gradient(VolumeGradient gradient, std::size_t particle_count) {
+  gradient_ = std::move(gradient);
+  particle_count_ = particle_count;
+  wall_gradient_sum_.fill(0.0);
   for (std::size_t i = 0; i < gradient_.pore_count(); ++i)
     for (int e = gradient_.wall_begin[i]; e < gradient_.wall_begin[i + 1]; ++e)
-      sum[gradient_.wall_side[e]] += gradient_.d_wall[e];
+      wall_gradient_sum_[gradient_.wall_side[e]] += gradient_.d_wall[e];
+}
+
+std::array<double, kWallCount> PoreNetwork::sealed_wall_stiffness() const {
+  const std::array<double, kWallCount>& sum = wall_gradient_sum_;
   const double compliance = storage_volume() / settings_.kw;
   std::array<double, kWallCount> k{};
   for (int s = 0; s < kWallCount; ++s) k[s] = compliance > 0.0 ? sum[s] * sum[s] / compliance : 0.0;

@@ -10,12 +10,11 @@
 //   drift: x += dt v, walls move, world outlines updated
 //   bool due = network.advance(particles, walls, dt);  // volumes and pressures at x_{n+1}
 //   if (due || network.steps_since_remesh() >= N) network.remesh(particles, walls);
-//   network.add_particle_forces(begin, end, force, torque)  // the next kick's forces; any ranges
+//   network.add_particle_forces(force, torque)            // the next kick's forces
 //   wall forces += network.wall_forces()                     // (along each wall's axis)
 //   after Particles::permute(order): network.permute_particles(order)
-// remesh and the pressure solve are serial; the volume rates, the inversion check and
-// add_particle_forces share their loops among the threads (one slot per pore or particle, each a
-// sum in a fixed order), so results depend neither on the thread count nor on the storage order.
+// All of it is serial (fluid/pore_forces.cpp says why), and every sum runs in a fixed order, so
+// results depend neither on the thread count nor on the storage order.
 // N: about 200 to 500 steps (bench_fluid: the rate form then drifts by ~1e-6 to 4e-6 of a pore's
 // area rms; a remesh costs about 7 drained steps of 1000 grains and keeps the triangles when
 // they are still Delaunay).
@@ -100,8 +99,9 @@ public:
   // New triangulation at the current positions, exact volumes and gradient, water remapped.
   void remesh(const Particles& particles, const Walls& walls);
 
-  // Adds the pore-pressure forces and torques to particles begin .. end - 1 (storage indices).
-  void add_particle_forces(std::size_t begin, std::size_t end, Vec2* force, double* torque) const;
+  // Adds the pore-pressure forces and torques to every particle (storage indices; from zero,
+  // each is a sum in pore order: fluid/pore_forces.hpp).
+  void add_particle_forces(Vec2* force, double* torque) const;
   // Force of the water on each wall along its axis (+x left/right, +y bottom/top), N.
   std::array<double, kWallCount> wall_forces() const;
 
@@ -145,6 +145,7 @@ public:
   const PoreMesh& mesh() const { return mesh_; }
   const std::vector<Vec2>& vertex_positions() const { return positions_; }
   const VolumeGradient& gradient() const { return gradient_; }
+  std::size_t particle_count() const { return particle_count_; }  // of the gradient
   const std::vector<double>& pressure() const { return pressure_; }
   const std::vector<double>& volume() const { return volume_; }    // rate-form V_i (m^3)
   const std::vector<double>& storage() const { return storage_; }  // S_i (m^3)
@@ -164,11 +165,16 @@ private:
   void set_links();
   std::vector<double> step_compliance(double dt) const;
   void set_storage();
+  // The gradient of a remesh or a restart, for `particle_count` particles, and its wall sums.
+  void set_gradient(VolumeGradient gradient, std::size_t particle_count);
 
   PoreNetworkSettings settings_;
   PoreMesh mesh_;
   std::vector<Vec2> positions_;  // mesh vertex positions, updated by advance
   VolumeGradient gradient_;
+  std::size_t particle_count_ = 0;  // of the last remesh (the gradient's particle indices)
+  // Per wall side: sum_i dV_i/d(wall position), fixed between remeshes (sealed_wall_stiffness).
+  std::array<double, kWallCount> wall_gradient_sum_{};
   std::vector<double> floor_;                                // F_i
   std::vector<double> volume_;                               // V_i, rate form
   std::vector<double> storage_;                              // S_i = max(V_i, F_i)
@@ -184,7 +190,7 @@ private:
   RemeshReport last_remesh_;
   long steps_since_remesh_ = 0;
   // Work vectors.
-  std::vector<double> rate_, next_volume_, next_storage_;
+  std::vector<double> next_volume_, next_storage_;
 };
 
 struct PoreNetwork::State {

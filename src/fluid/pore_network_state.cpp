@@ -85,7 +85,7 @@ PoreNetwork PoreNetwork::from_state(const State& s, const Particles& particles,
   if (s.pipe_conductance.size() != net.mesh_.pipes.size() ||
       s.face_conductance.size() != net.mesh_.wall_faces.size())
     throw Error("pore network state: conductances do not match the mesh");
-  VolumeGradient& g = net.gradient_;
+  VolumeGradient g;
   g.row_begin = s.row_begin;
   g.particle.clear();
   for (int id : s.row_particle_id) g.particle.push_back(index(id));
@@ -94,7 +94,7 @@ PoreNetwork PoreNetwork::from_state(const State& s, const Particles& particles,
   g.wall_begin = s.wall_begin;
   g.wall_side = s.wall_side;
   g.d_wall = s.d_wall;
-  build_columns(g, particles.size());
+  net.set_gradient(std::move(g), particles.size());
   net.floor_ = s.floor;
   net.pipe_conductance_ = s.pipe_conductance;
   net.face_conductance_ = s.face_conductance;

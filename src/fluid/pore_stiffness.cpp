@@ -39,14 +39,15 @@ std::vector<ParticleStiffness> exact_added_stiffness(const PoreNetwork& network,
     throw Error("pore stiffness: flow matrix not positive definite");
 
   const VolumeGradient& g = network.gradient();
+  const GradientColumns by_particle = gradient_columns(g, network.particle_count());
   std::vector<ParticleStiffness> out;
   for (int p : particles) {
     Eigen::MatrixXd columns = Eigen::MatrixXd::Zero(n, 3);
-    for (int k = g.column_begin[p]; k < g.column_begin[p + 1]; ++k) {
-      const int i = g.column_pore[k];
-      columns(i, 0) = g.column_d_position[k].x;
-      columns(i, 1) = g.column_d_position[k].y;
-      columns(i, 2) = g.column_d_angle[k];
+    for (int k = by_particle.begin[p]; k < by_particle.begin[p + 1]; ++k) {
+      const int i = by_particle.pore[k], e = by_particle.entry[k];
+      columns(i, 0) = g.d_position[e].x;
+      columns(i, 1) = g.d_position[e].y;
+      columns(i, 2) = g.d_angle[e];
     }
     const Eigen::MatrixXd solved = ldlt.solve(columns);
     const Eigen::MatrixXd k = columns.transpose() * solved;

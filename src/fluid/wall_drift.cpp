@@ -96,6 +96,7 @@ void WallDrift::reset(const PoreMesh& mesh, const std::vector<Vec2>& vertex_posi
   grains.clear();
   corner_applied.fill(0.0);
   followed.assign(particles.size(), 0);
+  const GradientColumns columns = gradient_columns(gradient, particles.size());
   Vec2 box[4];
   box_polygon(walls, box);
   const double margin = kReach * mesh.spacing;
@@ -111,9 +112,9 @@ void WallDrift::reset(const PoreMesh& mesh, const std::vector<Vec2>& vertex_posi
     g.area = polygon_area(v, n);
     g.inside = area_inside(v, n, g.area, box);
     // The rate form's first-order change of t * area inside: minus the column sum of G.
-    for (int k = gradient.column_begin[p]; k < gradient.column_begin[p + 1]; ++k) {
-      g.d_position -= gradient.column_d_position[k] / t;
-      g.d_angle -= gradient.column_d_angle[k] / t;
+    for (int k = columns.begin[p]; k < columns.begin[p + 1]; ++k) {
+      g.d_position -= gradient.d_position[columns.entry[k]] / t;
+      g.d_angle -= gradient.d_angle[columns.entry[k]] / t;
     }
     // Moving a wall outwards by dw adds dw times the wall segment's length inside the grain.
     g.d_wall[kLeft] = -segment_length_inside(v, n, box[0], box[3]);

@@ -41,7 +41,7 @@ void PorePressure::after_drift(const Particles& particles, const Walls& walls, d
 void PorePressure::update_forces(std::size_t particle_count) {
   force_.assign(particle_count, Vec2{});
   torque_.assign(particle_count, 0.0);
-  network_.add_particle_forces(0, particle_count, force_.data(), torque_.data());
+  network_.add_particle_forces(force_.data(), torque_.data());
   wall_forces_ = network_.wall_forces();
 }
 

@@ -147,8 +147,7 @@ TEST(PoreGeometry, UniformPressureGivesNoForceOrTorqueOnSurroundedParticles) {
   const std::vector<double> pressure(n.mesh.pore_count(), u);
   std::vector<Vec2> force(s.particles.size());
   std::vector<double> torque(s.particles.size(), 0.0);
-  add_pressure_forces(n.geometry.gradient, pressure, 0, s.particles.size(), force.data(),
-                      torque.data());
+  add_pressure_forces(n.geometry.gradient, pressure, force.data(), torque.data());
   int surrounded = 0;
   for (std::size_t i = 0; i < s.particles.size(); ++i) {
     if (!inside_walls(s, i)) continue;
@@ -241,8 +240,7 @@ TEST(PoreGeometry, WaterPowerEqualsWorkRateOfThePressureForces) {
   }
   std::vector<Vec2> force(s.particles.size());
   std::vector<double> torque(s.particles.size(), 0.0);
-  add_pressure_forces(n.geometry.gradient, pressure, 0, s.particles.size(), force.data(),
-                      torque.data());
+  add_pressure_forces(n.geometry.gradient, pressure, force.data(), torque.data());
   double work_rate = 0.0;
   for (std::size_t i = 0; i < s.particles.size(); ++i)
     work_rate += dot(force[i], s.particles.velocity[i]) + torque[i] * s.particles.omega[i];
@@ -276,8 +274,7 @@ TEST(PoreGeometry, PermutedParticlesGiveBitIdenticalForces) {
   for (double& u : pressure) u = rng.uniform(1e4, 3e5);
   std::vector<Vec2> force(s.particles.size());
   std::vector<double> torque(s.particles.size(), 0.0);
-  add_pressure_forces(n.geometry.gradient, pressure, 0, s.particles.size(), force.data(),
-                      torque.data());
+  add_pressure_forces(n.geometry.gradient, pressure, force.data(), torque.data());
 
   std::vector<int> order(s.particles.size());
   for (std::size_t k = 0; k < order.size(); ++k)
@@ -287,8 +284,7 @@ TEST(PoreGeometry, PermutedParticlesGiveBitIdenticalForces) {
   relabel_particles(g, order);
   std::vector<Vec2> permuted_force(s.particles.size());
   std::vector<double> permuted_torque(s.particles.size(), 0.0);
-  add_pressure_forces(g, pressure, 0, s.particles.size(), permuted_force.data(),
-                      permuted_torque.data());
+  add_pressure_forces(g, pressure, permuted_force.data(), permuted_torque.data());
   for (std::size_t k = 0; k < order.size(); ++k) {
     EXPECT_EQ(permuted_force[k], force[order[k]]);
     EXPECT_EQ(permuted_torque[k], torque[order[k]]);

@@ -367,8 +367,8 @@ TEST(PoreNetwork, RestoredStateAndPermutedStorageContinueBitIdentically) {
   EXPECT_EQ(restored.water(), net.water());
   std::vector<Vec2> f(s.particles.size()), fr(s.particles.size());
   std::vector<double> t(s.particles.size(), 0.0), tr(s.particles.size(), 0.0);
-  net.add_particle_forces(0, s.particles.size(), f.data(), t.data());
-  restored.add_particle_forces(0, s.particles.size(), fr.data(), tr.data());
+  net.add_particle_forces(f.data(), t.data());
+  restored.add_particle_forces(fr.data(), tr.data());
   for (std::size_t k = 0; k < order.size(); ++k) {
     EXPECT_EQ(fr[k], f[order[k]]);
     EXPECT_EQ(tr[k], t[order[k]]);
