@@ -8,13 +8,12 @@
 namespace polydem {
 
 double servo_gain(double alpha, double wall_length, double thickness, double kn, int contacts,
-                  double dt, double damping, double water) {
+                  double dt, double water) {
   if (!(kn > 0.0) || !(wall_length > 0.0) || !(thickness > 0.0) || !(dt > 0.0))
     throw Error("servo: stiffness, wall length, thickness and time step must be positive");
-  if (!(damping >= 0.0)) throw Error("servo: the dashpot coefficient must be non-negative");
   if (!(water >= 0.0)) throw Error("servo: the water's stiffness must be non-negative");
   const int nc = std::max(contacts, 1);
-  return alpha * wall_length * thickness / (nc * (kn * dt + damping) + water * dt);
+  return alpha * wall_length * thickness / (nc * (kn * dt) + water * dt);
 }
 
 double servo_speed(double gain, double measured, double target, double max_speed) {
@@ -27,6 +26,11 @@ double servo_speed(double gain, double measured, double target, double max_speed
 double pair_stress(const Walls& walls, int pair, double thickness) {
   const int a = pair == kPairX ? kLeft : kBottom;
   return 0.5 * (walls.stress(a, thickness) + walls.stress(a + 1, thickness));
+}
+
+double pair_spring_stress(const Walls& walls, int pair, double thickness) {
+  const int a = pair == kPairX ? kLeft : kBottom;
+  return 0.5 * (walls.spring_stress(a, thickness) + walls.spring_stress(a + 1, thickness));
 }
 
 double pair_total_stress(const Walls& walls, int pair, double thickness) {
@@ -53,11 +57,14 @@ double servo_pair(Walls& walls, int pair, double target, const ServoSettings& s,
                   double feed_forward) {
   const int per_wall = (pair_contacts(walls, pair) + 1) / 2;
   const double gain = servo_gain(s.alpha, pair_length(walls, pair), s.thickness, s.kn, per_wall,
-                                s.dt, s.damping, s.water_stiffness[pair]);
-  const double measured = pair_stress(walls, pair, s.thickness);
+                                s.dt, s.water_stiffness[pair]);
+  const double total = pair_stress(walls, pair, s.thickness);
+  // With dashpots the proportional part acts on the springs' stress (the header says why); the
+  // integral on the whole, so that the wall stress itself settles at the target.
+  const double measured = s.dashpots ? pair_spring_stress(walls, pair, s.thickness) : total;
   const bool integrating = integral && s.integral_steps > 0;
   const double advanced =
-      integrating ? *integral + (measured - target) / static_cast<double>(s.integral_steps) : 0.0;
+      integrating ? *integral + (total - target) / static_cast<double>(s.integral_steps) : 0.0;
   const double wanted = feed_forward + gain * ((measured + advanced) - target);
   double v;
   if (!std::isfinite(wanted))

@@ -14,16 +14,25 @@
 // bound on how far a wall moves in one step (max_speed * dt).
 //
 // A contact with a normal dashpot c (viscous damping) answers a change of wall speed at once:
-// its force changes by c dv in the same step, on top of the spring's kn dv dt. The gain takes
-// both, G = alpha * L * t / (Nc (kn dt + c)), so that the loop stays stable (without c in it,
-// the dashpot feeds back alpha c / (kn dt) of the speed each step, about 1.5 for zeta = 0.3 at
-// the automatic time step, and the wall oscillates at its cap).
+// its force changes by c dv in the same step, on top of the spring's kn dv dt. A servo on the
+// whole wall force must then take G = alpha * L * t / (Nc (kn dt + c)) to stay stable (with the
+// springs' gain the dashpot feeds back alpha c / (kn dt) of the speed each step, and c is
+// several times kn dt at zeta = 0.3 and the automatic time step), and a gain that much smaller
+// leaves errors as many times larger whenever the grains behind the wall move (v / G). So with
+// dashpots (`dashpots`), the proportional part acts on the springs' part of the wall stress,
+// which a wall's speed changes only through the overlaps (Walls::spring_stress), with the
+// springs' gain; the integral part acts on the whole stress and brings it to the target on
+// average. Drained shears to 3% at 1/s with viscous 0.3 on four 200-grain packings (the sample
+// of tests/sim/test_stress_agreement.cpp consolidated with four servo speed caps), every 5th
+// step, 2026-12-16: rms deviation of the lateral wall stress from sigma3 0.46-0.94% with the
+// whole-force servo, 0.24-0.32% with this one; the largest 2.5, 5.2, 5.9, 10.8% against 1.1,
+// 1.8, 2.5, 5.3% (the last during a slip event that drops q by 18% in 200 steps).
 //
 // Integral action (optional): a proportional servo needs a standing error to keep a wall
-// moving, (required speed) / G, which is large where G is small (a dashpot, a soft sample
-// behind stiff contacts): the lateral wall of a drained shear, which must keep moving as the
-// sample dilates, then runs several per cent above sigma3. With `integral_steps` = n > 0 the
-// speed is G (e + I), I = sum of past errors / n (a stress; the integral time is n steps),
+// moving, (required speed) / G, which is large where G is small (a soft sample behind stiff
+// contacts): the lateral wall of a drained shear, which must keep moving as the sample dilates,
+// then runs above sigma3. With `integral_steps` = n > 0 the speed is G (e + I), I = sum of past
+// errors of the whole wall stress / n (a stress; the integral time is n steps),
 // which removes the standing error in about n steps. I is not advanced while the speed is
 // capped (anti-windup).
 #include <array>
@@ -38,13 +47,12 @@ enum WallPair : int { kPairX = 0, kPairY = 1 };  // left/right, bottom/top
 constexpr double kDefaultServoStepFraction = 2e-4;
 constexpr double kDefaultServoAlpha = 0.5;
 
-// G in (m/s)/Pa; damping is the dashpot coefficient c per contact (N s/m, >= 0); water the
-// stiffness the pore water adds against the wall's motion (N/m, >= 0: the cylinder method, whose
-// water makes the sample far stiffer in volume than its skeleton), so that
-// G = alpha * L * t / (Nc (kn dt + c) + k_water dt). Throws polydem::Error for a non-positive
-// stiffness, length, thickness or step.
+// G in (m/s)/Pa; water is the stiffness the pore water adds against the wall's motion (N/m,
+// >= 0: the cylinder method, whose water makes the sample far stiffer in volume than its
+// skeleton), so that G = alpha * L * t / (Nc kn dt + k_water dt). Throws polydem::Error for a
+// non-positive stiffness, length, thickness or step.
 double servo_gain(double alpha, double wall_length, double thickness, double kn, int contacts,
-                  double dt, double damping = 0.0, double water = 0.0);
+                  double dt, double water = 0.0);
 
 // Outward speed of each wall (m/s; negative: into the sample), clamped to +-max_speed.
 // max_speed must be positive.
@@ -53,6 +61,8 @@ double servo_speed(double gain, double measured, double target, double max_speed
 // Mean compressive stress of the contacts on the two walls of a pair (Pa), of the contacts and
 // the pore water (the total stress), and their total contact count.
 double pair_stress(const Walls& walls, int pair, double thickness);
+// The springs' part of pair_stress (without the contacts' dashpots).
+double pair_spring_stress(const Walls& walls, int pair, double thickness);
 double pair_total_stress(const Walls& walls, int pair, double thickness);
 int pair_contacts(const Walls& walls, int pair);
 // Length of the walls of a pair (height for the x pair, width for the y pair).
@@ -66,7 +76,7 @@ void set_pair_outward_speed(Walls& walls, int pair, double outward_speed);
 struct ServoSettings {
   double alpha = kDefaultServoAlpha;
   double kn = 0.0;          // N/m
-  double damping = 0.0;     // dashpot coefficient per contact, N s/m
+  bool dashpots = false;    // the contacts carry normal dashpots (viscous damping)
   double max_speed = 0.0;   // m/s
   double dt = 0.0;          // s
   double thickness = 1.0;   // m

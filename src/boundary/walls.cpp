@@ -105,7 +105,7 @@ void particle_wall_contacts(const Particles& p, std::size_t i,
     if (update_history) ft = res.tangential_force;
     force += res.force_on_a;
     torque += cross(ov.centroid - x, res.force_on_a);
-    out.push_back({static_cast<int>(i), s, res.force_on_a, ov.centroid});
+    out.push_back({static_cast<int>(i), s, res.force_on_a, ov.centroid, res.dashpot_force});
     const double ratio = (ov.chord > 0.0 ? ov.area / ov.chord : 0.0) / r;
     if (ratio > stats.max_depth_ratio) {
       stats.max_depth_ratio = ratio;
@@ -118,8 +118,10 @@ void particle_wall_contacts(const Particles& p, std::size_t i,
 void collect_wall_forces(Walls& walls) {
   walls.force.fill(Vec2{});
   walls.contacts.fill(0);
+  walls.dashpot.fill(0.0);
   for (const WallContact& c : walls.touching) {
     walls.force[c.side] -= c.force;
+    walls.dashpot[c.side] += c.dashpot;
     ++walls.contacts[c.side];
   }
 }

@@ -22,6 +22,7 @@ struct WallContact {
   int side = 0;
   Vec2 force;  // on the particle, N
   Vec2 point;  // force point (overlap centroid)
+  double dashpot = 0.0;  // the normal dashpot's part of the force on the wall, N (compressive > 0)
 };
 
 struct Walls {
@@ -36,6 +37,9 @@ struct Walls {
   // Last evaluation: force exerted by the particles on each wall (N) and contacts per wall.
   std::array<Vec2, kWallCount> force{};
   std::array<int, kWallCount> contacts{};
+  // The part of each wall's normal force that its contacts' dashpots carry (N, compressive > 0;
+  // 0 without viscous damping): the rest is the springs'.
+  std::array<double, kWallCount> dashpot{};
   std::vector<WallContact> touching;  // the contacts themselves, for measurements and dumps
   // Force of the pore water on each wall along its axis (+x left/right, +y bottom/top), N: set
   // by the pore network of the cylinder method after each step, 0 without one.
@@ -62,6 +66,11 @@ struct Walls {
   // Compressive normal stress of the contacts on a wall: normal force / (length * thickness),
   // Pa (the effective stress on the wall).
   double stress(int side, double thickness) const;
+  // The springs' part of it: stress minus the dashpots' (the servo's measure under viscous
+  // damping, boundary/servo.hpp).
+  double spring_stress(int side, double thickness) const {
+    return stress(side, thickness) - dashpot[side] / (length(side) * thickness);
+  }
   // Compressive stress of the pore water on a wall, and of both together (the total stress).
   double water_stress(int side, double thickness) const;
   double total_stress(int side, double thickness) const {

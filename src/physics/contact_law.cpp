@@ -28,6 +28,7 @@ ContactResult contact_force(const Overlap& ov, const BodyMotion& a, const BodyMo
   // Normal: Fn = kn * delta, delta = A / chord (depth law), or Fn = kn * A (area law).
   double fn;
   double kn_eff;
+  double dashpot = 0.0;
   if (settings.normal == NormalLaw::Depth) {
     const double depth = ov.chord > 0.0 ? ov.area / ov.chord : 0.0;
     fn = props.kn * depth;
@@ -40,7 +41,8 @@ ContactResult contact_force(const Overlap& ov, const BodyMotion& a, const BodyMo
     // Linear dashpot c = 2 zeta sqrt(m_eff k), not clipped while the polygons overlap, so that
     // the restitution is exactly e = exp(-pi zeta / sqrt(1 - zeta^2)). It resists the normal
     // relative velocity beyond what the imposed deformation accounts for.
-    fn += dashpot_coefficient(settings, m_eff, kn_eff) * (vn - dot(field_relative, n));
+    dashpot = dashpot_coefficient(settings, m_eff, kn_eff) * (vn - dot(field_relative, n));
+    fn += dashpot;
   }
 
   // Tangential: incremental spring dFt = -ks vt dt, stored along the current tangent (so it
@@ -57,6 +59,7 @@ ContactResult contact_force(const Overlap& ov, const BodyMotion& a, const BodyMo
   ContactResult r;
   r.force_on_a = t * ft_new - n * fn;
   r.normal_force = fn;
+  r.dashpot_force = dashpot;
   r.tangential_force = ft_new;
   r.sliding = sliding;
   return r;

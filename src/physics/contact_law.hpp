@@ -34,6 +34,7 @@ struct BodyMotion {
 struct ContactResult {
   Vec2 force_on_a;              // force on body a (the force on b is its opposite), N
   double normal_force = 0;      // normal force, N (compressive > 0; the dashpot may pull)
+  double dashpot_force = 0;     // the dashpot's part of normal_force, N (0 without one)
   double tangential_force = 0;  // new stored tangential force along perp(normal), on a
   bool sliding = false;
 };

@@ -41,14 +41,6 @@ double mean_particle_size(const Simulation& sim) {
   return sum / static_cast<double>(p.size());
 }
 
-double mean_particle_mass(const Simulation& sim) {
-  const Particles& p = sim.particles;
-  if (p.empty()) return 0.0;
-  double sum = 0.0;
-  for (double m : p.mass) sum += m;
-  return sum / static_cast<double>(p.size());
-}
-
 double servo_stiffness(const Simulation& sim) {
   double kn = sim.walls.kn;
   if (!(kn > 0.0)) {
@@ -69,7 +61,7 @@ ServoSettings make_servo(const Simulation& sim, double alpha, double max_speed) 
   s.alpha = alpha;
   s.dt = sim.timestep();
   s.kn = servo_stiffness(sim);
-  s.damping = dashpot_coefficient(sim.contact, mean_particle_mass(sim), s.kn);
+  s.dashpots = sim.contact.damping == Damping::Viscous;
   s.max_speed = servo_max_speed(sim, max_speed, s.dt);
   s.thickness = sim.thickness;
   return s;

@@ -56,9 +56,6 @@ struct Laboratory {
 // 0 without particles.
 double mean_particle_size(const Simulation& sim);
 
-// Mean particle mass (kg); 0 without particles.
-double mean_particle_mass(const Simulation& sim);
-
 // Normal stiffness (N/m) the servo assumes per contact: the walls' kn, or the largest material
 // kn, through the normal law's effective stiffness at the mean particle size.
 double servo_stiffness(const Simulation& sim);

@@ -86,14 +86,34 @@ TEST(Servo, PairUpdateUsesMeanStressOfBothWalls) {
   EXPECT_DOUBLE_EQ(w.velocity[kLeft], -v);
 }
 
-// A dashpot per contact answers a speed change at once: the gain counts it with the spring's
-// kn dt, G = alpha L t / (Nc (kn dt + c)).
-TEST(Servo, GainCountsTheDashpotWithTheSpringOfAStep) {
-  EXPECT_DOUBLE_EQ(servo_gain(0.5, 0.1, 1.0, 2e8, 10, 1e-6, 600.0),
-                   0.5 * 0.1 / (10 * (2e8 * 1e-6 + 600.0)));
-  EXPECT_DOUBLE_EQ(servo_gain(0.5, 0.1, 1.0, 2e8, 10, 1e-6, 0.0),
-                   servo_gain(0.5, 0.1, 1.0, 2e8, 10, 1e-6));
-  EXPECT_THROW(servo_gain(0.5, 0.1, 1.0, 2e8, 10, 1e-6, -1.0), Error);
+// With dashpots the proportional part sees the springs' stress only (the dashpots' part of the
+// wall force answers the wall's speed at once), with the springs' gain; the integral part sees
+// the whole stress. Without dashpots the two are the same number.
+TEST(Servo, WithDashpotsTheProportionalPartActsOnTheSpringsStress) {
+  Walls w;
+  w.active = true;
+  w.position = {0.0, 0.1, 0.0, 0.2};
+  // Both walls pushed by 50 kN (250 kPa on L = 0.2, t = 1), 10 kN of it by the dashpots.
+  w.force[kLeft] = {-50e3, 0.0};
+  w.force[kRight] = {50e3, 0.0};
+  w.dashpot[kLeft] = w.dashpot[kRight] = 10e3;
+  w.contacts[kLeft] = w.contacts[kRight] = 2;
+  EXPECT_DOUBLE_EQ(pair_stress(w, kPairX, 1.0), 250e3);
+  EXPECT_DOUBLE_EQ(pair_spring_stress(w, kPairX, 1.0), 200e3);
+  ServoSettings s;
+  s.kn = 1e8;
+  s.dt = 1e-6;
+  s.max_speed = 1e3;
+  s.integral_steps = 10;
+  const double gain = servo_gain(0.5, 0.2, 1.0, 1e8, 2, 1e-6);
+  s.dashpots = true;
+  double integral = 0.0;
+  // Target 180 kPa: the springs' error is 20 kPa, the integral advances by 70 kPa / 10.
+  EXPECT_DOUBLE_EQ(servo_pair(w, kPairX, 180e3, s, &integral), gain * ((200e3 + 7e3) - 180e3));
+  EXPECT_DOUBLE_EQ(integral, 7e3);
+  s.dashpots = false;
+  integral = 0.0;
+  EXPECT_DOUBLE_EQ(servo_pair(w, kPairX, 180e3, s, &integral), gain * ((250e3 + 7e3) - 180e3));
 }
 
 namespace {
@@ -101,9 +121,8 @@ namespace {
 // A pair of walls against a plant whose stress grows as the sample behind them expands at a
 // steady rate: sigma = K (demand - opening), demand advancing by v_demand dt per step, opening
 // the outward travel of each wall (the drained shear's lateral walls as the sample dilates).
-// A dashpot per contact (c = 5 kn dt, about what zeta = 0.3 gives at the automatic step) keeps
-// the gain small. The plant is softer than the kn Nc the gain assumes (loop gain 0.017 per step,
-// as behind real wall contacts). Returns |sigma - target| / target after `steps` steps.
+// The plant is softer than the kn Nc the gain assumes (loop gain 0.1 per step, as behind real
+// wall contacts). Returns |sigma - target| / target after `steps` steps.
 double steady_error(long integral_steps, long steps) {
   Walls w;
   w.active = true;
@@ -113,7 +132,6 @@ double steady_error(long integral_steps, long steps) {
   s.kn = 1e8;
   s.dt = 1e-6;
   s.max_speed = 10.0;
-  s.damping = 5.0 * s.kn * s.dt;
   s.integral_steps = integral_steps;
   const double target = 200e3, stiffness = 1e9, v_demand = 0.05;  // Pa/m, m/s
   double integral = 0.0, demand = target / stiffness, opening = 0.0, sigma = target;
@@ -136,8 +154,8 @@ double steady_error(long integral_steps, long steps) {
 TEST(Servo, IntegralActionRemovesTheStandingErrorOfASteadilyMovingWall) {
   const double proportional = steady_error(0, 20000);
   const double integral = steady_error(500, 20000);
-  // v / G = 0.05 / (0.5 * 0.2 / (10 * (kn dt + c))) = 3,000 Pa.
-  EXPECT_NEAR(proportional, 3000.0 / 200e3, 1e-6);
+  // v / G = 0.05 / (0.5 * 0.2 / (10 kn dt)) = 500 Pa.
+  EXPECT_NEAR(proportional, 500.0 / 200e3, 1e-6);
   EXPECT_LT(integral, 1e-9);
 }
 

@@ -88,6 +88,12 @@ TEST(ContactLaw, DashpotAddsTwoZetaSqrtMkTimesApproachSpeed) {
   const double m_eff = 0.01;
   const ContactResult r = contact_force(ov, a, {}, props(1e8, 0, 0), s, m_eff, 0, 1e-7);
   EXPECT_NEAR(r.normal_force, 100.0 + 2 * 0.3 * std::sqrt(m_eff * 1e8) * 2.0, 1e-9);
+  // The dashpot's part is reported apart (the servo's springs' stress leaves it out).
+  EXPECT_DOUBLE_EQ(r.dashpot_force, dashpot_coefficient(s, m_eff, 1e8) * 2.0);
+  EXPECT_DOUBLE_EQ(r.normal_force - r.dashpot_force, 100.0);
+  s.damping = Damping::Local;
+  EXPECT_DOUBLE_EQ(contact_force(ov, a, {}, props(1e8, 0, 0), s, m_eff, 0, 1e-7).dashpot_force,
+                   0.0);
 }
 
 TEST(MaterialMixing, SameMaterialKeepsItsValuesAndFrictionIsTheSmaller) {

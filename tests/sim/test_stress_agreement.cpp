@@ -113,11 +113,12 @@ TEST(StressAgreement, RelativeDampingKeepsInsideAndBoundaryWithinOnePercent) {
 class DrainedServo : public ::testing::TestWithParam<ContactSettings> {};
 
 // The lateral walls hold sigma3 through a drained shear whatever the damping: the gain counts
-// the dashpot, and the integral action removes the standing error of walls that must keep
-// moving as the sample dilates. With local damping, every 50th step is within 2%. Viscous
-// damping alone (a normal dashpot, nothing on the collective motion) lets the stick-slip
-// collapses of a 200-grain sample ring: the wall stress then leaves 2% for tens of steps (up to
-// 4.8% on this sample) while its mean stays within 0.1% and its rms within 1%.
+// the contacts, and the integral action removes the standing error of walls that must keep
+// moving as the sample dilates. Every 50th step is within 2%. With viscous damping the servo
+// acts on the springs' part of the wall stress (boundary/servo.hpp); the stick-slip collapses
+// of a 200-grain sample still move the wall stress most there: on this sample every 5th step
+// is within 2.6% (1.7% on every 50th), and on one of four packings tried a slip event that
+// drops q by 18% in 200 steps took it to 5.3% for about 100 steps.
 TEST_P(DrainedServo, HoldsSigma3) {
   LabSample lab;
   const auto rows = drained_shear(lab, GetParam(), 0.03, 50);
@@ -132,7 +133,7 @@ TEST_P(DrainedServo, HoldsSigma3) {
   const double n = static_cast<double>(rows.size());
   EXPECT_LT(std::fabs(sum / n), 0.003);
   EXPECT_LT(std::sqrt(sum2 / n), 0.012);
-  EXPECT_LT(worst, GetParam().damping == Damping::Viscous ? 0.06 : 0.02);
+  EXPECT_LT(worst, 0.02);
 }
 
 namespace {
@@ -174,3 +175,4 @@ TEST(ConsolidationEquilibrium, StressesHoldWithinToleranceWhenTheWallsStop) {
   sim.run(20000);
   EXPECT_LT(worst, tolerance);
 }
+
