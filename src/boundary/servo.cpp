@@ -57,7 +57,7 @@ double servo_pair(Walls& walls, int pair, double target, const ServoSettings& s,
                   double feed_forward) {
   const int per_wall = (pair_contacts(walls, pair) + 1) / 2;
   const double gain = servo_gain(s.alpha, pair_length(walls, pair), s.thickness, s.kn, per_wall,
-                                s.dt, s.water_stiffness[pair]);
+                                 s.dt, s.water_stiffness[pair]);
   const double total = pair_stress(walls, pair, s.thickness);
   // With dashpots the proportional part acts on the springs' stress (the header says why); the
   // integral on the whole, so that the wall stress itself settles at the target.

@@ -20,8 +20,8 @@ const char* wall_name(int side);
 struct WallContact {
   int particle = 0;
   int side = 0;
-  Vec2 force;  // on the particle, N
-  Vec2 point;  // force point (overlap centroid)
+  Vec2 force;            // on the particle, N
+  Vec2 point;            // force point (overlap centroid)
   double dashpot = 0.0;  // the normal dashpot's part of the force on the wall, N (compressive > 0)
 };
 

@@ -207,7 +207,8 @@ void ShearStage::setup(Simulation& sim) {
   lab.sigma3 = options_.drainage == Drainage::Drained ? options_.sigma3 : 0.0;
   if (options_.drainage == Drainage::Cylinder) {
     if (!sim.pores) throw Error("a cylinder shear needs its pore network (prepare_shear)");
-    lab.sigma3 = pair_stress(sim.walls, kPairX, sim.thickness) + sim.pores->network().mean_pressure();
+    lab.sigma3 =
+        pair_stress(sim.walls, kPairX, sim.thickness) + sim.pores->network().mean_pressure();
   }
   lab.height0 = sim.walls.height();
   lab.width0 = sim.walls.width();

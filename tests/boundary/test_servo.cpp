@@ -63,15 +63,26 @@ TEST(Servo, PairWallsMoveSymmetricallyOutward) {
   EXPECT_DOUBLE_EQ(0.5 * (w.position[kBottom] + w.position[kTop]), 1.0);
 }
 
-TEST(Servo, PairUpdateUsesMeanStressOfBothWalls) {
+namespace {
+
+// A box 0.1 wide and 0.2 high whose left and right walls are pushed outwards by the given forces
+// (N) through the given numbers of contacts.
+Walls pushed_pair(double left, double right, int left_contacts, int right_contacts) {
   Walls w;
   w.active = true;
   w.position = {0.0, 0.1, 0.0, 0.2};
+  w.force[kLeft] = {-left, 0.0};
+  w.force[kRight] = {right, 0.0};
+  w.contacts[kLeft] = left_contacts;
+  w.contacts[kRight] = right_contacts;
+  return w;
+}
+
+}  // namespace
+
+TEST(Servo, PairUpdateUsesMeanStressOfBothWalls) {
   // Left wall pushed by 30 kN, right by 10 kN: stresses 150 kPa and 50 kPa on L = 0.2, t = 1.
-  w.force[kLeft] = {-30e3, 0.0};
-  w.force[kRight] = {10e3, 0.0};
-  w.contacts[kLeft] = 3;
-  w.contacts[kRight] = 1;
+  Walls w = pushed_pair(30e3, 10e3, 3, 1);
   EXPECT_DOUBLE_EQ(pair_stress(w, kPairX, 1.0), 100e3);
   EXPECT_EQ(pair_contacts(w, kPairX), 4);
   ServoSettings s;
@@ -90,14 +101,9 @@ TEST(Servo, PairUpdateUsesMeanStressOfBothWalls) {
 // wall force answers the wall's speed at once), with the springs' gain; the integral part sees
 // the whole stress. Without dashpots the two are the same number.
 TEST(Servo, WithDashpotsTheProportionalPartActsOnTheSpringsStress) {
-  Walls w;
-  w.active = true;
-  w.position = {0.0, 0.1, 0.0, 0.2};
   // Both walls pushed by 50 kN (250 kPa on L = 0.2, t = 1), 10 kN of it by the dashpots.
-  w.force[kLeft] = {-50e3, 0.0};
-  w.force[kRight] = {50e3, 0.0};
+  Walls w = pushed_pair(50e3, 50e3, 2, 2);
   w.dashpot[kLeft] = w.dashpot[kRight] = 10e3;
-  w.contacts[kLeft] = w.contacts[kRight] = 2;
   EXPECT_DOUBLE_EQ(pair_stress(w, kPairX, 1.0), 250e3);
   EXPECT_DOUBLE_EQ(pair_spring_stress(w, kPairX, 1.0), 200e3);
   ServoSettings s;

@@ -175,4 +175,3 @@ TEST(ConsolidationEquilibrium, StressesHoldWithinToleranceWhenTheWallsStop) {
   sim.run(20000);
   EXPECT_LT(worst, tolerance);
 }
-
