@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iomanip>
 #include <numeric>
+#include <sstream>
 #include <utility>
 
 #include "fluid/triangulation.hpp"
@@ -168,6 +170,22 @@ PoreMesh build_pore_mesh(const Particles& particles, const Walls& walls, double 
   if (!walls.active || !(walls.width() > 0.0) || !(walls.height() > 0.0))
     throw Error("the pore network needs the four walls of a box with positive width and height");
   if (!(spacing > 0.0)) throw Error("the pore network needs a wall-point spacing > 0");
+  // Checked before any count is made (a count that overflows an int, or the 20 bits of a
+  // wall-point key, would otherwise be possible).
+  const double limit =
+      std::min(static_cast<double>(kMaxWallSegments),
+               std::max(static_cast<double>(kMinWallSegmentLimit),
+                        kWallSegmentsPerParticle * static_cast<double>(particles.size())));
+  const double longest = std::max(walls.width(), walls.height()) / spacing;
+  if (!(longest <= limit)) {
+    std::ostringstream os;
+    os << "the pore network would need " << std::setprecision(3) << longest
+       << " points along a wall (walls " << walls.width() << " m by " << walls.height()
+       << " m, one point per mean particle size of " << spacing << " m); it allows "
+       << static_cast<long>(limit) << " for " << particles.size()
+       << " particles: fill the box with grains (the cylinder method needs a packed sample)";
+    throw Error(os.str());
+  }
   PoreMesh mesh;
   mesh.spacing = spacing;
   for (int side = 0; side < kWallCount; ++side) {

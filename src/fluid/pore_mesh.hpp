@@ -26,6 +26,15 @@ namespace polydem {
 // A centroid nearer a wall line than this fraction of the wall-point spacing is no mesh vertex.
 constexpr double kWallMargin = 0.1;
 
+// Most wall segments (per wall side) a mesh may have: kWallSegmentsPerParticle times the
+// particle count, at least kMinWallSegmentLimit, at most kMaxWallSegments (the 20 bits of a
+// wall point's key). A box of N grains has about sqrt(N) grain
+// sizes along a wall; walls far longer than that (an almost empty box) would make millions of
+// pores of water and no grains, and build_pore_mesh refuses them with an error instead.
+constexpr int kMinWallSegmentLimit = 4096;
+constexpr int kWallSegmentsPerParticle = 16;
+constexpr int kMaxWallSegments = (1 << 20) - 1;
+
 struct MeshVertex {
   int particle = -1;  // storage index of the particle (its centroid), or -1 for a wall point
   // Wall point position: x = sum_s wx[s] * walls.position[s], y = sum_s wy[s] * position[s].
@@ -69,7 +78,8 @@ double mean_particle_size(const Particles& particles, const std::vector<Shape>& 
 // A new mesh at the current positions. `previous` (may be null) lends its wall segment counts
 // when they stay within 0.6 segment of the walls' length / spacing, and its triangles when they
 // are still a Delaunay triangulation of the same points (kept_triangles). Throws polydem::Error
-// for walls that are not active or have no positive width and height, or for a spacing <= 0.
+// for walls that are not active or have no positive width and height, for a spacing <= 0, and
+// for walls longer than the segment limit above allows.
 PoreMesh build_pore_mesh(const Particles& particles, const Walls& walls, double spacing,
                          const PoreMesh* previous = nullptr);
 

@@ -75,6 +75,20 @@ TEST(HostileDecks, ShearThatWouldCrossTheWallsInOneStepIsRefused) {
       R"(in\.deck:5: shear: the rate 1e\+09 /s moves a wall .*)");
 }
 
+TEST(HostileDecks, CylinderShearInAnAlmostEmptyBoxIsRefused) {
+  // Before: a fuzzed deck (tests/fuzz/corpus_run/long_walls.in) ran out of time making 5e8
+  // wall points for the pore network of a box 800 km by 1 cm with 15 grains.
+  const auto start = std::chrono::steady_clock::now();
+  expect_error(
+      run_deck_text(squares(1e-3) + "walls box 0 0.008e8 0 0.01\n"
+                                    "create_particles random 15 shapes sq material sand seed 1\n"
+                                    "undrained cylinder kw 2.2e9 viscosity 1e-3 diameter 450e-6 "
+                                    "u0 10e3\n"
+                                    "shear axial rate 10 strain 0.01\n"),
+      R"(in\.deck:6: shear: the pore network would need 7.09e\+08 points along a wall .*)");
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 10.0);
+}
+
 TEST(HostileDecks, HugeTimeStepIsNamedInTheBlowUpMessage) {
   expect_error(
       run_deck_text(squares(1e-3) + "walls box 0 0.01 0 0.01\n"

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 
 #include "fluid/packing.hpp"
 #include "fluid/pore_mesh.hpp"
@@ -132,4 +133,24 @@ TEST(PoreMesh, EmptyBoxIsTwoPoresAndBadWallsAreAnError) {
   EXPECT_THROW(build_pore_mesh(s.particles, s.walls, 2.0), Error);
   s.set_box(0.0, 0.0, 0.0, 1.0);
   EXPECT_THROW(build_pore_mesh(s.particles, s.walls, 2.0), Error);
+}
+
+// Walls far longer than the grains can fill (a fuzzed deck had an 800 km by 1 cm box of 15
+// grains: 5e8 wall points) are refused with an error before any point is made, whatever the
+// count: also beyond what an int or a wall point's key could hold.
+TEST(PoreMesh, WallsFarLongerThanTheSampleAreAnError) {
+  Scene s;
+  s.shapes = test::study_shapes();
+  s.set_box(0.0, kMinWallSegmentLimit * 1.0, 0.0, 1.0);  // exactly at the limit: allowed
+  EXPECT_EQ(build_pore_mesh(s.particles, s.walls, 1.0).wall_segments[kBottom],
+            kMinWallSegmentLimit);
+  for (double width : {kMinWallSegmentLimit * 1.5, 8e5, 1e30}) {
+    s.set_box(0.0, width, 0.0, 1.0);
+    try {
+      build_pore_mesh(s.particles, s.walls, 1.0);
+      ADD_FAILURE() << "no error for a wall of " << width << " spacings";
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find("points along a wall"), std::string::npos) << e.what();
+    }
+  }
 }
