@@ -7,8 +7,10 @@
 // 1.02, 0.90 for three seeds), and by as much from one numerical variant to the next on the
 // same sample, as the trajectories part: a difference of 3% is not resolvable from one sample,
 // so the means over the three samples are compared, within 5%. A long run (ctest label
-// `validation`, 17 minutes on one core); the figures are printed. Run on 2026-12-16 it fails on
-// the viscous variant (large-strain q/p -7.2%, lower on every seed): manual/commands/contact.md.
+// `validation`, 8 to 17 minutes on one core); the figures are printed. Run on 2026-12-16 it
+// fails on the viscous variant: large-strain q/p -7.2% (lower on every seed) with the lateral
+// servo on the whole wall stress, -13.6% (-11.8, -20.9, -8.1) with the servo on the springs'
+// part that holds sigma3 more tightly (manual/commands/contact.md).
 #include <gtest/gtest.h>
 
 #include <algorithm>
