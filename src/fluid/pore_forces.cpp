@@ -2,9 +2,9 @@
 
 namespace polydem {
 
-// All serial: in a 1,000-grain cylinder step each loop is 10 to 25 us of work, and as OpenMP
-// loops they made the pore section of a 2-thread step 12% slower than serial (0.87-0.88 s
-// against 0.76-0.79 s for 6,000 steps, 2026-12-16).
+// All serial: in a 1,000-grain cylinder step each loop is 10 to 25 us of work, and the rates
+// (with the mesh's inversion check) as OpenMP loops made the pore section of a 2-thread step
+// 12% slower than serial (0.87-0.88 s against 0.76-0.79 s for 6,000 steps, 2026-12-16).
 
 namespace {
 
