@@ -1,23 +1,25 @@
 // Results that do not move with numerical choices: the peak and large-strain stress ratio q/p
 // and the void ratio of a dense drained shear at 200 kPa, when the damping mode changes (local
-// 0.3, local 0.7, viscous 0.3) and when the shear rate is halved, on three samples of 300 grains
-// (seeds 7, 8, 9). The peak is a sharp quantity: each variant within 3% of the reference on
-// each sample. After the peak a sample this small flows by stick-slip, and its large-strain
-// values scatter by about 6% from one sample to the next (measured on 400 grains: q/p 0.93,
-// 1.02, 0.90 for three seeds), and by as much from one numerical variant to the next on the
-// same sample, as the trajectories part: a difference of 3% is not resolvable from one sample,
-// so the means over the three samples are compared, within 5%. A long run (ctest label
-// `validation`, 8 to 17 minutes on one core); the figures are printed. Run on 2026-12-16 it
-// fails on the viscous variant: large-strain q/p -7.2% (lower on every seed) with the lateral
-// servo on the whole wall stress, -13.6% (-11.8, -20.9, -8.1) with the servo on the springs'
-// part that holds sigma3 more tightly (manual/commands/contact.md).
+// 0.3, local 0.7, viscous 0.3) and when the shear rate is halved. After the peak a sample of 300
+// grains flows by stick-slip, and the trajectories of two numerical variants part: their
+// large-strain values differ by 4% to 8% (standard deviation) from one sample to the next,
+// whatever the mean difference. One sample cannot tell 3%; so seven samples (seeds 7 to 13) are
+// sheared, and each figure's mean difference from the reference (local 0.7 at 1/s) must lie,
+// with its 95% interval (Student t, 6 degrees of freedom), within 3%. A long run (ctest label
+// `validation`, about 20 minutes on one core); the figures are printed. From the run of
+// 2026-12-16 (manual/commands/contact.md) it fails on six of the nine figures: viscous 0.3
+// lowers the large-strain q/p by 10.1% +- 7.5 and moves its peak and e by more than 3% with
+// the interval; the half rate's large-strain q/p (-3.0% +- 6.6) and local 0.3's (-0.3% +- 3.3)
+// are within 3% only as means (their scatter would need about 25 samples); local 0.3 leaves the
+// large-strain e 4.0% +- 3.0 lower.
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
-#include <memory>
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -51,8 +53,7 @@ const Simulation& dense_sample(unsigned long long seed) {
   return lab->sim;
 }
 
-ShearFigures drained_figures(unsigned long long seed, const ContactSettings& contact,
-                             double rate) {
+ShearFigures drained_figures(unsigned long long seed, const ContactSettings& contact, double rate) {
   LabSample lab;
   Simulation& sim = lab.sim;
   copy_state(dense_sample(seed), sim);
@@ -104,28 +105,37 @@ TEST(NumericsValidation, DrainedResultsDoNotMoveWithDampingAndRate) {
   const std::vector<Variant> variants = {{"local 0.3", damping(Damping::Local, 0.3), 1.0},
                                          {"viscous 0.3", damping(Damping::Viscous, 0.3), 1.0},
                                          {"rate 0.5/s", damping(Damping::Local, 0.7), 0.5}};
-  const unsigned long long seeds[] = {7, 8, 9};
-  std::vector<double> large_ratio(variants.size(), 0.0), large_e(variants.size(), 0.0);
+  const std::vector<unsigned long long> seeds = {7, 8, 9, 10, 11, 12, 13};
+  constexpr double kT95 = 2.447;  // Student t, 97.5%, 6 degrees of freedom
+  ASSERT_EQ(seeds.size(), 7u);
+  // Relative differences from the reference, per variant and figure, one per seed.
+  const char* figures[] = {"peak q/p", "large-strain q/p", "large-strain e"};
+  std::vector<std::array<std::vector<double>, 3>> differences(variants.size());
   for (unsigned long long seed : seeds) {
     const ShearFigures ref = drained_figures(seed, damping(Damping::Local, 0.7), 1.0);
-    std::printf("seed %llu, local 0.7, 1/s: peak q/p %.4f  large-strain q/p %.4f  e %.4f\n",
-                seed, ref.peak_ratio, ref.large_ratio, ref.large_e);
+    std::printf("seed %llu, local 0.7, 1/s: peak q/p %.4f  large-strain q/p %.4f  e %.4f\n", seed,
+                ref.peak_ratio, ref.large_ratio, ref.large_e);
     for (std::size_t v = 0; v < variants.size(); ++v) {
       const ShearFigures f = drained_figures(seed, variants[v].contact, variants[v].rate);
+      const double d[3] = {relative(f.peak_ratio, ref.peak_ratio),
+                           relative(f.large_ratio, ref.large_ratio),
+                           relative(f.large_e, ref.large_e)};
       std::printf("seed %llu, %-12s peak q/p %+.2f%%  large-strain q/p %+.2f%%  e %+.2f%%\n", seed,
-                  variants[v].name.c_str(), 100 * relative(f.peak_ratio, ref.peak_ratio),
-                  100 * relative(f.large_ratio, ref.large_ratio),
-                  100 * relative(f.large_e, ref.large_e));
-      EXPECT_NEAR(relative(f.peak_ratio, ref.peak_ratio), 0.0, 0.03)
-          << "seed " << seed << ", " << variants[v].name;
-      large_ratio[v] += relative(f.large_ratio, ref.large_ratio) / 3.0;
-      large_e[v] += relative(f.large_e, ref.large_e) / 3.0;
+                  variants[v].name.c_str(), 100 * d[0], 100 * d[1], 100 * d[2]);
+      for (int k = 0; k < 3; ++k) differences[v][k].push_back(d[k]);
     }
   }
-  for (std::size_t v = 0; v < variants.size(); ++v) {
-    std::printf("mean of 3 samples, %-12s large-strain q/p %+.2f%%  e %+.2f%%\n",
-                variants[v].name.c_str(), 100 * large_ratio[v], 100 * large_e[v]);
-    EXPECT_NEAR(large_ratio[v], 0.0, 0.05) << variants[v].name;
-    EXPECT_NEAR(large_e[v], 0.0, 0.05) << variants[v].name;
-  }
+  for (std::size_t v = 0; v < variants.size(); ++v)
+    for (int k = 0; k < 3; ++k) {
+      const std::vector<double>& x = differences[v][k];
+      const double n = static_cast<double>(x.size());
+      double mean = 0.0, square = 0.0;
+      for (double d : x) mean += d / n;
+      for (double d : x) square += (d - mean) * (d - mean);
+      const double sd = std::sqrt(square / (n - 1.0));
+      const double half = kT95 * sd / std::sqrt(n);
+      std::printf("%-12s %-17s mean %+.2f%% +- %.2f%% (95%%), sd %.2f%%\n",
+                  variants[v].name.c_str(), figures[k], 100 * mean, 100 * half, 100 * sd);
+      EXPECT_LT(std::fabs(mean) + half, 0.03) << variants[v].name << ", " << figures[k];
+    }
 }
