@@ -233,6 +233,12 @@ TEST(PoreGeometry, WaterPowerEqualsWorkRateOfThePressureForces) {
   for (double& u : pressure) u = rng.uniform(1e4, 3e5);
   std::vector<double> rate;
   volume_rates(n.geometry.gradient, s.particles, s.walls, rate);
+  // The step loop's form, V' = V + dt dV/dt in one pass, gives the same bits.
+  const double dt = 1e-6;
+  std::vector<double> next;
+  advance_volumes(n.geometry.gradient, s.particles, s.walls, dt, n.geometry.void_volume, next);
+  for (std::size_t i = 0; i < rate.size(); ++i)
+    EXPECT_EQ(next[i], n.geometry.void_volume[i] + dt * rate[i]) << i;
   double water_power = 0.0, scale = 0.0;
   for (std::size_t i = 0; i < rate.size(); ++i) {
     water_power += pressure[i] * rate[i];

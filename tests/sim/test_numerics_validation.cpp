@@ -6,7 +6,7 @@
 // whatever the mean difference. One sample cannot tell 3%; so seven samples (seeds 7 to 13) are
 // sheared, and each figure's mean difference from the reference (local 0.7 at 1/s) must lie,
 // with its 95% interval (Student t, 6 degrees of freedom), within 3%. A long run (ctest label
-// `validation`, about 20 minutes on one core); the figures are printed. From the run of
+// `validation`, 17 minutes on one core on 2026-12-16); the figures are printed. From the run of
 // 2026-12-16 (manual/commands/contact.md) it fails on six of the nine figures: viscous 0.3
 // lowers the large-strain q/p by 10.1% +- 7.5 and moves its peak and e by more than 3% with
 // the interval; the half rate's large-strain q/p (-3.0% +- 6.6) and local 0.3's (-0.3% +- 3.3)

@@ -118,7 +118,7 @@ class DrainedServo : public ::testing::TestWithParam<ContactSettings> {};
 // acts on the springs' part of the wall stress (boundary/servo.hpp); the stick-slip collapses
 // of a 200-grain sample still move the wall stress most there: on this sample every 5th step
 // is within 2.6% (1.7% on every 50th), and on one of four packings tried a slip event that
-// drops q by 18% in 200 steps took it to 5.3% for about 100 steps.
+// drops q by 18% in 200 steps took it to 5.3%, and above 2% for about 240 steps.
 TEST_P(DrainedServo, HoldsSigma3) {
   LabSample lab;
   const auto rows = drained_shear(lab, GetParam(), 0.03, 50);
