@@ -9,15 +9,15 @@ namespace polydem {
 namespace {
 
 // dV_i/dt of row i.
-inline double row_rate(const VolumeGradient& g, const Particles& particles, const Walls& walls,
-                       std::size_t i) {
+inline double row_rate(const VolumeGradient& g, const Particles& particles,
+                       const std::array<double, kWallCount>& wall_velocity, std::size_t i) {
   double sum = 0.0;
   for (int k = g.row_begin[i]; k < g.row_begin[i + 1]; ++k) {
     const std::size_t p = static_cast<std::size_t>(g.particle[k]);
     sum += dot(g.d_position[k], particles.velocity[p]) + g.d_angle[k] * particles.omega[p];
   }
   for (int k = g.wall_begin[i]; k < g.wall_begin[i + 1]; ++k)
-    sum += g.d_wall[k] * walls.velocity[g.wall_side[k]];
+    sum += g.d_wall[k] * wall_velocity[g.wall_side[k]];
   return sum;
 }
 
@@ -26,14 +26,15 @@ inline double row_rate(const VolumeGradient& g, const Particles& particles, cons
 void volume_rates(const VolumeGradient& g, const Particles& particles, const Walls& walls,
                   std::vector<double>& rate) {
   rate.resize(g.pore_count());
-  for (std::size_t i = 0; i < rate.size(); ++i) rate[i] = row_rate(g, particles, walls, i);
+  for (std::size_t i = 0; i < rate.size(); ++i) rate[i] = row_rate(g, particles, walls.velocity, i);
 }
 
-void advance_volumes(const VolumeGradient& g, const Particles& particles, const Walls& walls,
-                     double dt, const std::vector<double>& volume, std::vector<double>& next) {
+void advance_volumes(const VolumeGradient& g, const Particles& particles,
+                     const std::array<double, kWallCount>& wall_velocity, double dt,
+                     const std::vector<double>& volume, std::vector<double>& next) {
   next.resize(g.pore_count());
   for (std::size_t i = 0; i < next.size(); ++i)
-    next[i] = volume[i] + dt * row_rate(g, particles, walls, i);
+    next[i] = volume[i] + dt * row_rate(g, particles, wall_velocity, i);
 }
 
 void add_pressure_forces(const VolumeGradient& g, const std::vector<double>& pressure, Vec2* force,

@@ -17,10 +17,11 @@ namespace polydem {
 // dV_i/dt (m^3/s) for every pore from the particles' velocity and spin and the walls' velocity.
 void volume_rates(const VolumeGradient& g, const Particles& particles, const Walls& walls,
                   std::vector<double>& rate);
-// next[i] = volume[i] + dt dV_i/dt, the same bits as from volume_rates (one array fewer to pass
-// over in every step).
-void advance_volumes(const VolumeGradient& g, const Particles& particles, const Walls& walls,
-                     double dt, const std::vector<double>& volume, std::vector<double>& next);
+// next[i] = volume[i] + dt dV_i/dt, the same bits as from volume_rates with walls moving at
+// wall_velocity (one array fewer to pass over in every step).
+void advance_volumes(const VolumeGradient& g, const Particles& particles,
+                     const std::array<double, kWallCount>& wall_velocity, double dt,
+                     const std::vector<double>& volume, std::vector<double>& next);
 
 // Adds the pressure force and torque of the pores, pressure[i] (Pa) in pore i, to every particle
 // (force and torque by storage index): force[p] += pressure_i dV_i/dx_p and

@@ -161,10 +161,15 @@ void PoreNetwork::remesh(const Particles& particles, const Walls& walls) {
 }
 
 bool PoreNetwork::advance(const Particles& particles, const Walls& walls, double dt) {
+  return advance(particles, walls, walls.velocity, dt);
+}
+
+bool PoreNetwork::advance(const Particles& particles, const Walls& walls,
+                          const std::array<double, kWallCount>& wall_velocity, double dt) {
   if (drains_changed_) set_links();
   const std::size_t n = volume_.size();
   // V follows the geometry below the floor too; the storage stays at the floor meanwhile.
-  advance_volumes(gradient_, particles, walls, dt, volume_, next_volume_);
+  advance_volumes(gradient_, particles, wall_velocity, dt, volume_, next_volume_);
   next_storage_.resize(n);
   const bool reached = wall_drift_.correct(particles, walls, next_volume_);
   for (std::size_t i = 0; i < n; ++i) next_storage_[i] = std::max(next_volume_[i], floor_[i]);

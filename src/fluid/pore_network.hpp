@@ -59,10 +59,13 @@ struct PoreNetworkSettings {
   double thickness = 1.0;     // slab thickness t (m)
   double spacing = 0.0;       // wall-point spacing (m); <= 0: the mean particle size at start
   SolverKind solver = SolverKind::kKeptFactor;
-  // Kept factor (fluid/pressure_solver.hpp): bound on every pore's pressure error (Pa); 0.1 Pa
-  // moves a grain by 0.1 Pa * (l t) ~ 1e-4 N next to contact forces of ~100 N, and W is exact
-  // whatever it is. The factor is renewed when refactor_iterations corrections do not reach it.
-  double tolerance = 0.1;
+  // Kept factor (fluid/pressure_solver.hpp): bound on every pore's pressure error (Pa); 10 Pa
+  // moves a grain by 10 Pa * (l t) ~ 1e-2 N next to contact forces of ~100 N at 200 kPa, and W
+  // is exact whatever it is. The factor is renewed when refactor_iterations corrections do not
+  // reach it. Against 0.1 Pa (measured on the study's dense 200 kPa sample, 6,000 steps): second
+  // corrections 40 instead of 557 per 1,000 steps, the step 3% faster, the mean pore pressure
+  // the same to 1 Pa and the extremes to 3 Pa.
+  double tolerance = 10.0;
   int refactor_iterations = 1;
 };
 
@@ -95,6 +98,10 @@ public:
   // over at the new positions, or a grain not followed by WallDrift has reached a wall: remesh
   // before using the forces.
   bool advance(const Particles& particles, const Walls& walls, double dt);
+  // The same with the walls' velocity over the drift given apart (the walls at their positions
+  // after it): the step loop runs this in the next step, after the servo has set new velocities.
+  bool advance(const Particles& particles, const Walls& walls,
+               const std::array<double, kWallCount>& wall_velocity, double dt);
 
   // New triangulation at the current positions, exact volumes and gradient, water remapped.
   void remesh(const Particles& particles, const Walls& walls);

@@ -57,7 +57,7 @@ struct SolveReport {
 
 class PressureSolver {
 public:
-  explicit PressureSolver(SolverKind kind = SolverKind::kKeptFactor, double tolerance = 0.1,
+  explicit PressureSolver(SolverKind kind = SolverKind::kKeptFactor, double tolerance = 10.0,
                           int refactor_iterations = 1);
   ~PressureSolver();
   PressureSolver(PressureSolver&&) noexcept;

@@ -61,9 +61,11 @@ void DumpWriter::start_of_run(const Simulation& sim) {
   interval_.mark_written(sim);
 }
 
+bool DumpWriter::due(const Simulation& sim, bool last) const { return last || interval_.due(sim); }
+
 void DumpWriter::after_step(const Simulation& sim, bool last) {
   // The only work on a step that is not due is this test: output stays off the hot path.
-  if (last || interval_.due(sim)) write_snapshot(sim);
+  if (due(sim, last)) write_snapshot(sim);
 }
 
 void DumpWriter::write_snapshot(const Simulation& sim) {

@@ -43,6 +43,7 @@ public:
 
   void start_of_run(const Simulation& sim) override;
   void after_step(const Simulation& sim, bool last) override;
+  bool due(const Simulation& sim, bool last) const override;
 
   // Writes the snapshot of the current step now (if not written yet) and updates the .pvd.
   void write_snapshot(const Simulation& sim);

@@ -19,6 +19,7 @@ public:
 
   void start_of_run(const Simulation& sim) override;
   void after_step(const Simulation& sim, bool last) override;
+  bool due(const Simulation& sim, bool last) const override;
 
 private:
   long every_;

@@ -126,8 +126,12 @@ void ThermoWriter::start_of_run(const Simulation& sim) {
   write_row(sim);
 }
 
+bool ThermoWriter::due(const Simulation& sim, bool last) const {
+  return last || interval_.due(sim);
+}
+
 void ThermoWriter::after_step(const Simulation& sim, bool last) {
-  if (last || interval_.due(sim)) write_row(sim);
+  if (due(sim, last)) write_row(sim);
 }
 
 void ThermoWriter::end_of_run(const Simulation& sim) {

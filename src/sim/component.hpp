@@ -31,6 +31,10 @@ public:
   // the final step of the run. The writer decides whether the step is due.
   virtual void start_of_run(const Simulation&) {}
   virtual void after_step(const Simulation& sim, bool last) = 0;
+  // Whether after_step will write at this step: before a writer that is due, the step loop
+  // completes the state (a pending pore network step). The default, always, is safe for a
+  // writer that reads anything; writers that write every N steps say when.
+  virtual bool due(const Simulation&, bool /*last*/) const { return true; }
   virtual void end_of_run(const Simulation&) {}
 
 private:

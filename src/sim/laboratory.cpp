@@ -245,10 +245,11 @@ void ShearStage::set_wall_velocities(Simulation& sim) {
       // the water is nearly incompressible next to the skeleton, so the servo corrects only what
       // the skeleton and the water's own compressibility change. All of it is a function of the
       // current state (restarts continue bit-identically).
-      const PoreNetwork& net = sim.pores->network();
-      const auto sealed = net.sealed_wall_stiffness();
-      servo_.water_stiffness[kPairX] = sealed[kLeft] + sealed[kRight];
-      const double effective_target = sim.lab.sigma3 - net.mean_pressure();
+      // The network's reading at the positions of the contacts' (sim/pore_pressure.hpp).
+      const PorePressure::ServoReading water = sim.pores->servo_reading();
+      servo_.water_stiffness[kPairX] =
+          water.sealed_stiffness[kLeft] + water.sealed_stiffness[kRight];
+      const double effective_target = sim.lab.sigma3 - water.mean_pressure;
       servo_pair(w, kPairX, effective_target, servo_, &sim.lab.servo_integral, keep_area);
       return;
     }

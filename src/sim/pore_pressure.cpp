@@ -23,29 +23,64 @@ void PorePressure::start(const Particles& particles, const std::vector<Shape>& s
   network_.start(particles, shapes, walls);
   for (int s = 0; s < kWallCount; ++s) network_.set_drain(s, drains[s]);
   remeshes_ = steps_ = corrections_ = factorisations_ = 0;
+  pending_ = false;
   update_forces(particles.size());
 }
 
-void PorePressure::after_drift(const Particles& particles, const Walls& walls, double dt) {
-  const bool turned_over = network_.advance(particles, walls, dt);
+void PorePressure::defer(const Walls& walls, double dt) {
+  if (pending_) throw Error("internal: a pore network step deferred while one is pending");
+  pending_ = true;
+  pending_dt_ = dt;
+  pending_wall_velocity_ = walls.velocity;
+  pending_wall_position_ = walls.position;
+}
+
+bool PorePressure::complete(const Particles& particles, const Walls& walls) {
+  if (!pending_) return false;
+  // Between the drift and this, only wall velocities may change (the servo); a wall moved in
+  // between would give volumes of positions that never were.
+  if (walls.position != pending_wall_position_)
+    throw Error("internal: the walls moved while a pore network step was pending");
+  pending_ = false;
+  const bool turned_over = network_.advance(particles, walls, pending_wall_velocity_, pending_dt_);
   ++steps_;
   corrections_ += network_.last_solve().iterations;
   if (network_.last_solve().factorised) ++factorisations_;
-  if (turned_over || network_.steps_since_remesh() >= remesh_every_) {
+  const bool remesh = turned_over || network_.steps_since_remesh() >= remesh_every_;
+  if (remesh) {
     network_.remesh(particles, walls);
     ++remeshes_;
   }
   update_forces(particles.size());
+  return remesh;
 }
 
+void PorePressure::after_drift(const Particles& particles, const Walls& walls, double dt) {
+  defer(walls, dt);
+  complete(particles, walls);
+}
+
+const PoreNetwork& PorePressure::network() const {
+  if (pending_) throw Error("internal: the pore network read while its step is pending");
+  return network_;
+}
+
+// The arrays keep their addresses while their size does not change (forces() hands them out
+// before the step that fills them).
 void PorePressure::update_forces(std::size_t particle_count) {
-  force_.assign(particle_count, Vec2{});
-  torque_.assign(particle_count, 0.0);
+  force_.resize(particle_count);
+  torque_.resize(particle_count);
+  std::fill(force_.begin(), force_.end(), Vec2{});
+  std::fill(torque_.begin(), torque_.end(), 0.0);
   network_.add_particle_forces(force_.data(), torque_.data());
   wall_forces_ = network_.wall_forces();
+  // The servo's reading of this state, here (in the pair phase, next to the contacts of the
+  // same positions) rather than in the serial part of the step.
+  reading_ = ServoReading{network_.mean_pressure(), network_.sealed_wall_stiffness()};
 }
 
 void PorePressure::permute(const std::vector<int>& order) {
+  if (pending_) throw Error("internal: the particles sorted while a pore network step is pending");
   network_.permute_particles(order);
   update_forces(order.size());
 }

@@ -7,9 +7,18 @@
 //
 // In a step: the particle pass kicks each particle with its contact forces plus forces(), the
 // pressure forces G^T u of the pressures u_n of the positions x_n; after the drift to x_{n+1}
-// after_drift() updates the volumes (rate form) and solves the pressures u_{n+1} (implicit,
-// water-conserving), remeshes when due, and computes the forces of the next kick. So the forces
-// of a step are known before its kick, and the step stays one parallel region.
+// defer() records that the network must follow it, and complete() then updates the volumes
+// (rate form), solves the pressures u_{n+1} (implicit, water-conserving), remeshes when due, and
+// computes the forces of the next kick. The step loop runs complete() at the start of the next
+// step's pair phase, on one thread while the others evaluate contacts (the pair loop reads
+// positions only, the network reads positions, velocities and walls and writes its own state),
+// so the forces of a step are known before its kick and the step stays one parallel region.
+// complete() is the same computation whenever it runs (the walls' velocity over the drift is
+// kept by defer(), since the servo sets the next one before it runs), so results depend neither
+// on the thread count nor on when a reader made it run: anything that reads the network
+// between steps (output, the storage sort, the end of a run) runs it first, and network()
+// refuses to be read while a step is pending. The lateral servo of the cylinder method reads
+// servo_reading(), the network at x_n, together with the contacts at x_n.
 #include <array>
 #include <limits>
 #include <vector>
@@ -31,14 +40,33 @@ public:
   // The first mesh at the current state, every pore at u0, the drains opened.
   void start(const Particles& particles, const std::vector<Shape>& shapes, const Walls& walls,
              const std::array<Drain, kWallCount>& drains);
-  // After the drift of a step (positions, outlines and walls at x_{n+1}).
+  // After the drift of a step (positions, outlines and walls at x_{n+1}): the network's step is
+  // pending until complete(). Records the walls' velocity and position.
+  void defer(const Walls& walls, double dt);
+  bool pending() const { return pending_; }
+  // Runs the pending step (nothing when none is pending) with the particles as the drift left
+  // them and the walls at the positions defer() saw (checked). Returns true when it remeshed.
+  bool complete(const Particles& particles, const Walls& walls);
+  // defer() and complete() at once.
   void after_drift(const Particles& particles, const Walls& walls, double dt);
-  // The forces of the next kick, by storage index.
+  // The forces of the next kick, by storage index. While a step is pending these are the arrays
+  // complete() fills (their addresses stay the same).
   ExternalForces forces() const { return {force_.data(), torque_.data()}; }
-  // The water's force on each wall along its axis (N).
+  // The water's force on each wall along its axis (N), of the last completed step.
   const std::array<double, kWallCount>& wall_forces() const { return wall_forces_; }
-  // After Particles::permute(order).
+  // After Particles::permute(order); no step may be pending.
   void permute(const std::vector<int>& order);
+
+  // What the cylinder method's lateral servo reads from the network: the storage-weighted mean
+  // pressure (Pa, absolute) and the sealed water's stiffness against each wall (N/m) of the
+  // last completed step. In a step the servo runs with a step pending: the reading is then that
+  // of the positions of the step's contacts; at the start of a run, of the current positions,
+  // at which the run's first forces are computed.
+  struct ServoReading {
+    double mean_pressure = 0.0;
+    std::array<double, kWallCount> sealed_stiffness{};
+  };
+  const ServoReading& servo_reading() const { return reading_; }
   // Opens or closes a wall's reservoir.
   void set_drain(int side, const Drain& drain) { network_.set_drain(side, drain); }
 
@@ -56,7 +84,8 @@ public:
   long steps() const { return steps_; }
   long corrections() const { return corrections_; }
   long factorisations() const { return factorisations_; }
-  const PoreNetwork& network() const { return network_; }
+  // The network after the last completed step; throws while a step is pending.
+  const PoreNetwork& network() const;
 
 private:
   void update_forces(std::size_t particle_count);
@@ -68,6 +97,11 @@ private:
   std::vector<Vec2> force_;
   std::vector<double> torque_;
   std::array<double, kWallCount> wall_forces_{};
+  // The pending step (defer).
+  bool pending_ = false;
+  double pending_dt_ = 0.0;
+  std::array<double, kWallCount> pending_wall_velocity_{}, pending_wall_position_{};
+  ServoReading reading_;
 };
 
 }  // namespace polydem

@@ -1,11 +1,12 @@
 #include "sim/simulation.hpp"
 
 #include <algorithm>
-#include <limits>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <exception>
+#include <limits>
 #include <sstream>
 #include <string>
 
@@ -221,7 +222,8 @@ void Simulation::update_outlines() {
 // The state between steps is (x, v, tangential history): nothing needs recomputing at the
 // start of a run or after a restart, so continuation is bit-identical.
 //
-// One parallel region per step, one part per thread (WorkSplit): the part's pairs; a barrier;
+// One parallel region per step, one part per thread (WorkSplit): the part's pairs (the first
+// thread starts with the pore network's pending step, sim/pore_pressure.hpp); a barrier;
 // then the part's particles (particle_pass: net force and, when stepping, kick, drift and
 // outline at once; the sum of a particle reads only pair slots and its own position, so moving
 // it does not disturb another particle's sum). Every part writes its own slots and every sum
@@ -250,19 +252,35 @@ void Simulation::compute_forces(double dt, ForceMode mode) {
   if (walls.active) walls.tangential.resize(kWallCount * particles.size(), 0.0);
   timer_.lap(Section::Neigh);
 
-  // The pore pressure's forces G^T u of the current pressures (computed after the last drift).
+  // The pore pressure's forces G^T u: of the pending step (the last drift), which the first
+  // thread completes at the start of the pair phase while the others evaluate pairs, or of the
+  // current pressures. Their arrays keep their addresses (PorePressure::forces).
   if (pores && pores->particle_count() != particles.size())
     throw Error("the pore network was made for " + std::to_string(pores->particle_count()) +
                 " particles, not " + std::to_string(particles.size()) +
                 ": particles added or deleted after a cylinder shear need a new one (consolidate "
                 "or shear again)");
+  const bool pore_step = pores && pores->pending();
+  double pore_seconds = 0.0;
+  bool pore_remeshed = false;
+  std::exception_ptr pore_error;
   const ExternalForces water = pores ? pores->forces() : ExternalForces{};
-  const ParticleTerms terms{shapes,  materials,       contact, walls, walls.imposed_field(),
+  const ParticleTerms terms{shapes,  materials, contact, walls, walls.imposed_field(),
                             gravity, water};
   Particles& p = particles;
   using clock = SectionTimer::clock;
 #pragma omp parallel num_threads(parts) if (parts > 1)
   {
+    if (pore_step && thread_index() == 0) {
+      // Errors (a mesh that cannot be made) leave the parallel region as exceptions after it.
+      const clock::time_point start = clock::now();
+      try {
+        pore_remeshed = pores->complete(p, walls);
+      } catch (...) {
+        pore_error = std::current_exception();
+      }
+      pore_seconds = std::chrono::duration<double>(clock::now() - start).count();
+    }
     // One part per thread; should the runtime give fewer threads, they share the parts. Each
     // part is timed, for the next split.
     for (int t = thread_index(); t < parts; t += team_size()) {
@@ -276,7 +294,7 @@ void Simulation::compute_forces(double dt, ForceMode mode) {
     }
 #pragma omp barrier
 #pragma omp master
-    timer_.lap(Section::Pair);
+    timer_.lap(Section::Pair, Section::Pore, pore_seconds);
     for (int t = thread_index(); t < parts; t += team_size()) {
       const clock::time_point start = clock::now();
       PartResult& result = part_results_[t];
@@ -291,11 +309,14 @@ void Simulation::compute_forces(double dt, ForceMode mode) {
                          std::chrono::duration<double>(clock::now() - start).count());
     }
   }
+  if (pore_error) std::rethrow_exception(pore_error);
+  // The first part's pairs start after the pore step: the next split gives it fewer (a remesh,
+  // some hundred times an ordinary step, once in a few hundred steps, is left out).
+  if (pore_step && !pore_remeshed) split_.add_seconds(WorkSplit::kPairs, 0, pore_seconds);
   if (step) walls.move(dt);
-  timer_.lap(Section::Update);
-  if (pores && step) pores->after_drift(particles, walls, dt);
   walls.water = pores ? pores->wall_forces() : std::array<double, kWallCount>{};
-  timer_.lap(Section::Pore);
+  if (pores && step) pores->defer(walls, dt);
+  timer_.lap(Section::Update);
 
   // Serial: the few wall contacts in particle order (parts are consecutive ranges), the flags
   // of the parts, and the deepest overlaps, the first on a tie.
@@ -348,7 +369,14 @@ void Simulation::step_once() {
   time += dt_;
 }
 
+void Simulation::complete_pore_step() {
+  if (!pores || !pores->pending()) return;
+  pores->complete(particles, walls);
+  walls.water = pores->wall_forces();
+}
+
 void Simulation::prepare_run() {
+  complete_pore_step();  // the time step reads the network's stiffness
   if (materials.empty() && !particles.empty()) throw Error("no material defined");
   pair_table_.build(materials);
   dt_ = timestep();
@@ -395,6 +423,12 @@ RunSummary Simulation::run(long steps, Stage* stage) {
     check_walls_apart(walls, step);
     const bool last = done == steps || (stage && stage->finished(*this));
     timer_.lap(Section::Other);
+    if (pores && pores->pending() &&
+        std::any_of(writers_.begin(), writers_.end(),
+                    [&](const auto& w) { return w->due(*this, last); })) {
+      complete_pore_step();
+      timer_.lap(Section::Pore);
+    }
     for (auto& w : writers_) w->after_step(*this, last);
     timer_.lap(Section::Output);
     if ((done & 255) == 0) {
@@ -415,6 +449,8 @@ RunSummary Simulation::run(long steps, Stage* stage) {
     }
     timer_.lap(Section::Other);
   }
+  complete_pore_step();  // the state a run leaves is complete (output, restarts, commands)
+  timer_.lap(Section::Pore);
   if (done == 0) {
     for (auto& w : writers_) w->after_step(*this, true);
   } else {

@@ -67,6 +67,10 @@ public:
   NeighborGrid grid;
   // The force compute of the cylinder method (sim/pore_pressure.hpp); null without pore water.
   std::unique_ptr<PorePressure> pores;
+  // Runs the pore network's pending step, if any (sim/pore_pressure.hpp), and sets the walls'
+  // water forces from it: what every reader of the network between steps calls first. The run
+  // loop calls it before due output, the storage sort and at the end of a run.
+  void complete_pore_step();
   Random rng;
   long step = 0;
   double time = 0.0;

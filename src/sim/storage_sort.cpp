@@ -12,6 +12,7 @@ namespace polydem {
 // data it writes in the update is the data it reads in the contact loop. Ties go by id: the
 // order is a function of the state alone.
 void Simulation::sort_particles() {
+  complete_pore_step();
   const std::size_t n = particles.size();
   if (n < 2) return;
   Vec2 lo = particles.position[0], hi = lo;

@@ -236,7 +236,8 @@ TEST(PoreGeometry, WaterPowerEqualsWorkRateOfThePressureForces) {
   // The step loop's form, V' = V + dt dV/dt in one pass, gives the same bits.
   const double dt = 1e-6;
   std::vector<double> next;
-  advance_volumes(n.geometry.gradient, s.particles, s.walls, dt, n.geometry.void_volume, next);
+  advance_volumes(n.geometry.gradient, s.particles, s.walls.velocity, dt, n.geometry.void_volume,
+                  next);
   for (std::size_t i = 0; i < rate.size(); ++i)
     EXPECT_EQ(next[i], n.geometry.void_volume[i] + dt * rate[i]) << i;
   double water_power = 0.0, scale = 0.0;

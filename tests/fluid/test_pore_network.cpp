@@ -31,7 +31,7 @@ PoreNetworkSettings study_settings(double kw = 2.2e9) {
   s.diameter = 450e-6;
   s.u0 = 10e3;
   s.thickness = 1.0;
-  s.tolerance = 1e-7;  // closed forms to 1e-9 and better: solve tightly (the default is 0.1 Pa)
+  s.tolerance = 1e-7;  // closed forms to 1e-9 and better: solve tightly (the default is 10 Pa)
   s.refactor_iterations = 3;
   return s;
 }

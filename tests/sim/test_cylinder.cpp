@@ -41,8 +41,10 @@ struct Row {
 
 // Shears a copy of the sample undrained to `strain` at 1/s (the decks' rate) with the given
 // drainage (Kw for the cylinder method), recording a row every `every` steps and at the end.
+// The recording writer reads the network after every step, so the step loop completes each
+// pore step before it (sim/pore_pressure.hpp); with watch false nothing reads it between steps.
 std::vector<Row> undrained_shear(LabSample& lab, Drainage drainage, double kw, double strain,
-                                 long every) {
+                                 long every, bool watch = true) {
   Simulation& sim = lab.sim;
   copy_state(consolidated_sample(), sim);
   sim.lab.cylinder.kw = kw;
@@ -67,9 +69,10 @@ std::vector<Row> undrained_shear(LabSample& lab, Drainage drainage, double kw, d
   };
   std::vector<Row> rows{row(sim)};
   long steps = 0;
-  sim.add_writer(std::make_unique<StepWatcher>([&](const Simulation& s) {
-    if (++steps % every == 0) rows.push_back(row(s));
-  }));
+  if (watch)
+    sim.add_writer(std::make_unique<StepWatcher>([&](const Simulation& s) {
+      if (++steps % every == 0) rows.push_back(row(s));
+    }));
   shear(sim, options);
   rows.push_back(row(sim));
   return rows;
@@ -90,15 +93,17 @@ TEST(Cylinder, SealedSampleConservesItsWaterAndHoldsTheTotalLateralStress) {
   double largest_u = 0.0, largest_water = 0.0, largest_lateral = 0.0;
   for (const Row& r : rows) {
     EXPECT_NEAR(r.water, start.water, 1e-12 * start.water) << "at ea " << r.ea;
-    EXPECT_NEAR(r.total_lateral, start.total_lateral, 0.01 * start.total_lateral) << "at ea " << r.ea;
+    EXPECT_NEAR(r.total_lateral, start.total_lateral, 0.01 * start.total_lateral)
+        << "at ea " << r.ea;
     largest_u = std::max(largest_u, std::fabs(r.u));
     largest_water = std::max(largest_water, std::fabs(r.water / start.water - 1.0));
     largest_lateral =
         std::max(largest_lateral, std::fabs(r.total_lateral / start.total_lateral - 1.0));
   }
-  std::printf("water drift %.2e, total lateral stress within %.2e, |u| up to %.0f Pa, ev %.2e, "
-              "%ld remeshes\n",
-              largest_water, largest_lateral, largest_u, end.ev, end.remeshes);
+  std::printf(
+      "water drift %.2e, total lateral stress within %.2e, |u| up to %.0f Pa, ev %.2e, "
+      "%ld remeshes\n",
+      largest_water, largest_lateral, largest_u, end.ev, end.remeshes);
   EXPECT_GT(largest_u, 20e3) << "shearing a sealed dense sample moves its pore pressure";
   // The water is nearly incompressible next to the skeleton: the area changes by the water's own
   // compressibility, |u| / Kw of the void, and by what the grains' overlaps take.
@@ -130,19 +135,25 @@ TEST(Cylinder, StiffWaterApproachesTheConstantVolumeMethodAndSoftWaterLetsTheVol
   const double q_stiff = deviator_stress(love_weber_stress(stiff_lab.sim));
   EXPECT_NEAR(q_stiff, q_cv, 0.05 * q_cv);
   EXPECT_NEAR(p_stiff, p_cv, 0.03 * p_cv);
-  std::printf("u: constant volume %.0f, Kw 2.2e9 %.0f, Kw 2.2e7 %.0f Pa; ev %.2e / %.2e; q %.0f / "
-              "%.0f Pa; p %.0f / %.0f Pa\n",
-              u_cv, u_stiff, u_soft, stiff.back().ev, soft.back().ev, q_cv, q_stiff, p_cv, p_stiff);
+  std::printf(
+      "u: constant volume %.0f, Kw 2.2e9 %.0f, Kw 2.2e7 %.0f Pa; ev %.2e / %.2e; q %.0f / "
+      "%.0f Pa; p %.0f / %.0f Pa\n",
+      u_cv, u_stiff, u_soft, stiff.back().ev, soft.back().ev, q_cv, q_stiff, p_cv, p_stiff);
 }
 
-TEST(Cylinder, OneAndTwoThreadsGiveBitIdenticalStatesAndPressures) {
-  std::vector<double> states[2];
-  for (int threads : {1, 2}) {
+// With two threads the first one completes the pore step of the last drift while the other
+// evaluates contacts; a writer reading the network after every step makes the loop complete it
+// at once instead. Neither the thread count nor when the step is completed changes a bit.
+TEST(Cylinder, OneAndTwoThreadsAndTheMomentOfThePoreStepGiveBitIdenticalStates) {
+  std::vector<double> states[4];
+  for (int run = 0; run < 4; ++run) {
+    const int threads = 1 + run % 2;
+    const bool watch = run >= 2;
     LabSample lab;
     ThreadCount count(threads);
-    undrained_shear(lab, Drainage::Cylinder, 2.2e9, 0.002, 1000000);
+    undrained_shear(lab, Drainage::Cylinder, 2.2e9, 0.002, 1000000, watch);
     const Simulation& s = lab.sim;
-    auto& out = states[threads - 1];
+    auto& out = states[run];
     for (std::size_t i = 0; i < s.particles.size(); ++i) {
       out.push_back(s.particles.position[i].x);
       out.push_back(s.particles.position[i].y);
@@ -152,7 +163,9 @@ TEST(Cylinder, OneAndTwoThreadsGiveBitIdenticalStatesAndPressures) {
     ASSERT_TRUE(s.pores);
     for (double u : s.pores->network().pressure()) out.push_back(u);
   }
-  EXPECT_EQ(states[0], states[1]);
+  EXPECT_EQ(states[0], states[1]) << "1 and 2 threads, nothing read between steps";
+  EXPECT_EQ(states[0], states[2]) << "completed in the pair phase or after every step";
+  EXPECT_EQ(states[0], states[3]) << "2 threads, completed after every step";
 }
 
 // The water's forces reach the grains: every particle's net force is its contact force plus the
