@@ -46,7 +46,8 @@ void write_laboratory(const Simulation& sim, const RestartGroup& g) {
   g.set_double("lateral_stress0", lab.lateral_stress0);
   g.set_double("servo_integral", lab.servo_integral);
   const CylinderSettings& c = lab.cylinder;
-  g.set_doubles("cylinder", {c.kw, c.viscosity, c.diameter, c.u0, static_cast<double>(c.remesh_every)});
+  g.set_doubles("cylinder",
+                {c.kw, c.viscosity, c.diameter, c.u0, static_cast<double>(c.remesh_every)});
   std::vector<double> drains;
   for (const Drain& d : lab.drains) {
     drains.push_back(d.open ? 1.0 : 0.0);

@@ -12,6 +12,7 @@
 
 #include "analysis/soil.hpp"
 #include "boundary/servo.hpp"
+#include "sim/pore_pressure.hpp"
 #include "test_laboratory_scene.hpp"
 #include "util/error.hpp"
 
@@ -201,4 +202,31 @@ TEST(Cylinder, TheWaterPushesTheGrains) {
   std::printf("largest water force %.3g N, largest unbalanced contact force %.3g N\n",
               largest_water, largest_contact);
   EXPECT_GT(largest_water, 0.01 * largest_contact);
+}
+
+// The pending step (sim/pore_pressure.hpp): nothing reads a network whose step is pending, a
+// completed step is not run twice, and walls that moved in between are refused.
+TEST(Cylinder, APendingPoreStepIsNeitherReadNorRunTwice) {
+  LabSample lab;
+  Simulation& sim = lab.sim;
+  copy_state(consolidated_sample(), sim);
+  PorePressure pores(PoreNetworkSettings{}, 200);
+  pores.start(sim.particles, sim.shapes, sim.walls, {});
+  const double water = pores.network().water();
+  const double dt = 1e-7;
+  pores.defer(sim.walls, dt);
+  EXPECT_TRUE(pores.pending());
+  EXPECT_THROW(pores.network(), Error);
+  EXPECT_THROW(pores.permute(std::vector<int>(sim.particles.size(), 0)), Error);
+  EXPECT_THROW(pores.defer(sim.walls, dt), Error);
+  EXPECT_FALSE(pores.complete(sim.particles, sim.walls));  // no remesh after one step
+  EXPECT_FALSE(pores.pending());
+  EXPECT_EQ(pores.steps(), 1);
+  EXPECT_FALSE(pores.complete(sim.particles, sim.walls));
+  EXPECT_EQ(pores.steps(), 1) << "a completed step is not run again";
+  EXPECT_NEAR(pores.network().water(), water, 1e-14 * water);
+  pores.defer(sim.walls, dt);
+  Walls moved = sim.walls;
+  moved.position[kRight] += 1e-9;
+  EXPECT_THROW(pores.complete(sim.particles, moved), Error);
 }
