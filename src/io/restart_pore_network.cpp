@@ -68,10 +68,9 @@ void write_pore_network(const Simulation& sim, const RestartGroup& g) {
   g.set_double("step_limit", std::isfinite(limit) ? limit : 0.0);  // 0: no limit
   g.set_integer("steps_since_remesh", s.steps_since_remesh);
   g.set_double("spacing", s.spacing);
-  g.set_doubles("wall_segments", {static_cast<double>(s.wall_segments[0]),
-                                  static_cast<double>(s.wall_segments[1]),
-                                  static_cast<double>(s.wall_segments[2]),
-                                  static_cast<double>(s.wall_segments[3])});
+  g.set_doubles("wall_segments",
+                {static_cast<double>(s.wall_segments[0]), static_cast<double>(s.wall_segments[1]),
+                 static_cast<double>(s.wall_segments[2]), static_cast<double>(s.wall_segments[3])});
   std::vector<double> drains;
   for (const Drain& d : s.drains) {
     drains.push_back(d.open ? 1.0 : 0.0);
@@ -81,10 +80,10 @@ void write_pore_network(const Simulation& sim, const RestartGroup& g) {
   g.set_doubles("drain_flow", as_doubles(s.drain_flow));
   g.set_doubles("drained_volume", as_doubles(s.drained_volume));
   g.set_doubles("drift_walls", as_doubles(s.drift_walls));
-  g.set_doubles("drift_corner_pore", {static_cast<double>(s.drift_corner_pore[0]),
-                                      static_cast<double>(s.drift_corner_pore[1]),
-                                      static_cast<double>(s.drift_corner_pore[2]),
-                                      static_cast<double>(s.drift_corner_pore[3])});
+  g.set_doubles(
+      "drift_corner_pore",
+      {static_cast<double>(s.drift_corner_pore[0]), static_cast<double>(s.drift_corner_pore[1]),
+       static_cast<double>(s.drift_corner_pore[2]), static_cast<double>(s.drift_corner_pore[3])});
   g.set_doubles("drift_corner_applied", as_doubles(s.drift_corner_applied));
   g.set_doubles("factor", {s.factor_kw, s.factor_dt});
 
@@ -131,10 +130,10 @@ void write_pore_network(const Simulation& sim, const RestartGroup& g) {
     const WallDrift::Grain& gr = s.drift_grains[k];
     grain_ids.push_back(s.drift_particle_id[k]);
     grain_pores.push_back(gr.pore);
-    const double row[kGrainColumns] = {gr.area,       gr.inside,     gr.d_position.x, gr.d_position.y,
-                                       gr.d_angle,    gr.d_wall[0],  gr.d_wall[1],    gr.d_wall[2],
-                                       gr.d_wall[3],  gr.position.x, gr.position.y,   gr.angle,
-                                       gr.applied};
+    const double row[kGrainColumns] = {
+        gr.area,       gr.inside,    gr.d_position.x, gr.d_position.y, gr.d_angle,
+        gr.d_wall[0],  gr.d_wall[1], gr.d_wall[2],    gr.d_wall[3],    gr.position.x,
+        gr.position.y, gr.angle,     gr.applied};
     grains.insert(grains.end(), row, row + kGrainColumns);
   }
   write_optional(g, "drift_grains", grains, kGrainColumns, "");
@@ -285,11 +284,11 @@ RestartInstall read_pore_network(const RestartGroup& g) {
   check_vertices(g, s);
   const std::size_t n_pores = g.rows("triangles");
   if (n_pores == 0) g.fail("triangles", "a pore network has at least one pore");
-  const std::vector<int> tri =
-      to_int(g, "triangles", g.read_integers("triangles", 3, n_pores), 0,
-             static_cast<std::int64_t>(n_vertices) - 1);
+  const std::vector<int> tri = to_int(g, "triangles", g.read_integers("triangles", 3, n_pores), 0,
+                                      static_cast<std::int64_t>(n_vertices) - 1);
   s.triangles.resize(n_pores);
-  for (std::size_t i = 0; i < n_pores; ++i) s.triangles[i] = {tri[3 * i], tri[3 * i + 1], tri[3 * i + 2]};
+  for (std::size_t i = 0; i < n_pores; ++i)
+    s.triangles[i] = {tri[3 * i], tri[3 * i + 1], tri[3 * i + 2]};
   const std::vector<int> corner_pore =
       to_int(g, "drift_corner_pore", g.get_doubles("drift_corner_pore", 4), -1,
              static_cast<std::int64_t>(n_pores) - 1);
@@ -312,8 +311,8 @@ RestartInstall read_pore_network(const RestartGroup& g) {
   require_finite(g, "d_wall", s.d_wall);
   require_offsets(g, "wall_begin", s.wall_begin, s.d_wall.size());
   if (!s.d_wall.empty())
-    s.wall_side = to_int(g, "wall_side", g.read_integers("wall_side", 1, s.d_wall.size()), 0,
-                         kWallCount - 1);
+    s.wall_side =
+        to_int(g, "wall_side", g.read_integers("wall_side", 1, s.d_wall.size()), 0, kWallCount - 1);
 
   // Pores.
   auto pore_values = [&](const std::string& name) {
@@ -352,8 +351,9 @@ RestartInstall read_pore_network(const RestartGroup& g) {
   if (n_grains > 0) {
     s.drift_particle_id = to_int(g, "drift_particle_id",
                                  g.read_integers("drift_particle_id", 1, n_grains), 1, n_particles);
-    const std::vector<int> pores = to_int(g, "drift_pore", g.read_integers("drift_pore", 1, n_grains),
-                                          0, static_cast<std::int64_t>(n_pores) - 1);
+    const std::vector<int> pores =
+        to_int(g, "drift_pore", g.read_integers("drift_pore", 1, n_grains), 0,
+               static_cast<std::int64_t>(n_pores) - 1);
     for (std::size_t k = 0; k < n_grains; ++k) {
       const double* r = &grains[k * kGrainColumns];
       WallDrift::Grain gr;

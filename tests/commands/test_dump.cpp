@@ -49,8 +49,9 @@ TEST_F(DeckTest, DumpRejectsBadArguments) {
       R"(test\.in:1: dump: unknown dump kind 'grains' \(available: particles, contacts, walls, pores\))");
   expect_error("dump d walls 0 out/d\n", "dump interval N must be a positive integer");
   expect_error("dump d walls ten out/d\n", "expected an integer for 'N', got 'ten'");
-  expect_error("dump d walls 10\n",
-               R"(expected 4 arguments: dump ID particles\|contacts\|walls\|pores N\|strain DE FILE)");
+  expect_error(
+      "dump d walls 10\n",
+      R"(expected 4 arguments: dump ID particles\|contacts\|walls\|pores N\|strain DE FILE)");
   expect_error("dump d particle 10 out/d\n", "did you mean 'particles'");
   expect_error("dump d walls strain 0 out/d\n", R"(the strain interval must be in \(0, 1\))");
   expect_error("dump d walls strain 0.01\n", "expected 5 arguments");

@@ -74,8 +74,8 @@ TEST_F(DeckTest, LogRefusesTheDeckBeingReadAndTheThermoTable) {
 TEST_F(DeckTest, LogAndPrintCreateAMissingFolderAsEveryWriterDoes) {
   const std::string base = write_file("placeholder", "");
   const std::string folder = base + ".d/out";
-  run("log " + folder + "/run.log\nprint one file " + folder + "/a.txt\nprint two append " + folder +
-      "/b/c.txt\nprint three\nlog none\n");
+  run("log " + folder + "/run.log\nprint one file " + folder + "/a.txt\nprint two append " +
+      folder + "/b/c.txt\nprint three\nlog none\n");
   EXPECT_EQ(read(folder + "/a.txt"), "one\n");
   EXPECT_EQ(read(folder + "/b/c.txt"), "two\n");
   EXPECT_NE(read(folder + "/run.log").find("three"), std::string::npos);

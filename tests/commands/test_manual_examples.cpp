@@ -59,8 +59,9 @@ const std::map<std::string, std::string>& page_set_ups() {
       // The thickness is set before any particle exists.
       {"thickness", "units si\n"},
       // The variables that the examples step.
-      {"next", "variable p index 1 2\nvariable r index a b\nvariable c index 1 2\n"
-               "variable m uloop 4\nvariable pc universe 200e3 400e3 800e3 1600e3\n"},
+      {"next",
+       "variable p index 1 2\nvariable r index a b\nvariable c index 1 2\n"
+       "variable m uloop 4\nvariable pc universe 200e3 400e3 800e3 1600e3\n"},
       // The examples' boxes, whatever particles the default set-up would have put outside them.
       {"walls", "units si\n"},
       {"read_restart", std::string(kSetUp) +

@@ -11,8 +11,8 @@ TEST_F(DeckTest, RunAdvancesTheClockAndPrintsTheSummary) {
   EXPECT_NE(output().find("Loop time of"), std::string::npos);
   EXPECT_NE(output().find("for 100 steps with 1 particles"), std::string::npos);
   EXPECT_NE(output().find("Performance:"), std::string::npos);
-  for (const char* section :
-       {"Section |", "Neigh   |", "Pair    |", "Update  |", "Pore    |", "Stage   |", "Output  |", "Other   |"})
+  for (const char* section : {"Section |", "Neigh   |", "Pair    |", "Update  |", "Pore    |",
+                              "Stage   |", "Output  |", "Other   |"})
     EXPECT_NE(output().find(section), std::string::npos) << section;
 }
 

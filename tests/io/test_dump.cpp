@@ -3,6 +3,7 @@
 // lists them with their times.
 #include <gtest/gtest.h>
 #include <vtkCellData.h>
+#include <vtkCellType.h>
 #include <vtkDataArray.h>
 #include <vtkFieldData.h>
 #include <vtkIdList.h>
@@ -12,7 +13,6 @@
 #include <vtkXMLDataElement.h>
 #include <vtkXMLPolyDataReader.h>
 #include <vtkXMLUtilities.h>
-#include <vtkCellType.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -20,9 +20,9 @@
 #include "analysis/particle_stress.hpp"
 #include "io/dump_kind.hpp"
 #include "io/dump_writer.hpp"
-#include "sim/pore_pressure.hpp"
 #include "io/vtk_polydata.hpp"
 #include "io_scene.hpp"
+#include "sim/pore_pressure.hpp"
 #include "util/error.hpp"
 #include "util/log.hpp"
 
@@ -247,7 +247,8 @@ TEST_F(DumpTest, UnknownKindListsTheKnownOnes) {
     make_dump_kind("grains");
     FAIL() << "expected an error";
   } catch (const Error& e) {
-    EXPECT_STREQ(e.what(), "unknown dump kind 'grains' (available: particles, contacts, walls, pores)");
+    EXPECT_STREQ(e.what(),
+                 "unknown dump kind 'grains' (available: particles, contacts, walls, pores)");
   }
 }
 

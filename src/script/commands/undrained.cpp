@@ -18,8 +18,7 @@ CylinderSettings parse_cylinder(const Args& args) {
   const Keywords kw(args, 1,
                     {{"kw", 1}, {"viscosity", 1}, {"diameter", 1}, {"u0", 1}, {"remesh", 1}});
   for (const char* required : {"kw", "viscosity", "diameter", "u0"})
-    if (!kw.has(required))
-      throw Error(std::string("'") + required + "' is required: " + kUsage);
+    if (!kw.has(required)) throw Error(std::string("'") + required + "' is required: " + kUsage);
   CylinderSettings c;
   c.kw = kw.number("kw", 0.0);
   c.viscosity = kw.number("viscosity", 0.0);
