@@ -79,6 +79,11 @@ void PorePressure::update_forces(std::size_t particle_count) {
   reading_ = ServoReading{network_.mean_pressure(), network_.sealed_wall_stiffness()};
 }
 
+void PorePressure::set_drain(int side, const Drain& drain) {
+  if (pending_) throw Error("internal: a drain changed while a pore network step is pending");
+  network_.set_drain(side, drain);
+}
+
 void PorePressure::permute(const std::vector<int>& order) {
   if (pending_) throw Error("internal: the particles sorted while a pore network step is pending");
   network_.permute_particles(order);

@@ -67,8 +67,8 @@ public:
     std::array<double, kWallCount> sealed_stiffness{};
   };
   const ServoReading& servo_reading() const { return reading_; }
-  // Opens or closes a wall's reservoir.
-  void set_drain(int side, const Drain& drain) { network_.set_drain(side, drain); }
+  // Opens or closes a wall's reservoir (between runs: no step may be pending).
+  void set_drain(int side, const Drain& drain);
 
   // The longest time step the water allows (s; infinity: no limit below the contacts' step),
   // fixed at the start of the shear (Simulation::water_limited_timestep) and kept in restarts,

@@ -219,6 +219,7 @@ TEST(Cylinder, APendingPoreStepIsNeitherReadNorRunTwice) {
   EXPECT_THROW(pores.network(), Error);
   EXPECT_THROW(pores.permute(std::vector<int>(sim.particles.size(), 0)), Error);
   EXPECT_THROW(pores.defer(sim.walls, dt), Error);
+  EXPECT_THROW(pores.set_drain(kLeft, Drain{true, 1e4}), Error);
   EXPECT_FALSE(pores.complete(sim.particles, sim.walls));  // no remesh after one step
   EXPECT_FALSE(pores.pending());
   EXPECT_EQ(pores.steps(), 1);
