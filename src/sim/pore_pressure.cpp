@@ -55,11 +55,6 @@ bool PorePressure::complete(const Particles& particles, const Walls& walls) {
   return remesh;
 }
 
-void PorePressure::after_drift(const Particles& particles, const Walls& walls, double dt) {
-  defer(walls, dt);
-  complete(particles, walls);
-}
-
 const PoreNetwork& PorePressure::network() const {
   if (pending_) throw Error("internal: the pore network read while its step is pending");
   return network_;

@@ -47,8 +47,6 @@ public:
   // Runs the pending step (nothing when none is pending) with the particles as the drift left
   // them and the walls at the positions defer() saw (checked). Returns true when it remeshed.
   bool complete(const Particles& particles, const Walls& walls);
-  // defer() and complete() at once.
-  void after_drift(const Particles& particles, const Walls& walls, double dt);
   // The forces of the next kick, by storage index. While a step is pending these are the arrays
   // complete() fills (their addresses stay the same).
   ExternalForces forces() const { return {force_.data(), torque_.data()}; }
