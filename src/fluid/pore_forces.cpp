@@ -59,4 +59,23 @@ std::array<double, kWallCount> wall_pressure_forces(const VolumeGradient& g,
   return out;
 }
 
+PressureLoads add_pressure_loads(const VolumeGradient& g, const std::vector<double>& pressure,
+                                 const std::vector<double>& storage, Vec2* force, double* torque) {
+  PressureLoads out;
+  const std::size_t pores = g.pore_count();
+  for (std::size_t i = 0; i < pores; ++i) {
+    const double u = pressure[i];
+    for (int k = g.row_begin[i]; k < g.row_begin[i + 1]; ++k) {
+      const std::size_t p = static_cast<std::size_t>(g.particle[k]);
+      force[p] += u * g.d_position[k];
+      torque[p] += u * g.d_angle[k];
+    }
+    for (int k = g.wall_begin[i]; k < g.wall_begin[i + 1]; ++k)
+      out.wall[g.wall_side[k]] += u * g.d_wall[k];
+    out.storage_pressure += storage[i] * u;
+    out.storage += storage[i];
+  }
+  return out;
+}
+
 }  // namespace polydem

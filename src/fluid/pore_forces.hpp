@@ -38,4 +38,16 @@ void add_pressure_forces(const VolumeGradient& g, const std::vector<double>& pre
 std::array<double, kWallCount> wall_pressure_forces(const VolumeGradient& g,
                                                     const std::vector<double>& pressure);
 
+// The pressure loads of one state in one pass over the pores (the step's reading of the
+// network): add_pressure_forces on the particles, wall_pressure_forces on the walls, and the
+// sums sum_i storage_i u_i and sum_i storage_i, each sum in the same order (the same bits) as
+// the separate functions and PoreNetwork's mean_pressure and storage_volume.
+struct PressureLoads {
+  std::array<double, kWallCount> wall{};  // N
+  double storage_pressure = 0.0;          // sum_i S_i u_i, m^3 Pa
+  double storage = 0.0;                   // sum_i S_i, m^3
+};
+PressureLoads add_pressure_loads(const VolumeGradient& g, const std::vector<double>& pressure,
+                                 const std::vector<double>& storage, Vec2* force, double* torque);
+
 }  // namespace polydem

@@ -251,12 +251,83 @@ bool has_inverted_pore(const PoreMesh& mesh, const std::vector<Vec2>& positions)
   return inverted;
 }
 
-void relabel_particles(PoreMesh& mesh, const std::vector<int>& order) {
+TurnoverGuard turnover_guard(const PoreMesh& mesh, const std::vector<Vec2>& x) {
+  const std::size_t nv = mesh.vertices.size();
+  std::vector<double> allowance(nv, INFINITY);
+  TurnoverGuard guard;
+  const double watch = kTurnoverWatch * mesh.spacing;
+  for (std::size_t i = 0; i < mesh.pore_count(); ++i) {
+    const auto& t = mesh.triangles[i];
+    const double twice_area = twice_signed_area(t, x);
+    const double l[3] = {norm(x[t[1]] - x[t[2]]), norm(x[t[2]] - x[t[0]]),
+                         norm(x[t[0]] - x[t[1]])};  // l[k]: the edge opposite vertex k
+    const double s = l[0] + l[1] + l[2] - std::max({l[0], l[1], l[2]});
+    // Below 1e-12 s^2 the area is too close to the rounding of the cross product to bound.
+    const double d = twice_area > 1e-12 * s * s
+                         ? 0.5 * twice_area / (s + std::sqrt(s * s + 4.0 * twice_area))
+                         : 0.0;
+    if (!(d >= watch)) {
+      guard.watched.push_back(static_cast<int>(i));
+      continue;
+    }
+    for (int v : t) allowance[static_cast<std::size_t>(v)] = std::min(allowance[v], d);
+  }
+  for (std::size_t k = 0; k < nv; ++k) {
+    if (!std::isfinite(allowance[k])) continue;  // in watched triangles only
+    const double a2 = allowance[k] * allowance[k];
+    if (mesh.vertices[k].particle >= 0) {
+      guard.particle.push_back(mesh.vertices[k].particle);
+      guard.particle_start.push_back(x[k]);
+      guard.particle_allowance2.push_back(a2);
+    } else {
+      guard.wall_vertex.push_back(static_cast<int>(k));
+      guard.wall_start.push_back(x[k]);
+      guard.wall_allowance2.push_back(a2);
+    }
+  }
+  return guard;
+}
+
+bool may_have_turned_over(const TurnoverGuard& guard, const PoreMesh& mesh,
+                          const Particles& particles, const Walls& walls) {
+  bool moved = false;
+  for (std::size_t k = 0; k < guard.particle.size(); ++k)
+    moved |= !(norm2(particles.position[static_cast<std::size_t>(guard.particle[k])] -
+                     guard.particle_start[k]) < guard.particle_allowance2[k]);
+  for (std::size_t k = 0; k < guard.wall_vertex.size(); ++k) {
+    const MeshVertex& v = mesh.vertices[static_cast<std::size_t>(guard.wall_vertex[k])];
+    moved |= !(norm2(vertex_position(v, particles, walls) - guard.wall_start[k]) <
+               guard.wall_allowance2[k]);
+  }
+  if (moved) return true;
+  for (int i : guard.watched) {
+    const auto& t = mesh.triangles[static_cast<std::size_t>(i)];
+    const Vec2 a = vertex_position(mesh.vertices[t[0]], particles, walls);
+    const Vec2 b = vertex_position(mesh.vertices[t[1]], particles, walls);
+    const Vec2 c = vertex_position(mesh.vertices[t[2]], particles, walls);
+    if (!(cross(b - a, c - a) > 0.0)) return true;
+  }
+  return false;
+}
+
+namespace {
+std::vector<int> new_indices(const std::vector<int>& order) {
   std::vector<int> new_index(order.size());
   for (std::size_t k = 0; k < order.size(); ++k)
     new_index[static_cast<std::size_t>(order[k])] = static_cast<int>(k);
+  return new_index;
+}
+}  // namespace
+
+void relabel_particles(PoreMesh& mesh, const std::vector<int>& order) {
+  const std::vector<int> new_index = new_indices(order);
   for (MeshVertex& v : mesh.vertices)
     if (v.particle >= 0) v.particle = new_index[static_cast<std::size_t>(v.particle)];
+}
+
+void relabel_particles(TurnoverGuard& guard, const std::vector<int>& order) {
+  const std::vector<int> new_index = new_indices(order);
+  for (int& p : guard.particle) p = new_index[static_cast<std::size_t>(p)];
 }
 
 }  // namespace polydem

@@ -101,7 +101,44 @@ inline double twice_signed_area(const std::array<int, 3>& t, const std::vector<V
 // the box and must be rebuilt before its volumes mean anything. Costs one cross product a pore.
 bool has_inverted_pore(const PoreMesh& mesh, const std::vector<Vec2>& positions);
 
+// The cheap test of every step that no pore can have turned over, so that has_inverted_pore
+// runs only when one might have. Three vertices each moved by less than d leave twice the
+// signed area T = cross(b - a, c - a) of a triangle at least
+//   T - 2 d (|b - a| + |c - a|) - 4 d^2
+// (each edge vector changes by at most 2 d). With a the vertex opposite the longest edge and
+// s = |b - a| + |c - a|, the root of that bound is d* = T / (s + sqrt(s^2 + 4 T)); a triangle's
+// allowance is d*/2, which keeps at least T/2, far above the rounding of the cross product.
+// Each vertex gets the smallest allowance of its triangles. Triangles whose allowance is below
+// kTurnoverWatch * spacing (slivers, which would make their vertices' allowance too small to
+// last a few steps) are not in the vertices' allowances: they are checked exactly every step.
+// So `may_have_turned_over` is false only when no triangle can have zero or negative area: the
+// decision to remesh is the same as with has_inverted_pore every step.
+inline constexpr double kTurnoverWatch = 0.01;
+
+struct TurnoverGuard {
+  // Particle vertices (storage index), their positions when the guard was set, allowance^2.
+  std::vector<int> particle;
+  std::vector<Vec2> particle_start;
+  std::vector<double> particle_allowance2;
+  // Wall points (mesh vertex index), likewise.
+  std::vector<int> wall_vertex;
+  std::vector<Vec2> wall_start;
+  std::vector<double> wall_allowance2;
+  // Triangles checked exactly every step.
+  std::vector<int> watched;
+};
+
+// The guard of `mesh` at vertex positions x (all its triangles positively oriented or not).
+TurnoverGuard turnover_guard(const PoreMesh& mesh, const std::vector<Vec2>& x);
+
+// False when every vertex has moved by less than its allowance and every watched triangle is
+// positively oriented: then has_inverted_pore is false too. True when one of them does not
+// hold (a pore may have turned over: check with has_inverted_pore).
+bool may_have_turned_over(const TurnoverGuard& guard, const PoreMesh& mesh,
+                          const Particles& particles, const Walls& walls);
+
 // After Particles::permute(order) (the particle at old index order[k] moved to index k).
 void relabel_particles(PoreMesh& mesh, const std::vector<int>& order);
+void relabel_particles(TurnoverGuard& guard, const std::vector<int>& order);
 
 }  // namespace polydem

@@ -23,6 +23,7 @@ void PoreNetwork::start(const Particles& particles, const std::vector<Shape>& sh
     settings_.spacing = std::min(walls.width(), walls.height());  // no particles: corners only
   mesh_ = PoreMesh{};
   pressure_.clear();
+  turnover_checks_ = 0;
   remesh(particles, walls);
   std::fill(pressure_.begin(), pressure_.end(), settings_.u0);
   set_storage();
@@ -140,22 +141,22 @@ void PoreNetwork::remesh(const Particles& particles, const Walls& walls) {
   }
 
   mesh_ = std::move(mesh);
-  positions_ = std::move(positions);
+  guard_ = turnover_guard(mesh_, positions);
   set_gradient(std::move(geometry.gradient), particles.size());
   volume_ = std::move(geometry.void_volume);
   floor_ = std::move(floor);
   pressure_ = std::move(pressure);
   set_storage();
 
-  const std::vector<double> lengths = pipe_lengths(mesh_, positions_);
+  const std::vector<double> lengths = pipe_lengths(mesh_, positions);
   pipe_conductance_.resize(lengths.size());
   for (std::size_t k = 0; k < lengths.size(); ++k)
     pipe_conductance_[k] = pipe_conductance(settings_.diameter, settings_.viscosity, lengths[k]);
-  const std::vector<double> faces = wall_face_lengths(mesh_, positions_, walls);
+  const std::vector<double> faces = wall_face_lengths(mesh_, positions, walls);
   face_conductance_.resize(faces.size());
   for (std::size_t k = 0; k < faces.size(); ++k)
     face_conductance_[k] = pipe_conductance(settings_.diameter, settings_.viscosity, faces[k]);
-  wall_drift_.reset(mesh_, positions_, gradient_, particles, walls, t);
+  wall_drift_.reset(mesh_, positions, gradient_, particles, walls, t);
   set_links();
   steps_since_remesh_ = 0;
 }
@@ -179,10 +180,16 @@ bool PoreNetwork::advance(const Particles& particles, const Walls& walls,
                              settings_.kw, dt, drain_pressure, drain_flow_);
   for (int s = 0; s < kWallCount; ++s) drained_volume_[s] += dt * drain_flow_[s];
   volume_.swap(next_volume_);
-  set_storage();
+  storage_.swap(next_storage_);  // max(V, F) of the new volumes, as set_storage would make it
   ++steps_since_remesh_;
-  polydem::vertex_positions(mesh_, particles, walls, positions_);
-  return has_inverted_pore(mesh_, positions_) || reached;
+  // A pore turned over makes the next step remesh; the exact test runs only when the guard
+  // cannot exclude it, and a mesh that passes it gets a new guard at the current positions.
+  if (!may_have_turned_over(guard_, mesh_, particles, walls)) return reached;
+  ++turnover_checks_;
+  const std::vector<Vec2> x = vertex_positions(particles, walls);
+  if (has_inverted_pore(mesh_, x)) return true;
+  guard_ = turnover_guard(mesh_, x);
+  return reached;
 }
 
 void PoreNetwork::add_particle_forces(Vec2* force, double* torque) const {
@@ -202,8 +209,16 @@ void PoreNetwork::set_drain(int side, const Drain& drain) {
 
 void PoreNetwork::permute_particles(const std::vector<int>& order) {
   relabel_particles(mesh_, order);
+  relabel_particles(guard_, order);
   relabel_particles(gradient_, order);
   wall_drift_.relabel_particles(order);
+}
+
+std::vector<Vec2> PoreNetwork::vertex_positions(const Particles& particles,
+                                                const Walls& walls) const {
+  std::vector<Vec2> x;
+  polydem::vertex_positions(mesh_, particles, walls, x);
+  return x;
 }
 
 void PoreNetwork::set_pressure(const std::vector<double>& u) {
@@ -251,11 +266,24 @@ void PoreNetwork::set_gradient(VolumeGradient gradient, std::size_t particle_cou
 }
 
 std::array<double, kWallCount> PoreNetwork::sealed_wall_stiffness() const {
+  return sealed_stiffness_of(storage_volume());
+}
+
+std::array<double, kWallCount> PoreNetwork::sealed_stiffness_of(double storage) const {
   const std::array<double, kWallCount>& sum = wall_gradient_sum_;
-  const double compliance = storage_volume() / settings_.kw;
+  const double compliance = storage / settings_.kw;
   std::array<double, kWallCount> k{};
   for (int s = 0; s < kWallCount; ++s) k[s] = compliance > 0.0 ? sum[s] * sum[s] / compliance : 0.0;
   return k;
+}
+
+PoreNetwork::Loads PoreNetwork::add_loads(Vec2* force, double* torque) const {
+  const PressureLoads sums = add_pressure_loads(gradient_, pressure_, storage_, force, torque);
+  Loads loads;
+  loads.wall = sums.wall;
+  loads.mean_pressure = sums.storage > 0.0 ? sums.storage_pressure / sums.storage : settings_.u0;
+  loads.sealed_stiffness = sealed_stiffness_of(sums.storage);
+  return loads;
 }
 
 double PoreNetwork::water() const {

@@ -111,6 +111,14 @@ public:
   void add_particle_forces(Vec2* force, double* torque) const;
   // Force of the water on each wall along its axis (+x left/right, +y bottom/top), N.
   std::array<double, kWallCount> wall_forces() const;
+  // What a step reads of the network, in one pass over the pores: add_particle_forces, and the
+  // same bits as wall_forces, mean_pressure and sealed_wall_stiffness.
+  struct Loads {
+    std::array<double, kWallCount> wall{};
+    double mean_pressure = 0.0;
+    std::array<double, kWallCount> sealed_stiffness{};
+  };
+  Loads add_loads(Vec2* force, double* torque) const;
 
   // Opening or closing a drain takes effect at the next advance.
   void set_drain(int side, const Drain& drain);
@@ -150,7 +158,11 @@ public:
 
   // Read access for dumps, tests and measurements.
   const PoreMesh& mesh() const { return mesh_; }
-  const std::vector<Vec2>& vertex_positions() const { return positions_; }
+  // The mesh vertices at the particles' and walls' current positions.
+  std::vector<Vec2> vertex_positions(const Particles& particles, const Walls& walls) const;
+  // Steps at which the turnover guard could not exclude a turned-over pore, so that the exact
+  // test ran (and, when it found none, the guard was renewed at the current positions).
+  long turnover_checks() const { return turnover_checks_; }
   const VolumeGradient& gradient() const { return gradient_; }
   std::size_t particle_count() const { return particle_count_; }  // of the gradient
   const std::vector<double>& pressure() const { return pressure_; }
@@ -171,13 +183,15 @@ public:
 private:
   void set_links();
   std::vector<double> step_compliance(double dt) const;
+  std::array<double, kWallCount> sealed_stiffness_of(double storage) const;
   void set_storage();
   // The gradient of a remesh or a restart, for `particle_count` particles, and its wall sums.
   void set_gradient(VolumeGradient gradient, std::size_t particle_count);
 
   PoreNetworkSettings settings_;
   PoreMesh mesh_;
-  std::vector<Vec2> positions_;  // mesh vertex positions, updated by advance
+  TurnoverGuard guard_;  // of the last remesh, restart or renewal (pore_mesh.hpp)
+  long turnover_checks_ = 0;
   VolumeGradient gradient_;
   std::size_t particle_count_ = 0;  // of the last remesh (the gradient's particle indices)
   // Per wall side: sum_i dV_i/d(wall position), fixed between remeshes (sealed_wall_stiffness).

@@ -81,7 +81,7 @@ PoreNetwork PoreNetwork::from_state(const State& s, const Particles& particles,
   net.mesh_.wall_segments = s.wall_segments;
   net.mesh_.spacing = s.spacing;
   connect_mesh(net.mesh_);
-  polydem::vertex_positions(net.mesh_, particles, walls, net.positions_);
+  net.guard_ = turnover_guard(net.mesh_, net.vertex_positions(particles, walls));
   if (s.pipe_conductance.size() != net.mesh_.pipes.size() ||
       s.face_conductance.size() != net.mesh_.wall_faces.size())
     throw Error("pore network state: conductances do not match the mesh");

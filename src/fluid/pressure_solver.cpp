@@ -34,11 +34,12 @@ struct PressureSolver::Factor {
   std::vector<int> diagonal_slot;             // value index of A(i, i)
   std::vector<std::array<int, 2>> pipe_slot;  // value indices of A(a, b), A(b, a)
   // The factor P A P^T = L D L^T as plain arrays, for the solves of every step: L strictly lower
-  // (unit diagonal) by columns (column j in l_begin[j] .. l_begin[j + 1], rows l_row), 1 / D and
-  // the permutation P. One copy only: the factor is the largest array the network reads every
-  // step (16,020 entries at 2,142 pores); the forward solve by columns instead of a second copy
-  // by rows made a 1,000-grain cylinder step 2-3% faster (README).
-  std::vector<int> l_begin, l_row, permutation;
+  // (unit diagonal) by columns (column j in l_begin[j] .. l_begin[j + 1], rows l_row, and the
+  // column of every entry in l_column), 1 / D and the permutation P. One copy only: the factor
+  // is the largest array the network reads every step (16,020 entries at 2,142 pores); the
+  // forward solve by columns instead of a second copy by rows made a 1,000-grain cylinder step
+  // 2-3% faster (README).
+  std::vector<int> l_begin, l_row, l_column, permutation;
   std::vector<double> l_value, inverse_d, work;
 
   void keep_factor() {
@@ -47,6 +48,10 @@ struct PressureSolver::Factor {
     l_begin.assign(l.outerIndexPtr(), l.outerIndexPtr() + n + 1);
     l_row.assign(l.innerIndexPtr(), l.innerIndexPtr() + l_begin[n]);
     l_value.assign(l.valuePtr(), l.valuePtr() + l_begin[n]);
+    l_column.resize(static_cast<std::size_t>(l_begin[n]));
+    for (Eigen::Index j = 0; j < n; ++j)
+      std::fill(l_column.begin() + l_begin[j], l_column.begin() + l_begin[j + 1],
+                static_cast<int>(j));
     const Eigen::VectorXd d = ldlt.vectorD();  // returned by value: copy once
     inverse_d.resize(n);
     for (Eigen::Index i = 0; i < n; ++i) inverse_d[i] = 1.0 / d[i];
@@ -56,20 +61,26 @@ struct PressureSolver::Factor {
   }
 
   // x = A^-1 b with the kept factor: y = P b; L y = y by columns (once y_j is final, column j is
-  // subtracted from the rows below it, and y_j becomes y_j / D_j); L^T y = y by columns (each y_j
-  // a gather of the rows below it); x = P^T y.
+  // subtracted from the rows below it); D^-1 and L^T y = y by columns, y_j = y_j / D_j minus a
+  // gather of the rows below it; x = P^T y.
+  // The forward solve is one loop over the entries in column order, each reading y of its
+  // column (final by then: only earlier columns write it), not a loop per column: a loop whose
+  // length changes from column to column ends in a mispredicted branch at most columns, and the
+  // contact loop of the step, which runs next on the same core, then finds the predictor's
+  // history overwritten. The same subtractions in the same order: the same bits. Measured on the
+  // 1,000-grain cylinder benchmark at 1 thread: the whole step 4% faster, two thirds of it in
+  // the contact and particle loops (README).
   void solve(const std::vector<double>& b, std::vector<double>& x) {
     const std::size_t n = inverse_d.size();
     double* y = work.data();
     const int* row = l_row.data();
     const double* value = l_value.data();
+    const int* column = l_column.data();
+    const int entries = l_begin[n];
     for (std::size_t i = 0; i < n; ++i) y[permutation[i]] = b[i];
-    for (std::size_t j = 0; j < n; ++j) {
-      const double yj = y[j];
-      for (int k = l_begin[j]; k < l_begin[j + 1]; ++k) y[row[k]] -= value[k] * yj;
-      y[j] = yj * inverse_d[j];
-    }
-    for (std::size_t j = n; j-- > 0;) y[j] -= gather_dot(value, row, y, l_begin[j], l_begin[j + 1]);
+    for (int k = 0; k < entries; ++k) y[row[k]] -= value[k] * y[column[k]];
+    for (std::size_t j = n; j-- > 0;)
+      y[j] = y[j] * inverse_d[j] - gather_dot(value, row, y, l_begin[j], l_begin[j + 1]);
     for (std::size_t i = 0; i < n; ++i) x[i] = y[permutation[i]];
   }
 };
@@ -175,14 +186,14 @@ void PressureSolver::restore_increment(const std::vector<double>& increment) {
 // max_i |r_i| / (S'_i/Kw) = max_i |S'_i - S0_i| / S'_i |z_i|. Returns that bound (Pa).
 double PressureSolver::correct(const std::vector<double>& storage, double kw) {
   factor_->solve(r_, z_);
-  for (std::size_t i = 0; i < links_.pores; ++i) increment_[i] += z_[i];
-  return residual_bound(storage, z_, kw);
+  return add_and_bound(storage, z_, kw);
 }
 
-double PressureSolver::residual_bound(const std::vector<double>& storage,
-                                      const std::vector<double>& z, double kw) {
+double PressureSolver::add_and_bound(const std::vector<double>& storage,
+                                     const std::vector<double>& z, double kw) {
   double bound = 0.0;
   for (std::size_t i = 0; i < links_.pores; ++i) {
+    increment_[i] += z[i];
     const double change = storage[i] - factor_volumes_[i];
     r_[i] = -(change / kw) * z[i];
     bound = std::max(bound, std::fabs(change / storage[i] * z[i]));

@@ -16,7 +16,7 @@
 //    matrix at the last refactorisation, is kept. From the last step's increment x, a correction
 //    z = A0^-1 (b - A x) is added. A differs from A0 only in the diagonal S'/Kw, so the residual
 //    left is -diag((S' - S0)/Kw) z, known without a matrix product, and A being an M-matrix
-//    bounds every pore's error of x + z by max_i |S'_i - S0_i| / S'_i |z_i| (residual_bound).
+//    bounds every pore's error of x + z by max_i |S'_i - S0_i| / S'_i |z_i| (add_and_bound).
 //    While that bound exceeds `tolerance` Pa, a further correction follows (at most
 //    `refactor_iterations`); if the bound is still above it, A is refactorised at S' and the
 //    step solved exactly. So every step's error is at most `tolerance` in every pore, at one
@@ -94,8 +94,8 @@ private:
   void factorise(const std::vector<double>& volume, double kw, double dt);
   // x += A0^-1 r, r = the new residual; returns the bound on the error of x (Pa).
   double correct(const std::vector<double>& storage, double kw);
-  double residual_bound(const std::vector<double>& storage, const std::vector<double>& z,
-                        double kw);
+  // x += z, the residual left (r_) and its bound, in one pass.
+  double add_and_bound(const std::vector<double>& storage, const std::vector<double>& z, double kw);
 
   struct Factor;  // Eigen's matrix and SimplicialLDLT, out of the header
   SolverKind kind_;

@@ -35,7 +35,7 @@ public:
     if (!sim.pores) return empty_polydata();
     const PoreNetwork& net = sim.pores->network();
     const PoreMesh& mesh = net.mesh();
-    const std::vector<Vec2>& x = net.vertex_positions();
+    const std::vector<Vec2> x = net.vertex_positions(sim.particles, sim.walls);
     const std::size_t n_vertices = x.size();
     const std::size_t n_pores = mesh.pore_count();
     const FlowLinks& links = net.links();

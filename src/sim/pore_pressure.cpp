@@ -67,11 +67,11 @@ void PorePressure::update_forces(std::size_t particle_count) {
   torque_.resize(particle_count);
   std::fill(force_.begin(), force_.end(), Vec2{});
   std::fill(torque_.begin(), torque_.end(), 0.0);
-  network_.add_particle_forces(force_.data(), torque_.data());
-  wall_forces_ = network_.wall_forces();
-  // The servo's reading of this state, here (in the pair phase, next to the contacts of the
-  // same positions) rather than in the serial part of the step.
-  reading_ = ServoReading{network_.mean_pressure(), network_.sealed_wall_stiffness()};
+  // With the servo's reading of this state, here (in the pair phase, next to the contacts of
+  // the same positions) rather than in the serial part of the step.
+  const PoreNetwork::Loads loads = network_.add_loads(force_.data(), torque_.data());
+  wall_forces_ = loads.wall;
+  reading_ = ServoReading{loads.mean_pressure, loads.sealed_stiffness};
 }
 
 void PorePressure::set_drain(int side, const Drain& drain) {

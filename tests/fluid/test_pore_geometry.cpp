@@ -254,6 +254,25 @@ TEST(PoreGeometry, WaterPowerEqualsWorkRateOfThePressureForces) {
   const auto wall = wall_pressure_forces(n.geometry.gradient, pressure);
   for (int side = 0; side < kWallCount; ++side) work_rate += wall[side] * s.walls.velocity[side];
   EXPECT_NEAR(work_rate, water_power, 1e-13 * scale);
+  // The step's one-pass form gives the same bits as the separate functions.
+  std::vector<Vec2> force1(s.particles.size());
+  std::vector<double> torque1(s.particles.size(), 0.0);
+  const std::vector<double>& storage = n.geometry.void_volume;
+  const PressureLoads loads =
+      add_pressure_loads(n.geometry.gradient, pressure, storage, force1.data(), torque1.data());
+  for (std::size_t i = 0; i < s.particles.size(); ++i) {
+    EXPECT_EQ(force1[i].x, force[i].x) << i;
+    EXPECT_EQ(force1[i].y, force[i].y) << i;
+    EXPECT_EQ(torque1[i], torque[i]) << i;
+  }
+  for (int side = 0; side < kWallCount; ++side) EXPECT_EQ(loads.wall[side], wall[side]) << side;
+  double storage_pressure = 0.0, storage_sum = 0.0;
+  for (std::size_t i = 0; i < storage.size(); ++i) {
+    storage_pressure += storage[i] * pressure[i];
+    storage_sum += storage[i];
+  }
+  EXPECT_EQ(loads.storage_pressure, storage_pressure);
+  EXPECT_EQ(loads.storage, storage_sum);
 
   // And the rate form is the derivative of the exact volumes along this motion.
   const double h = 1e-9;

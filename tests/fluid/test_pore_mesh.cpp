@@ -154,3 +154,83 @@ TEST(PoreMesh, WallsFarLongerThanTheSampleAreAnError) {
     }
   }
 }
+
+// The turnover guard (pore_mesh.hpp) lets the step skip the exact test for turned-over pores.
+// It must never clear a mesh in which a pore has turned over, whatever the motion (random
+// moves of every grain and of the walls, from far below to far above the grains' spacing), and
+// must clear the small motions of a few hundred steps, or it saves nothing.
+TEST(PoreMesh, TheTurnoverGuardNeverClearsAMeshWithATurnedOverPore) {
+  Scene s = test::dense_packing();
+  const double spacing = mean_particle_size(s.particles, s.shapes);
+  const PoreMesh mesh = build_pore_mesh(s.particles, s.walls, spacing);
+  std::vector<Vec2> x0;
+  vertex_positions(mesh, s.particles, s.walls, x0);
+  const TurnoverGuard guard = turnover_guard(mesh, x0);
+  EXPECT_FALSE(may_have_turned_over(guard, mesh, s.particles, s.walls));
+  const std::vector<Vec2> start = s.particles.position;
+  const std::array<double, kWallCount> walls0 = s.walls.position;
+  Random rng(11);
+  int cleared = 0, turned_over = 0;
+  for (int trial = 0; trial < 400; ++trial) {
+    const double scale = spacing * std::pow(10.0, rng.uniform(-5.0, 0.0));
+    for (std::size_t i = 0; i < s.particles.size(); ++i)
+      s.particles.position[i] =
+          start[i] + Vec2{rng.uniform(-1.0, 1.0) * scale, rng.uniform(-1.0, 1.0) * scale};
+    for (int w = 0; w < kWallCount; ++w)
+      s.walls.position[w] = walls0[w] + rng.uniform(-0.2, 0.2) * scale;
+    std::vector<Vec2> x;
+    vertex_positions(mesh, s.particles, s.walls, x);
+    const bool inverted = has_inverted_pore(mesh, x);
+    const bool maybe = may_have_turned_over(guard, mesh, s.particles, s.walls);
+    if (inverted) {
+      ++turned_over;
+      EXPECT_TRUE(maybe) << "trial " << trial << ", moves up to " << scale << " m";
+    }
+    cleared += !maybe;
+    if (scale < 1e-4 * spacing) EXPECT_FALSE(maybe) << "moves up to " << scale << " m";
+  }
+  EXPECT_GT(turned_over, 20);  // the trials reach motions that turn pores over
+  EXPECT_GT(cleared, 100);     // and many that the guard clears
+  // A storage sort relabels the guard with the mesh: the same answers.
+  s.particles.position = start;
+  s.walls.position = walls0;
+  std::vector<int> order(s.particles.size());
+  for (std::size_t k = 0; k < order.size(); ++k) order[k] = static_cast<int>(order.size() - 1 - k);
+  s.particles.permute(order);
+  PoreMesh relabelled = mesh;
+  relabel_particles(relabelled, order);
+  TurnoverGuard moved = guard;
+  relabel_particles(moved, order);
+  EXPECT_FALSE(may_have_turned_over(moved, relabelled, s.particles, s.walls));
+  s.particles.position[static_cast<std::size_t>(moved.particle[0])] += Vec2{spacing, spacing};
+  EXPECT_TRUE(may_have_turned_over(moved, relabelled, s.particles, s.walls));
+}
+
+// A sliver is too thin to give its vertices an allowance: it is checked exactly at every step,
+// and its turning over is found however small the motion that does it.
+TEST(PoreMesh, TheTurnoverGuardChecksSliversExactly) {
+  Scene s;
+  s.shapes = test::study_shapes();
+  s.set_box(-0.01, 0.01, -0.01, 0.01);
+  for (Vec2 x : {Vec2{0.0, 0.0}, Vec2{1e-3, 0.0}, Vec2{0.5e-3, 1e-9}, Vec2{0.5e-3, -1e-3}})
+    s.add(0, x, 0.0);
+  PoreMesh mesh;
+  mesh.spacing = 1e-3;
+  for (int p = 0; p < 4; ++p) {
+    MeshVertex v;
+    v.particle = p;
+    v.key = p + 1;
+    mesh.vertices.push_back(v);
+  }
+  mesh.triangles = {{0, 1, 2}, {0, 3, 1}};  // a sliver 1 nm high on a regular triangle
+  std::vector<Vec2> x;
+  vertex_positions(mesh, s.particles, s.walls, x);
+  const TurnoverGuard guard = turnover_guard(mesh, x);
+  ASSERT_EQ(guard.watched, std::vector<int>{0});
+  EXPECT_EQ(guard.particle.size(), 3u);  // vertex 2 lies in the sliver only
+  EXPECT_FALSE(may_have_turned_over(guard, mesh, s.particles, s.walls));
+  s.particles.position[2].y -= 2e-9;  // the sliver turns over
+  vertex_positions(mesh, s.particles, s.walls, x);
+  ASSERT_TRUE(has_inverted_pore(mesh, x));
+  EXPECT_TRUE(may_have_turned_over(guard, mesh, s.particles, s.walls));
+}

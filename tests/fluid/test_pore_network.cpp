@@ -84,6 +84,17 @@ TEST(PoreNetwork, ClosedNetworkUnderImposedVolumeChangeRisesByKwDvOverV) {
     const double linear = settings.u0 - settings.kw * dv / v0;
     EXPECT_NEAR(net.mean_pressure(), linear, 1e-3 * (linear - settings.u0));
     means.push_back(net.mean_pressure());
+    {  // the step's one-pass reading: the same bits as the separate readers
+      std::vector<Vec2> force(s.particles.size()), force1(s.particles.size());
+      std::vector<double> torque(s.particles.size(), 0.0), torque1(s.particles.size(), 0.0);
+      net.add_particle_forces(force.data(), torque.data());
+      const PoreNetwork::Loads loads = net.add_loads(force1.data(), torque1.data());
+      EXPECT_EQ(loads.mean_pressure, net.mean_pressure());
+      EXPECT_EQ(loads.wall, net.wall_forces());
+      EXPECT_EQ(loads.sealed_stiffness, net.sealed_wall_stiffness());
+      for (std::size_t i = 0; i < force.size(); ++i)
+        ASSERT_TRUE(force1[i] == force[i] && torque1[i] == torque[i]) << i;
+    }
     // Wall stopped: long steps (backward Euler: 1 / (1 + dt / tau) per step) even it out.
     s.walls.velocity[kTop] = 0.0;
     const double rise = linear - settings.u0;

@@ -120,7 +120,9 @@ void shear_command(Context& ctx, const Args& args) {
     std::ostringstream net;
     net << "pore network: " << pores.remeshes() << " remeshes in " << pores.steps()
         << " steps; per 1000 steps the pressure solve took " << pores.corrections() * per_1000
-        << " corrections and " << pores.factorisations() * per_1000 << " factorisations";
+        << " corrections and " << pores.factorisations() * per_1000
+        << " factorisations; the exact test for turned-over pores ran at "
+        << pores.network().turnover_checks() << " steps";
     ctx.log.line(net.str());
   }
 }
