@@ -219,16 +219,25 @@ SolveReport PressureSolver::step(const std::vector<double>& volume_old,
   // Right-hand side b (see the header) and, for the kept factor, the residual r = b - A x of the
   // last step's increment x, A = diag(S'/Kw + dt sum C) - (dt C off the diagonal): a pass over
   // the pores and one over the pipes, without the matrix.
+  // u/Kw and S'/Kw are kept for the water balance below (the same quotients: divisions are the
+  // slowest operations of these passes); the residual of a drained pore is made again once its
+  // drains are in b.
   const std::vector<double>& x = increment_;
-  for (std::size_t i = 0; i < n; ++i)
-    rhs_[i] = (volume_old[i] - volume_new[i]) + (storage_old[i] - storage_new[i]) * (u[i] / kw);
+  u_kw_.resize(n);
+  storage_kw_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    u_kw_[i] = u[i] / kw;
+    storage_kw_[i] = storage_new[i] / kw;
+    rhs_[i] = (volume_old[i] - volume_new[i]) + (storage_old[i] - storage_new[i]) * u_kw_[i];
+    if (kept) r_[i] = rhs_[i] - (storage_kw_[i] + flow_diagonal_[i]) * x[i];
+  }
   for (std::size_t k = 0; k < links_.drain_pore.size(); ++k) {
     const int i = links_.drain_pore[k];
     rhs_[i] -= dt * links_.drain_conductance[k] * (u[i] - drain_pressure[links_.drain_side[k]]);
   }
   if (kept)
-    for (std::size_t i = 0; i < n; ++i)
-      r_[i] = rhs_[i] - (storage_new[i] / kw + flow_diagonal_[i]) * x[i];
+    for (const int i : links_.drain_pore)
+      r_[i] = rhs_[i] - (storage_kw_[i] + flow_diagonal_[i]) * x[i];
   for (std::size_t k = 0; k < links_.pipe_pores.size(); ++k) {
     const int a = links_.pipe_pores[k][0], b = links_.pipe_pores[k][1];
     const double c = dt * links_.pipe_conductance[k];
@@ -267,9 +276,9 @@ SolveReport PressureSolver::step(const std::vector<double>& volume_old,
   // Water balance: sum_i (W_i' - W_i) + dt * outflow = 0, restored by a uniform shift of d.
   double defect = 0.0, storage = 0.0;
   for (std::size_t i = 0; i < n; ++i) {
-    defect += (volume_new[i] - volume_old[i]) + (storage_new[i] - storage_old[i]) * (u[i] / kw) +
+    defect += (volume_new[i] - volume_old[i]) + (storage_new[i] - storage_old[i]) * u_kw_[i] +
               storage_new[i] * increment_[i] / kw;
-    storage += storage_new[i] / kw;
+    storage += storage_kw_[i];
   }
   for (std::size_t k = 0; k < links_.drain_pore.size(); ++k) {
     const int i = links_.drain_pore[k];

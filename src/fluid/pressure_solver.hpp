@@ -110,7 +110,7 @@ private:
   double matrix_dt_ = 0.0;             // dt of the pipes' part now in the matrix (NaN: none)
   std::vector<double> flow_diagonal_;  // dt sum_j C_ij + dt C_drain,i
   // Work vectors, kept to avoid allocation per step.
-  std::vector<double> rhs_, increment_, r_, z_;
+  std::vector<double> rhs_, increment_, r_, z_, u_kw_, storage_kw_;
 };
 
 }  // namespace polydem
