@@ -21,6 +21,16 @@ inline double row_rate(const VolumeGradient& g, const Particles& particles,
   return sum;
 }
 
+// force[p] += u dV_i/dx_p and torque[p] += u dV_i/dtheta_p over row i.
+inline void add_row_forces(const VolumeGradient& g, std::size_t i, double u, Vec2* force,
+                           double* torque) {
+  for (int k = g.row_begin[i]; k < g.row_begin[i + 1]; ++k) {
+    const std::size_t p = static_cast<std::size_t>(g.particle[k]);
+    force[p] += u * g.d_position[k];
+    torque[p] += u * g.d_angle[k];
+  }
+}
+
 }  // namespace
 
 void volume_rates(const VolumeGradient& g, const Particles& particles, const Walls& walls,
@@ -40,14 +50,7 @@ void advance_volumes(const VolumeGradient& g, const Particles& particles,
 void add_pressure_forces(const VolumeGradient& g, const std::vector<double>& pressure, Vec2* force,
                          double* torque) {
   const std::size_t pores = g.pore_count();
-  for (std::size_t i = 0; i < pores; ++i) {
-    const double u = pressure[i];
-    for (int k = g.row_begin[i]; k < g.row_begin[i + 1]; ++k) {
-      const std::size_t p = static_cast<std::size_t>(g.particle[k]);
-      force[p] += u * g.d_position[k];
-      torque[p] += u * g.d_angle[k];
-    }
-  }
+  for (std::size_t i = 0; i < pores; ++i) add_row_forces(g, i, pressure[i], force, torque);
 }
 
 std::array<double, kWallCount> wall_pressure_forces(const VolumeGradient& g,
@@ -65,11 +68,7 @@ PressureLoads add_pressure_loads(const VolumeGradient& g, const std::vector<doub
   const std::size_t pores = g.pore_count();
   for (std::size_t i = 0; i < pores; ++i) {
     const double u = pressure[i];
-    for (int k = g.row_begin[i]; k < g.row_begin[i + 1]; ++k) {
-      const std::size_t p = static_cast<std::size_t>(g.particle[k]);
-      force[p] += u * g.d_position[k];
-      torque[p] += u * g.d_angle[k];
-    }
+    add_row_forces(g, i, u, force, torque);
     for (int k = g.wall_begin[i]; k < g.wall_begin[i + 1]; ++k)
       out.wall[g.wall_side[k]] += u * g.d_wall[k];
     out.storage_pressure += storage[i] * u;
