@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iomanip>
+#include <limits>
 #include <numeric>
 #include <sstream>
 #include <utility>
@@ -262,8 +263,12 @@ TurnoverGuard turnover_guard(const PoreMesh& mesh, const std::vector<Vec2>& x) {
     const double l[3] = {norm(x[t[1]] - x[t[2]]), norm(x[t[2]] - x[t[0]]),
                          norm(x[t[0]] - x[t[1]])};  // l[k]: the edge opposite vertex k
     const double s = l[0] + l[1] + l[2] - std::max({l[0], l[1], l[2]});
-    // Below 1e-12 s^2 the area is too close to the rounding of the cross product to bound.
-    const double d = twice_area > 1e-12 * s * s
+    // The cross product of differences of coordinates of size X is rounded by about
+    // eps X s: an area within a few hundred times that (or 1e-12 s^2) is not bounded.
+    double size = 0.0;
+    for (int v : t) size = std::max({size, std::fabs(x[v].x), std::fabs(x[v].y)});
+    const double rounding = 256.0 * std::numeric_limits<double>::epsilon() * size * s;
+    const double d = twice_area > 1e-12 * s * s + rounding
                          ? 0.5 * twice_area / (s + std::sqrt(s * s + 4.0 * twice_area))
                          : 0.0;
     if (!(d >= watch)) {

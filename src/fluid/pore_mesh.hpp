@@ -107,7 +107,8 @@ bool has_inverted_pore(const PoreMesh& mesh, const std::vector<Vec2>& positions)
 //   T - 2 d (|b - a| + |c - a|) - 4 d^2
 // (each edge vector changes by at most 2 d). With a the vertex opposite the longest edge and
 // s = |b - a| + |c - a|, the root of that bound is d* = T / (s + sqrt(s^2 + 4 T)); a triangle's
-// allowance is d*/2, which keeps at least T/2, far above the rounding of the cross product.
+// allowance is d*/2, which keeps at least T/2; T itself must be well above the rounding of the
+// cross product (1e-12 s^2 and 256 eps X s, X the largest coordinate), or the triangle gets none.
 // Each vertex gets the smallest allowance of its triangles. Triangles whose allowance is below
 // kTurnoverWatch * spacing (slivers, which would make their vertices' allowance too small to
 // last a few steps) are not in the vertices' allowances: they are checked exactly every step.
