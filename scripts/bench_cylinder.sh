@@ -2,7 +2,8 @@
 # The cost of the cylinder method against the drained and constant-volume shears of the same
 # sample at the same time step: each shears the restart for STEPS steps at 1/s and the script
 # prints, for 1 and 2 threads, the fastest loop time of REPEAT runs of each method, its
-# particle-steps/s and the ratios to the drained shear, then polydem's section table of the
+# particle-steps/s and the ratios to the drained shear, the median over the repeats of each
+# method's ratio to the drained run of the same repeat, then polydem's section table of the
 # fastest cylinder run (Pore = the pore network).
 #   scripts/bench_cylinder.sh [RESTART] [STEPS]
 #   REPEAT=3 CPU=1 scripts/bench_cylinder.sh ...   (the defaults)
@@ -64,6 +65,18 @@ for threads in 1 2; do
     particles=$(awk '/^Loop time/{print $(NF-1)}' "$work/out.$mode.$threads.1")
     awk -v m="$mode" -v t="$best" -v s="$steps" -v n="$particles" -v d="$reference" \
       'BEGIN{printf "%-16s %8.3f s  %.3e particle-steps/s  %.2fx drained\n", m, t, n*s/t, t/d}'
+  done
+  # Each repeat ran the methods one after the other: the median over the repeats of the ratio
+  # within a repeat is less moved by the VM's slow minutes than the ratio of the fastest runs.
+  for mode in $modes; do
+    [ "$mode" = drained ] && continue
+    for r in $(seq "$repeat"); do
+      awk '/^Loop time/{t=$4} END{printf "%s ", t}' "$work/out.$mode.$threads.$r"
+      awk '/^Loop time/{print $4}' "$work/out.drained.$threads.$r"
+    done | awk '{printf "%.6f\n", $1 / $2}' | sort -g | awk -v m="$mode" '{ratio[NR] = $1}
+      END {med = NR % 2 ? ratio[(NR + 1) / 2] : (ratio[NR / 2] + ratio[NR / 2 + 1]) / 2
+           printf "%-16s median of %d ratios within a repeat %.2fx (%.2fx to %.2fx)\n", m, NR,
+                  med, ratio[1], ratio[NR]}'
   done
   grep -E "^(Section|Neigh|Pair|Update|Pore|Stage|Output|Other)" "$fastest_cylinder"
 done
