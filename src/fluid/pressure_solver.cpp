@@ -68,7 +68,7 @@ struct PressureSolver::Factor {
   // length changes from column to column ends in a mispredicted branch at most columns, and the
   // contact loop of the step, which runs next on the same core, then finds the predictor's
   // history overwritten. The same subtractions in the same order: the same bits. Measured on the
-  // 1,000-grain cylinder benchmark at 1 thread: the whole step 4% faster, two thirds of it in
+  // 1,000-grain cylinder benchmark at 1 thread: the whole step about 3% faster, most of it in
   // the contact and particle loops (README).
   void solve(const std::vector<double>& b, std::vector<double>& x) {
     const std::size_t n = inverse_d.size();
