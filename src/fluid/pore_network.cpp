@@ -281,7 +281,7 @@ PoreNetwork::Loads PoreNetwork::add_loads(Vec2* force, double* torque) const {
   const PressureLoads sums = add_pressure_loads(gradient_, pressure_, storage_, force, torque);
   Loads loads;
   loads.wall = sums.wall;
-  loads.mean_pressure = sums.storage > 0.0 ? sums.storage_pressure / sums.storage : settings_.u0;
+  loads.mean_pressure = mean_pressure_of(sums.storage_pressure, sums.storage);
   loads.sealed_stiffness = sealed_stiffness_of(sums.storage);
   return loads;
 }
@@ -300,7 +300,11 @@ double PoreNetwork::mean_pressure() const {
     weighted += storage_[i] * pressure_[i];
     total += storage_[i];
   }
-  return total > 0.0 ? weighted / total : settings_.u0;
+  return mean_pressure_of(weighted, total);
+}
+
+double PoreNetwork::mean_pressure_of(double storage_pressure, double storage) const {
+  return storage > 0.0 ? storage_pressure / storage : settings_.u0;
 }
 
 double PoreNetwork::min_pressure() const {

@@ -183,7 +183,9 @@ public:
 private:
   void set_links();
   std::vector<double> step_compliance(double dt) const;
+  // From sum_i S_i and the sums of S_i u_i and S_i (mean_pressure and add_loads).
   std::array<double, kWallCount> sealed_stiffness_of(double storage) const;
+  double mean_pressure_of(double storage_pressure, double storage) const;
   void set_storage();
   // The gradient of a remesh or a restart, for `particle_count` particles, and its wall sums.
   void set_gradient(VolumeGradient gradient, std::size_t particle_count);

@@ -130,7 +130,7 @@ void PressureSolver::set_links(FlowLinks links) {
   f.ldlt.analyzePattern(f.matrix);
   have_factor_ = false;
   matrix_dt_ = NAN;
-  for (auto* v : {&rhs_, &increment_, &r_, &z_}) v->assign(links_.pores, 0.0);
+  for (auto* v : {&rhs_, &increment_, &r_, &z_, &u_kw_, &storage_kw_}) v->assign(links_.pores, 0.0);
 }
 
 // The pipes' part (off-diagonals, and dt sum C on the diagonal) depends on dt only: written when
@@ -223,8 +223,6 @@ SolveReport PressureSolver::step(const std::vector<double>& volume_old,
   // slowest operations of these passes); the residual of a drained pore is made again once its
   // drains are in b.
   const std::vector<double>& x = increment_;
-  u_kw_.resize(n);
-  storage_kw_.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
     u_kw_[i] = u[i] / kw;
     storage_kw_[i] = storage_new[i] / kw;
