@@ -7,12 +7,22 @@ ParticleBins::ParticleBins(const Particles& particles, Vec2 lo, Vec2 hi) : origi
   double largest = 0.0;
   for (double r : particles.radius) largest = std::max(largest, r);
   reach_ = largest;
-  const double side = 2.0 * largest;
   constexpr int kMaxCells = 2048;
   const double width = std::max(hi.x - lo.x, 0.0), height = std::max(hi.y - lo.y, 0.0);
+  // Twice the largest radius, or more in a box much larger than its grains: at most about
+  // kCellsPerParticle cells per particle, so that a query over a large box (a long pore of an
+  // almost empty box) visits few empty cells. In a packed sample the first bound holds.
+  constexpr double kCellsPerParticle = 4.0;
+  const double side = std::max(
+      2.0 * largest, std::sqrt(width * height / (kCellsPerParticle * std::max<double>(n, 1))));
   if (side > 0.0) {
-    nx_ = static_cast<int>(std::clamp(std::ceil(width / side), 1.0, double(kMaxCells)));
-    ny_ = static_cast<int>(std::clamp(std::ceil(height / side), 1.0, double(kMaxCells)));
+    // Clamped in floating point (a length of inf or NaN makes one cell).
+    const auto cells_along = [&](double length) {
+      const double c = std::ceil(length / side);
+      return c >= 1.0 ? static_cast<int>(std::min(c, double(kMaxCells))) : 1;
+    };
+    nx_ = cells_along(width);
+    ny_ = cells_along(height);
     inverse_ = 1.0 / std::max({side, width / kMaxCells, height / kMaxCells});
   }
   box_lo_.resize(n);

@@ -14,7 +14,8 @@ namespace polydem {
 class ParticleBins {
 public:
   // Cells cover [lo, hi] (particles outside go to the border cells), of side twice the largest
-  // bounding radius (at most 2048 cells along an axis).
+  // bounding radius, larger where that would make more than about 4 cells per particle (at most
+  // 2048 cells along an axis).
   ParticleBins(const Particles& particles, Vec2 lo, Vec2 hi);
 
   // Calls visit(index) for every particle whose outline's box meets [lo, hi].
@@ -32,6 +33,8 @@ public:
         }
       }
   }
+
+  int cell_count() const { return nx_ * ny_; }
 
 private:
   // Clamped in floating point first (a far or non-finite coordinate maps to a border cell).

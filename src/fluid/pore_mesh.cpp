@@ -180,7 +180,7 @@ PoreMesh build_pore_mesh(const Particles& particles, const Walls& walls, double 
   const double longest = std::max(walls.width(), walls.height()) / spacing;
   if (!(longest <= limit)) {
     std::ostringstream os;
-    os << "the pore network would need " << std::setprecision(3) << longest
+    os << "the pore network would need " << std::setprecision(3) << std::ceil(longest)
        << " points along a wall (walls " << walls.width() << " m by " << walls.height()
        << " m, one point per mean particle size of " << spacing << " m); it allows "
        << static_cast<long>(limit) << " for " << particles.size()

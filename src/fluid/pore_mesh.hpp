@@ -28,11 +28,12 @@ constexpr double kWallMargin = 0.1;
 
 // Most wall segments (per wall side) a mesh may have: kWallSegmentsPerParticle times the
 // particle count, at least kMinWallSegmentLimit, at most kMaxWallSegments (the 20 bits of a
-// wall point's key). A box of N grains has about sqrt(N) grain sizes along a wall; walls far
-// longer than that (an almost empty box) would make millions of pores of water and no grains,
-// and build_pore_mesh refuses them with an error instead.
-constexpr int kMinWallSegmentLimit = 4096;
-constexpr int kWallSegmentsPerParticle = 16;
+// wall point's key). A packed box of N grains has about sqrt(N) grain sizes along a wall, and
+// at most about N (a single file of grains); walls far longer than that (an almost empty box)
+// would make a mesh of mostly water, whose pores, long fans from the few grains to the walls,
+// cost far more per step than the grains, and build_pore_mesh refuses them with an error.
+constexpr int kMinWallSegmentLimit = 32;
+constexpr int kWallSegmentsPerParticle = 2;
 constexpr int kMaxWallSegments = (1 << 20) - 1;
 
 struct MeshVertex {

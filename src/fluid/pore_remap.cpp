@@ -35,14 +35,23 @@ Box box_of(const Vec2* v, int n) {
 }
 
 // The changed new triangles on a uniform grid (a triangle in every cell its box meets); a query
-// lists each candidate once, in increasing pore order.
+// lists each candidate once, in increasing pore order. The cells are of side cell_side, or
+// larger where that would make more than about 4 cells per triangle (a mesh of long pores, in a
+// box much larger than its grains, would otherwise put each triangle in thousands of cells).
 class TriangleBins {
 public:
   TriangleBins(const std::vector<int>& pores, const std::vector<Box>& boxes, Box domain,
                double cell_side)
-      : origin_(domain.lo), inverse_(1.0 / cell_side) {
-    nx_ = std::clamp(static_cast<int>(std::ceil((domain.hi.x - domain.lo.x) * inverse_)), 1, 1024);
-    ny_ = std::clamp(static_cast<int>(std::ceil((domain.hi.y - domain.lo.y) * inverse_)), 1, 1024);
+      : origin_(domain.lo), seen_(pores.size(), 0) {
+    constexpr double kCellsPerTriangle = 4.0;
+    const double width = std::max(domain.hi.x - domain.lo.x, 0.0);
+    const double height = std::max(domain.hi.y - domain.lo.y, 0.0);
+    const double side = std::max(
+        cell_side,
+        std::sqrt(width * height / (kCellsPerTriangle * std::max<double>(pores.size(), 1))));
+    inverse_ = 1.0 / std::max({side, width / 1024.0, height / 1024.0});  // 1024 cells at most
+    nx_ = cells_along(width);
+    ny_ = cells_along(height);
     cells_.resize(static_cast<std::size_t>(nx_) * ny_);
     for (std::size_t m = 0; m < pores.size(); ++m) {
       const Box& b = boxes[m];
@@ -52,18 +61,25 @@ public:
     }
   }
   // Indices m into the `pores` given at construction.
-  void query(const Box& b, std::vector<int>& out) const {
+  void query(const Box& b, std::vector<int>& out) {
     out.clear();
     for (int cy = cell(b.lo.y - origin_.y, ny_); cy <= cell(b.hi.y - origin_.y, ny_); ++cy)
-      for (int cx = cell(b.lo.x - origin_.x, nx_); cx <= cell(b.hi.x - origin_.x, nx_); ++cx) {
-        const auto& c = cells_[static_cast<std::size_t>(cy) * nx_ + cx];
-        out.insert(out.end(), c.begin(), c.end());
-      }
+      for (int cx = cell(b.lo.x - origin_.x, nx_); cx <= cell(b.hi.x - origin_.x, nx_); ++cx)
+        for (int m : cells_[static_cast<std::size_t>(cy) * nx_ + cx])
+          if (!seen_[m]) {
+            seen_[m] = 1;
+            out.push_back(m);
+          }
+    for (int m : out) seen_[m] = 0;
     std::sort(out.begin(), out.end());
-    out.erase(std::unique(out.begin(), out.end()), out.end());
   }
 
 private:
+  // Clamped in floating point (a length of inf or NaN makes one cell).
+  int cells_along(double length) const {
+    const double c = std::ceil(length * inverse_);
+    return c >= 1.0 ? static_cast<int>(std::min(c, 1024.0)) : 1;
+  }
   int cell(double offset, int count) const {
     double c = std::floor(offset * inverse_);
     if (!(c >= 0.0)) c = 0.0;
@@ -71,9 +87,10 @@ private:
     return static_cast<int>(c);
   }
   Vec2 origin_;
-  double inverse_;
+  double inverse_ = 1.0;
   int nx_ = 1, ny_ = 1;
   std::vector<std::vector<int>> cells_;
+  std::vector<char> seen_;  // by index m, all 0 between queries
 };
 
 // The old triangle as a counter-clockwise region (a turned-over one reversed).
@@ -176,7 +193,7 @@ RemapWeights remap_weights(const PoreMesh& old_mesh, const std::vector<Vec2>& ol
 
   const Box domain{{walls.position[kLeft], walls.position[kBottom]},
                    {walls.position[kRight], walls.position[kTop]}};
-  const TriangleBins triangles(changed_new, boxes, domain, std::max(new_mesh.spacing, 1e-12));
+  TriangleBins triangles(changed_new, boxes, domain, std::max(new_mesh.spacing, 1e-12));
   const ParticleBins bins(particles, domain.lo, domain.hi);
   std::vector<int> candidates;
   struct Share {

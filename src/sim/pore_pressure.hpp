@@ -75,6 +75,8 @@ public:
   void set_step_limit(double dt) { step_limit_ = dt; }
 
   std::size_t particle_count() const { return force_.size(); }
+  // The pores of the current mesh (also while a step is pending).
+  std::size_t pore_count() const { return network_.pore_count(); }
   long remesh_every() const { return remesh_every_; }
   // Since start (or the restart), for reports: remeshes, steps, the solver's corrections and
   // factorisations (fluid/pressure_solver.hpp).

@@ -153,6 +153,15 @@ TEST(PoreMesh, WallsFarLongerThanTheSampleAreAnError) {
       EXPECT_NE(std::string(e.what()).find("points along a wall"), std::string::npos) << e.what();
     }
   }
+  // With grains, kWallSegmentsPerParticle per grain: a single file of 40 grains one spacing
+  // apart fills 40 of the 80 allowed; walls of 120 spacings are an almost empty box.
+  for (int k = 0; k < 40; ++k) s.add(k % 9, {0.5 + k, 0.5}, 0.0);
+  const int limit = kWallSegmentsPerParticle * 40;
+  ASSERT_GT(limit, kMinWallSegmentLimit);
+  s.set_box(0.0, limit * 1.0, 0.0, 1.0);
+  EXPECT_EQ(build_pore_mesh(s.particles, s.walls, 1.0).wall_segments[kBottom], limit);
+  s.set_box(0.0, limit * 1.5, 0.0, 1.0);
+  EXPECT_THROW(build_pore_mesh(s.particles, s.walls, 1.0), Error);
 }
 
 // The turnover guard (pore_mesh.hpp) lets the step skip the exact test for turned-over pores.

@@ -7,7 +7,10 @@
 // Made finite and harmless whatever the input, by the harness only (the engine is unchanged):
 // - tiny samples: at most kMaxParticles particles (create_particles refuses more);
 // - a budget of kMaxSteps time steps per input over all runs (a writer that stops the run,
-//   put back by `clear`), and the interpreter's limits on commands, lines and references;
+//   put back by `clear`), a step with pore water counting 1 + pores / kPoresPerStep (the
+//   network's step and remesh cost grows with its pores, and the engine allows a mesh of many
+//   more pores than grains in a loosely filled box), and the interpreter's limits on commands,
+//   lines and references;
 // - no file access for the language (include, jump FILE, log FILE, print file), and file names
 //   without '/' for dump, restart and thermo table files, written in a scratch directory that
 //   is emptied after each input;
@@ -40,22 +43,25 @@ using polydem::script::Context;
 using polydem::script::Registry;
 
 constexpr std::size_t kMaxParticles = 48;
-constexpr long kMaxSteps = 3000;
+constexpr double kMaxSteps = 3000;
+constexpr double kPoresPerStep = 32;
 
 // Stops the run once the input has spent its steps. Its id holds a NUL, which no deck word can
 // (the reader refuses NUL bytes), so `undump` cannot remove it.
 class StepBudget : public polydem::Writer {
 public:
-  explicit StepBudget(long& spent) : Writer(std::string("fuzz\0budget", 11)), spent_(spent) {}
-  void after_step(const polydem::Simulation&, bool) override {
-    if (++spent_ > kMaxSteps) throw Error("fuzz: the step budget of this input is spent");
+  explicit StepBudget(double& spent) : Writer(std::string("fuzz\0budget", 11)), spent_(spent) {}
+  void after_step(const polydem::Simulation& sim, bool) override {
+    spent_ += 1.0;
+    if (sim.pores) spent_ += static_cast<double>(sim.pores->pore_count()) / kPoresPerStep;
+    if (spent_ > kMaxSteps) throw Error("fuzz: the step budget of this input is spent");
   }
 
 private:
-  long& spent_;
+  double& spent_;
 };
 
-long steps_spent = 0;
+double steps_spent = 0;
 
 void add_budget(polydem::Simulation& sim) {
   sim.add_writer(std::make_unique<StepBudget>(steps_spent));
