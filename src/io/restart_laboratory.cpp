@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "io/restart_checks.hpp"
@@ -45,6 +46,10 @@ void write_laboratory(const Simulation& sim, const RestartGroup& g) {
   g.set_double("area0", lab.area0);
   g.set_double("lateral_stress0", lab.lateral_stress0);
   g.set_double("servo_integral", lab.servo_integral);
+  g.set_double("shear_end_height", lab.shear_end_height);
+  g.set_double("shear_end_width", lab.shear_end_width);
+  g.set_doubles("shear_end_velocity",
+                {lab.shear_end_velocity.begin(), lab.shear_end_velocity.end()});
   const CylinderSettings& c = lab.cylinder;
   g.set_doubles("cylinder",
                 {c.kw, c.viscosity, c.diameter, c.u0, static_cast<double>(c.remesh_every)});
@@ -114,7 +119,9 @@ void check_laboratory(const RestartGroup& g, const Laboratory& lab) {
                 {"width0", lab.width0, true},
                 {"area0", lab.area0, true},
                 {"lateral_stress0", lab.lateral_stress0, false},
-                {"servo_integral", lab.servo_integral, false}};
+                {"servo_integral", lab.servo_integral, false},
+                {"shear_end_height", lab.shear_end_height, false},
+                {"shear_end_width", lab.shear_end_width, false}};
   for (const auto& v : values) {
     if (!std::isfinite(v.value)) g.fail(v.name, "must be finite (got " + value_text(v.value) + ")");
     if (v.started && lab.sheared && !(v.value > 0.0))
@@ -135,6 +142,11 @@ void check_laboratory(const RestartGroup& g, const Laboratory& lab) {
                          value_text(lab.sigma3) + ")");
   if (lab.shearing && !lab.sheared)
     g.fail("shearing", "a shear runs but none has started (sheared is 0)");
+  for (const auto& [name, value] : {std::pair{"shear_end_height", lab.shear_end_height},
+                                    std::pair{"shear_end_width", lab.shear_end_width}})
+    if (!(value >= 0.0) || (value > 0.0 && (lab.shearing || !lab.sheared)))
+      g.fail(name, "must be 0, or positive only for a shear that has ended (got " +
+                       value_text(value) + ")");
 }
 
 RestartInstall read_laboratory(const RestartGroup& g) {
@@ -154,6 +166,17 @@ RestartInstall read_laboratory(const RestartGroup& g) {
   lab.area0 = g.get_double("area0");
   lab.lateral_stress0 = g.get_double("lateral_stress0");
   if (g.has_attribute("servo_integral")) lab.servo_integral = g.get_double("servo_integral");
+  // Added with `shear resume strain S`: absent means no ended shear to continue.
+  if (g.has_attribute("shear_end_height")) lab.shear_end_height = g.get_double("shear_end_height");
+  if (g.has_attribute("shear_end_width")) lab.shear_end_width = g.get_double("shear_end_width");
+  if (g.has_attribute("shear_end_velocity")) {
+    const std::vector<double> v = g.get_doubles("shear_end_velocity", kWallCount);
+    for (std::size_t k = 0; k < v.size(); ++k) {
+      if (!std::isfinite(v[k]))
+        g.fail("shear_end_velocity", "must be finite (got " + value_text(v[k]) + ")");
+      lab.shear_end_velocity[k] = v[k];
+    }
+  }
   // Added with the cylinder method: absent means the defaults and closed walls.
   if (g.has_attribute("cylinder")) lab.cylinder = read_cylinder(g);
   if (g.has_attribute("drains")) lab.drains = read_drains(g);

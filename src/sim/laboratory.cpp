@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "sim/simulation.hpp"
+#include "sim/value_checks.hpp"
 #include "util/error.hpp"
 #include "util/log.hpp"
 
@@ -168,12 +169,17 @@ ShearStage::ShearStage(ShearOptions options) : options_(options) {
     throw Error("sigma3 must be positive for a drained shear");
 }
 
-ShearOptions resume_options(const Simulation& sim) {
+ShearOptions resume_options(const Simulation& sim, double strain) {
   const Laboratory& lab = sim.lab;
-  if (!lab.shearing)
+  const bool ended = !lab.shearing && lab.sheared && lab.shear_end_height > 0.0;
+  if (!lab.shearing && !ended)
     throw Error(
         "no shear to resume: the state was not saved during a shear (write it with "
-        "`restart N FILE` while `shear` runs)");
+        "`restart N FILE` while `shear` runs) and no shear has ended in it");
+  if (ended && !(strain > 0.0))
+    throw Error(
+        "the shear ended at its target strain: give `shear resume strain S` to continue "
+        "it to a larger axial strain S");
   ShearOptions options;
   options.rate = lab.shear_rate;
   options.strain = lab.shear_strain;
@@ -181,6 +187,22 @@ ShearOptions resume_options(const Simulation& sim) {
   options.sigma3 = lab.sigma3;
   options.max_speed = lab.shear_max_speed;
   options.resume = true;
+  options.resume_ended = ended;
+  if (strain > 0.0) {
+    if (!sim.walls.active) throw Error("shear resume: no walls");
+    const double reached = (lab.height0 - sim.walls.height()) / lab.height0;
+    if (!(strain < 1.0))
+      throw Error("shear resume: strain must be below 1 (got " + value_text(strain) + ")");
+    if (!(strain > reached))
+      throw Error("shear resume: the shear is already at axial strain " + value_text(reached) +
+                  ", not below " + value_text(strain));
+    if (ended &&
+        (sim.walls.height() != lab.shear_end_height || sim.walls.width() != lab.shear_end_width))
+      throw Error(
+          "shear resume: the walls have moved since the shear ended (by consolidate or "
+          "by moving walls): start a new shear with `shear axial ...`");
+    options.strain = strain;
+  }
   return options;
 }
 
@@ -191,8 +213,11 @@ void ShearStage::setup(Simulation& sim) {
   Laboratory& lab = sim.lab;
   if (options_.resume) {
     // The saved wall velocities are the ones the interrupted run set at the end of its last
-    // step: keep them, so that the continuation is bit-identical.
+    // step (for a shear that had ended, the ones its last step set before the walls stopped,
+    // put back by prepare_shear): keep them, so that the continuation is bit-identical.
     lab.shearing = true;
+    lab.shear_strain = options_.strain;
+    lab.shear_end_height = lab.shear_end_width = 0.0;
     axial_speed_ = 0.5 * options_.rate * lab.height0;
     return;
   }
@@ -215,6 +240,7 @@ void ShearStage::setup(Simulation& sim) {
   lab.area0 = sim.walls.area();
   lab.lateral_stress0 = pair_stress(sim.walls, kPairX, sim.thickness);
   lab.servo_integral = 0.0;
+  lab.shear_end_height = lab.shear_end_width = 0.0;
   axial_speed_ = 0.5 * options_.rate * lab.height0;
   set_wall_velocities(sim);
 }
@@ -260,6 +286,8 @@ void ShearStage::set_wall_velocities(Simulation& sim) {
 }
 
 std::string prepare_shear(Simulation& sim, const ShearOptions& options) {
+  // Before the run's first force evaluation, which reads the walls' velocities.
+  if (options.resume_ended) sim.walls.velocity = sim.lab.shear_end_velocity;
   if (options.drainage != Drainage::Cylinder) {
     if (!options.resume) sim.pores.reset();
     return "";
@@ -303,11 +331,15 @@ std::string prepare_shear(Simulation& sim, const ShearOptions& options) {
 }
 
 void ShearStage::end_of_step(Simulation& sim) {
-  if (finished(sim)) {
-    sim.walls.velocity.fill(0.0);
-    return;
-  }
   set_wall_velocities(sim);
+  if (finished(sim)) {
+    // The walls stop; where and how they would have gone on is kept for `shear resume strain`.
+    Laboratory& lab = sim.lab;
+    lab.shear_end_height = sim.walls.height();
+    lab.shear_end_width = sim.walls.width();
+    lab.shear_end_velocity = sim.walls.velocity;
+    sim.walls.velocity.fill(0.0);
+  }
 }
 
 bool ShearStage::finished(const Simulation& sim) const {

@@ -47,7 +47,13 @@ struct Laboratory {
   double area0 = 0.0;
   double lateral_stress0 = 0.0;  // s3' (lateral wall stress) at the start (Pa)
   double servo_integral = 0.0;   // integral term of the lateral servo (Pa, boundary/servo.hpp)
-  CylinderSettings cylinder;     // of the last `undrained cylinder`
+  // Where the last shear ended at its target strain, for `shear resume strain S`: the walls'
+  // height and width (m; 0 while a shear runs and before one has ended) and the velocities its
+  // last step gave the walls before they stopped (m/s).
+  double shear_end_height = 0.0;
+  double shear_end_width = 0.0;
+  std::array<double, kWallCount> shear_end_velocity{};
+  CylinderSettings cylinder;  // of the last `undrained cylinder`
   // The walls' reservoirs (`drain WALL pressure P | none`), applied to the pore network.
   std::array<Drain, kWallCount> drains{};
 };
@@ -132,11 +138,15 @@ struct ShearOptions {
   // Continue the shear recorded in sim.lab (from a checkpoint written during it) to its target:
   // the reference state and the wall velocities are those saved, not new ones.
   bool resume = false;
+  // With resume: the shear had ended (its walls stopped), and goes on to a larger strain; its
+  // walls start with the velocities its last step gave them (prepare_shear).
+  bool resume_ended = false;
 };
 
-// The options of the shear recorded in sim.lab, for `shear resume`. Throws polydem::Error when
-// no shear was running when the state was saved.
-ShearOptions resume_options(const Simulation& sim);
+// The options of the shear recorded in sim.lab, for `shear resume`: to its target, or with
+// strain > 0 to that axial strain (also for a shear that has ended, as long as the walls have
+// not moved since). Throws polydem::Error when there is no shear to continue.
+ShearOptions resume_options(const Simulation& sim, double strain = 0.0);
 
 // Axial shear: top and bottom walls move towards each other at R * H0 / 2 each (so the axial
 // strain ea = (H0 - H)/H0 grows as R t) until ea >= S. Lateral walls: drained, servo at

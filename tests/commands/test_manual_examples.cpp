@@ -66,9 +66,11 @@ const std::map<std::string, std::string>& page_set_ups() {
       {"walls", "units si\n"},
       {"read_restart", std::string(kSetUp) +
                            "write_restart out/dense_200e3.h5\nwrite_restart out/checkpoint.*.h5\n"},
-      // A checkpoint written during a shear, for `shear resume`.
+      // A checkpoint written during a shear, for `shear resume`, and the state after it ended,
+      // for `shear resume strain S`.
       {"shear", std::string(kSetUp) + "consolidate 200e3\nrestart 50 out/ck_*.h5\n" +
-                    "shear axial rate 1.0 strain 0.004\nrestart 0\n"},
+                    "shear axial rate 1.0 strain 0.004\nrestart 0\n" +
+                    "write_restart out/dense_sheared.h5\n"},
       {"undump", std::string(kSetUp) + "dump snap particles 1000 out/snap\n"},
       {"write_dump", std::string(kSetUp) + "dump snap particles 1000 out/snap\n"},
   };

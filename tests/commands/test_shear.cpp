@@ -98,6 +98,57 @@ TEST_F(DeckTest, ShearResumedFromACheckpointEndsBitIdenticalToTheUninterruptedSh
   expect_error("clear\n" + std::string(kSample) + "shear resume\n", "no shear to resume");
 }
 
+// `shear resume strain S` continues a shear to a larger strain: one that has ended (its walls
+// stopped at its last step get the velocities that step would have given them), in the same
+// deck or from a restart written after it, and one from a checkpoint written during it. Each
+// must end on the state of one shear run straight to S, bit for bit.
+TEST_F(DeckTest, ShearResumedToALargerStrainEndsBitIdenticalToOneShearToThatStrain) {
+  for (const char* mode :
+       {"drained", "undrained constant_volume",
+        "undrained cylinder kw 2.2e8 viscosity 1e-3 diameter 450e-6 u0 10e3 remesh 50"}) {
+    const std::string start =
+        "clear\n" + std::string(kSample) + "consolidate 100e3\n" + mode + "\n";
+    run(start + "shear axial rate 5.0 strain 0.01\n");
+    const std::vector<double> straight = kinematics(sim());
+    const long end_step = sim().step;
+    // Ended in the same deck, then continued.
+    run(start + "shear axial rate 5.0 strain 0.005\nshear resume strain 0.01\n");
+    EXPECT_EQ(sim().step, end_step) << mode;
+    EXPECT_EQ(kinematics(sim()), straight) << mode;
+    EXPECT_FALSE(sim().lab.shearing) << mode;
+    // Ended, written, read back, continued.
+    const std::string ended = write_file("placeholder", "") + ".h5";
+    run(start + "shear axial rate 5.0 strain 0.005\nwrite_restart " + ended + "\n");
+    run("clear\nread_restart " + ended + "\nshear resume strain 0.01\n");
+    EXPECT_EQ(sim().step, end_step) << mode;
+    EXPECT_EQ(kinematics(sim()), straight) << mode;
+    // From a checkpoint of a shorter shear, past its target.
+    const std::string checkpoint = write_file("placeholder", "") + ".h5";
+    run(start + "restart 300 " + checkpoint + "\nshear axial rate 5.0 strain 0.007\n");
+    run("clear\nread_restart " + checkpoint + "\n");
+    ASSERT_TRUE(sim().lab.shearing) << mode;
+    run("shear resume strain 0.01\n");
+    EXPECT_EQ(sim().step, end_step) << mode;
+    EXPECT_EQ(kinematics(sim()), straight) << mode;
+  }
+  const std::string start = "clear\n" + std::string(kSample) + "consolidate 100e3\n";
+  expect_error(start + "shear axial rate 5.0 strain 0.005\nshear resume\n",
+               "the shear ended at its target strain: give `shear resume strain S`");
+  expect_error(start + "shear axial rate 5.0 strain 0.005\nshear resume strain 0.004\n",
+               "the shear is already at axial strain");
+  expect_error(start +
+                   "shear axial rate 5.0 strain 0.005\nconsolidate 100e3\n"
+                   "shear resume strain 0.01\n",
+               "the walls have moved since the shear ended");
+  expect_error(start + "shear resume strain 0.01\n", "no shear to resume");
+  expect_error(start + "shear axial rate 5.0 strain 0.005\nshear resume strain 1.5\n",
+               "strain must be below 1");
+  expect_error(start + "shear axial rate 5.0 strain 0.005\nshear resume strain -1\n",
+               "S must be positive");
+  expect_error(start + "shear axial rate 5.0 strain 0.005\nshear resume rate 2\n",
+               "unknown keyword 'rate'");
+}
+
 TEST_F(DeckTest, ARefusedCylinderShearLeavesNoPoreNetwork) {
   run(std::string(kSample) + "consolidate 100e3\n" +
       "undrained cylinder kw 2.2e9 viscosity 1e-3 diameter 450e-6 u0 10e3\n");

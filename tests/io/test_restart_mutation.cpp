@@ -105,6 +105,9 @@ const std::map<std::string, Legal>& legal_values() {
       {"/laboratory@area0", {true, false}},
       {"/laboratory@lateral_stress0", {true, true}},
       {"/laboratory@servo_integral", {true, true}},
+      {"/laboratory@shear_end_height", {true, false}},  // 0: no ended shear
+      {"/laboratory@shear_end_width", {true, false}},
+      {"/laboratory@shear_end_velocity", {true, true}},
       {"/laboratory@cylinder", {false, false}},  // kw, viscosity, diameter, u0, remesh
       {"/laboratory@drains", {true, false}},     // per wall: open 0 or 1, reservoir pressure
       // The pore network of a cylinder shear (restart_pore_network.cpp). Values that the reader

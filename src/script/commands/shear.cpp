@@ -1,4 +1,4 @@
-// shear axial rate R strain S [sigma3 P] [vmax V] | shear resume
+// shear axial rate R strain S [sigma3 P] [vmax V] | shear resume [strain S]
 #include <algorithm>
 #include <sstream>
 
@@ -16,7 +16,8 @@ namespace polydem::script {
 
 namespace {
 
-constexpr const char* kUsage = "shear axial rate R strain S [sigma3 P] [vmax V] | shear resume";
+constexpr const char* kUsage =
+    "shear axial rate R strain S [sigma3 P] [vmax V] | shear resume [strain S]";
 
 // Stops the walls and ends the shear state when the run ends, also by an error.
 struct ShearScope {
@@ -29,8 +30,13 @@ struct ShearScope {
 
 ShearOptions parse_shear(Context& ctx, const Args& args) {
   if (args[0] == "resume") {
-    if (args.size() > 1) throw Error("shear resume takes no other words");
-    return resume_options(ctx.sim);
+    if (args.size() == 1) return resume_options(ctx.sim);
+    const Keywords kw(args, 1, {{"strain", 1}});
+    const double strain = kw.number("strain", 0.0);
+    if (!(strain > 0.0))
+      throw Error("shear resume strain S: S must be positive (got " + polydem::value_text(strain) +
+                  ")");
+    return resume_options(ctx.sim, strain);
   }
   if (args[0] != "axial") throw Error("expected 'axial' or 'resume', got '" + args[0] + "'");
   const Keywords kw(args, 1, {{"rate", 1}, {"strain", 1}, {"sigma3", 1}, {"vmax", 1}});
