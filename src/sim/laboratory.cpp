@@ -199,8 +199,8 @@ ShearOptions resume_options(const Simulation& sim, double strain) {
     if (ended &&
         (sim.walls.height() != lab.shear_end_height || sim.walls.width() != lab.shear_end_width))
       throw Error(
-          "shear resume: the walls have moved since the shear ended (by consolidate or "
-          "by moving walls): start a new shear with `shear axial ...`");
+          "shear resume: the walls have moved since the shear ended (consolidate moves "
+          "them): start a new shear with `shear axial ...`");
     options.strain = strain;
   }
   return options;
