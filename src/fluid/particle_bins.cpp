@@ -2,29 +2,36 @@
 
 namespace polydem {
 
+GridCells grid_cells(double width, double height, double min_side, std::size_t items,
+                     int max_cells) {
+  constexpr double kCellsPerItem = 4.0;
+  const double side =
+      std::max(min_side, std::sqrt(width * height / (kCellsPerItem * std::max<double>(items, 1))));
+  GridCells g;
+  if (!(side > 0.0)) return g;
+  const double most = max_cells;
+  const auto along = [&](double length) {
+    const double c = std::ceil(length / side);
+    return c >= 1.0 ? static_cast<int>(std::min(c, most)) : 1;
+  };
+  g.nx = along(width);
+  g.ny = along(height);
+  g.inverse = 1.0 / std::max({side, width / most, height / most});
+  return g;
+}
+
 ParticleBins::ParticleBins(const Particles& particles, Vec2 lo, Vec2 hi) : origin_(lo) {
   const std::size_t n = particles.size();
   double largest = 0.0;
   for (double r : particles.radius) largest = std::max(largest, r);
   reach_ = largest;
-  constexpr int kMaxCells = 2048;
-  const double width = std::max(hi.x - lo.x, 0.0), height = std::max(hi.y - lo.y, 0.0);
-  // Twice the largest radius, or more in a box much larger than its grains: at most about
-  // kCellsPerParticle cells per particle, so that a query over a large box (a long pore of an
-  // almost empty box) visits few empty cells. In a packed sample the first bound holds.
-  constexpr double kCellsPerParticle = 4.0;
-  const double side = std::max(
-      2.0 * largest, std::sqrt(width * height / (kCellsPerParticle * std::max<double>(n, 1))));
-  if (side > 0.0) {
-    // Clamped in floating point (a length of inf or NaN makes one cell).
-    const auto cells_along = [&](double length) {
-      const double c = std::ceil(length / side);
-      return c >= 1.0 ? static_cast<int>(std::min(c, double(kMaxCells))) : 1;
-    };
-    nx_ = cells_along(width);
-    ny_ = cells_along(height);
-    inverse_ = 1.0 / std::max({side, width / kMaxCells, height / kMaxCells});
-  }
+  // Cells of twice the largest radius: in a packed sample the 4 cells per particle of
+  // grid_cells are fewer.
+  const GridCells cells =
+      grid_cells(std::max(hi.x - lo.x, 0.0), std::max(hi.y - lo.y, 0.0), 2.0 * largest, n, 2048);
+  nx_ = cells.nx;
+  ny_ = cells.ny;
+  inverse_ = cells.inverse;
   box_lo_.resize(n);
   box_hi_.resize(n);
   std::vector<int> cell(n);

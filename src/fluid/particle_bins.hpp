@@ -11,6 +11,27 @@
 
 namespace polydem {
 
+// The cells of a uniform grid over a box of width x height: of side min_side, or larger where
+// that would make more than about 4 cells per item (so that a query over a large box, a long
+// pore of an almost empty box, meets few empty cells), at most max_cells along an axis. The
+// counts are clamped in floating point (a length of inf or NaN makes one cell); inverse is
+// 1 / the cell side, widened so that max_cells cover the box.
+struct GridCells {
+  int nx = 1, ny = 1;
+  double inverse = 1.0;
+};
+GridCells grid_cells(double width, double height, double min_side, std::size_t items,
+                     int max_cells);
+
+// The cell, 0 .. count - 1, of a coordinate `offset` from the grid's origin; clamped in floating
+// point first (a far or non-finite coordinate maps to a border cell).
+inline int grid_cell(double offset, double inverse, int count) {
+  double c = std::floor(offset * inverse);
+  if (!(c >= 0.0)) c = 0.0;
+  if (c > count - 1) c = count - 1;
+  return static_cast<int>(c);
+}
+
 class ParticleBins {
 public:
   // Cells cover [lo, hi] (particles outside go to the border cells), of side twice the largest
@@ -37,15 +58,8 @@ public:
   int cell_count() const { return nx_ * ny_; }
 
 private:
-  // Clamped in floating point first (a far or non-finite coordinate maps to a border cell).
-  static int cell_of(double offset, double inverse, int count) {
-    double c = std::floor(offset * inverse);
-    if (!(c >= 0.0)) c = 0.0;
-    if (c > count - 1) c = count - 1;
-    return static_cast<int>(c);
-  }
-  int cell_x(double x) const { return cell_of(x - origin_.x, inverse_, nx_); }
-  int cell_y(double y) const { return cell_of(y - origin_.y, inverse_, ny_); }
+  int cell_x(double x) const { return grid_cell(x - origin_.x, inverse_, nx_); }
+  int cell_y(double y) const { return grid_cell(y - origin_.y, inverse_, ny_); }
 
   Vec2 origin_;
   double inverse_ = 1.0;  // 1 / cell side

@@ -34,24 +34,19 @@ Box box_of(const Vec2* v, int n) {
   return b;
 }
 
-// The changed new triangles on a uniform grid (a triangle in every cell its box meets); a query
-// lists each candidate once, in increasing pore order. The cells are of side cell_side, or
-// larger where that would make more than about 4 cells per triangle (a mesh of long pores, in a
-// box much larger than its grains, would otherwise put each triangle in thousands of cells).
+// The changed new triangles on a uniform grid (a triangle in every cell its box meets, cells of
+// at least cell_side: grid_cells); a query lists each candidate once, in increasing pore order.
 class TriangleBins {
 public:
   TriangleBins(const std::vector<int>& pores, const std::vector<Box>& boxes, Box domain,
                double cell_side)
       : origin_(domain.lo), seen_(pores.size(), 0) {
-    constexpr double kCellsPerTriangle = 4.0;
-    const double width = std::max(domain.hi.x - domain.lo.x, 0.0);
-    const double height = std::max(domain.hi.y - domain.lo.y, 0.0);
-    const double side = std::max(
-        cell_side,
-        std::sqrt(width * height / (kCellsPerTriangle * std::max<double>(pores.size(), 1))));
-    inverse_ = 1.0 / std::max({side, width / 1024.0, height / 1024.0});  // 1024 cells at most
-    nx_ = cells_along(width);
-    ny_ = cells_along(height);
+    const GridCells cells =
+        grid_cells(std::max(domain.hi.x - domain.lo.x, 0.0),
+                   std::max(domain.hi.y - domain.lo.y, 0.0), cell_side, pores.size(), 1024);
+    nx_ = cells.nx;
+    ny_ = cells.ny;
+    inverse_ = cells.inverse;
     cells_.resize(static_cast<std::size_t>(nx_) * ny_);
     for (std::size_t m = 0; m < pores.size(); ++m) {
       const Box& b = boxes[m];
@@ -75,17 +70,7 @@ public:
   }
 
 private:
-  // Clamped in floating point (a length of inf or NaN makes one cell).
-  int cells_along(double length) const {
-    const double c = std::ceil(length * inverse_);
-    return c >= 1.0 ? static_cast<int>(std::min(c, 1024.0)) : 1;
-  }
-  int cell(double offset, int count) const {
-    double c = std::floor(offset * inverse_);
-    if (!(c >= 0.0)) c = 0.0;
-    if (c > count - 1) c = count - 1;
-    return static_cast<int>(c);
-  }
+  int cell(double offset, int count) const { return grid_cell(offset, inverse_, count); }
   Vec2 origin_;
   double inverse_ = 1.0;
   int nx_ = 1, ny_ = 1;
