@@ -3,6 +3,7 @@
 #include <Eigen/SparseCholesky>
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 
 #include "util/error.hpp"
 
@@ -41,6 +42,8 @@ struct PressureSolver::Factor {
   // 2-3% faster (README).
   std::vector<int> l_begin, l_row, l_column, permutation;
   std::vector<double> l_value, inverse_d, work;
+  // The order in which the backward solve takes the columns (order_backward).
+  std::vector<int> back_column;
 
   void keep_factor() {
     const auto& l = ldlt.matrixL().nestedExpression();
@@ -58,11 +61,40 @@ struct PressureSolver::Factor {
     const auto& p = ldlt.permutationP().indices();
     permutation.assign(p.data(), p.data() + p.size());
     work.resize(n);
+    order_backward();
+  }
+
+  // The backward solve computes y_j from the y of the rows of column j, which are ancestors of
+  // j in the elimination tree (the parent of j is its column's first row). Any order that takes
+  // a column after its parent gives every y_j from the same final values by the same
+  // operations: the same bits as the order j = n-1 .. 0. This one takes the columns by height in
+  // the tree (a column after every ancestor), and within a height by length, so that the loops
+  // of gather_dot run for the same count many columns in a row. In the order j the lengths
+  // (mostly 2 to 8) change from one column to the next, and the branch that ends the loop is
+  // mispredicted at most columns. Measured on the 1,000-grain cylinder benchmark at 1 thread:
+  // the whole step 2.7% faster (README). Reading the columns through l_begin rather than from a
+  // copy in this order costs nothing measurable (0.4%, within the noise), so there is no copy.
+  void order_backward() {
+    const int n = static_cast<int>(inverse_d.size());
+    std::vector<int> height(static_cast<std::size_t>(n), 0);
+    for (int j = 0; j < n; ++j)  // a parent has a larger index than its children
+      if (l_begin[j + 1] > l_begin[j]) {
+        const int parent =
+            *std::min_element(l_row.begin() + l_begin[j], l_row.begin() + l_begin[j + 1]);
+        height[parent] = std::max(height[parent], height[j] + 1);
+      }
+    back_column.resize(static_cast<std::size_t>(n));
+    std::iota(back_column.begin(), back_column.end(), 0);
+    std::sort(back_column.begin(), back_column.end(), [&](int a, int b) {
+      if (height[a] != height[b]) return height[a] > height[b];
+      const int la = l_begin[a + 1] - l_begin[a], lb = l_begin[b + 1] - l_begin[b];
+      return la != lb ? la < lb : a > b;
+    });
   }
 
   // x = A^-1 b with the kept factor: y = P b; L y = y by columns (once y_j is final, column j is
   // subtracted from the rows below it); D^-1 and L^T y = y by columns, y_j = y_j / D_j minus a
-  // gather of the rows below it; x = P^T y.
+  // gather of the rows below it, the columns in the order of order_backward; x = P^T y.
   // The forward solve is one loop over the entries in column order, each reading y of its
   // column (final by then: only earlier columns write it), not a loop per column: a loop whose
   // length changes from column to column ends in a mispredicted branch at most columns, and the
@@ -79,7 +111,7 @@ struct PressureSolver::Factor {
     const int entries = l_begin[n];
     for (std::size_t i = 0; i < n; ++i) y[permutation[i]] = b[i];
     for (int k = 0; k < entries; ++k) y[row[k]] -= value[k] * y[column[k]];
-    for (std::size_t j = n; j-- > 0;)
+    for (const int j : back_column)
       y[j] = y[j] * inverse_d[j] - gather_dot(value, row, y, l_begin[j], l_begin[j + 1]);
     for (std::size_t i = 0; i < n; ++i) x[i] = y[permutation[i]];
   }
