@@ -15,9 +15,11 @@
 //   after Particles::permute(order): network.permute_particles(order)
 // All of it is serial (fluid/pore_forces.cpp says why), and every sum runs in a fixed order, so
 // results depend neither on the thread count nor on the storage order.
-// N: about 200 to 500 steps (bench_fluid: the rate form then drifts by ~1e-6 to 4e-6 of a pore's
-// area rms; a remesh costs about 7 drained steps of 1000 grains and keeps the triangles when
-// they are still Delaunay).
+// N: the laboratory's default is 1000 steps (sim/laboratory.hpp). The rate form then drifts by
+// about 1.4e-5 of a triangle's area rms (bench_fluid; 6.4e-7 over 200 steps). A remesh of 1000
+// grains takes about ten drained steps and keeps the triangles when they are still Delaunay,
+// but the contact loop runs slower for the next hundred steps after it
+// (manual/commands/undrained.md).
 //
 // Volumes between remeshes follow the rate form, V_i += dt * sum_q G_iq qdot_q with the
 // velocities of the drift and G = dV/dq cached from the last remesh (exact to first order in the

@@ -26,7 +26,10 @@ struct CylinderSettings {
   double viscosity = 1.0e-3;  // Pa s
   double diameter = 450e-6;   // pipe diameter (m)
   double u0 = 10e3;           // initial pore pressure (Pa, absolute)
-  long remesh_every = 200;    // steps between remeshes (and whenever a pore turns over)
+  // Steps between remeshes (and whenever a pore turns over or a grain reaches a wall). 1000:
+  // a remesh costs the contact loop of the next hundred steps more than its own time
+  // (manual/commands/undrained.md has the measurements and the effect on the results).
+  long remesh_every = 1000;
 };
 
 // Lab state. Every field is state: a restart must save and restore all of them.

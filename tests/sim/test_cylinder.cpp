@@ -44,11 +44,13 @@ struct Row {
 // drainage (Kw for the cylinder method), recording a row every `every` steps and at the end.
 // The recording writer reads the network after every step, so the step loop completes each
 // pore step before it (sim/pore_pressure.hpp); with watch false nothing reads it between steps.
+// remesh_every > 0 replaces the default remesh interval.
 std::vector<Row> undrained_shear(LabSample& lab, Drainage drainage, double kw, double strain,
-                                 long every, bool watch = true) {
+                                 long every, bool watch = true, long remesh_every = 0) {
   Simulation& sim = lab.sim;
   copy_state(consolidated_sample(), sim);
   sim.lab.cylinder.kw = kw;
+  if (remesh_every > 0) sim.lab.cylinder.remesh_every = remesh_every;
   sim.lab.cylinder.u0 = kU0;
   ShearOptions options;
   options.rate = 1.0;
@@ -83,7 +85,8 @@ std::vector<Row> undrained_shear(LabSample& lab, Drainage drainage, double kw, d
 
 TEST(Cylinder, SealedSampleConservesItsWaterAndHoldsTheTotalLateralStress) {
   LabSample lab;
-  const auto rows = undrained_shear(lab, Drainage::Cylinder, 2.2e9, 0.01, 500);
+  // A remesh every 200 steps (the default is 1000), so that the water goes through many remaps.
+  const auto rows = undrained_shear(lab, Drainage::Cylinder, 2.2e9, 0.01, 500, true, 200);
   ASSERT_GT(rows.size(), 10u);
   const Row& start = rows.front();
   const Row& end = rows.back();
