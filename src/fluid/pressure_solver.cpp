@@ -212,25 +212,32 @@ void PressureSolver::restore_increment(const std::vector<double>& increment) {
 
 // The kept factor is that of A0 = diag(S0/Kw) + (the pipes' part), S0 the storage volumes at the
 // factorisation; this step's matrix is A = A0 + D, D = diag((S' - S0)/Kw). After a correction
-// x += z, z = A0^-1 r, the residual is r - A z = -D z, a diagonal product; it is put in r_. A is
+// x += z, z = A0^-1 r, the residual is r - A z = -D z, a diagonal product (residual_of_correction
+// puts it in r_ when another correction needs it). A is
 // an M-matrix (positive diagonal, off-diagonals -dt C <= 0, rows dominated by S'/Kw > 0), so
 // A^-1 >= 0 elementwise and A^-1 (S'/Kw) <= 1: every pore's error of x, A^-1 r, is at most
 // max_i |r_i| / (S'_i/Kw) = max_i |S'_i - S0_i| / S'_i |z_i|. Returns that bound (Pa).
-double PressureSolver::correct(const std::vector<double>& storage, double kw) {
+double PressureSolver::correct(const std::vector<double>& storage) {
   factor_->solve(r_, z_);
-  return add_and_bound(storage, z_, kw);
+  return add_and_bound(storage, z_);
 }
 
 double PressureSolver::add_and_bound(const std::vector<double>& storage,
-                                     const std::vector<double>& z, double kw) {
+                                     const std::vector<double>& z) {
   double bound = 0.0;
   for (std::size_t i = 0; i < links_.pores; ++i) {
     increment_[i] += z[i];
     const double change = storage[i] - factor_volumes_[i];
-    r_[i] = -(change / kw) * z[i];
     bound = std::max(bound, std::fabs(change / storage[i] * z[i]));
   }
   return bound;
+}
+
+void PressureSolver::residual_of_correction(const std::vector<double>& storage, double kw) {
+  for (std::size_t i = 0; i < links_.pores; ++i) {
+    const double change = storage[i] - factor_volumes_[i];
+    r_[i] = -(change / kw) * z_[i];
+  }
 }
 
 SolveReport PressureSolver::step(const std::vector<double>& volume_old,
@@ -254,10 +261,13 @@ SolveReport PressureSolver::step(const std::vector<double>& volume_old,
   // u/Kw and S'/Kw are kept for the water balance below (the same quotients: divisions are the
   // slowest operations of these passes); the residual of a drained pore is made again once its
   // drains are in b.
+  // The sum of S'/Kw (the water balance's below) is taken in this pass, in the same order.
   const std::vector<double>& x = increment_;
+  double storage = 0.0;
   for (std::size_t i = 0; i < n; ++i) {
     u_kw_[i] = u[i] / kw;
     storage_kw_[i] = storage_new[i] / kw;
+    storage += storage_kw_[i];
     rhs_[i] = (volume_old[i] - volume_new[i]) + (storage_old[i] - storage_new[i]) * u_kw_[i];
     if (kept) r_[i] = rhs_[i] - (storage_kw_[i] + flow_diagonal_[i]) * x[i];
   }
@@ -280,6 +290,13 @@ SolveReport PressureSolver::step(const std::vector<double>& volume_old,
     }
   }
 
+  // The water balance's defect sum_i (W_i' - W_i) of increment d (the water balance below).
+  auto defect_of = [&](std::size_t i) {
+    return (volume_new[i] - volume_old[i]) + (storage_new[i] - storage_old[i]) * u_kw_[i] +
+           storage_new[i] * increment_[i] / kw;
+  };
+  double defect = 0.0;
+  bool have_defect = false;
   if (kind_ == SolverKind::kCholesky) {
     factorise(storage_new, kw, dt);
     report.factorised = true;
@@ -288,10 +305,22 @@ SolveReport PressureSolver::step(const std::vector<double>& volume_old,
     // From the last step's increment x (the increments of a steady shear change slowly): one
     // correction x += A0^-1 (b - A x), then more while the bound on the error exceeds the
     // tolerance; a factor too old for refactor_iterations further corrections is renewed at S'
-    // and the step solved exactly with it.
-    double bound = correct(storage_new, kw);
+    // and the step solved exactly with it. The first correction's pass also sums the water
+    // balance's defect, which is final when no other correction follows (most steps): the same
+    // terms in the same order as the pass below, so the same bits either way.
+    factor_->solve(r_, z_);
+    double bound = 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
+      increment_[i] += z_[i];
+      const double change = storage_new[i] - factor_volumes_[i];
+      bound = std::max(bound, std::fabs(change / storage_new[i] * z_[i]));
+      defect += defect_of(i);
+    }
+    have_defect = true;
     while (bound > tolerance_ && report.iterations < refactor_iterations_) {
-      bound = correct(storage_new, kw);
+      residual_of_correction(storage_new, kw);
+      bound = correct(storage_new);
+      have_defect = false;
       ++report.iterations;
     }
     if (bound > tolerance_) {
@@ -299,16 +328,15 @@ SolveReport PressureSolver::step(const std::vector<double>& volume_old,
       report.factorised = true;
       factor_->solve(rhs_, increment_);
       bound = 0.0;
+      have_defect = false;
     }
     report.error = bound;
   }
 
   // Water balance: sum_i (W_i' - W_i) + dt * outflow = 0, restored by a uniform shift of d.
-  double defect = 0.0, storage = 0.0;
-  for (std::size_t i = 0; i < n; ++i) {
-    defect += (volume_new[i] - volume_old[i]) + (storage_new[i] - storage_old[i]) * u_kw_[i] +
-              storage_new[i] * increment_[i] / kw;
-    storage += storage_kw_[i];
+  if (!have_defect) {
+    defect = 0.0;
+    for (std::size_t i = 0; i < n; ++i) defect += defect_of(i);
   }
   for (std::size_t k = 0; k < links_.drain_pore.size(); ++k) {
     const int i = links_.drain_pore[k];

@@ -93,9 +93,12 @@ private:
   void set_flow(double dt);
   void factorise(const std::vector<double>& volume, double kw, double dt);
   // x += A0^-1 r, r = the new residual; returns the bound on the error of x (Pa).
-  double correct(const std::vector<double>& storage, double kw);
-  // x += z, the residual left (r_) and its bound, in one pass.
-  double add_and_bound(const std::vector<double>& storage, const std::vector<double>& z, double kw);
+  double correct(const std::vector<double>& storage);
+  // x += z and the bound on the error of x, in one pass.
+  double add_and_bound(const std::vector<double>& storage, const std::vector<double>& z);
+  // The residual that the last correction z_ left, -diag((S' - S0)/Kw) z_, into r_: made only
+  // when a further correction follows (most steps need none).
+  void residual_of_correction(const std::vector<double>& storage, double kw);
 
   struct Factor;  // Eigen's matrix and SimplicialLDLT, out of the header
   SolverKind kind_;
