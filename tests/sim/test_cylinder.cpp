@@ -35,6 +35,18 @@ const Simulation& consolidated_sample() {
   return lab->sim;
 }
 
+// One loose 300-grain sample (consolidated with friction 1, then settled with the material's).
+const Simulation& loose_sample() {
+  static LabSample* lab = [] {
+    auto* made = new LabSample;
+    make_study_sample(made->sim, 300, 5);
+    if (!consolidate_loose(made->sim, kPressure))
+      throw Error("the loose test sample did not consolidate");
+    return made;
+  }();
+  return lab->sim;
+}
+
 struct Row {
   double ea, ev, u, wxx, water, total_lateral;
   long remeshes;
@@ -44,11 +56,14 @@ struct Row {
 // drainage (Kw for the cylinder method), recording a row every `every` steps and at the end.
 // The recording writer reads the network after every step, so the step loop completes each
 // pore step before it (sim/pore_pressure.hpp); with watch false nothing reads it between steps.
-// remesh_every > 0 replaces the default remesh interval.
+// remesh_every > 0 replaces the default remesh interval, diameter > 0 the pipes' diameter;
+// sample: the consolidated sample to shear (default: the dense one).
 std::vector<Row> undrained_shear(LabSample& lab, Drainage drainage, double kw, double strain,
-                                 long every, bool watch = true, long remesh_every = 0) {
+                                 long every, bool watch = true, long remesh_every = 0,
+                                 const Simulation* sample = nullptr, double diameter = 0.0) {
   Simulation& sim = lab.sim;
-  copy_state(consolidated_sample(), sim);
+  copy_state(sample != nullptr ? *sample : consolidated_sample(), sim);
+  if (diameter > 0.0) sim.lab.cylinder.diameter = diameter;
   sim.lab.cylinder.kw = kw;
   if (remesh_every > 0) sim.lab.cylinder.remesh_every = remesh_every;
   sim.lab.cylinder.u0 = kU0;
@@ -143,6 +158,42 @@ TEST(Cylinder, StiffWaterApproachesTheConstantVolumeMethodAndSoftWaterLetsTheVol
       "u: constant volume %.0f, Kw 2.2e9 %.0f, Kw 2.2e7 %.0f Pa; ev %.2e / %.2e; q %.0f / "
       "%.0f Pa; p %.0f / %.0f Pa\n",
       u_cv, u_stiff, u_soft, stiff.back().ev, soft.back().ev, q_cv, q_stiff, p_cv, p_stiff);
+}
+
+// The same comparison on a loose sample, which contracts: the pore pressure rises towards the
+// confining pressure. With the study's pipes (450 um) at 1/s the pores are far from
+// equilibrium with each other (at 1%: 9 to 172 kPa absolute, the mean excess 94 kPa), and the
+// local excess pressures hold the grains apart: q 17% above the constant volume's. With pipes that
+// keep the pressures even, the two methods agree, and the stiffer water is the closer.
+// Measured at 1% strain (300 grains; kPa): constant volume p' 110.6, q 50.5; D 1800 um (256x
+// the conductance): Kw 2.2e9 p' 106.8, q 48.2 (pores 107.1 to 109.9), Kw 2.2e7 p' 133.1, q 56.0;
+// D 450 um, Kw 2.2e9: p' 113.6, q 59.2. (At 0.5%, D 1800 um: 171.0 / 69.3 against 171.7 / 70.5.)
+TEST(Cylinder, OnALooseSampleEvenPressuresApproachTheConstantVolumeMethod) {
+  const Simulation& loose = loose_sample();
+  const double strain = 0.01, diameter = 1800e-6;
+  LabSample cv_lab, stiff_lab, soft_lab;
+  undrained_shear(cv_lab, Drainage::ConstantVolume, 0.0, strain, 1000000, false, 0, &loose);
+  undrained_shear(stiff_lab, Drainage::Cylinder, 2.2e9, strain, 1000000, false, 0, &loose,
+                  diameter);
+  undrained_shear(soft_lab, Drainage::Cylinder, 2.2e7, strain, 1000000, false, 0, &loose,
+                  diameter);
+  const auto cv = love_weber_stress(cv_lab.sim);
+  const auto stiff = love_weber_stress(stiff_lab.sim);
+  const auto soft = love_weber_stress(soft_lab.sim);
+  const double p_cv = mean_stress(cv), q_cv = deviator_stress(cv);
+  const double p_stiff = mean_stress(stiff), q_stiff = deviator_stress(stiff);
+  const double p_soft = mean_stress(soft), q_soft = deviator_stress(soft);
+  const PoreNetwork& net = stiff_lab.sim.pores->network();
+  std::printf("loose, 1%%: constant volume p' %.0f q %.0f; Kw 2.2e9 p' %.0f q %.0f (pores %.0f "
+              "to %.0f); Kw 2.2e7 p' %.0f q %.0f Pa\n",
+              p_cv, q_cv, p_stiff, q_stiff, net.min_pressure(), net.max_pressure(), p_soft,
+              q_soft);
+  ASSERT_LT(p_cv, 0.7 * kPressure) << "the loose sample contracts: its p' falls";
+  EXPECT_LT(net.max_pressure() - net.min_pressure(), 0.05 * p_cv) << "pressures even";
+  EXPECT_NEAR(p_stiff, p_cv, 0.05 * p_cv);
+  EXPECT_NEAR(q_stiff, q_cv, 0.06 * q_cv);
+  EXPECT_LT(std::fabs(p_stiff - p_cv), std::fabs(p_soft - p_cv)) << "stiffer water is closer";
+  EXPECT_LT(std::fabs(q_stiff - q_cv), std::fabs(q_soft - q_cv)) << "stiffer water is closer";
 }
 
 // With two threads the first one completes the pore step of the last drift while the other
