@@ -210,6 +210,27 @@ void PressureSolver::restore_increment(const std::vector<double>& increment) {
   increment_ = increment;
 }
 
+// The water of pore i after a step with pressure increment d, minus before it:
+// W_i' - W_i = (V_i' - V_i) + (S_i' - S_i) u_i / Kw + S_i' d_i / Kw.
+struct PressureSolver::WaterBalance {
+  const std::vector<double>& volume_old;
+  const std::vector<double>& volume_new;
+  const std::vector<double>& storage_old;
+  const std::vector<double>& storage_new;
+  const std::vector<double>& u_kw;  // u_i / Kw
+  double kw;
+
+  double term(std::size_t i, double increment) const {
+    return (volume_new[i] - volume_old[i]) + (storage_new[i] - storage_old[i]) * u_kw[i] +
+           storage_new[i] * increment / kw;
+  }
+  double sum(const std::vector<double>& increment) const {
+    double total = 0.0;
+    for (std::size_t i = 0; i < increment.size(); ++i) total += term(i, increment[i]);
+    return total;
+  }
+};
+
 // The kept factor is that of A0 = diag(S0/Kw) + (the pipes' part), S0 the storage volumes at the
 // factorisation; this step's matrix is A = A0 + D, D = diag((S' - S0)/Kw). After a correction
 // x += z, z = A0^-1 r, the residual is r - A z = -D z, a diagonal product (residual_of_correction
@@ -217,18 +238,18 @@ void PressureSolver::restore_increment(const std::vector<double>& increment) {
 // an M-matrix (positive diagonal, off-diagonals -dt C <= 0, rows dominated by S'/Kw > 0), so
 // A^-1 >= 0 elementwise and A^-1 (S'/Kw) <= 1: every pore's error of x, A^-1 r, is at most
 // max_i |r_i| / (S'_i/Kw) = max_i |S'_i - S0_i| / S'_i |z_i|. Returns that bound (Pa).
-double PressureSolver::correct(const std::vector<double>& storage) {
+// Also sums, after the addition, the water balance's defect of the new increment (the pass over
+// the pores is made anyway; the last correction's sum is the step's).
+double PressureSolver::correct(const WaterBalance& balance, double& defect) {
   factor_->solve(r_, z_);
-  return add_and_bound(storage, z_);
-}
-
-double PressureSolver::add_and_bound(const std::vector<double>& storage,
-                                     const std::vector<double>& z) {
+  const std::vector<double>& storage = balance.storage_new;
   double bound = 0.0;
+  defect = 0.0;
   for (std::size_t i = 0; i < links_.pores; ++i) {
-    increment_[i] += z[i];
+    increment_[i] += z_[i];
     const double change = storage[i] - factor_volumes_[i];
-    bound = std::max(bound, std::fabs(change / storage[i] * z[i]));
+    bound = std::max(bound, std::fabs(change / storage[i] * z_[i]));
+    defect += balance.term(i, increment_[i]);
   }
   return bound;
 }
@@ -290,54 +311,37 @@ SolveReport PressureSolver::step(const std::vector<double>& volume_old,
     }
   }
 
-  // The water balance's defect sum_i (W_i' - W_i) of increment d (the water balance below).
-  auto defect_of = [&](std::size_t i) {
-    return (volume_new[i] - volume_old[i]) + (storage_new[i] - storage_old[i]) * u_kw_[i] +
-           storage_new[i] * increment_[i] / kw;
-  };
+  // The water balance's defect sum_i (W_i' - W_i) of the increment (the shift below).
+  const WaterBalance balance{volume_old, volume_new, storage_old, storage_new, u_kw_, kw};
   double defect = 0.0;
-  bool have_defect = false;
   if (kind_ == SolverKind::kCholesky) {
     factorise(storage_new, kw, dt);
     report.factorised = true;
     factor_->solve(rhs_, increment_);
+    defect = balance.sum(increment_);
   } else {
     // From the last step's increment x (the increments of a steady shear change slowly): one
     // correction x += A0^-1 (b - A x), then more while the bound on the error exceeds the
     // tolerance; a factor too old for refactor_iterations further corrections is renewed at S'
-    // and the step solved exactly with it. The first correction's pass also sums the water
-    // balance's defect, which is final when no other correction follows (most steps): the same
-    // terms in the same order as the pass below, so the same bits either way.
-    factor_->solve(r_, z_);
-    double bound = 0.0;
-    for (std::size_t i = 0; i < n; ++i) {
-      increment_[i] += z_[i];
-      const double change = storage_new[i] - factor_volumes_[i];
-      bound = std::max(bound, std::fabs(change / storage_new[i] * z_[i]));
-      defect += defect_of(i);
-    }
-    have_defect = true;
+    // and the step solved exactly with it. Each correction's pass sums the defect of the
+    // increment it leaves, the same terms in the same order as balance.sum.
+    double bound = correct(balance, defect);
     while (bound > tolerance_ && report.iterations < refactor_iterations_) {
       residual_of_correction(storage_new, kw);
-      bound = correct(storage_new);
-      have_defect = false;
+      bound = correct(balance, defect);
       ++report.iterations;
     }
     if (bound > tolerance_) {
       factorise(storage_new, kw, dt);
       report.factorised = true;
       factor_->solve(rhs_, increment_);
+      defect = balance.sum(increment_);
       bound = 0.0;
-      have_defect = false;
     }
     report.error = bound;
   }
 
   // Water balance: sum_i (W_i' - W_i) + dt * outflow = 0, restored by a uniform shift of d.
-  if (!have_defect) {
-    defect = 0.0;
-    for (std::size_t i = 0; i < n; ++i) defect += defect_of(i);
-  }
   for (std::size_t k = 0; k < links_.drain_pore.size(); ++k) {
     const int i = links_.drain_pore[k];
     const double c = dt * links_.drain_conductance[k];

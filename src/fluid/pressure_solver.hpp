@@ -16,7 +16,7 @@
 //    matrix at the last refactorisation, is kept. From the last step's increment x, a correction
 //    z = A0^-1 (b - A x) is added. A differs from A0 only in the diagonal S'/Kw, so the residual
 //    left is -diag((S' - S0)/Kw) z, known without a matrix product, and A being an M-matrix
-//    bounds every pore's error of x + z by max_i |S'_i - S0_i| / S'_i |z_i| (add_and_bound).
+//    bounds every pore's error of x + z by max_i |S'_i - S0_i| / S'_i |z_i| (correct).
 //    While that bound exceeds `tolerance` Pa, a further correction follows (at most
 //    `refactor_iterations`); if the bound is still above it, A is refactorised at S' and the
 //    step solved exactly. So every step's error is at most `tolerance` in every pore, at one
@@ -92,10 +92,10 @@ public:
 private:
   void set_flow(double dt);
   void factorise(const std::vector<double>& volume, double kw, double dt);
-  // x += A0^-1 r, r = the new residual; returns the bound on the error of x (Pa).
-  double correct(const std::vector<double>& storage);
-  // x += z and the bound on the error of x, in one pass.
-  double add_and_bound(const std::vector<double>& storage, const std::vector<double>& z);
+  struct WaterBalance;  // the water balance's terms of one step (pressure_solver.cpp)
+  // x += A0^-1 r, r = the new residual; returns the bound on the error of x (Pa) and sets
+  // defect to the water balance's sum_i (W_i' - W_i) of the new x.
+  double correct(const WaterBalance& balance, double& defect);
   // The residual that the last correction z_ left, -diag((S' - S0)/Kw) z_, into r_: made only
   // when a further correction follows (most steps need none).
   void residual_of_correction(const std::vector<double>& storage, double kw);

@@ -169,6 +169,11 @@ ShearStage::ShearStage(ShearOptions options) : options_(options) {
     throw Error("sigma3 must be positive for a drained shear");
 }
 
+double shear_axial_strain(const Simulation& sim) {
+  const double h0 = sim.lab.height0;
+  return h0 > 0.0 ? (h0 - sim.walls.height()) / h0 : 0.0;
+}
+
 ShearOptions resume_options(const Simulation& sim, double strain) {
   const Laboratory& lab = sim.lab;
   const bool ended = !lab.shearing && lab.sheared && lab.shear_end_height > 0.0;
@@ -190,7 +195,7 @@ ShearOptions resume_options(const Simulation& sim, double strain) {
   options.resume_ended = ended;
   if (strain > 0.0) {
     if (!sim.walls.active) throw Error("shear resume: no walls");
-    const double reached = (lab.height0 - sim.walls.height()) / lab.height0;
+    const double reached = shear_axial_strain(sim);
     if (!(strain < 1.0))
       throw Error("shear resume: strain must be below 1 (got " + value_text(strain) + ")");
     if (!(strain > reached))
@@ -343,14 +348,11 @@ void ShearStage::end_of_step(Simulation& sim) {
 }
 
 bool ShearStage::finished(const Simulation& sim) const {
-  const double h0 = sim.lab.height0;
-  return h0 > 0.0 && (h0 - sim.walls.height()) / h0 >= options_.strain;
+  return sim.lab.height0 > 0.0 && shear_axial_strain(sim) >= options_.strain;
 }
 
 double ShearStage::progress(const Simulation& sim) const {
-  const double h0 = sim.lab.height0;
-  if (!(h0 > 0.0)) return 0.0;
-  return std::clamp((h0 - sim.walls.height()) / h0 / options_.strain, 0.0, 1.0);
+  return std::clamp(shear_axial_strain(sim) / options_.strain, 0.0, 1.0);
 }
 
 }  // namespace polydem

@@ -146,6 +146,9 @@ struct ShearOptions {
   bool resume_ended = false;
 };
 
+// Axial strain of the walls since the start of the last shear, (H0 - H) / H0; 0 before any.
+double shear_axial_strain(const Simulation& sim);
+
 // The options of the shear recorded in sim.lab, for `shear resume`: to its target, or with
 // strain > 0 to that axial strain (also for a shear that has ended, as long as the walls have
 // not moved since). Throws polydem::Error when there is no shear to continue.

@@ -106,8 +106,7 @@ void shear_command(Context& ctx, const Args& args) {
     if (!options.resume && options.drainage == Drainage::Cylinder) sim.pores.reset();
     throw;
   }
-  const double done =
-      options.resume ? (sim.lab.height0 - sim.walls.height()) / sim.lab.height0 : 0.0;
+  const double done = options.resume ? shear_axial_strain(sim) : 0.0;
   const double steps = std::max(0.0, options.strain - done) / (options.rate * dt);
   if (steps > 1e12) throw Error("the shear would need more than 1e12 steps: raise the rate");
   const long max_steps = static_cast<long>(steps * 1.01) + 10;
@@ -118,7 +117,7 @@ void shear_command(Context& ctx, const Args& args) {
   }
   std::ostringstream os;
   os << "sheared (" << drainage_name(options.drainage) << ") to axial strain "
-     << (sim.lab.height0 - sim.walls.height()) / sim.lab.height0;
+     << shear_axial_strain(sim);
   ctx.log.line(os.str());
   if (sim.pores && sim.pores->steps() > 0) {
     const PorePressure& pores = *sim.pores;
