@@ -38,6 +38,7 @@ void write_model(const Simulation& sim, const RestartGroup& g) {
   g.set_string("damping", damping_name(sim.contact.damping));
   g.set_double("local_alpha", sim.contact.local_alpha);
   g.set_double("viscous_zeta", sim.contact.viscous_zeta);
+  g.set_double("tangential_zeta", sim.contact.tangential_ratio());
   g.set_string("damping_frame",
                sim.contact.frame == DampingFrame::Relative ? "relative" : "absolute");
   g.set_double("friction_override", sim.contact.friction_override);
@@ -69,6 +70,9 @@ RestartInstall read_model(const RestartGroup& g) {
     g.fail("damping", "unknown damping '" + damping + "'");
   contact.local_alpha = g.get_double("local_alpha");
   contact.viscous_zeta = g.get_double("viscous_zeta");
+  // Files written before the tangential dashpot existed had none.
+  contact.tangential_zeta =
+      g.has_attribute("tangential_zeta") ? g.get_double("tangential_zeta") : 0.0;
   // Files written before the frame existed damped absolute velocities.
   const std::string frame =
       g.has_attribute("damping_frame") ? g.get_string("damping_frame") : "absolute";

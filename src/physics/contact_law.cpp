@@ -13,6 +13,11 @@ double dashpot_coefficient(const ContactSettings& settings, double m_eff, double
   return 2.0 * settings.viscous_zeta * std::sqrt(m_eff * k);
 }
 
+double tangential_dashpot_coefficient(const ContactSettings& settings, double m_eff, double ks) {
+  if (settings.damping != Damping::Viscous || !(m_eff > 0.0) || !(ks > 0.0)) return 0.0;
+  return 2.0 * settings.tangential_ratio() * std::sqrt(m_eff * ks);
+}
+
 ContactResult contact_force(const Overlap& ov, const BodyMotion& a, const BodyMotion& b,
                             const PairProperties& props, const ContactSettings& settings,
                             double m_eff, double ft, double dt, Vec2 field_relative) {
@@ -29,6 +34,7 @@ ContactResult contact_force(const Overlap& ov, const BodyMotion& a, const BodyMo
   double fn;
   double kn_eff;
   double dashpot = 0.0;
+  double tangential_dashpot = 0.0;
   if (settings.normal == NormalLaw::Depth) {
     const double depth = ov.chord > 0.0 ? ov.area / ov.chord : 0.0;
     fn = props.kn * depth;
@@ -43,6 +49,9 @@ ContactResult contact_force(const Overlap& ov, const BodyMotion& a, const BodyMo
     // relative velocity beyond what the imposed deformation accounts for.
     dashpot = dashpot_coefficient(settings, m_eff, kn_eff) * (vn - dot(field_relative, n));
     fn += dashpot;
+    // The tangential dashpot, on the tangential relative velocity beyond the field's.
+    tangential_dashpot =
+        -tangential_dashpot_coefficient(settings, m_eff, props.ks) * (vt - dot(field_relative, t));
   }
 
   // Tangential: incremental spring dFt = -ks vt dt, stored along the current tangent (so it
@@ -53,14 +62,18 @@ ContactResult contact_force(const Overlap& ov, const BodyMotion& a, const BodyMo
   bool sliding = false;
   if (std::fabs(ft_new) > cap) {
     ft_new = std::copysign(cap, ft_new);
+    tangential_dashpot = 0.0;  // sliding: friction alone, as in PFC's linear model
     sliding = true;
+  } else if (std::fabs(ft_new + tangential_dashpot) > cap) {
+    tangential_dashpot = std::copysign(cap, ft_new + tangential_dashpot) - ft_new;
   }
 
   ContactResult r;
-  r.force_on_a = t * ft_new - n * fn;
+  r.force_on_a = t * (ft_new + tangential_dashpot) - n * fn;
   r.normal_force = fn;
   r.dashpot_force = dashpot;
   r.tangential_force = ft_new;
+  r.tangential_dashpot = tangential_dashpot;
   r.sliding = sliding;
   return r;
 }

@@ -49,6 +49,10 @@ ValueCheck check_contact_settings(const ContactSettings& c) {
     return problem("local_alpha", "local damping must be in [0, 1)" + got(c.local_alpha));
   if (!(c.viscous_zeta >= 0.0 && c.viscous_zeta < 1.0))
     return problem("viscous_zeta", "viscous damping ratio must be in [0, 1)" + got(c.viscous_zeta));
+  if (!((c.tangential_zeta >= 0.0 && c.tangential_zeta < 1.0) ||
+        c.tangential_zeta == ContactSettings::kSameAsNormal))
+    return problem("tangential_zeta",
+                   "tangential damping ratio must be in [0, 1)" + got(c.tangential_zeta));
   if (!std::isfinite(c.friction_override))
     return problem("friction_override",
                    "the friction override must be finite" + got(c.friction_override));

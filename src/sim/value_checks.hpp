@@ -30,7 +30,8 @@ std::string value_text(double value);
 
 // density > 0, kn > 0, ks >= 0, friction >= 0, all finite.
 ValueCheck check_material(const Material& m);
-// local_alpha and viscous_zeta in [0, 1); friction_override finite (negative: none).
+// local_alpha, viscous_zeta and tangential_zeta in [0, 1) (tangential_zeta may also be
+// kSameAsNormal); friction_override finite (negative: none).
 ValueCheck check_contact_settings(const ContactSettings& c);
 // Finite positions (left, right, bottom, top) with X0 < X1, Y0 < Y1 and a finite width and
 // height.

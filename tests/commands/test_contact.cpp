@@ -9,6 +9,10 @@ TEST_F(DeckTest, ContactChoosesLawAndDamping) {
   EXPECT_EQ(sim().contact.normal, polydem::NormalLaw::Area);
   EXPECT_EQ(sim().contact.damping, polydem::Damping::Viscous);
   EXPECT_DOUBLE_EQ(sim().contact.viscous_zeta, 0.2);
+  EXPECT_DOUBLE_EQ(sim().contact.tangential_ratio(), 0.2);  // the normal ratio by default
+  run("contact linear damping viscous 0.3 tangential 0.1\n");
+  EXPECT_DOUBLE_EQ(sim().contact.viscous_zeta, 0.3);
+  EXPECT_DOUBLE_EQ(sim().contact.tangential_ratio(), 0.1);
   run("contact linear damping none\n");
   EXPECT_EQ(sim().contact.damping, polydem::Damping::None);
 }
@@ -18,4 +22,10 @@ TEST_F(DeckTest, ContactRejectsUnknownLawsAndDamping) {
   expect_error("contact linear damping local\n", "damping must be");
   expect_error("contact linear damping local 1.5\n", "local damping must be in");
   expect_error("contact linear normal volume\n", "normal must be 'depth' or 'area'");
+  expect_error("contact linear damping viscous 0.3 tangential\n", "damping must be");
+  expect_error("contact linear damping viscous 0.3 shear 0.1\n", "damping must be");
+  expect_error("contact linear damping viscous 0.3 tangential 1\n",
+               "tangential damping ratio must be in");
+  expect_error("contact linear damping viscous 0.3 tangential -0.5\n",
+               "tangential damping ratio must be in");
 }

@@ -96,6 +96,7 @@ TEST_F(RestartTest, RoundTripRestoresModelAndStateExactly) {
   sim.contact.normal = NormalLaw::Area;
   sim.contact.damping = Damping::Viscous;
   sim.contact.viscous_zeta = 0.3;
+  sim.contact.tangential_zeta = 0.15;
   sim.contact.friction_override = 0.1;
   sim.contact.frame = DampingFrame::Absolute;
   sim.walls.kn = 3e8;
@@ -126,6 +127,7 @@ TEST_F(RestartTest, RoundTripRestoresModelAndStateExactly) {
   EXPECT_EQ(back.contact.normal, NormalLaw::Area);
   EXPECT_EQ(back.contact.damping, Damping::Viscous);
   EXPECT_EQ(back.contact.viscous_zeta, 0.3);
+  EXPECT_EQ(back.contact.tangential_ratio(), 0.15);
   EXPECT_EQ(back.contact.friction_override, 0.1);
   EXPECT_EQ(back.contact.frame, DampingFrame::Absolute);
   EXPECT_EQ(back.grid.skin(), sim.grid.skin());

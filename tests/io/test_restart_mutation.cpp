@@ -52,6 +52,7 @@ const std::map<std::string, Legal>& legal_values() {
       {"/model@gravity", {true, true}},
       {"/model@local_alpha", {true, false}},
       {"/model@viscous_zeta", {true, false}},
+      {"/model@tangential_zeta", {true, true}},  // -1: the normal ratio
       {"/model@friction_override", {true, true}},
       {"/model@neighbor_skin", {true, false}},
       {"/model@max_depth_ratio_allowed", {false, false}},

@@ -96,6 +96,65 @@ TEST(ContactLaw, DashpotAddsTwoZetaSqrtMkTimesApproachSpeed) {
                    0.0);
 }
 
+// The tangential dashpot: -2 zeta_t sqrt(m_eff ks) vt beside the spring while it sticks; off
+// while the spring slides; spring plus dashpot capped at mu Fn; by default of the normal ratio.
+TEST(ContactLaw, TangentialDashpotOpposesSlipUntilTheCoulombCap) {
+  const Overlap ov = face_overlap(2e-3, 1e-6);  // Fn = 100 N without the normal dashpot
+  ContactSettings s;
+  s.damping = Damping::Viscous;
+  s.viscous_zeta = 0.3;
+  const double m_eff = 0.01, ks = 5e7, dt = 1e-7;
+  EXPECT_DOUBLE_EQ(s.tangential_ratio(), 0.3);
+  const double ct = 2.0 * 0.3 * std::sqrt(m_eff * ks);
+  EXPECT_DOUBLE_EQ(tangential_dashpot_coefficient(s, m_eff, ks), ct);
+  // a slides up (+t) at 1 mm/s relative to b, no normal motion: ct vt = 0.42 N.
+  const BodyMotion a{{-1e-3, 0}, {0.0, 1e-3}, 0};
+  ContactResult r = contact_force(ov, a, {}, props(1e8, ks, 0.5), s, m_eff, 10.0, dt);
+  EXPECT_DOUBLE_EQ(r.tangential_force, 10.0 - ks * 1e-3 * dt);  // the spring alone is stored
+  EXPECT_DOUBLE_EQ(r.tangential_dashpot, -ct * 1e-3);
+  EXPECT_NEAR(r.force_on_a.y, r.tangential_force - ct * 1e-3, 1e-12);
+  EXPECT_FALSE(r.sliding);
+  // Sliding down at 1 mm/s, a spring of 49.8 N and the dashpot's +0.42 N pass the cap of 50 N:
+  // the total is capped, the spring kept.
+  const BodyMotion down{{-1e-3, 0}, {0.0, -1e-3}, 0};
+  r = contact_force(ov, down, {}, props(1e8, ks, 0.5), s, m_eff, 49.8, dt);
+  EXPECT_NEAR(r.tangential_force + r.tangential_dashpot, 50.0, 1e-12);
+  EXPECT_DOUBLE_EQ(r.tangential_force, 49.8 + ks * 1e-3 * dt);
+  EXPECT_FALSE(r.sliding);
+  // The spring beyond the cap slides: friction alone, no dashpot.
+  r = contact_force(ov, a, {}, props(1e8, ks, 0.5), s, m_eff, -80.0, dt);
+  EXPECT_DOUBLE_EQ(r.tangential_force, -50.0);
+  EXPECT_DOUBLE_EQ(r.tangential_dashpot, 0.0);
+  EXPECT_DOUBLE_EQ(r.force_on_a.y, -50.0);
+  EXPECT_TRUE(r.sliding);
+  // Its own ratio, and none at 0; none under local damping.
+  s.tangential_zeta = 0.1;
+  EXPECT_DOUBLE_EQ(tangential_dashpot_coefficient(s, m_eff, ks), ct / 3.0);
+  s.tangential_zeta = 0.0;
+  EXPECT_DOUBLE_EQ(contact_force(ov, a, {}, props(1e8, ks, 0.5), s, m_eff, 10.0, dt).force_on_a.y,
+                   10.0 - ks * 1e-3 * dt);
+  s.damping = Damping::Local;
+  s.tangential_zeta = ContactSettings::kSameAsNormal;
+  EXPECT_DOUBLE_EQ(tangential_dashpot_coefficient(s, m_eff, ks), 0.0);
+}
+
+// In the relative frame the tangential dashpot too sees only the motion beyond the field's.
+TEST(ContactLaw, TangentialDashpotIgnoresTheSlipTheImposedFieldAccountsFor) {
+  const Overlap ov = face_overlap(2e-3, 1e-6);
+  ContactSettings s;
+  s.damping = Damping::Viscous;
+  s.viscous_zeta = 0.3;
+  VelocityField field;
+  field.rate_y = -10.0;  // a, 2 mm above b, moves down relative to it at 20 mm/s (along -t)
+  const BodyMotion a{{-1e-3, 1e-3}, field.at({-1e-3, 1e-3}), 0};
+  const BodyMotion b{{1e-3, -1e-3}, field.at({1e-3, -1e-3}), 0};
+  const Vec2 follows = field.difference(a.centroid, b.centroid);
+  const ContactResult r = contact_force(ov, a, b, props(1e8, 5e7, 0.5), s, 0.5, 0.0, 1e-7, follows);
+  EXPECT_DOUBLE_EQ(r.tangential_dashpot, 0.0);
+  EXPECT_NE(contact_force(ov, a, b, props(1e8, 5e7, 0.5), s, 0.5, 0.0, 1e-7).tangential_dashpot,
+            0.0);
+}
+
 TEST(MaterialMixing, SameMaterialKeepsItsValuesAndFrictionIsTheSmaller) {
   const Material a{"a", 2650, 2e8, 1e8, 0.5};
   const Material b{"b", 2650, 1e8, 1e8, 0.3};

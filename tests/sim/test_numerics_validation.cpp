@@ -2,16 +2,16 @@
 // and the void ratio of a dense drained shear at 200 kPa, when the damping mode changes (local
 // 0.3, local 0.7, viscous 0.3) and when the shear rate is halved. After the peak a sample of 300
 // grains flows by stick-slip, and the trajectories of two numerical variants part: their
-// large-strain values differ by 4% to 8% (standard deviation) from one sample to the next,
+// large-strain values differ by 4% to 12% (standard deviation) from one sample to the next,
 // whatever the mean difference. One sample cannot tell 3%; so seven samples (seeds 7 to 13) are
 // sheared, and each figure's mean difference from the reference (local 0.7 at 1/s) must lie,
 // with its 95% interval (Student t, 6 degrees of freedom), within 3%. A long run (ctest label
-// `validation`, 17 minutes on one core on 2026-12-16); the figures are printed. From the run of
-// 2026-12-16 (manual/commands/contact.md) it fails on six of the nine figures: viscous 0.3
-// lowers the large-strain q/p by 10.1% +- 7.5 and moves its peak and e by more than 3% with
-// the interval; the half rate's large-strain q/p (-3.0% +- 6.6) and local 0.3's (-0.3% +- 3.3)
-// are within 3% only as means (their scatter would need about 25 samples); local 0.3 leaves the
-// large-strain e 4.0% +- 3.0 lower.
+// `validation`, 17 minutes on one core on 2026-12-16); the figures are printed. It fails: viscous
+// 0.3 (normal and tangential dashpots) lowers the large-strain q/p by 6.7% +- 5.4 (2026-12-17),
+// because local damping of the translation brakes the flow's rearrangements at any rate
+// (manual/commands/contact.md has the measurements over twelve variants); the half rate's
+// large-strain q/p (-3.0% +- 6.6) and local 0.3's (-0.3% +- 3.3) are within 3% only as means;
+// local 0.3 leaves the large-strain e 4.0% +- 3.0 lower.
 #include <gtest/gtest.h>
 
 #include <algorithm>

@@ -1,4 +1,5 @@
-// contact linear [normal depth|area] [damping none|local A|viscous Z] [frame relative|absolute]
+// contact linear [normal depth|area] [damping none|local A|viscous Z [tangential ZT]]
+//                [frame relative|absolute]
 #include "physics/contact_law.hpp"
 #include "script/args.hpp"
 #include "sim/simulation.hpp"
@@ -9,7 +10,8 @@ namespace polydem::script {
 namespace {
 void contact_command(Context& ctx, const Args& args) {
   require_args(args, 1,
-               "contact linear [normal depth|area] [damping none|local A|viscous Z] "
+               "contact linear [normal depth|area] "
+               "[damping none|local A|viscous Z [tangential ZT]] "
                "[frame relative|absolute]");
   if (args[0] != "linear")
     throw Error("contact law '" + args[0] + "' is unknown (available: linear)");
@@ -31,13 +33,18 @@ void contact_command(Context& ctx, const Args& args) {
       settings.local_alpha = parse_number(d[1], "local damping");
       if (!(settings.local_alpha >= 0.0 && settings.local_alpha < 1.0))
         throw Error("local damping must be in [0, 1)");
-    } else if (d[0] == "viscous" && d.size() == 2) {
+    } else if (d[0] == "viscous" && (d.size() == 2 || (d.size() == 4 && d[2] == "tangential"))) {
       settings.damping = Damping::Viscous;
       settings.viscous_zeta = parse_number(d[1], "viscous damping ratio");
       if (!(settings.viscous_zeta >= 0.0 && settings.viscous_zeta < 1.0))
         throw Error("viscous damping ratio must be in [0, 1)");
+      if (d.size() == 4) {
+        settings.tangential_zeta = parse_number(d[3], "tangential damping ratio");
+        if (!(settings.tangential_zeta >= 0.0 && settings.tangential_zeta < 1.0))
+          throw Error("tangential damping ratio must be in [0, 1)");
+      }
     } else {
-      throw Error("damping must be 'none', 'local A' or 'viscous Z'");
+      throw Error("damping must be 'none', 'local A' or 'viscous Z [tangential ZT]'");
     }
   }
   const std::string frame = kw.word("frame", "relative");
