@@ -1,23 +1,27 @@
 #!/usr/bin/env bash
 # The whole critical-state study (examples/study/) on this machine: the eight samples, the
 # shears, then the critical state line and the standard figures.
-#   scripts/study.sh [-np N] [-var NAME VALUE ...]
+#   scripts/study.sh [-np N] [-extend] [-var NAME VALUE ...]
 # -np N: partitions run side by side under mpirun (default 2, one per core; 1 runs the decks in
 # one process without MPI); -var is passed to polydem (e.g. -var strain 0.2 for a quick study).
+# -extend: then continue the members still moving at the end of their shear to axial strain
+# `more` (settings.in: 0.60; -var more S) with in.extend, and fit again.
 # Resumable: run it again after an interruption and it finishes only what is missing (samples
 # whose restart exists and members whose .done file exists are skipped).
 # Output in examples/study/out/: samples/, members/ (thermo tables), study.jsonl (the manifest),
 # csl.txt and csl.json (the critical state line), figures/*.png, and out/log.samples* and
-# out/log.members* (one log per partition and phase).
+# out/log.members* and out/log.extend* (one log per partition and phase).
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 np=2
+extend=0
 vars=()
 while [ $# -gt 0 ]; do
   case "$1" in
     -np) np="$2"; shift 2 ;;
+    -extend) extend=1; shift ;;
     -var) vars+=(-var "$2" "$3"); shift 3 ;;
-    -h|--help) sed -n '2,11p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,13p' "$0"; exit 0 ;;
     *) echo "study.sh: unknown option '$1' (see scripts/study.sh -h)" >&2; exit 1 ;;
   esac
 done
@@ -72,11 +76,18 @@ phase() {
 }
 
 phase in.samples 8 'out/samples/*.h5' samples
-members=$(grep -c '' <(sed -n '/^variable *method *universe/,/^variable *density/p' in.members \
+members=$(grep -c '' <(sed -n '/^variable *method *universe/,/^variable *density/p' members.in \
   | grep -o -w -E 'drained|constant_volume|cylinder'))
 phase in.members "$members" 'out/members/*.done' members
 
 python=/usr/bin/python3
+if [ "$extend" = 1 ]; then
+  # The members still moving (NAME.more), and those continued before (NAME.ext.done).
+  "$python" "$root/tools/csl.py" out/study.jsonl --more out/members >/dev/null
+  continued=$({ compgen -G 'out/members/*.more' || true; compgen -G 'out/members/*.ext.done' ||
+    true; } | sed -E 's/\.(more|ext\.done)$//' | sort -u | wc -l)
+  phase in.extend "$continued" 'out/members/*.ext.done' extend
+fi
 "$python" "$root/tools/csl.py" out/study.jsonl --text out/csl.txt --json out/csl.json
 "$python" "$root/tools/study_figures.py" out/study.jsonl --out out/figures
 echo "study: the critical state line is in examples/study/out/csl.txt, the figures in" \

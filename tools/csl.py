@@ -15,11 +15,18 @@ Student-t intervals on the fitted coefficients (95% by default; n - 1 degrees of
 n - 2 for lambda and Gamma). phi_cs = asin(M/2) (2D: q = s1 - s3, p = (s1 + s3)/2).
 Members not at a critical state are listed with the reason and never fitted; members without
 a table are listed as missing.
+
+    tools/csl.py out/study.jsonl --more out/members
+
+--more DIR writes DIR/NAME.more (the reason, one line) for each member still moving at the end
+of its shear, the members that more strain may bring to a critical state
+(examples/study/in.extend continues exactly those), and removes the NAME.more of the others.
 """
 import argparse
 import csv
 import json
 import math
+import os
 import sys
 
 import numpy as np
@@ -39,6 +46,10 @@ def analyse_run(run, options):
         return entry
     try:
         shear = read(run.table).last_shear()
+        for path in run.continued:
+            if not os.path.isfile(path):
+                raise ThermoError(f"{path}: the continuation of {run.name} is missing")
+            shear = shear.continued_by(read(path).last_shear())
         entry["result"] = critical_state.detect(shear, **options)
     except (ThermoError, KeyError) as err:
         entry.update(status="unreadable", error=str(err.args[0]))
@@ -187,6 +198,22 @@ def write_csv(path, entries):
             writer.writerow(row)
 
 
+def write_more_markers(folder, entries):
+    """NAME.more in folder for the members still moving; a stale one of the others is removed.
+    Returns the names marked."""
+    marked = []
+    for x in entries:
+        path = os.path.join(folder, x["run"].name + ".more")
+        reason = (x["result"] or {}).get("reason", "")
+        if x["status"] == "not reached" and reason.startswith("still moving"):
+            with open(path, "w", encoding="utf-8") as f:
+                f.write(reason + "\n")
+            marked.append(x["run"].name)
+        elif os.path.exists(path):
+            os.remove(path)
+    return marked
+
+
 def main(argv=None):
     parser = argparse.ArgumentParser(description="Critical state line of a polydem study.")
     parser.add_argument("manifest", help="study manifest (JSON or JSON Lines, see study.py)")
@@ -196,6 +223,8 @@ def main(argv=None):
     parser.add_argument("--json", metavar="FILE", help="write the fits and members as JSON")
     parser.add_argument("--csv", metavar="FILE", help="write one CSV row per member")
     parser.add_argument("--text", metavar="FILE", help="write the text table to FILE as well")
+    parser.add_argument("--more", metavar="DIR",
+                        help="write DIR/NAME.more for each member still moving (for in.extend)")
     args = parser.parse_args(argv)
     try:
         entries = analyse(read_manifest(args.manifest), critical_state.detection_options(args))
@@ -212,6 +241,12 @@ def main(argv=None):
         write_json(args.json, entries, fits, args.confidence)
     if args.csv:
         write_csv(args.csv, entries)
+    if args.more:
+        if not os.path.isdir(args.more):
+            print(f"csl: --more {args.more}: no such folder", file=sys.stderr)
+            return 1
+        marked = write_more_markers(args.more, entries)
+        print(f"{len(marked)} members still moving: marked for more strain in {args.more}")
     return 1 if any(x["status"] == "unreadable" for x in entries) else 0
 
 

@@ -15,6 +15,10 @@ a name appears twice the later line wins, so a resumed study may append again). 
 * kw: bulk modulus of the water, Pa (cylinder runs; null or absent otherwise)
 * series: "main" (default) for the members of the critical-state line, "kw" for the extra
   members of the water bulk-modulus study (left out of the CSL fit: they change the water)
+* continued: thermo tables that continue the member's shear (`shear resume strain S` from its
+  final state, examples/study/in.extend), relative to the manifest's folder, in order; the tools
+  join each one's last shear to the member's, without its first row (a re-measurement of the
+  state the shear ended in)
 
 A member whose table does not exist (yet) is missing: the tools list it and go on.
 """
@@ -25,7 +29,7 @@ from dataclasses import dataclass
 METHODS = ("drained", "constant_volume", "cylinder")
 DENSITIES = ("dense", "loose")
 SERIES = ("main", "kw")
-KEYS = ("name", "table", "method", "density", "pc", "kw", "series")
+KEYS = ("name", "table", "method", "density", "pc", "kw", "series", "continued")
 
 
 class ManifestError(Exception):
@@ -41,6 +45,7 @@ class Run:
     pc: float  # Pa
     kw: float = None  # Pa
     series: str = "main"
+    continued: tuple = ()  # absolute paths of the tables that continue the shear
 
     @property
     def exists(self):
@@ -83,11 +88,15 @@ def run_from_record(record, folder, where):
     if not isinstance(table, str) or not table:
         raise ManifestError(f"{where}: 'table' must be a file name")
     name = record.get("name") or os.path.splitext(os.path.basename(table))[0]
+    continued = record.get("continued", [])
+    if not isinstance(continued, list) or not all(isinstance(c, str) and c for c in continued):
+        raise ManifestError(f"{where}: 'continued' must be a list of file names")
     return Run(name=str(name), table=os.path.normpath(os.path.join(folder, table)),
                method=_choice(record, "method", METHODS, where),
                density=_choice(record, "density", DENSITIES, where),
                pc=_number(record, "pc", where, True), kw=_number(record, "kw", where, False),
-               series=_choice(record, "series", SERIES, where, "main"))
+               series=_choice(record, "series", SERIES, where, "main"),
+               continued=tuple(os.path.normpath(os.path.join(folder, c)) for c in continued))
 
 
 def _records(path, text):

@@ -102,6 +102,22 @@ class ThermoTable:
         """One table per shear, in order."""
         return [self.take(slice(a, b)) for a, b in self.shear_ranges()]
 
+    def continued_by(self, more):
+        """This shear followed by `more`, a continuation of it (`shear resume strain S` from its
+        final state) whose first row re-measures this one's last: that row is dropped. Both must
+        have the same columns, and more must start at the axial strain this one ends at."""
+        if more.names != self.names:
+            raise ThermoError(f"{more.source}: its columns ({' '.join(more.names)}) are not those "
+                              f"of {self.source} ({' '.join(self.names)})")
+        if len(self) == 0 or len(more) == 0:
+            raise ThermoError(f"{more.source if len(more) == 0 else self.source}: no rows")
+        end, start = float(self["ea"][-1]), float(more["ea"][0])
+        if not abs(start - end) <= 1e-6 * max(1.0, abs(end)):
+            raise ThermoError(f"{more.source}: starts at ea = {start:.6g}, not where "
+                              f"{self.source} ends (ea = {end:.6g}): not its continuation")
+        columns = {n: np.concatenate([self.columns[n], more.columns[n][1:]]) for n in self.names}
+        return ThermoTable(self.names, columns, self.source)
+
     def last_shear(self):
         ranges = self.shear_ranges()
         if not ranges:
