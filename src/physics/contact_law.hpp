@@ -1,7 +1,7 @@
 #pragma once
 // The contact force law of the overlap-area penalty model (PHYSICS.md section 2): a linear
 // normal spring on the mean penetration depth (or on the overlap area), an incremental
-// Cundall-Strack tangential spring capped by Coulomb friction, optional viscous normal damping.
+// Cundall-Strack tangential spring capped by Coulomb friction, optional viscous damping.
 // Under viscous damping a tangential dashpot acts beside the tangential spring: the stored
 // (spring) force is capped at mu Fn and, while it slides, the dashpot is off (PFC's linear
 // model); otherwise spring plus dashpot are capped at mu Fn. Pure function of the overlap
