@@ -21,6 +21,13 @@ Overlap face_overlap(double width, double depth) {
 
 PairProperties props(double kn, double ks, double mu) { return {kn, ks, mu}; }
 
+ContactSettings viscous(double zeta) {
+  ContactSettings s;
+  s.damping = Damping::Viscous;
+  s.viscous_zeta = zeta;
+  return s;
+}
+
 }  // namespace
 
 TEST(ContactLaw, DepthLawForceIsStiffnessTimesMeanPenetration) {
@@ -81,9 +88,7 @@ TEST(ContactLaw, SpinAtTheForcePointContributesToRelativeVelocity) {
 
 TEST(ContactLaw, DashpotAddsTwoZetaSqrtMkTimesApproachSpeed) {
   const Overlap ov = face_overlap(2e-3, 1e-6);
-  ContactSettings s;
-  s.damping = Damping::Viscous;
-  s.viscous_zeta = 0.3;
+  ContactSettings s = viscous(0.3);
   const BodyMotion a{{-1e-3, 0}, {2.0, 0.0}, 0};
   const double m_eff = 0.01;
   const ContactResult r = contact_force(ov, a, {}, props(1e8, 0, 0), s, m_eff, 0, 1e-7);
@@ -100,9 +105,7 @@ TEST(ContactLaw, DashpotAddsTwoZetaSqrtMkTimesApproachSpeed) {
 // while the spring slides; spring plus dashpot capped at mu Fn; by default of the normal ratio.
 TEST(ContactLaw, TangentialDashpotOpposesSlipUntilTheCoulombCap) {
   const Overlap ov = face_overlap(2e-3, 1e-6);  // Fn = 100 N without the normal dashpot
-  ContactSettings s;
-  s.damping = Damping::Viscous;
-  s.viscous_zeta = 0.3;
+  ContactSettings s = viscous(0.3);
   const double m_eff = 0.01, ks = 5e7, dt = 1e-7;
   EXPECT_DOUBLE_EQ(s.tangential_ratio(), 0.3);
   const double ct = 2.0 * 0.3 * std::sqrt(m_eff * ks);
@@ -141,9 +144,7 @@ TEST(ContactLaw, TangentialDashpotOpposesSlipUntilTheCoulombCap) {
 // In the relative frame the tangential dashpot too sees only the motion beyond the field's.
 TEST(ContactLaw, TangentialDashpotIgnoresTheSlipTheImposedFieldAccountsFor) {
   const Overlap ov = face_overlap(2e-3, 1e-6);
-  ContactSettings s;
-  s.damping = Damping::Viscous;
-  s.viscous_zeta = 0.3;
+  ContactSettings s = viscous(0.3);
   VelocityField field;
   field.rate_y = -10.0;  // a, 2 mm above b, moves down relative to it at 20 mm/s (along -t)
   const BodyMotion a{{-1e-3, 1e-3}, field.at({-1e-3, 1e-3}), 0};
@@ -167,9 +168,7 @@ TEST(MaterialMixing, SameMaterialKeepsItsValuesAndFrictionIsTheSmaller) {
 // deformation accounts for: two bodies closing exactly at the field's rate feel the spring alone.
 TEST(ContactLaw, DashpotIgnoresTheApproachTheImposedFieldAccountsFor) {
   const Overlap ov = face_overlap(2e-3, 1e-6);
-  ContactSettings s;
-  s.damping = Damping::Viscous;
-  s.viscous_zeta = 0.3;
+  ContactSettings s = viscous(0.3);
   // Field: uniaxial compression along x at 10 /s about the origin; a at x = -1 mm, b at +1 mm
   // close at 20 mm/s, exactly the field's difference.
   VelocityField field;
