@@ -82,11 +82,12 @@ phase in.members "$members" 'out/members/*.done' members
 
 python=/usr/bin/python3
 if [ "$extend" = 1 ]; then
-  # The members still moving (NAME.more), and those continued before (NAME.ext.done).
-  "$python" "$root/tools/csl.py" out/study.jsonl --more out/members >/dev/null
-  continued=$({ compgen -G 'out/members/*.more' || true; compgen -G 'out/members/*.ext.done' ||
-    true; } | sed -E 's/\.(more|ext\.done)$//' | sort -u | wc -l)
-  phase in.extend "$continued" 'out/members/*.ext.done' extend
+  # The members still moving (NAME.more), and those continued before (NAME.extended).
+  # (An unreadable member is reported by the fit at the end; the others are marked all the same.)
+  "$python" "$root/tools/csl.py" out/study.jsonl --more out/members | tail -n 1 || true
+  continued=$({ compgen -G 'out/members/*.more' || true; compgen -G 'out/members/*.extended' ||
+    true; } | sed -E 's/\.(more|extended)$//' | sort -u | wc -l)
+  phase in.extend "$continued" 'out/members/*.extended' extend
 fi
 "$python" "$root/tools/csl.py" out/study.jsonl --text out/csl.txt --json out/csl.json
 "$python" "$root/tools/study_figures.py" out/study.jsonl --out out/figures
