@@ -62,7 +62,7 @@ ContactResult contact_force(const Overlap& ov, const BodyMotion& a, const BodyMo
   bool sliding = false;
   if (std::fabs(ft_new) > cap) {
     ft_new = std::copysign(cap, ft_new);
-    tangential_dashpot = 0.0;  // sliding: friction alone, as in PFC's linear model
+    tangential_dashpot = 0.0;  // sliding: friction alone, no viscous shear force
     sliding = true;
   } else if (std::fabs(ft_new + tangential_dashpot) > cap) {
     tangential_dashpot = std::copysign(cap, ft_new + tangential_dashpot) - ft_new;

@@ -3,9 +3,9 @@
 // normal spring on the mean penetration depth (or on the overlap area), an incremental
 // Cundall-Strack tangential spring capped by Coulomb friction, optional viscous damping.
 // Under viscous damping a tangential dashpot acts beside the tangential spring: the stored
-// (spring) force is capped at mu Fn and, while it slides, the dashpot is off (PFC's linear
-// model); otherwise spring plus dashpot are capped at mu Fn. Pure function of the overlap
-// geometry, the relative motion and the stored tangential force.
+// (spring) force is capped at mu Fn and, while it slides, the dashpot is off (no viscous
+// shear force in slip); otherwise spring plus dashpot are capped at mu Fn. Pure function of the
+// overlap geometry, the relative motion and the stored tangential force.
 #include "core/overlap.hpp"
 #include "core/vec2.hpp"
 #include "physics/damping.hpp"

@@ -348,7 +348,7 @@ void ShearStage::end_of_step(Simulation& sim) {
 }
 
 bool ShearStage::finished(const Simulation& sim) const {
-  return sim.lab.height0 > 0.0 && shear_axial_strain(sim) >= options_.strain;
+  return shear_axial_strain(sim) >= options_.strain;  // 0 before a shear, and strain > 0
 }
 
 double ShearStage::progress(const Simulation& sim) const {

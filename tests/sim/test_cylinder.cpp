@@ -56,16 +56,21 @@ struct Row {
 // drainage (Kw for the cylinder method), recording a row every `every` steps and at the end.
 // The recording writer reads the network after every step, so the step loop completes each
 // pore step before it (sim/pore_pressure.hpp); with watch false nothing reads it between steps.
-// remesh_every > 0 replaces the default remesh interval, diameter > 0 the pipes' diameter;
-// sample: the consolidated sample to shear (default: the dense one).
+// What a test changes from the defaults: the sample (default the dense one), the remesh interval
+// and the pipes' diameter (each when > 0).
+struct Variation {
+  const Simulation* sample = nullptr;
+  long remesh_every = 0;
+  double diameter = 0.0;
+};
+
 std::vector<Row> undrained_shear(LabSample& lab, Drainage drainage, double kw, double strain,
-                                 long every, bool watch = true, long remesh_every = 0,
-                                 const Simulation* sample = nullptr, double diameter = 0.0) {
+                                 long every, bool watch = true, const Variation& change = {}) {
   Simulation& sim = lab.sim;
-  copy_state(sample != nullptr ? *sample : consolidated_sample(), sim);
-  if (diameter > 0.0) sim.lab.cylinder.diameter = diameter;
+  copy_state(change.sample != nullptr ? *change.sample : consolidated_sample(), sim);
+  if (change.diameter > 0.0) sim.lab.cylinder.diameter = change.diameter;
   sim.lab.cylinder.kw = kw;
-  if (remesh_every > 0) sim.lab.cylinder.remesh_every = remesh_every;
+  if (change.remesh_every > 0) sim.lab.cylinder.remesh_every = change.remesh_every;
   sim.lab.cylinder.u0 = kU0;
   ShearOptions options;
   options.rate = 1.0;
@@ -101,7 +106,9 @@ std::vector<Row> undrained_shear(LabSample& lab, Drainage drainage, double kw, d
 TEST(Cylinder, SealedSampleConservesItsWaterAndHoldsTheTotalLateralStress) {
   LabSample lab;
   // A remesh every 200 steps (the default is 1000), so that the water goes through many remaps.
-  const auto rows = undrained_shear(lab, Drainage::Cylinder, 2.2e9, 0.01, 500, true, 200);
+  Variation remesh_often;
+  remesh_often.remesh_every = 200;
+  const auto rows = undrained_shear(lab, Drainage::Cylinder, 2.2e9, 0.01, 500, true, remesh_often);
   ASSERT_GT(rows.size(), 10u);
   const Row& start = rows.front();
   const Row& end = rows.back();
@@ -169,14 +176,14 @@ TEST(Cylinder, StiffWaterApproachesTheConstantVolumeMethodAndSoftWaterLetsTheVol
 // the conductance): Kw 2.2e9 p' 106.8, q 48.2 (pores 107.1 to 109.9), Kw 2.2e7 p' 133.1, q 56.0;
 // D 450 um, Kw 2.2e9: p' 113.6, q 59.2. (At 0.5%, D 1800 um: 171.0 / 69.3 against 171.7 / 70.5.)
 TEST(Cylinder, OnALooseSampleEvenPressuresApproachTheConstantVolumeMethod) {
-  const Simulation& loose = loose_sample();
-  const double strain = 0.01, diameter = 1800e-6;
+  const double strain = 0.01;
+  Variation loose, wide_pipes;
+  loose.sample = wide_pipes.sample = &loose_sample();
+  wide_pipes.diameter = 1800e-6;
   LabSample cv_lab, stiff_lab, soft_lab;
-  undrained_shear(cv_lab, Drainage::ConstantVolume, 0.0, strain, 1000000, false, 0, &loose);
-  undrained_shear(stiff_lab, Drainage::Cylinder, 2.2e9, strain, 1000000, false, 0, &loose,
-                  diameter);
-  undrained_shear(soft_lab, Drainage::Cylinder, 2.2e7, strain, 1000000, false, 0, &loose,
-                  diameter);
+  undrained_shear(cv_lab, Drainage::ConstantVolume, 0.0, strain, 1000000, false, loose);
+  undrained_shear(stiff_lab, Drainage::Cylinder, 2.2e9, strain, 1000000, false, wide_pipes);
+  undrained_shear(soft_lab, Drainage::Cylinder, 2.2e7, strain, 1000000, false, wide_pipes);
   const auto cv = love_weber_stress(cv_lab.sim);
   const auto stiff = love_weber_stress(stiff_lab.sim);
   const auto soft = love_weber_stress(soft_lab.sim);
@@ -184,10 +191,10 @@ TEST(Cylinder, OnALooseSampleEvenPressuresApproachTheConstantVolumeMethod) {
   const double p_stiff = mean_stress(stiff), q_stiff = deviator_stress(stiff);
   const double p_soft = mean_stress(soft), q_soft = deviator_stress(soft);
   const PoreNetwork& net = stiff_lab.sim.pores->network();
-  std::printf("loose, 1%%: constant volume p' %.0f q %.0f; Kw 2.2e9 p' %.0f q %.0f (pores %.0f "
-              "to %.0f); Kw 2.2e7 p' %.0f q %.0f Pa\n",
-              p_cv, q_cv, p_stiff, q_stiff, net.min_pressure(), net.max_pressure(), p_soft,
-              q_soft);
+  std::printf(
+      "loose, 1%%: constant volume p' %.0f q %.0f; Kw 2.2e9 p' %.0f q %.0f (pores %.0f "
+      "to %.0f); Kw 2.2e7 p' %.0f q %.0f Pa\n",
+      p_cv, q_cv, p_stiff, q_stiff, net.min_pressure(), net.max_pressure(), p_soft, q_soft);
   ASSERT_LT(p_cv, 0.7 * kPressure) << "the loose sample contracts: its p' falls";
   EXPECT_LT(net.max_pressure() - net.min_pressure(), 0.05 * p_cv) << "pressures even";
   EXPECT_NEAR(p_stiff, p_cv, 0.05 * p_cv);
