@@ -151,11 +151,8 @@ double inertial_number(const Simulation& sim) {
   const Stress2 s = love_weber_stress(sim);
   const double p = 0.5 * (s.xx + s.yy);
   if (!(p > 0.0)) return 0.0;
-  double mass = 0.0;
-  const double as = solid_area(sim);
-  for (double m : sim.particles.mass) mass += m;
-  const double rho = mass / (as * sim.thickness);
-  return sim.lab.shear_rate * mean_particle_size(sim) * std::sqrt(rho / p);
+  // The rate in force: R, or less under the shear's inertial cap.
+  return sim.lab.axial_rate * mean_particle_size(sim) * std::sqrt(grain_density(sim) / p);
 }
 
 double excess_pore_pressure(const Simulation& sim) {

@@ -71,7 +71,8 @@ double fabric_anisotropy(const std::vector<Vec2>& normals);
 // Of the touching particle-particle contacts.
 double contact_fabric_anisotropy(const Simulation& sim);
 
-// I = R d sqrt(rho / p) during a shear (R the axial strain rate, d the mean particle size,
+// I = R d sqrt(rho / p) during a shear (R the axial strain rate in force, lab.axial_rate: the
+// shear's rate or less under its inertial cap; d the mean particle size,
 // rho the mean particle density, p the Love-Weber mean stress); 0 when not shearing or p <= 0.
 double inertial_number(const Simulation& sim);
 

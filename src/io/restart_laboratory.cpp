@@ -40,6 +40,8 @@ void write_laboratory(const Simulation& sim, const RestartGroup& g) {
   g.set_double("shear_rate", lab.shear_rate);
   g.set_double("shear_strain", lab.shear_strain);
   g.set_double("shear_max_speed", lab.shear_max_speed);
+  g.set_double("shear_max_inertial", lab.shear_max_inertial);
+  g.set_double("axial_rate", lab.axial_rate);
   g.set_double("sigma3", lab.sigma3);
   g.set_double("height0", lab.height0);
   g.set_double("width0", lab.width0);
@@ -114,6 +116,8 @@ void check_laboratory(const RestartGroup& g, const Laboratory& lab) {
                 {"shear_rate", lab.shear_rate, false},
                 {"shear_strain", lab.shear_strain, false},
                 {"shear_max_speed", lab.shear_max_speed, false},
+                {"shear_max_inertial", lab.shear_max_inertial, false},
+                {"axial_rate", lab.axial_rate, false},
                 {"sigma3", lab.sigma3, false},
                 {"height0", lab.height0, true},
                 {"width0", lab.width0, true},
@@ -132,6 +136,21 @@ void check_laboratory(const RestartGroup& g, const Laboratory& lab) {
   if (!(lab.shear_rate >= 0.0) || (lab.shearing && !(lab.shear_rate > 0.0)))
     g.fail("shear_rate", "must be positive for a running shear, else 0 or positive (got " +
                              value_text(lab.shear_rate) + ")");
+  if (!(lab.shear_max_inertial >= 0.0))
+    g.fail("shear_max_inertial",
+           "must be 0 (no cap) or positive (got " + value_text(lab.shear_max_inertial) + ")");
+  // The rate in force: R without a cap; under it, from the floor to R.
+  const bool capped = lab.shear_max_inertial > 0.0;
+  if (lab.shearing && !(capped ? lab.axial_rate >= kInertialRateFloor * lab.shear_rate &&
+                                     lab.axial_rate <= lab.shear_rate
+                               : lab.axial_rate == lab.shear_rate))
+    g.fail("axial_rate", "must be the shear_rate " + value_text(lab.shear_rate) +
+                             (capped ? ", or at least " + value_text(kInertialRateFloor) +
+                                           " of it under the inertial cap"
+                                     : std::string()) +
+                             ", for a running shear (got " + value_text(lab.axial_rate) + ")");
+  if (!(lab.axial_rate >= 0.0))
+    g.fail("axial_rate", "must not be negative (got " + value_text(lab.axial_rate) + ")");
   if (!(lab.shear_strain >= 0.0 && lab.shear_strain < 1.0) ||
       (lab.shearing && !(lab.shear_strain > 0.0)))
     g.fail("shear_strain",
@@ -160,6 +179,10 @@ RestartInstall read_laboratory(const RestartGroup& g) {
   // Added after the first files were written: absent means no resumable shear target.
   if (g.has_attribute("shear_strain")) lab.shear_strain = g.get_double("shear_strain");
   if (g.has_attribute("shear_max_speed")) lab.shear_max_speed = g.get_double("shear_max_speed");
+  // Added with the inertial cap: absent means no cap, the rate in force R.
+  if (g.has_attribute("shear_max_inertial"))
+    lab.shear_max_inertial = g.get_double("shear_max_inertial");
+  lab.axial_rate = g.has_attribute("axial_rate") ? g.get_double("axial_rate") : lab.shear_rate;
   lab.sigma3 = g.get_double("sigma3");
   lab.height0 = g.get_double("height0");
   lab.width0 = g.get_double("width0");

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <utility>
 
 #include "sim/simulation.hpp"
 #include "sim/value_checks.hpp"
@@ -40,6 +41,15 @@ double mean_particle_size(const Simulation& sim) {
   for (std::size_t i = 0; i < p.size(); ++i)
     sum += 2.0 * std::sqrt(sim.shapes[p.shape[i]].area / kPi);
   return sum / static_cast<double>(p.size());
+}
+
+double grain_density(const Simulation& sim) {
+  double mass = 0.0, area = 0.0;
+  for (double m : sim.particles.mass) mass += m;
+  for (std::size_t i = 0; i < sim.particles.size(); ++i)
+    area += sim.shapes[sim.particles.shape[i]].area;
+  const double volume = area * sim.thickness;
+  return volume > 0.0 ? mass / volume : 0.0;
 }
 
 double servo_stiffness(const Simulation& sim) {
@@ -162,11 +172,32 @@ std::string ConsolidationStage::report(const Simulation& sim) const {
 
 // ---------------------------------------------------------------- shear
 
-ShearStage::ShearStage(ShearOptions options) : options_(options) {
+ShearStage::ShearStage(ShearOptions options, Measure mean_stress)
+    : options_(options), mean_stress_(std::move(mean_stress)) {
   if (!(options_.rate > 0.0)) throw Error("rate must be positive");
   if (!(options_.strain > 0.0) || options_.strain >= 1.0) throw Error("strain must be in (0, 1)");
   if (options_.drainage == Drainage::Drained && !(options_.sigma3 > 0.0))
     throw Error("sigma3 must be positive for a drained shear");
+  if (!(options_.max_inertial >= 0.0) || !std::isfinite(options_.max_inertial))
+    throw Error("the inertial cap must be positive and finite (got " +
+                value_text(options_.max_inertial) + ")");
+  if (options_.max_inertial > 0.0 && !mean_stress_)
+    throw Error("the inertial cap needs the particles' mean stress");
+}
+
+double ShearStage::capped_rate(const Simulation& sim) {
+  if (!(options_.max_inertial > 0.0)) return options_.rate;
+  // I = rate d sqrt(rho / p'), as the thermo keyword `inertial` computes it.
+  const double p = mean_stress_(sim);
+  const double allowed =
+      p > 0.0 ? options_.max_inertial / (particle_size_ * std::sqrt(density_ / p)) : 0.0;
+  const double floor = kInertialRateFloor * options_.rate;
+  const double rate = std::clamp(allowed, floor, options_.rate);  // NaN p: the floor
+  ++cap_checks_;
+  if (rate < options_.rate) ++capped_checks_;
+  if (!(allowed > floor)) ++floor_checks_;
+  lowest_rate_ = std::min(lowest_rate_, rate);
+  return rate;
 }
 
 double shear_axial_strain(const Simulation& sim) {
@@ -191,6 +222,7 @@ ShearOptions resume_options(const Simulation& sim, double strain) {
   options.drainage = lab.shear_drainage;
   options.sigma3 = lab.sigma3;
   options.max_speed = lab.shear_max_speed;
+  options.max_inertial = lab.shear_max_inertial;
   options.resume = true;
   options.resume_ended = ended;
   if (strain > 0.0) {
@@ -215,6 +247,11 @@ void ShearStage::setup(Simulation& sim) {
   require_walls(sim, "shear");
   servo_ = make_servo(sim, options_.alpha, options_.max_speed);
   servo_.integral_steps = kShearServoIntegralSteps;
+  // d sqrt(rho): the grains' size and density do not change while they shear.
+  particle_size_ = mean_particle_size(sim);
+  density_ = grain_density(sim);
+  lowest_rate_ = options_.rate;
+  cap_checks_ = capped_checks_ = floor_checks_ = 0;
   Laboratory& lab = sim.lab;
   if (options_.resume) {
     // The saved wall velocities are the ones the interrupted run set at the end of its last
@@ -223,7 +260,8 @@ void ShearStage::setup(Simulation& sim) {
     lab.shearing = true;
     lab.shear_strain = options_.strain;
     lab.shear_end_height = lab.shear_end_width = 0.0;
-    axial_speed_ = 0.5 * options_.rate * lab.height0;
+    // The rate in force is state (the cap's last check): the saved one goes on.
+    axial_speed_ = 0.5 * lab.axial_rate * lab.height0;
     return;
   }
   lab.sheared = true;
@@ -232,6 +270,7 @@ void ShearStage::setup(Simulation& sim) {
   lab.shear_rate = options_.rate;
   lab.shear_strain = options_.strain;
   lab.shear_max_speed = options_.max_speed;
+  lab.shear_max_inertial = options_.max_inertial;
   // The lateral target: sigma3 drained; the total lateral stress at the start (contacts plus the
   // pore water at u0) for the cylinder method.
   lab.sigma3 = options_.drainage == Drainage::Drained ? options_.sigma3 : 0.0;
@@ -246,7 +285,8 @@ void ShearStage::setup(Simulation& sim) {
   lab.lateral_stress0 = pair_stress(sim.walls, kPairX, sim.thickness);
   lab.servo_integral = 0.0;
   lab.shear_end_height = lab.shear_end_width = 0.0;
-  axial_speed_ = 0.5 * options_.rate * lab.height0;
+  lab.axial_rate = capped_rate(sim);
+  axial_speed_ = 0.5 * lab.axial_rate * lab.height0;
   set_wall_velocities(sim);
 }
 
@@ -336,6 +376,10 @@ std::string prepare_shear(Simulation& sim, const ShearOptions& options) {
 }
 
 void ShearStage::end_of_step(Simulation& sim) {
+  if (options_.max_inertial > 0.0 && sim.step % kInertialCheckEvery == 0) {
+    sim.lab.axial_rate = capped_rate(sim);
+    axial_speed_ = 0.5 * sim.lab.axial_rate * sim.lab.height0;
+  }
   set_wall_velocities(sim);
   if (finished(sim)) {
     // The walls stop; where and how they would have gone on is kept for `shear resume strain`.

@@ -41,7 +41,11 @@ struct Laboratory {
   bool sheared = false;   // a shear has started since the walls were made
   bool shearing = false;  // true only while a shear stage runs
   Drainage shear_drainage = Drainage::Drained;
-  double shear_rate = 0.0;        // axial strain rate R (1/s)
+  double shear_rate = 0.0;  // axial strain rate R (1/s)
+  // `inertial I` of the shear: the axial rate is capped so that the inertial number stays at
+  // I (0: no cap); and the axial strain rate in force (1/s): R, or less under the cap.
+  double shear_max_inertial = 0.0;
+  double axial_rate = 0.0;
   double shear_strain = 0.0;      // target axial strain S of the shear
   double shear_max_speed = -1.0;  // `vmax` of the shear (m/s); <= 0: the default cap
   double sigma3 = 0.0;            // lateral target stress of a drained shear (Pa)
@@ -64,6 +68,10 @@ struct Laboratory {
 // Mean particle size d: mean equivalent-disk diameter 2 sqrt(A/pi) of the particles (m);
 // 0 without particles.
 double mean_particle_size(const Simulation& sim);
+
+// Density of the grains' solid, their total mass over their area times the thickness (kg/m^3);
+// 0 without particles.
+double grain_density(const Simulation& sim);
 
 // Normal stiffness (N/m) the servo assumes per contact: the walls' kn, or the largest material
 // kn, through the normal law's effective stiffness at the mean particle size.
@@ -130,6 +138,12 @@ private:
 
 // Integral time of the lateral servo of a drained shear, in steps.
 constexpr long kShearServoIntegralSteps = 1000;
+// The inertial cap of a shear (`shear ... inertial I`) sets the axial rate every this many
+// steps, from the particles' mean stress (an O(contacts) sum; a stage's per-step work is O(1)).
+constexpr long kInertialCheckEvery = 100;
+// ... but never below this fraction of R: a sample that has lost every contact (p' = 0) would
+// otherwise stop shearing.
+constexpr double kInertialRateFloor = 0.01;
 
 struct ShearOptions {
   double rate = 0.0;    // axial strain rate R (1/s) on the initial height
@@ -138,6 +152,9 @@ struct ShearOptions {
   double sigma3 = 0.0;  // lateral stress of a drained shear (Pa)
   double alpha = kDefaultServoAlpha;
   double max_speed = -1.0;  // lateral servo cap (m/s); <= 0: the default cap
+  // Cap on the inertial number I = rate d sqrt(rho / p'): the axial rate is
+  // min(R, I sqrt(p' / rho) / d), at least kInertialRateFloor R; <= 0: no cap, the rate is R.
+  double max_inertial = 0.0;
   // Continue the shear recorded in sim.lab (from a checkpoint written during it) to its target:
   // the reference state and the wall velocities are those saved, not new ones.
   bool resume = false;
@@ -167,9 +184,12 @@ ShearOptions resume_options(const Simulation& sim, double strain = 0.0);
 // the water shortens the time step; the caller shows it.
 std::string prepare_shear(Simulation& sim, const ShearOptions& options);
 
+// The inertial cap reads the particles' mean effective stress p' (Love-Weber, Pa), a measurement
+// of the analysis layer: it is passed in, and needed only with max_inertial > 0.
 class ShearStage : public Stage {
 public:
-  explicit ShearStage(ShearOptions options);
+  using Measure = std::function<double(const Simulation&)>;
+  explicit ShearStage(ShearOptions options, Measure mean_stress = {});
 
   std::string name() const override { return "shear"; }
   void setup(Simulation& sim) override;
@@ -177,11 +197,27 @@ public:
   bool finished(const Simulation& sim) const override;
   double progress(const Simulation& sim) const override;
 
+  // The inertial cap over this run of the stage: the lowest axial rate it set (1/s; R when it
+  // never bound), and at how many of its checks it held the rate below R, or at the floor.
+  double lowest_rate() const { return lowest_rate_; }
+  long cap_checks() const { return cap_checks_; }
+  long capped_checks() const { return capped_checks_; }
+  long floor_checks() const { return floor_checks_; }
+
 private:
   void set_wall_velocities(Simulation& sim);
+  // The axial rate the cap allows in the current state (R without a cap).
+  double capped_rate(const Simulation& sim);
   ShearOptions options_;
+  Measure mean_stress_;
   ServoSettings servo_;
   double axial_speed_ = 0.0;
+  double particle_size_ = 0.0;  // d and rho of the sample (fixed while it shears)
+  double density_ = 0.0;
+  double lowest_rate_ = 0.0;
+  long cap_checks_ = 0;
+  long capped_checks_ = 0;
+  long floor_checks_ = 0;
 };
 
 }  // namespace polydem

@@ -75,26 +75,32 @@ std::vector<double> kinematics(const polydem::Simulation& s) {
 }
 }  // namespace
 
+// With and without the inertial cap: at 5/s and 100 kPa these squares shear at an inertial
+// number of about 2e-3, so a cap of 1e-3 binds (the rate in force, set at every 100th step, is
+// part of the state).
+const char* const kCaps[] = {"", " inertial 1e-3"};
+
 TEST_F(DeckTest, ShearResumedFromACheckpointEndsBitIdenticalToTheUninterruptedShear) {
   for (const char* mode :
        {"drained", "undrained constant_volume",
-        "undrained cylinder kw 2.2e8 viscosity 1e-3 diameter 450e-6 u0 10e3 remesh 50"}) {
-    const std::string checkpoint = write_file("placeholder", "") + ".h5";
-    run("clear\n" + std::string(kSample) + "consolidate 100e3\n" + mode + "\n" + "restart 300 " +
-        checkpoint +
-        "\n"
-        "shear axial rate 5.0 strain 0.01\n");
-    const std::vector<double> uninterrupted = kinematics(sim());
-    const long end_step = sim().step;
-    // A new engine state from the last checkpoint (written during the shear), then resume.
-    run("clear\nread_restart " + checkpoint + "\n");
-    ASSERT_TRUE(sim().lab.shearing) << mode;
-    ASSERT_LT(sim().step, end_step) << mode;
-    run("shear resume\n");
-    EXPECT_EQ(sim().step, end_step) << mode;
-    EXPECT_EQ(kinematics(sim()), uninterrupted) << mode;
-    EXPECT_EQ(sim().pores != nullptr, std::string(mode).find("cylinder") != std::string::npos);
-  }
+        "undrained cylinder kw 2.2e8 viscosity 1e-3 diameter 450e-6 u0 10e3 remesh 50"})
+    for (const std::string cap : kCaps) {
+      const std::string what = mode + cap;
+      const std::string checkpoint = write_file("placeholder", "") + ".h5";
+      run("clear\n" + std::string(kSample) + "consolidate 100e3\n" + mode + "\n" + "restart 300 " +
+          checkpoint + "\nshear axial rate 5.0 strain 0.01" + cap + "\n");
+      const std::vector<double> uninterrupted = kinematics(sim());
+      const long end_step = sim().step;
+      // A new engine state from the last checkpoint (written during the shear), then resume.
+      run("clear\nread_restart " + checkpoint + "\n");
+      ASSERT_TRUE(sim().lab.shearing) << what;
+      ASSERT_LT(sim().step, end_step) << what;
+      if (!cap.empty()) EXPECT_LT(sim().lab.axial_rate, 5.0) << what << ": the cap binds";
+      run("shear resume\n");
+      EXPECT_EQ(sim().step, end_step) << what;
+      EXPECT_EQ(kinematics(sim()), uninterrupted) << what;
+      EXPECT_EQ(sim().pores != nullptr, std::string(mode).find("cylinder") != std::string::npos);
+    }
   expect_error("clear\n" + std::string(kSample) + "shear resume\n", "no shear to resume");
 }
 
@@ -105,32 +111,35 @@ TEST_F(DeckTest, ShearResumedFromACheckpointEndsBitIdenticalToTheUninterruptedSh
 TEST_F(DeckTest, ShearResumedToALargerStrainEndsBitIdenticalToOneShearToThatStrain) {
   for (const char* mode :
        {"drained", "undrained constant_volume",
-        "undrained cylinder kw 2.2e8 viscosity 1e-3 diameter 450e-6 u0 10e3 remesh 50"}) {
-    const std::string start =
-        "clear\n" + std::string(kSample) + "consolidate 100e3\n" + mode + "\n";
-    run(start + "shear axial rate 5.0 strain 0.01\n");
-    const std::vector<double> straight = kinematics(sim());
-    const long end_step = sim().step;
-    // Ended in the same deck, then continued.
-    run(start + "shear axial rate 5.0 strain 0.005\nshear resume strain 0.01\n");
-    EXPECT_EQ(sim().step, end_step) << mode;
-    EXPECT_EQ(kinematics(sim()), straight) << mode;
-    EXPECT_FALSE(sim().lab.shearing) << mode;
-    // Ended, written, read back, continued.
-    const std::string ended = write_file("placeholder", "") + ".h5";
-    run(start + "shear axial rate 5.0 strain 0.005\nwrite_restart " + ended + "\n");
-    run("clear\nread_restart " + ended + "\nshear resume strain 0.01\n");
-    EXPECT_EQ(sim().step, end_step) << mode;
-    EXPECT_EQ(kinematics(sim()), straight) << mode;
-    // From a checkpoint of a shorter shear, past its target.
-    const std::string checkpoint = write_file("placeholder", "") + ".h5";
-    run(start + "restart 300 " + checkpoint + "\nshear axial rate 5.0 strain 0.007\n");
-    run("clear\nread_restart " + checkpoint + "\n");
-    ASSERT_TRUE(sim().lab.shearing) << mode;
-    run("shear resume strain 0.01\n");
-    EXPECT_EQ(sim().step, end_step) << mode;
-    EXPECT_EQ(kinematics(sim()), straight) << mode;
-  }
+        "undrained cylinder kw 2.2e8 viscosity 1e-3 diameter 450e-6 u0 10e3 remesh 50"})
+    for (const std::string cap : kCaps) {
+      const std::string what = mode + cap;
+      const std::string start =
+          "clear\n" + std::string(kSample) + "consolidate 100e3\n" + mode + "\n";
+      const std::string shear = "shear axial rate 5.0 strain ";
+      run(start + shear + "0.01" + cap + "\n");
+      const std::vector<double> straight = kinematics(sim());
+      const long end_step = sim().step;
+      // Ended in the same deck, then continued.
+      run(start + shear + "0.005" + cap + "\nshear resume strain 0.01\n");
+      EXPECT_EQ(sim().step, end_step) << what;
+      EXPECT_EQ(kinematics(sim()), straight) << what;
+      EXPECT_FALSE(sim().lab.shearing) << what;
+      // Ended, written, read back, continued.
+      const std::string ended = write_file("placeholder", "") + ".h5";
+      run(start + shear + "0.005" + cap + "\nwrite_restart " + ended + "\n");
+      run("clear\nread_restart " + ended + "\nshear resume strain 0.01\n");
+      EXPECT_EQ(sim().step, end_step) << what;
+      EXPECT_EQ(kinematics(sim()), straight) << what;
+      // From a checkpoint of a shorter shear, past its target.
+      const std::string checkpoint = write_file("placeholder", "") + ".h5";
+      run(start + "restart 300 " + checkpoint + "\n" + shear + "0.007" + cap + "\n");
+      run("clear\nread_restart " + checkpoint + "\n");
+      ASSERT_TRUE(sim().lab.shearing) << what;
+      run("shear resume strain 0.01\n");
+      EXPECT_EQ(sim().step, end_step) << what;
+      EXPECT_EQ(kinematics(sim()), straight) << what;
+    }
   const std::string start = "clear\n" + std::string(kSample) + "consolidate 100e3\n";
   expect_error(start + "shear axial rate 5.0 strain 0.005\nshear resume\n",
                "the shear ended at its target strain: give `shear resume strain S`");
@@ -147,6 +156,30 @@ TEST_F(DeckTest, ShearResumedToALargerStrainEndsBitIdenticalToOneShearToThatStra
                "S must be positive");
   expect_error(start + "shear axial rate 5.0 strain 0.005\nshear resume rate 2\n",
                "unknown keyword 'rate'");
+}
+
+TEST_F(DeckTest, ShearInertialCapSlowsTheShearAndIsReported) {
+  run(std::string(kSample) +
+      "consolidate 100e3\n"
+      "shear axial rate 5.0 strain 0.005 inertial 1e-3\n");
+  EXPECT_EQ(sim().lab.shear_max_inertial, 1e-3);
+  EXPECT_LT(sim().lab.axial_rate, 5.0);
+  EXPECT_GT(sim().lab.axial_rate, 0.05);
+  EXPECT_NE(output().find("inertial cap 0.001: the axial rate was below 5 /s at "),
+            std::string::npos)
+      << output();
+  double erate = -1.0;
+  ASSERT_TRUE(polydem::thermo_value(sim(), "erate", erate));
+  EXPECT_EQ(erate, 0.0) << "no shear runs";
+  // The floor: a warning that the inertial number was above the cap.
+  run("shear axial rate 5.0 strain 0.0002 inertial 1e-12\n");
+  EXPECT_EQ(sim().lab.axial_rate, 5.0 * polydem::kInertialRateFloor);
+  EXPECT_NE(output().find("was held at its floor 0.05 /s"), std::string::npos) << output();
+  for (const char* bad : {"0", "-1e-3"})
+    expect_error("shear axial rate 5.0 strain 0.01 inertial " + std::string(bad) + "\n",
+                 "inertial I: the cap on the inertial number must be positive and finite");
+  expect_error("shear axial rate 5.0 strain 0.01 inertial nan\n",
+               "expected a number for 'inertial', got 'nan'");
 }
 
 TEST_F(DeckTest, ARefusedCylinderShearLeavesNoPoreNetwork) {

@@ -41,7 +41,7 @@ TEST(BadInputDecks, TypoInAKeywordStopsAtItsLineNamingTheCommandAndTheWord) {
   // The shared keyword parser names the command and the misspelt word.
   expect_clean_error(result,
                      R"(in\.bad_keyword:6: shear: unknown keyword 'strian' )"
-                     R"(\(available: rate, strain, sigma3, vmax; did you mean 'strain'\?\))");
+                     R"(\(available: rate, strain, sigma3, vmax, inertial; did you mean 'strain'\?\))");
   EXPECT_NE(result.out.find("starting\n"), std::string::npos);
   EXPECT_EQ(result.out.find("never reached"), std::string::npos);
   EXPECT_NE(polydem_test::read_text(dir / "log.polydem").find("ERROR: in.bad_keyword:6: "),

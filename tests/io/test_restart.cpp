@@ -115,6 +115,9 @@ TEST_F(RestartTest, RoundTripRestoresModelAndStateExactly) {
   sim.lab.area0 = 0.0098;
   sim.lab.lateral_stress0 = 1.99e5;
   sim.lab.servo_integral = -123.5;
+  sim.lab.shear_rate = 2.0;
+  sim.lab.shear_max_inertial = 5e-4;
+  sim.lab.axial_rate = 0.625;
   sim.lab.cylinder = {2.2e8, 2e-3, 300e-6, -5e3, 150};
   sim.lab.drains[kTop] = {true, 12.5e3};
   const std::string file = folder_ / "sub/state.h5";  // the folder is created
@@ -163,6 +166,9 @@ TEST_F(RestartTest, RoundTripRestoresModelAndStateExactly) {
   EXPECT_EQ(back.lab.height0, 0.14);
   EXPECT_EQ(back.lab.lateral_stress0, 1.99e5);
   EXPECT_EQ(back.lab.servo_integral, -123.5);
+  EXPECT_EQ(back.lab.shear_rate, 2.0);
+  EXPECT_EQ(back.lab.shear_max_inertial, 5e-4);
+  EXPECT_EQ(back.lab.axial_rate, 0.625);
   EXPECT_EQ(back.lab.cylinder.kw, 2.2e8);
   EXPECT_EQ(back.lab.cylinder.viscosity, 2e-3);
   EXPECT_EQ(back.lab.cylinder.diameter, 300e-6);
@@ -291,22 +297,30 @@ TEST_F(RestartTest, RestartWriterRejectsBadInterval) {
   EXPECT_THROW(RestartWriter(10, ""), Error);
 }
 
-// Files written before the damping frame and the servo's integral existed damped absolute
-// velocities and had a proportional servo: they read back that way.
+// Files written before the damping frame, the servo's integral and the inertial cap existed
+// damped absolute velocities, had a proportional servo and sheared at R: they read back that
+// way.
 TEST_F(RestartTest, FileWithoutDampingFrameReadsAsAbsoluteDamping) {
   Simulation sim(log_);
   jostled_pack(sim, 4, 3);
   sim.lab.servo_integral = 10.0;
+  sim.lab.shear_rate = 1.5;
+  sim.lab.shear_max_inertial = 1e-3;
+  sim.lab.axial_rate = 0.5;
   const std::string file = folder_ / "old.h5";
   write_restart(sim, file);
   const hid_t h = H5Fopen(file.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
   ASSERT_GE(h, 0);
   ASSERT_GE(H5Adelete_by_name(h, "/model", "damping_frame", H5P_DEFAULT), 0);
   ASSERT_GE(H5Adelete_by_name(h, "/laboratory", "servo_integral", H5P_DEFAULT), 0);
+  ASSERT_GE(H5Adelete_by_name(h, "/laboratory", "shear_max_inertial", H5P_DEFAULT), 0);
+  ASSERT_GE(H5Adelete_by_name(h, "/laboratory", "axial_rate", H5P_DEFAULT), 0);
   H5Fclose(h);
   Simulation back(log_);
   read_restart(back, file);
   EXPECT_EQ(back.contact.frame, DampingFrame::Absolute);
   EXPECT_EQ(back.lab.servo_integral, 0.0);
+  EXPECT_EQ(back.lab.shear_max_inertial, 0.0);
+  EXPECT_EQ(back.lab.axial_rate, 1.5);
   EXPECT_EQ(sim.contact.frame, DampingFrame::Relative);  // the default
 }

@@ -100,6 +100,8 @@ const std::map<std::string, Legal>& legal_values() {
       {"/laboratory@shear_rate", {true, false}},
       {"/laboratory@shear_strain", {true, false}},
       {"/laboratory@shear_max_speed", {true, true}},
+      {"/laboratory@shear_max_inertial", {true, false}},  // 0: no cap
+      {"/laboratory@axial_rate", {true, false}},
       {"/laboratory@sigma3", {true, false}},
       {"/laboratory@height0", {true, false}},
       {"/laboratory@width0", {true, false}},

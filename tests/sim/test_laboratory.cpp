@@ -5,10 +5,12 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <vector>
 
 #include "analysis/soil.hpp"
 #include "boundary/servo.hpp"
 #include "test_laboratory_scene.hpp"
+#include "util/error.hpp"
 
 using namespace polydem;
 using namespace polydem::test;
@@ -201,4 +203,93 @@ TEST(LaboratoryShear, ConstantVolumeKeepsAreaWithinOneInAMillion) {
   EXPECT_NEAR(lab_strains(sim).volumetric, 0.0, 1e-6);
   // The sample stays centred.
   EXPECT_NEAR(sim.walls.position[kLeft] + sim.walls.position[kRight], centre_x, 1e-12);
+}
+
+namespace {
+
+const Simulation& dense_150() {
+  static LabSample* lab = nullptr;
+  if (!lab) {
+    lab = new LabSample;
+    make_study_sample(lab->sim, 150, 7);
+    if (!consolidate(lab->sim, 200e3, 0.0)) throw Error("the test sample did not consolidate");
+  }
+  return lab->sim;
+}
+
+struct CappedShear {
+  std::vector<double> inertial;  // inertial_number after every step
+  std::vector<double> rate;      // the axial rate in force after every step
+  std::vector<long> step;
+  std::vector<Vec2> positions;  // at the end
+  double time = 0.0;            // simulated time of the shear
+};
+
+// A constant-volume shear of dense_150() at R = 1/s to `strain`, with inertial cap `cap` (0: none).
+CappedShear capped_shear(double cap, double strain) {
+  LabSample lab;
+  Simulation& sim = lab.sim;
+  copy_state(dense_150(), sim);
+  CappedShear out;
+  sim.add_writer(std::make_unique<StepWatcher>([&](const Simulation& s) {
+    out.inertial.push_back(inertial_number(s));
+    out.rate.push_back(s.lab.axial_rate);
+    out.step.push_back(s.step);
+  }));
+  ShearOptions options;
+  options.rate = 1.0;
+  options.strain = strain;
+  options.drainage = Drainage::ConstantVolume;
+  options.max_inertial = cap;
+  const double start = sim.time;
+  shear(sim, options);
+  EXPECT_GE(lab_strains(sim).axial, strain);
+  out.time = sim.time - start;
+  out.positions = sim.particles.position;
+  return out;
+}
+
+}  // namespace
+
+// `shear ... inertial I` caps the axial rate at I sqrt(p' / rho) / d, set every
+// kInertialCheckEvery steps from the particles' mean stress: where it binds, the inertial number
+// is I at every check and stays near it in between; where it does not, the shear is the uncapped
+// one bit for bit.
+TEST(LaboratoryShear, InertialCapHoldsTheInertialNumberAndLeavesAShearBelowItAlone) {
+  const CappedShear free = capped_shear(0.0, 0.005);
+  const double largest = *std::max_element(free.inertial.begin(), free.inertial.end());
+  const double smallest = *std::min_element(free.inertial.begin(), free.inertial.end());
+  ASSERT_GT(smallest, 0.0);
+  for (double r : free.rate) EXPECT_EQ(r, 1.0);
+
+  // Above every inertial number of the shear: the same shear.
+  const CappedShear loose = capped_shear(1.5 * largest, 0.005);
+  EXPECT_EQ(loose.positions, free.positions);
+  EXPECT_EQ(loose.inertial, free.inertial);
+
+  // A third of the smallest: it binds throughout.
+  const double cap = smallest / 3.0;
+  const CappedShear bound = capped_shear(cap, 0.005);
+  int checks = 0;
+  for (std::size_t k = 0; k < bound.inertial.size(); ++k) {
+    EXPECT_LT(bound.rate[k], 0.5) << "step " << bound.step[k];
+    EXPECT_LT(bound.inertial[k], cap * 1.02) << "step " << bound.step[k];
+    EXPECT_GT(bound.inertial[k], cap * 0.98) << "step " << bound.step[k];
+    if (bound.step[k] % kInertialCheckEvery == 0) {
+      ++checks;
+      EXPECT_NEAR(bound.inertial[k] / cap, 1.0, 1e-12) << "step " << bound.step[k];
+    }
+  }
+  EXPECT_GT(checks, 10);
+  // The same strain at under half the rate takes over twice the time.
+  EXPECT_GT(bound.time, 2.0 * free.time);
+}
+
+// A cap so low that it would stop the shear: the rate is held at its floor, R / 100.
+TEST(LaboratoryShear, InertialCapHoldsTheRateAtItsFloorWhenTheCapWouldStopTheShear) {
+  const CappedShear floor = capped_shear(1e-12, 2e-4);
+  ASSERT_FALSE(floor.rate.empty());
+  for (double r : floor.rate) EXPECT_EQ(r, kInertialRateFloor);
+  EXPECT_GT(floor.inertial.back(), 1e-12);
+  EXPECT_NEAR(floor.time, 2e-4 / kInertialRateFloor, 0.02 * 2e-4 / kInertialRateFloor);
 }

@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "analysis/measure.hpp"
+#include "analysis/soil.hpp"
 #include "scene.hpp"
 #include "sim/laboratory.hpp"
 #include "sim/sample.hpp"
@@ -117,10 +118,16 @@ inline void copy_state(const Simulation& from, Simulation& to) {
   to.restore_timestep(from.timestep_is_auto(), from.timestep_safety(), from.timestep_fixed());
 }
 
+// The particles' mean stress, as `shear` passes it to the inertial cap.
+inline double particle_mean_stress(const Simulation& sim) {
+  return mean_stress(love_weber_stress(sim));
+}
+
 inline void shear(Simulation& sim, const ShearOptions& options) {
-  ShearStage stage(options);
-  const long max_steps =
-      static_cast<long>(1.01 * options.strain / (options.rate * sim.timestep())) + 10;
+  ShearStage stage(options, particle_mean_stress);
+  const double slowest =
+      options.max_inertial > 0.0 ? kInertialRateFloor * options.rate : options.rate;
+  const long max_steps = static_cast<long>(1.01 * options.strain / (slowest * sim.timestep())) + 10;
   sim.run(max_steps, &stage);
   sim.walls.velocity.fill(0.0);
   sim.lab.shearing = false;

@@ -1,7 +1,9 @@
-// shear axial rate R strain S [sigma3 P] [vmax V] | shear resume [strain S]
+// shear axial rate R strain S [sigma3 P] [vmax V] [inertial I] | shear resume [strain S]
 #include <algorithm>
+#include <cmath>
 #include <sstream>
 
+#include "analysis/soil.hpp"
 #include "io/thermo_writer.hpp"
 #include "script/args.hpp"
 #include "script/interpreter.hpp"
@@ -17,7 +19,7 @@ namespace polydem::script {
 namespace {
 
 constexpr const char* kUsage =
-    "shear axial rate R strain S [sigma3 P] [vmax V] | shear resume [strain S]";
+    "shear axial rate R strain S [sigma3 P] [vmax V] [inertial I] | shear resume [strain S]";
 
 // Stops the walls and ends the shear state when the run ends, also by an error.
 struct ShearScope {
@@ -39,7 +41,8 @@ ShearOptions parse_shear(Context& ctx, const Args& args) {
     return resume_options(ctx.sim, strain);
   }
   if (args[0] != "axial") throw Error("expected 'axial' or 'resume', got '" + args[0] + "'");
-  const Keywords kw(args, 1, {{"rate", 1}, {"strain", 1}, {"sigma3", 1}, {"vmax", 1}});
+  const Keywords kw(args, 1,
+                    {{"rate", 1}, {"strain", 1}, {"sigma3", 1}, {"vmax", 1}, {"inertial", 1}});
   if (!kw.has("rate")) throw Error("'rate' is required: " + std::string(kUsage));
   if (!kw.has("strain")) throw Error("'strain' is required: " + std::string(kUsage));
   Simulation& sim = ctx.sim;
@@ -49,6 +52,10 @@ ShearOptions parse_shear(Context& ctx, const Args& args) {
   options.drainage = sim.lab.drainage;
   options.max_speed = kw.number("vmax", -1.0);
   if (kw.has("vmax") && !(options.max_speed > 0.0)) throw Error("vmax must be positive");
+  options.max_inertial = kw.number("inertial", 0.0);
+  if (kw.has("inertial") && !(options.max_inertial > 0.0 && std::isfinite(options.max_inertial)))
+    throw Error("inertial I: the cap on the inertial number must be positive and finite (got " +
+                polydem::value_text(options.max_inertial) + ")");
   if (options.drainage == Drainage::Drained) {
     options.sigma3 = kw.number("sigma3", sim.lab.consolidation_pressure);
     if (kw.has("sigma3") && !(options.sigma3 > 0.0))
@@ -92,7 +99,7 @@ void shear_command(Context& ctx, const Args& args) {
   if (!sim.walls.active) throw Error("no walls: give `walls box ...` first");
   if (sim.particles.empty()) throw Error("no particles to shear");
 
-  ShearStage stage(options);
+  ShearStage stage(options, [](const Simulation& s) { return mean_stress(love_weber_stress(s)); });
   // The pore network of the cylinder method; the water may shorten the time step.
   const std::string water_warning = prepare_shear(sim, options);
   if (!water_warning.empty()) ctx.interpreter.warning(water_warning);
@@ -107,7 +114,10 @@ void shear_command(Context& ctx, const Args& args) {
     throw;
   }
   const double done = options.resume ? shear_axial_strain(sim) : 0.0;
-  const double steps = std::max(0.0, options.strain - done) / (options.rate * dt);
+  // Under the inertial cap the rate may fall to its floor.
+  const double slowest =
+      options.max_inertial > 0.0 ? kInertialRateFloor * options.rate : options.rate;
+  const double steps = std::max(0.0, options.strain - done) / (slowest * dt);
   if (steps > 1e12) throw Error("the shear would need more than 1e12 steps: raise the rate");
   const long max_steps = static_cast<long>(steps * 1.01) + 10;
   thermo_writer(sim);
@@ -119,6 +129,22 @@ void shear_command(Context& ctx, const Args& args) {
   os << "sheared (" << drainage_name(options.drainage) << ") to axial strain "
      << shear_axial_strain(sim);
   ctx.log.line(os.str());
+  if (stage.cap_checks() > 0) {
+    std::ostringstream cap;
+    cap << "inertial cap " << options.max_inertial << ": the axial rate was below " << options.rate
+        << " /s at " << stage.capped_checks() << " of " << stage.cap_checks() << " checks, lowest "
+        << stage.lowest_rate() << " /s";
+    ctx.log.line(cap.str());
+    if (stage.floor_checks() > 0) {
+      std::ostringstream floor;
+      floor << "inertial cap: at " << stage.floor_checks() << " of " << stage.cap_checks()
+            << " checks the particles' mean stress was so low (or none) that the axial rate was "
+               "held at its floor "
+            << kInertialRateFloor * options.rate << " /s, and the inertial number was above "
+            << options.max_inertial;
+      ctx.interpreter.warning(floor.str());
+    }
+  }
   if (sim.pores && sim.pores->steps() > 0) {
     const PorePressure& pores = *sim.pores;
     const double per_1000 = 1000.0 / static_cast<double>(pores.steps());
