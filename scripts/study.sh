@@ -25,6 +25,27 @@ while [ $# -gt 0 ]; do
     *) echo "study.sh: unknown option '$1' (see scripts/study.sh -h)" >&2; exit 1 ;;
   esac
 done
+# A setting of the study: its -var on the command line (the last one), else its index line in
+# settings.in.
+setting() {
+  local name="$1" value k
+  value=$(sed -n -E "s/^variable +$name +index +([^ #]+).*/\1/p" "$root/examples/study/settings.in")
+  for ((k = 0; k < ${#vars[@]}; k += 3)); do
+    [ "${vars[k+1]}" = "$name" ] && value="${vars[k+2]}"
+  done
+  echo "$value"
+}
+# -extend continues the members from their final strain to `more`: checked before anything runs.
+if [ "$extend" = 1 ]; then
+  strain=$(setting strain)
+  more=$(setting more)
+  if ! awk -v s="$strain" -v m="$more" \
+       'BEGIN { exit !(s ~ /^[0-9.eE+-]+$/ && m ~ /^[0-9.eE+-]+$/ && m + 0 > s + 0 && m + 0 < 1) }'; then
+    echo "study.sh: -extend continues the members to axial strain more = $more, which must be a" \
+         "number above their final strain, strain = $strain, and below 1 (-var more S)" >&2
+    exit 1
+  fi
+fi
 [ -x "$root/build/polydem" ] || "$root/scripts/setup.sh"
 polydem="$root/build/polydem"
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
