@@ -114,7 +114,7 @@ LabStrains lab_strains(const Simulation& sim) {
   const Laboratory& lab = sim.lab;
   LabStrains e;
   if (!lab.sheared || !sim.walls.active) return e;
-  e.axial = (lab.height0 - sim.walls.height()) / lab.height0;
+  e.axial = shear_axial_strain(sim);  // the strain the shear stage stops at
   e.lateral = (lab.width0 - sim.walls.width()) / lab.width0;
   e.volumetric = (lab.area0 - sim.walls.area()) / lab.area0;
   return e;

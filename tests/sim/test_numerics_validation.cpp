@@ -9,10 +9,12 @@
 // `validation`, 17 minutes on one core on 2026-12-16); the figures are printed. It fails: viscous
 // 0.3 (normal and tangential dashpots) lowers the large-strain q/p by 6.7% +- 5.4 (2026-12-17),
 // and experiments on one degree of freedom place the gap in the local damping of the grains'
-// translation, at any rate (manual/commands/contact.md: twelve variants on these samples, and
-// six 1000-grain samples, where the gap is 2.5% +- 3.8); the half rate's large-strain q/p
-// (-3.0% +- 6.6) and local 0.3's (-0.3% +- 3.3) are within 3% only as means; local 0.3 leaves
-// the large-strain e 4.0% +- 3.0 lower.
+// translation; it closes as the shear slows: local 0.7 at 0.25/s is 4.8% +- 4.8 below its 1/s
+// value, 2% above the dashpots', which do not move when the rate is halved
+// (manual/commands/contact.md: thirteen variants on these samples, and six 1000-grain samples,
+// where the gap at 1/s is 2.5% +- 3.8); the half rate's large-strain q/p (-3.0% +- 6.6) and
+// local 0.3's (-0.3% +- 3.3) are within 3% only as means; local 0.3 leaves the large-strain e
+// 4.0% +- 3.0 lower.
 #include <gtest/gtest.h>
 
 #include <algorithm>
