@@ -179,7 +179,7 @@ ShearStage::ShearStage(ShearOptions options, Measure mean_stress)
   if (options_.drainage == Drainage::Drained && !(options_.sigma3 > 0.0))
     throw Error("sigma3 must be positive for a drained shear");
   if (!(options_.max_inertial >= 0.0) || !std::isfinite(options_.max_inertial))
-    throw Error("the inertial cap must be positive and finite (got " +
+    throw Error("the inertial cap must be 0 (none) or positive and finite (got " +
                 value_text(options_.max_inertial) + ")");
   if (options_.max_inertial > 0.0 && !mean_stress_)
     throw Error("the inertial cap needs the particles' mean stress");
@@ -247,7 +247,7 @@ void ShearStage::setup(Simulation& sim) {
   require_walls(sim, "shear");
   servo_ = make_servo(sim, options_.alpha, options_.max_speed);
   servo_.integral_steps = kShearServoIntegralSteps;
-  // d sqrt(rho): the grains' size and density do not change while they shear.
+  // d and rho of the inertial number: the grains' size and density do not change in a shear.
   particle_size_ = mean_particle_size(sim);
   density_ = grain_density(sim);
   lowest_rate_ = options_.rate;
