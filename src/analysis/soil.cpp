@@ -85,6 +85,8 @@ Stress2 boundary_stress(const Simulation& sim) {
 
 double mean_stress(const Stress2& s) { return 0.5 * (s.xx + s.yy); }
 
+double particle_mean_stress(const Simulation& sim) { return mean_stress(love_weber_stress(sim)); }
+
 double deviator_stress(const Stress2& s) {
   const PrincipalStresses ps = principal_stresses(s);
   return ps.s1 - ps.s3;
@@ -94,13 +96,6 @@ PrincipalStresses principal_stresses(const Stress2& s) {
   const double centre = 0.5 * (s.xx + s.yy);
   const double radius = std::hypot(0.5 * (s.xx - s.yy), s.xy);
   return {centre + radius, centre - radius};
-}
-
-double solid_area(const Simulation& sim) {
-  double a = 0.0;
-  for (std::size_t i = 0; i < sim.particles.size(); ++i)
-    a += sim.shapes[sim.particles.shape[i]].area;
-  return a;
 }
 
 double void_ratio(const Simulation& sim) {
@@ -148,8 +143,7 @@ double contact_fabric_anisotropy(const Simulation& sim) {
 
 double inertial_number(const Simulation& sim) {
   if (!sim.lab.shearing || !sim.walls.active || sim.particles.empty()) return 0.0;
-  const Stress2 s = love_weber_stress(sim);
-  const double p = 0.5 * (s.xx + s.yy);
+  const double p = particle_mean_stress(sim);
   if (!(p > 0.0)) return 0.0;
   // The rate in force: R, or less under the shear's inertial cap.
   return sim.lab.axial_rate * mean_particle_size(sim) * std::sqrt(grain_density(sim) / p);

@@ -51,9 +51,10 @@ Stress2 boundary_stress(const Simulation& sim);
 // p = (s1 + s3) / 2 and q = s1 - s3 of a stress (2D invariants, PHYSICS.md 1).
 double mean_stress(const Stress2& s);
 double deviator_stress(const Stress2& s);
+// p' of the particles: mean_stress(love_weber_stress(sim)), what the thermo keyword `p` shows and
+// the shear's inertial cap reads.
+double particle_mean_stress(const Simulation& sim);
 
-// Sum of the particles' shape areas As (m^2).
-double solid_area(const Simulation& sim);
 // e = (A - As) / As with A the area inside the walls. Throws without walls or particles.
 double void_ratio(const Simulation& sim);
 

@@ -46,7 +46,7 @@ const std::map<std::string, Getter>& getters() {
       // Effective stress from the particles (Love-Weber), and from the walls (suffix b).
       {"s1", [](const Simulation& s) { return principal_stresses(love_weber_stress(s)).s1; }},
       {"s3", [](const Simulation& s) { return principal_stresses(love_weber_stress(s)).s3; }},
-      {"p", [](const Simulation& s) { return mean_stress(love_weber_stress(s)); }},
+      {"p", [](const Simulation& s) { return particle_mean_stress(s); }},
       {"q", [](const Simulation& s) { return deviator_stress(love_weber_stress(s)); }},
       {"s1b", [](const Simulation& s) { return principal_stresses(boundary_stress(s)).s1; }},
       {"s3b", [](const Simulation& s) { return principal_stresses(boundary_stress(s)).s3; }},

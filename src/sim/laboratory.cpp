@@ -43,12 +43,17 @@ double mean_particle_size(const Simulation& sim) {
   return sum / static_cast<double>(p.size());
 }
 
-double grain_density(const Simulation& sim) {
-  double mass = 0.0, area = 0.0;
-  for (double m : sim.particles.mass) mass += m;
+double solid_area(const Simulation& sim) {
+  double a = 0.0;
   for (std::size_t i = 0; i < sim.particles.size(); ++i)
-    area += sim.shapes[sim.particles.shape[i]].area;
-  const double volume = area * sim.thickness;
+    a += sim.shapes[sim.particles.shape[i]].area;
+  return a;
+}
+
+double grain_density(const Simulation& sim) {
+  double mass = 0.0;
+  for (double m : sim.particles.mass) mass += m;
+  const double volume = solid_area(sim) * sim.thickness;
   return volume > 0.0 ? mass / volume : 0.0;
 }
 
@@ -261,7 +266,6 @@ void ShearStage::setup(Simulation& sim) {
     lab.shear_strain = options_.strain;
     lab.shear_end_height = lab.shear_end_width = 0.0;
     // The rate in force is state (the cap's last check): the saved one goes on.
-    axial_speed_ = 0.5 * lab.axial_rate * lab.height0;
     return;
   }
   lab.sheared = true;
@@ -286,14 +290,15 @@ void ShearStage::setup(Simulation& sim) {
   lab.servo_integral = 0.0;
   lab.shear_end_height = lab.shear_end_width = 0.0;
   lab.axial_rate = capped_rate(sim);
-  axial_speed_ = 0.5 * lab.axial_rate * lab.height0;
   set_wall_velocities(sim);
 }
 
 void ShearStage::set_wall_velocities(Simulation& sim) {
   Walls& w = sim.walls;
-  w.velocity[kBottom] = axial_speed_;
-  w.velocity[kTop] = -axial_speed_;
+  // Each of the top and bottom walls at half the axial rate in force times H0.
+  const double axial_speed = 0.5 * sim.lab.axial_rate * sim.lab.height0;
+  w.velocity[kBottom] = axial_speed;
+  w.velocity[kTop] = -axial_speed;
   // Constant volume: the width of the next step follows from the next height, W' = A0 / H'.
   const double dt = servo_.dt;
   const double next_height =
@@ -376,10 +381,8 @@ std::string prepare_shear(Simulation& sim, const ShearOptions& options) {
 }
 
 void ShearStage::end_of_step(Simulation& sim) {
-  if (options_.max_inertial > 0.0 && sim.step % kInertialCheckEvery == 0) {
+  if (options_.max_inertial > 0.0 && sim.step % kInertialCheckEvery == 0)
     sim.lab.axial_rate = capped_rate(sim);
-    axial_speed_ = 0.5 * sim.lab.axial_rate * sim.lab.height0;
-  }
   set_wall_velocities(sim);
   if (finished(sim)) {
     // The walls stop; where and how they would have gone on is kept for `shear resume strain`.

@@ -69,6 +69,9 @@ struct Laboratory {
 // 0 without particles.
 double mean_particle_size(const Simulation& sim);
 
+// Sum of the particles' shape areas As (m^2).
+double solid_area(const Simulation& sim);
+
 // Density of the grains' solid, their total mass over their area times the thickness (kg/m^3);
 // 0 without particles.
 double grain_density(const Simulation& sim);
@@ -153,7 +156,7 @@ struct ShearOptions {
   double alpha = kDefaultServoAlpha;
   double max_speed = -1.0;  // lateral servo cap (m/s); <= 0: the default cap
   // Cap on the inertial number I = rate d sqrt(rho / p'): the axial rate is
-  // min(R, I sqrt(p' / rho) / d), at least kInertialRateFloor R; <= 0: no cap, the rate is R.
+  // min(R, I sqrt(p' / rho) / d), at least kInertialRateFloor R; 0: no cap, the rate is R.
   double max_inertial = 0.0;
   // Continue the shear recorded in sim.lab (from a checkpoint written during it) to its target:
   // the reference state and the wall velocities are those saved, not new ones.
@@ -211,7 +214,6 @@ private:
   ShearOptions options_;
   Measure mean_stress_;
   ServoSettings servo_;
-  double axial_speed_ = 0.0;
   double particle_size_ = 0.0;  // d and rho of the sample (fixed while it shears)
   double density_ = 0.0;
   double lowest_rate_ = 0.0;

@@ -118,11 +118,6 @@ inline void copy_state(const Simulation& from, Simulation& to) {
   to.restore_timestep(from.timestep_is_auto(), from.timestep_safety(), from.timestep_fixed());
 }
 
-// The particles' mean stress, as `shear` passes it to the inertial cap.
-inline double particle_mean_stress(const Simulation& sim) {
-  return mean_stress(love_weber_stress(sim));
-}
-
 inline void shear(Simulation& sim, const ShearOptions& options) {
   ShearStage stage(options, particle_mean_stress);
   const double slowest =

@@ -99,7 +99,7 @@ void shear_command(Context& ctx, const Args& args) {
   if (!sim.walls.active) throw Error("no walls: give `walls box ...` first");
   if (sim.particles.empty()) throw Error("no particles to shear");
 
-  ShearStage stage(options, [](const Simulation& s) { return mean_stress(love_weber_stress(s)); });
+  ShearStage stage(options, particle_mean_stress);
   // The pore network of the cylinder method; the water may shorten the time step.
   const std::string water_warning = prepare_shear(sim, options);
   if (!water_warning.empty()) ctx.interpreter.warning(water_warning);
