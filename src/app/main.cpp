@@ -71,11 +71,14 @@ int run(const std::vector<std::string>& args, polydem::Log& log,
     return 0;
   }
   auto start = std::chrono::steady_clock::now();
-  // Opening the log truncates it: it must not be the deck about to be read.
-  if (!options.input.empty() && options.log_file != "none" &&
-      polydem::same_file(options.log_file, options.input))
-    throw polydem::Error("the log file '" + options.log_file + "' is the input deck (" +
-                         options.input + "): give another -log FILE");
+  // Opening the log and screen files truncates them: none may be the deck about to be read.
+  const std::vector<polydem::script::OutputFile> outputs =
+      polydem::app::start_output_files(options);
+  for (const auto& file : outputs)
+    if (!options.input.empty() && polydem::same_file(file.path, options.input))
+      throw polydem::Error(file.what + " '" + file.path + "' is the input deck (" +
+                           options.input + "): opening it would empty the deck; give " +
+                           "another file name");
   partitions.start(options, log);  // the screen and log files, one per partition
   log.line(polydem::script::banner());
   partitions.describe(log);
@@ -84,6 +87,12 @@ int run(const std::vector<std::string>& args, polydem::Log& log,
   polydem::script::Interpreter interpreter(registry, sim, log);
   interpreter.set_universe(partitions.universe());
   interpreter.set_echo(options.echo);
+  // What the deck must not read or write again; this process's own log the interpreter follows
+  // as it is (the `log` command moves it).
+  std::vector<polydem::script::OutputFile> others;
+  for (const auto& file : outputs)
+    if (!log.has_file() || !polydem::same_file(file.path, log.file_path())) others.push_back(file);
+  interpreter.set_command_line_outputs(std::move(others));
   for (const auto& [name, values] : options.variables) {
     if (!interpreter.variables().add_index(name, values)) {
       throw polydem::Error("command-line variable '" + name + "' given twice");

@@ -87,6 +87,29 @@ Partitions::~Partitions() {
   if (mpi_started_) mpi::finish();
 }
 
+std::vector<script::OutputFile> start_output_files(const script::CommandLine& options) {
+  std::vector<script::OutputFile> files;
+  if (options.partitions.empty()) {
+    if (options.log_file != "none") files.push_back({"the log file", options.log_file});
+    if (!options.screen_file.empty()) files.push_back({"the screen file", options.screen_file});
+    return files;
+  }
+  if (options.log_file != "none") files.push_back({"the universe log", options.log_file});
+  if (options.screen && !options.screen_file.empty())
+    files.push_back({"the universe screen file", options.screen_file});
+  for (int k = 0; k < static_cast<int>(options.partitions.size()); ++k) {
+    const std::string part = " of partition " + std::to_string(k);
+    const std::string screen = partition_file(
+        options.partition_screen, options.screen ? options.screen_file : "none", "screen", k);
+    if (screen != "none") files.push_back({"the screen file" + part, screen});
+    const std::string log =
+        partition_file(options.partition_log, options.log_file, "log.polydem", k);
+    if (log != "none") files.push_back({"the log file" + part, log});
+  }
+  files.push_back({"the partitions' handout of sweep values", script::kHandoutFile});
+  return files;
+}
+
 void Partitions::start(const script::CommandLine& options, Log& log) {
   if (options.partitions.empty()) {
     int launched = launcher_process_count();

@@ -15,12 +15,20 @@
 // Without -partition there is one partition, no MPI, and the log and screen of the command line.
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "script/command_line.hpp"
+#include "script/output_files.hpp"
 #include "script/universe.hpp"
 #include "util/log.hpp"
 
 namespace polydem::app {
+
+// Every file the command line makes polydem write before the deck runs: the log and the screen
+// file, and with -partition those of the universe and of every partition, and the handout of
+// sweep values. main() refuses a deck that is one of them (opening it would empty it), and the
+// interpreter refuses to read one as a deck (script/interpreter.hpp).
+std::vector<script::OutputFile> start_output_files(const script::CommandLine& options);
 
 class Partitions {
 public:

@@ -1,6 +1,7 @@
 #include "io/atomic_file.hpp"
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -11,7 +12,16 @@
 
 namespace polydem {
 
-std::string temporary_path(const std::string& path) { return path + ".tmp"; }
+std::string temporary_path(const std::string& path) {
+  struct stat status;
+  if (::lstat(path.c_str(), &status) == 0 && !S_ISREG(status.st_mode) && !S_ISLNK(status.st_mode))
+    throw Error("'" + path + "' is " +
+                (S_ISDIR(status.st_mode) ? std::string("a folder")
+                                         : std::string("not a regular file (a device, a pipe or a "
+                                                       "socket)")) +
+                ": polydem writes its output as a new file in its place; choose another name");
+  return path + ".tmp";
+}
 
 namespace {
 

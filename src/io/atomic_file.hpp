@@ -8,7 +8,9 @@
 
 namespace polydem {
 
-// The temporary file a write of `path` goes to.
+// The temporary file a write of `path` goes to. Throws polydem::Error when `path` exists and is
+// not a regular file (or a link): the rename would replace a device such as /dev/null, a pipe
+// or a socket by polydem's file, so that is refused before anything is written.
 std::string temporary_path(const std::string& path);
 
 // Flushes `temporary` to disk (fsync) and renames it over `path`. On failure the temporary is

@@ -23,9 +23,16 @@ bool same_file(const std::string& a, const std::string& b) {
     const bool same = fs::equivalent(a, b, ec);
     if (!ec) return same;
   }
-  const fs::path pa = fs::weakly_canonical(a, ec);
+  // weakly_canonical resolves the part of a path that exists and keeps the rest as spelt: a
+  // relative path none of whose folders exist yet would stay relative ("out/x" against
+  // "/here/out/x" for "./out//x"). So both are made absolute first, and normalised after.
+  const auto resolved = [&ec](const std::string& path) {
+    const fs::path absolute = fs::absolute(path, ec);
+    return ec ? fs::path() : fs::weakly_canonical(absolute, ec).lexically_normal();
+  };
+  const fs::path pa = resolved(a);
   if (ec) return false;
-  const fs::path pb = fs::weakly_canonical(b, ec);
+  const fs::path pb = resolved(b);
   return !ec && pa == pb;
 }
 

@@ -32,6 +32,7 @@ int read_small_number(const std::string& text, std::size_t& pos, const std::stri
 
 CellFormat CellFormat::parse(const std::string& format) {
   CellFormat cell;
+  cell.text_ = format;
   int conversions = 0;
   for (std::size_t pos = 0; pos < format.size(); ++pos) {
     const char c = format[pos];
@@ -150,6 +151,20 @@ CellFormat ThermoFormats::for_column(std::size_t index, const std::string& keywo
   if (!integer && !float_.empty()) return float_.front();
   if (keyword == "step") return CellFormat::parse("%10d");
   return CellFormat::parse(integer ? "%14d" : "%14.7g");
+}
+
+void ThermoFormats::check_columns(const std::vector<std::string>& keywords) const {
+  if (line_.size() > keywords.size())
+    throw Error("thermo_modify format line has " + std::to_string(line_.size()) +
+                " formats for the " + std::to_string(keywords.size()) +
+                " columns of thermo_style: give one per column");
+  for (std::size_t k = 0; k < keywords.size(); ++k) {
+    const CellFormat cell = for_column(k, keywords[k]);
+    if (cell.integer() && !is_integer_keyword(keywords[k]))
+      throw Error("thermo column " + std::to_string(k + 1) + " (" + keywords[k] +
+                  ") holds real numbers: its format '" + cell.text() +
+                  "' is an integer format, which would round them; use %e, %f or %g");
+  }
 }
 
 }  // namespace polydem

@@ -16,11 +16,13 @@ public:
   static CellFormat parse(const std::string& format);
   bool integer() const { return integer_; }
   int width() const { return width_; }  // 0 when the format gives none
+  const std::string& text() const { return text_; }  // as the user wrote it
   // The value printed; -0 prints as 0 and NaN without a sign. An integer format rounds the
   // value; a non-finite value is printed as a real whatever the format.
   std::string format(double value) const;
 
 private:
+  std::string text_;
   std::string printf_;  // the checked format, with the 'l' length of a long for integers
   bool integer_ = false;
   int width_ = 0;
@@ -46,6 +48,10 @@ public:
 
   // The format of column `index` (0-based) that shows `keyword`.
   CellFormat for_column(std::size_t index, const std::string& keyword) const;
+  // Throws polydem::Error when the formats do not fit the columns `keywords`: an integer format
+  // (%d) for a real column would round its value (a kinetic energy of 1e-4 J printed as 0), and
+  // `line` with more formats than there are columns was written for other columns.
+  void check_columns(const std::vector<std::string>& keywords) const;
 
 private:
   std::vector<CellFormat> line_;

@@ -116,6 +116,7 @@ void ThermoWriter::write_row(const Simulation& sim) {
 }
 
 void ThermoWriter::start_of_run(const Simulation& sim) {
+  formats_.check_columns(keywords_);
   if (variables_)
     for (const std::string& k : keywords_)
       if (is_variable_column(k)) variables_->check(k.substr(2));

@@ -1,6 +1,7 @@
 #include "script/command_line.hpp"
 
 #include <cstdio>
+#include <set>
 
 #include "script/universe.hpp"
 #include "util/error.hpp"
@@ -113,12 +114,15 @@ void read_flag(const std::string& flag, FlagReader& reader, CommandLine& line) {
 CommandLine parse_command_line(const std::vector<std::string>& args) {
   CommandLine line;
   FlagReader reader(args);
+  std::set<std::string> seen;  // every flag but -var (one per variable) once
   while (!reader.done()) {
     const std::string& word = reader.take();
     std::string flag = flag_name(word);
     if (flag.empty()) {
       throw Error("unknown command-line argument '" + word + "' (polydem -h lists the flags)");
     }
+    if (flag != "-var" && !seen.insert(flag).second)
+      throw Error(flag + " given twice (as '" + word + "'): give it once");
     read_flag(flag, reader, line);
   }
   check_partition_flags(line);

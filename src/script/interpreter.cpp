@@ -3,10 +3,12 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "io/thermo_writer.hpp"
 #include "script/deck_text.hpp"
 #include "script/evaluator.hpp"
 #include "script/substitution.hpp"
 #include "script/sweep_variables.hpp"
+#include "sim/simulation.hpp"
 #include "util/error.hpp"
 #include "util/log.hpp"
 #include "util/suggest.hpp"
@@ -94,6 +96,7 @@ void Interpreter::run_text(const std::string& text, const std::string& name) {
 }
 
 std::string Interpreter::read_file(const std::string& path, const std::string& what) const {
+  refuse_reading_an_output(*this, path, what);
   return read_deck_file(path, what, text_limits());
 }
 
@@ -240,6 +243,14 @@ std::vector<std::string> Interpreter::decks_being_read() const {
   std::vector<std::string> names;
   for (const Frame* frame : frames_) names.push_back(frame->name);
   return names;
+}
+
+std::vector<OutputFile> Interpreter::files_being_written() const {
+  std::vector<OutputFile> files = command_line_outputs_;
+  if (log_.has_file()) files.push_back({"the log file", log_.file_path()});
+  const auto* thermo = dynamic_cast<const ThermoWriter*>(sim_.find_writer(ThermoWriter::kId));
+  if (thermo && thermo->table()) files.push_back({"the thermo table", thermo->table()->path()});
+  return files;
 }
 
 void Interpreter::require_file_access(const std::string& what) const {

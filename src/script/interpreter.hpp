@@ -19,6 +19,7 @@
 
 #include "script/deck_text.hpp"
 #include "script/lexer.hpp"
+#include "script/output_files.hpp"
 #include "script/registry.hpp"
 #include "script/universe.hpp"
 #include "script/variables.hpp"
@@ -87,6 +88,15 @@ public:
   void require_file_access(const std::string& what) const;
   // The names of the deck files being read now, outermost first (the main deck, includes).
   std::vector<std::string> decks_being_read() const;
+  // The files the command line made polydem write (app/partitions.hpp: start_output_files),
+  // set by main().
+  void set_command_line_outputs(std::vector<OutputFile> files) {
+    command_line_outputs_ = std::move(files);
+  }
+  const std::vector<OutputFile>& command_line_outputs() const { return command_line_outputs_; }
+  // Every file being written that a deck must not be read from: the command line's outputs,
+  // the log file now open and the thermo table.
+  std::vector<OutputFile> files_being_written() const;
 
   // ---- state ----
   bool quit_requested() const { return quit_requested_; }
@@ -119,6 +129,7 @@ private:
   InterpreterOptions options_;
   Variables variables_;
   std::shared_ptr<Universe> universe_ = std::make_shared<Universe>();
+  std::vector<OutputFile> command_line_outputs_;
   std::vector<Frame*> frames_;  // the files being run, outermost first
   int nesting_ = 0;             // include and if levels now open
   std::string command_;         // the command running now (for warnings)

@@ -11,6 +11,7 @@ void refuse_deck_overwrite(const Interpreter& interpreter, const std::string& pa
   refuse_deck_overwrite_if(
       interpreter, [&](const std::string& deck) { return same_file(path, deck); },
       what + " '" + path + "'");
+  refuse_command_line_output(interpreter, path, what);
 }
 
 void refuse_deck_overwrite_if(const Interpreter& interpreter,
@@ -20,6 +21,22 @@ void refuse_deck_overwrite_if(const Interpreter& interpreter,
     if (matches(deck))
       throw Error(what + " is the deck being read (" + deck +
                   "): writing it would destroy the deck; choose another file name");
+}
+
+void refuse_reading_an_output(const Interpreter& interpreter, const std::string& path,
+                              const std::string& what) {
+  for (const OutputFile& file : interpreter.files_being_written())
+    if (same_file(path, file.path))
+      throw Error(what + " '" + path + "' is " + file.what +
+                  ", which polydem is writing: it holds polydem's output, not a deck");
+}
+
+void refuse_command_line_output(const Interpreter& interpreter, const std::string& path,
+                                const std::string& what) {
+  for (const OutputFile& file : interpreter.command_line_outputs())
+    if (same_file(path, file.path))
+      throw Error(what + " '" + path + "' is " + file.what +
+                  ", which polydem is writing already: choose another file name");
 }
 
 }  // namespace polydem::script

@@ -268,6 +268,18 @@ void ShearStage::setup(Simulation& sim) {
     // The rate in force is state (the cap's last check): the saved one goes on.
     return;
   }
+  // The cylinder method holds the total lateral stress of the start: a sample that does not
+  // press on its lateral walls (never consolidated, grains apart) has none to hold, and would
+  // shear as loose grains in water at p = q = 0.
+  const double lateral_contact_stress = pair_stress(sim.walls, kPairX, sim.thickness);
+  if (options_.drainage == Drainage::Cylinder && !(lateral_contact_stress > 0.0)) {
+    sim.pores.reset();  // a refused shear leaves no pore network of its own behind
+    throw Error("an undrained cylinder shear needs a sample that presses on its lateral walls "
+                "(their contact stress is " +
+                value_text(lateral_contact_stress == 0.0 ? 0.0 : lateral_contact_stress) +
+                " Pa): consolidate it first (consolidate P), or read the restart of a "
+                "consolidated sample");
+  }
   lab.sheared = true;
   lab.shearing = true;
   lab.shear_drainage = options_.drainage;

@@ -20,6 +20,11 @@ class Simulation;
 enum class Drainage { Drained, ConstantVolume, Cylinder };
 const char* drainage_name(Drainage d);
 
+// The largest pore pressure a deck may set, in magnitude (Pa): `undrained cylinder ... u0` and a
+// drain's reservoir pressure. 1 GPa is beyond any laboratory test, and keeps W = V (1 + u/Kw)
+// far from overflow.
+constexpr double kMaxPorePressure = 1e9;
+
 // `undrained cylinder kw KW viscosity MU diameter D u0 U0 [remesh N]`.
 struct CylinderSettings {
   double kw = 2.2e9;          // bulk modulus of the water (Pa)

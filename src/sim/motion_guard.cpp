@@ -125,7 +125,9 @@ std::string too_fast_message(const Simulation& sim, std::size_t i) {
     os << ": the time step " << dt << " s is " << value_text(dt / critical)
        << " times the critical estimate " << critical << " s; reduce the time step";
   else
-    os << "; reduce the time step (" << dt << " s, critical estimate " << critical << " s)";
+    os << "; the time step " << dt << " s is within its critical estimate " << critical
+       << " s, so look first at what drives the grain: a velocity set on it, gravity, a wall's "
+          "speed, or a stiffness the estimate does not know (then reduce the time step)";
   return os.str();
 }
 

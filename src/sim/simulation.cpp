@@ -398,6 +398,10 @@ void Simulation::setup_forces() {
 
 RunSummary Simulation::run(long steps, Stage* stage) {
   if (steps < 0) throw Error("number of steps must be non-negative");
+  if (step < 0 || steps > std::numeric_limits<long>::max() - step)
+    throw Error("the step counter (" + std::to_string(step) + ") cannot advance by " +
+                std::to_string(steps) + " steps: it would pass " +
+                std::to_string(std::numeric_limits<long>::max()));
   stage_ = stage;  // for the writers, until the run ends (also by an error)
   struct StageScope {
     const Stage*& slot;

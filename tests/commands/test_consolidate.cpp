@@ -38,3 +38,22 @@ TEST_F(DeckTest, ConsolidateRejectsBadInput) {
   expect_error(std::string(kSample) + "consolidate 100e3 tole 0.1\n", "unknown keyword 'tole'");
   expect_error(std::string(kSample) + "consolidate -5\n", "must be positive");
 }
+
+// A stiffness number kn / (P t) below 100 warns before the consolidation runs: the overlaps
+// would then be more than about 1% of the grains (at 10 the void ratio can come out negative).
+TEST_F(DeckTest, ConsolidateWarnsOfASoftContactStiffnessForThePressure) {
+  const auto consolidate_briefly = [&](const std::string& pressure) {
+    try {
+      run(std::string(kSample) + "consolidate " + pressure + " max_steps 1\n");
+    } catch (const polydem::Error&) {  // not converged in one step: only the warning counts
+    }
+  };
+  consolidate_briefly("100e3");  // kappa 1000: no warning
+  EXPECT_EQ(output().find("stiffness number"), std::string::npos) << output();
+  clear_output();
+  consolidate_briefly("2e6");  // kappa 50
+  EXPECT_NE(output().find("WARNING: test.in:10: consolidate: the stiffness number kn / (P t) = 50 "
+                          "at P = 2e+06 Pa is below 100"),
+            std::string::npos)
+      << output();
+}

@@ -23,4 +23,7 @@ TEST_F(DeckTest, DrainChecksItsWallAndPressure) {
   expect_error("drain xlo none 3\n", "drain: ");
   expect_error("drain xlo open\n", "expected 'pressure P' or 'none', got 'open'");
   expect_error("drain\n", "drain: ");
+  expect_error("drain xlo pressure 1e300\n",
+               R"(drain: the reservoir pressure must be in \[-1e\+09, 1e\+09\] Pa, got 1e300)");
+  expect_error("drain ylo pressure -2e9\n", "the reservoir pressure must be in");
 }

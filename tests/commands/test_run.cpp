@@ -1,3 +1,5 @@
+#include <limits>
+
 #include "fixture.hpp"
 
 TEST_F(DeckTest, RunAdvancesTheClockAndPrintsTheSummary) {
@@ -37,4 +39,14 @@ TEST_F(DeckTest, RunSectionTimesAreNonNegativeAndAddUpToTheLoopTime) {
 TEST_F(DeckTest, RunRejectsBadStepCounts) {
   expect_error("run -5\n", "non-negative");
   expect_error("run many\n", R"(test\.in:1: run:)");
+}
+
+// A step counter near its limit (a crafted restart) cannot wrap round to negative steps.
+TEST_F(DeckTest, RunRefusesToPassTheLargestStepCount) {
+  run("shape sq vertices 0 0 2 0 2 2 0 2 scale 1.0e-3\n"
+      "material steel density 7800 kn 1.0e8 ks 5.0e7 friction 0.5\n"
+      "create_particles single sq 0 0\n");
+  sim().step = std::numeric_limits<long>::max() - 5;
+  expect_error("run 10\n", "run: the step counter \\(9223372036854775802\\) cannot advance by 10");
+  EXPECT_EQ(sim().step, std::numeric_limits<long>::max() - 5);
 }

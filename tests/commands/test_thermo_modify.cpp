@@ -150,6 +150,22 @@ TEST_F(DeckTest, ThermoModifyFormatChangesTheScreenColumnsAsInLammps) {
   expect_error("thermo_modify format float %999g\n", "width or precision above 64");
 }
 
+// A format that does not fit its column is an error when the run starts, not a rounded value.
+TEST_F(DeckTest, ThermoModifyRefusesAnIntegerFormatForARealColumn) {
+  run(std::string(kSample) + "thermo_style custom step p ke e\n");
+  expect_error("thermo_modify format line \"%g %d %d %d\"\nrun 0\n",
+               "run: thermo column 2 \\(p\\) holds real numbers: its format '%d' is an integer "
+               "format, which would round them");
+  run("thermo_modify format none\n");
+  expect_error("thermo_modify format ke %5d\nrun 0\n", "thermo column 3 \\(ke\\)");
+  run("thermo_modify format none\n");
+  expect_error("thermo_modify format 4 %i\nrun 0\n", "thermo column 4 \\(e\\)");
+  run("thermo_modify format none\n");
+  expect_error("thermo_modify format line \"%d %g %g %g %g\"\nrun 0\n",
+               "format line has 5 formats for the 4 columns");
+  run("thermo_modify format none format line \"%8d %.3f %.3e %.2f\"\nrun 0\n");  // fits
+}
+
 TEST_F(DeckTest, ThermoPrintsZeroStressesAsZeroNotMinusZero) {
   // Particles apart from each other and from the walls: every stress is a sum of nothing,
   // multiplied by -1/(A t): -0 in floating point.

@@ -33,3 +33,21 @@ TEST_F(DeckTest, UndrainedCylinderTakesItsSettingsAndChecksThem) {
   expect_error("undrained sealed\n", "expected 'constant_volume' or 'cylinder', got 'sealed'");
   expect_error("undrained\n", "undrained: ");
 }
+
+// The cylinder method holds the total lateral stress of the start: a sample whose grains do
+// not press on the lateral walls is refused, and leaves no pore network behind.
+TEST_F(DeckTest, CylinderShearNeedsASampleThatPressesOnItsLateralWalls) {
+  expect_error(
+      "units si\n"
+      "shape sq vertices 0 0 2 0 2 2 0 2 scale 1e-3\n"
+      "material m density 2650 kn 1e8 ks 5e7 friction 0.5\n"
+      "walls box 0 0.008 0 0.008\n"
+      "create_particles random 6 shapes sq material m seed 3\n"
+      "timestep auto 0.1\n"
+      "undrained cylinder kw 2.2e9 viscosity 1e-3 diameter 450e-6 u0 10e3\n"
+      "shear axial rate 1 strain 0.01\n",
+      R"(test\.in:8: shear: an undrained cylinder shear needs a sample that presses on its )"
+      R"(lateral walls \(their contact stress is 0 Pa\): consolidate it first)");
+  EXPECT_EQ(sim().pores, nullptr);
+  EXPECT_FALSE(sim().lab.shearing);
+}

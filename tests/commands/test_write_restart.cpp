@@ -1,3 +1,5 @@
+#include <sys/stat.h>
+
 #include <filesystem>
 
 #include "fixture.hpp"
@@ -32,4 +34,19 @@ TEST_F(DeckTest, WriteRestartErrors) {
   std::filesystem::create_directories(dir + "/taken.h5.tmp");
   expect_error("write_restart " + dir + "/taken.h5\n",
                "cannot create restart file '.*taken\\.h5\\.tmp'");
+}
+
+// A device or a pipe in the place of the file is refused before anything is written: the
+// atomic rename would replace it (as root, /dev/null itself) by the restart file.
+TEST_F(DeckTest, WriteRestartRefusesToReplaceAFileThatIsNotARegularOne) {
+  const std::string dir = std::filesystem::path(write_file("y", "")).parent_path().string();
+  const std::string fifo = dir + "/pipe.h5";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0644), 0);
+  expect_error("write_restart " + fifo + "\n",
+               "write_restart: '.*pipe\\.h5' is not a regular file \\(a device, a pipe or a "
+               "socket\\)");
+  EXPECT_TRUE(std::filesystem::is_fifo(fifo));
+  EXPECT_FALSE(std::filesystem::exists(fifo + ".tmp"));
+  std::filesystem::create_directories(dir + "/folder.h5");
+  expect_error("write_restart " + dir + "/folder.h5\n", "'.*folder\\.h5' is a folder");
 }

@@ -179,6 +179,71 @@ TEST(CollidingFiles, LogFileThatIsTheInputDeckIsRefusedAndTheDeckKept) {
   }
 }
 
+// Every file the command line opens for writing is checked against the deck, not the log
+// alone: -screen, and with -partition the partitions' files (d.0 is partition 0's log of
+// -log d). Checked before anything is opened, so the deck is intact.
+TEST(CollidingFiles, ScreenFileThatIsTheInputDeckIsRefusedAndTheDeckKept) {
+  ScratchDirectory dir;
+  const std::string deck = "print hello\n";
+  std::ofstream(dir / "d.in") << deck;
+  const auto r = run_polydem({"-in", "d.in", "-screen", "./d.in", "-log", "none"}, dir);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("ERROR: the screen file './d.in' is the input deck (d.in)"),
+            std::string::npos)
+      << r.err;
+  EXPECT_EQ(read_text(dir / "d.in"), deck);
+#if POLYDEM_HAVE_MPI
+  std::ofstream(dir / "d.0") << deck;
+  for (const std::vector<std::string>& flags :
+       {std::vector<std::string>{"-log", "d"}, {"-plog", "d"}, {"-pscreen", "d"}}) {
+    std::vector<std::string> args = {"-partition", "1x1", "-in", "d.0"};
+    args.insert(args.end(), flags.begin(), flags.end());
+    const auto p = run_polydem(args, dir);
+    EXPECT_EQ(p.exit_code, 1) << flags[0];
+    EXPECT_NE(p.err.find("of partition 0 'd.0' is the input deck (d.0)"), std::string::npos)
+        << flags[0] << ": " << p.err;
+    EXPECT_EQ(read_text(dir / "d.0"), deck) << flags[0];
+  }
+#endif
+}
+
+// A deck cannot read what polydem is writing: the log (an empty file once opened), the screen
+// file, the thermo table. include and jump say so instead of running nothing.
+TEST(CollidingFiles, IncludeOfAFileBeingWrittenIsRefused) {
+  ScratchDirectory dir;
+  std::ofstream(dir / "inc.in") << "print 'from include'\n";
+  std::ofstream(dir / "main.in") << "include inc.in\n";
+  auto r = run_polydem({"-in", "main.in", "-log", "inc.in"}, dir);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("main.in:1: include: include file 'inc.in' is the log file, which polydem "
+                       "is writing"),
+            std::string::npos)
+      << r.err;
+  std::ofstream(dir / "self.in") << "log self.log\ninclude self.log\n";
+  r = run_polydem({"-in", "self.in", "-log", "none"}, dir);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("self.in:2: include: include file 'self.log' is the log file"),
+            std::string::npos)
+      << r.err;
+  std::ofstream(dir / "table.in") << "thermo_modify table t.txt\njump t.txt\n";
+  r = run_polydem({"-in", "table.in", "-log", "none"}, dir);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("table.in:2: jump: jump file 't.txt' is the thermo table"),
+            std::string::npos)
+      << r.err;
+  std::ofstream(dir / "screen.in") << "include out.txt\n";
+  r = run_polydem({"-in", "screen.in", "-log", "none", "-screen", "out.txt"}, dir);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("include file 'out.txt' is the screen file"), std::string::npos) << r.err;
+  std::ofstream(dir / "log_on_screen.in") << "log out.txt\n";
+  r = run_polydem({"-in", "log_on_screen.in", "-log", "none", "-screen", "out.txt"}, dir);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("the log file 'out.txt' is the screen file, which polydem is writing "
+                       "already"),
+            std::string::npos)
+      << r.err;
+}
+
 TEST(FullDisk, WriteRestartFailsCleanlyAndKeepsTheOldFile) {
   ScratchDirectory dir;
   std::ofstream(dir / "in.first") << kRestartSample << "write_restart state.h5\n";

@@ -258,13 +258,24 @@ TEST_F(DumpTest, BadIntervalOrFileNameIsRefused) {
 }
 
 TEST_F(DumpTest, UnwritableFileIsAnErrorNamingIt) {
-  // A folder where the file should be: VTK cannot open it for writing.
+  // A folder where the file should be: refused before anything is written, naming the file.
   std::filesystem::create_directories(folder_ / "taken.vtp");
   try {
     write_vtp(empty_polydata(), folder_ / "taken.vtp");
     FAIL() << "expected an error";
   } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("cannot write VTK file '" + (folder_ / "taken.vtp")),
+    EXPECT_NE(std::string(e.what()).find("'" + (folder_ / "taken.vtp") + "' is a folder"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_TRUE(std::filesystem::is_directory(folder_ / "taken.vtp"));
+  // A folder where the temporary file should be: VTK cannot open it for writing.
+  std::filesystem::create_directories(folder_ / "other.vtp.tmp");
+  try {
+    write_vtp(empty_polydata(), folder_ / "other.vtp");
+    FAIL() << "expected an error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("cannot write VTK file '" + (folder_ / "other.vtp")),
               std::string::npos)
         << e.what();
   }

@@ -63,6 +63,12 @@ TEST(CommandLine, BadFlagsAreClearErrors) {
   EXPECT_EQ(error_of({"-echo", "loud"}), "-echo expects none, screen, log or both, got 'loud'");
   EXPECT_EQ(error_of({"-plog", "p"}), "-plog needs -partition");
   EXPECT_EQ(error_of({"-pscreen", "none", "-in", "x"}), "-pscreen needs -partition");
+  // A flag given twice is an error, not the last one silently (-var is one per variable).
+  EXPECT_EQ(error_of({"-in", "a.in", "-in", "b.in"}), "-in given twice (as '-in'): give it once");
+  EXPECT_EQ(error_of({"-log", "a", "-l", "b"}), "-log given twice (as '-l'): give it once");
+  EXPECT_EQ(error_of({"-screen", "none", "-sc", "x"}),
+            "-screen given twice (as '-sc'): give it once");
+  EXPECT_EQ(error_of({"-var", "a", "1", "-var", "b", "2"}), "no error");
 }
 
 TEST(CommandLine, ScreenTakesAFileAsInLammps) {

@@ -1,9 +1,12 @@
 // consolidate P [tol T] [friction MU] [max_steps N] [ufr U] [vmax V] [hold N]
+#include <algorithm>
+#include <cmath>
 #include <sstream>
 
 #include "analysis/measure.hpp"
 #include "io/thermo_writer.hpp"
 #include "script/args.hpp"
+#include "script/interpreter.hpp"
 #include "sim/laboratory.hpp"
 #include "sim/motion_guard.hpp"
 #include "sim/simulation.hpp"
@@ -31,6 +34,31 @@ struct FrictionOverride {
   }
 };
 
+// The stiffness number kappa = kn / (P t) (depth law; kn d / (P t) for the area law, d the mean
+// grain size) is about the grain size over the overlap depth at P. Below 100 the overlaps are
+// more than about 1% of the grains: the packing's void ratio, strength and dilatancy then depend
+// on the contact stiffness, and at kappa near 10 the void ratio can even come out negative.
+constexpr double kLowStiffnessNumber = 100.0;
+
+void warn_of_soft_contacts(Context& ctx, double pressure) {
+  const Simulation& sim = ctx.sim;
+  double kn = INFINITY;  // the softest material of the grains
+  for (const int m : sim.particles.material)
+    kn = std::min(kn, sim.materials[static_cast<std::size_t>(m)].kn);
+  if (!(pressure > 0.0) || !std::isfinite(kn)) return;
+  const bool area = sim.contact.normal == NormalLaw::Area;
+  const double kappa =
+      area ? kn * mean_particle_size(sim) / (pressure * sim.thickness) : kn / (pressure * sim.thickness);
+  if (kappa >= kLowStiffnessNumber) return;
+  std::ostringstream text;
+  text << "the stiffness number " << (area ? "kn d / (P t)" : "kn / (P t)") << " = " << kappa
+       << " at P = " << pressure << " Pa is below " << kLowStiffnessNumber
+       << ": the grains will overlap by more than about 1/" << kappa
+       << " of their size, and the void ratio, strength and dilatancy depend on the contact "
+          "stiffness (raise kn or lower P)";
+  ctx.interpreter.warning(text.str());
+}
+
 void consolidate_command(Context& ctx, const Args& args) {
   require_args(args, 1, kUsage);
   ConsolidationOptions options;
@@ -47,9 +75,9 @@ void consolidate_command(Context& ctx, const Args& args) {
   if (options.hold_steps < 0) throw Error("hold must be zero or positive");
   if (kw.has("vmax") && !(options.max_speed > 0.0)) throw Error("vmax must be positive");
   if (!(options.tolerance > 0.0 && options.tolerance < 1.0))
-    throw Error("tol must be in (0, 1) (got " + value_text(options.tolerance) + ")");
+    throw Error("tol must be in (0, 1) (got " + polydem::value_text(options.tolerance) + ")");
   if (!(options.ufr_limit > 0.0))
-    throw Error("ufr must be positive (got " + value_text(options.ufr_limit) + ")");
+    throw Error("ufr must be positive (got " + polydem::value_text(options.ufr_limit) + ")");
   if (kw.has("friction") && friction < 0.0) throw Error("friction must be non-negative");
   if (max_steps < 1) throw Error("max_steps must be positive");
   Simulation& sim = ctx.sim;
@@ -60,6 +88,8 @@ void consolidate_command(Context& ctx, const Args& args) {
     vmax << "vmax " << options.max_speed << " m/s";
     check_wall_step(sim, options.max_speed, sim.timestep(), vmax.str(), "vmax");
   }
+
+  warn_of_soft_contacts(ctx, options.pressure);
 
   ConsolidationStage stage(options, unbalanced_force_ratio);
   thermo_writer(sim);

@@ -1,5 +1,6 @@
 // drain WALL pressure P | drain WALL none
 #include <cmath>
+#include <sstream>
 
 #include "script/args.hpp"
 #include "sim/simulation.hpp"
@@ -30,7 +31,12 @@ void drain_command(Context& ctx, const Args& args) {
     require_at_most_args(args, 3, kUsage);
     drain.open = true;
     drain.pressure = parse_number(args[2], "pressure");
-    if (!std::isfinite(drain.pressure)) throw Error("the reservoir pressure must be finite");
+    if (!(std::fabs(drain.pressure) <= kMaxPorePressure)) {
+      std::ostringstream os;
+      os << "the reservoir pressure must be in [" << -kMaxPorePressure << ", " << kMaxPorePressure
+         << "] Pa, got " << args[2];
+      throw Error(os.str());
+    }
   } else {
     throw Error("expected 'pressure P' or 'none', got '" + args[1] + "': " + kUsage);
   }

@@ -69,8 +69,8 @@ void dump_command(Context& ctx, const Args& args) {
 
 void register_command_dump(Registry& registry) {
   registry.add({"dump",
-                "write VTK snapshots of particles, contacts or walls every N steps or DE of "
-                "axial strain",
+                "write VTK snapshots of particles, contacts, walls or pores every N steps or DE "
+                "of axial strain",
                 dump_command});
 }
 

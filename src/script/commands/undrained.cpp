@@ -38,7 +38,7 @@ CylinderSettings parse_cylinder(const Args& args) {
   in_range("kw", c.kw, 1e3, 1e13, "the bulk modulus of the water, Pa");
   in_range("viscosity", c.viscosity, 1e-7, 1e6, "Pa s");
   in_range("diameter", c.diameter, 1e-9, 1.0, "of the pipes, m");
-  in_range("u0", c.u0, -1e9, 1e9, "Pa");
+  in_range("u0", c.u0, -kMaxPorePressure, kMaxPorePressure, "Pa");
   if (c.remesh_every < 1) throw Error("remesh must be at least 1 step");
   return c;
 }

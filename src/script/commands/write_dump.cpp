@@ -54,7 +54,7 @@ void write_dump_command(Context& ctx, const Args& args) {
 }  // namespace
 
 void register_command_write_dump(Registry& registry) {
-  registry.add({"write_dump", "write one VTK snapshot of particles, contacts or walls now",
+  registry.add({"write_dump", "write one VTK snapshot of particles, contacts, walls or pores now",
                 write_dump_command});
 }
 
