@@ -21,7 +21,7 @@ while [ $# -gt 0 ]; do
     -np) np="$2"; shift 2 ;;
     -extend) extend=1; shift ;;
     -var) vars+=(-var "$2" "$3"); shift 3 ;;
-    -h|--help) sed -n '2,13p' "$0"; exit 0 ;;
+    -h|--help) awk 'NR > 1 && !/^#/ {exit} NR > 1' "$0"; exit 0 ;;  # the opening comment
     *) echo "study.sh: unknown option '$1' (see scripts/study.sh -h)" >&2; exit 1 ;;
   esac
 done

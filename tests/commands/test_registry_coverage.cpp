@@ -82,3 +82,15 @@ TEST(RegistryCoverage, EveryCommandHasASummaryAndAnEmbeddedManualPage) {
     EXPECT_EQ(*page, text.str()) << name << ": the embedded page differs from the file";
   }
 }
+
+// The manual's index (manual/README.md, "Commands by task") links every command's page, so a
+// reader who starts there finds each of them.
+TEST(RegistryCoverage, TheManualIndexLinksEveryCommand) {
+  std::ifstream file(kSource / "manual" / "README.md");
+  std::ostringstream text;
+  text << file.rdbuf();
+  for (const std::string& name : registered_commands()) {
+    EXPECT_NE(text.str().find("](commands/" + name + ".md)"), std::string::npos)
+        << "manual/README.md does not link commands/" << name << ".md";
+  }
+}

@@ -1,4 +1,4 @@
-// tests/decks/data/in.sweep, a uloop over four members that skips members whose result exists:
+// examples/sweep/in.sweep, a uloop over four members that skips members whose result exists:
 // run by one process (the single-partition case: members 1 to 4 in order) and, when MPI is
 // built in, by `mpirun -np 2 polydem -partition 2x1` (each member run by exactly one partition,
 // the log and screen of each partition written, an interrupted sweep finished by the same
@@ -113,7 +113,7 @@ std::map<int, int> handed_out_values(const std::string& universe_log) {
 
 TEST(SweepDeck, OneProcessRunsEveryMemberInOrder) {
   ScratchDirectory dir;
-  copy_from_source({"tests/decks/data/in.sweep"}, dir);
+  copy_from_source({"examples/sweep/in.sweep"}, dir);
   ProcessResult result = run_polydem({"-in", "in.sweep"}, dir);
   ASSERT_EQ(result.exit_code, 0) << result.err;
   expect_each_member_ran_once(dir);
@@ -131,7 +131,7 @@ TEST(SweepDeck, OneProcessRunsEveryMemberInOrder) {
 
 TEST(SweepDeck, OneProcessRunAgainFinishesOnlyTheMissingMembers) {
   ScratchDirectory dir;
-  copy_from_source({"tests/decks/data/in.sweep"}, dir);
+  copy_from_source({"examples/sweep/in.sweep"}, dir);
   write_finished_members(dir);
   ProcessResult result = run_polydem({"-in", "in.sweep"}, dir);
   ASSERT_EQ(result.exit_code, 0) << result.err;
@@ -142,7 +142,7 @@ TEST(SweepDeck, OneProcessRunAgainFinishesOnlyTheMissingMembers) {
 
 TEST(SweepDeck, ScreenToAFileAsInLammps) {
   ScratchDirectory dir;
-  copy_from_source({"tests/decks/data/in.sweep"}, dir);
+  copy_from_source({"examples/sweep/in.sweep"}, dir);
   ProcessResult result = run_polydem({"-in", "in.sweep", "-screen", "screen.txt"}, dir);
   ASSERT_EQ(result.exit_code, 0) << result.err;
   EXPECT_EQ(result.out, "");
@@ -153,7 +153,7 @@ TEST(SweepDeck, ScreenToAFileAsInLammps) {
 
 TEST(SweepDeck, TwoPartitionsUnderMpirunRunEachMemberExactlyOnce) {
   ScratchDirectory dir;
-  copy_from_source({"tests/decks/data/in.sweep"}, dir);
+  copy_from_source({"examples/sweep/in.sweep"}, dir);
   ProcessResult result = run_mpirun(2, {"-partition", "2x1", "-in", "in.sweep"}, dir);
   ASSERT_EQ(result.exit_code, 0) << result.out << result.err;
   expect_each_member_ran_once(dir);
@@ -177,7 +177,7 @@ TEST(SweepDeck, TwoPartitionsUnderMpirunRunEachMemberExactlyOnce) {
 // Also: -log names the universe log FILE and the partition logs FILE.K; -pscreen none.
 TEST(SweepDeck, TwoPartitionsRunAgainFinishOnlyTheMissingMembers) {
   ScratchDirectory dir;
-  copy_from_source({"tests/decks/data/in.sweep"}, dir);
+  copy_from_source({"examples/sweep/in.sweep"}, dir);
   write_finished_members(dir);
   ProcessResult result = run_mpirun(
       2, {"-partition", "2x1", "-in", "in.sweep", "-log", "sweep.log", "-pscreen", "none"}, dir);
@@ -195,7 +195,7 @@ TEST(SweepDeck, TwoPartitionsRunAgainFinishOnlyTheMissingMembers) {
 
 TEST(SweepDeck, AnErrorStopsOnlyItsPartitionAndTheOthersFinishTheSweep) {
   ScratchDirectory dir;
-  std::string deck = read_text(fs::path(POLYDEM_SOURCE_DIR) / "tests/decks/data/in.sweep");
+  std::string deck = read_text(fs::path(POLYDEM_SOURCE_DIR) / "examples/sweep/in.sweep");
   std::string run = "run          10\n";
   ASSERT_NE(deck.find(run), std::string::npos);
   deck.replace(deck.find(run), run.size(), run + "if \"${m} == 2\" then \"print $(1/0)\"\n");
@@ -213,7 +213,7 @@ TEST(SweepDeck, AnErrorStopsOnlyItsPartitionAndTheOthersFinishTheSweep) {
 
 TEST(SweepDeck, PartitionsWithoutTheirProcessesAreAClearError) {
   ScratchDirectory dir;
-  copy_from_source({"tests/decks/data/in.sweep"}, dir);
+  copy_from_source({"examples/sweep/in.sweep"}, dir);
   ProcessResult result = run_polydem({"-partition", "2x1", "-in", "in.sweep"}, dir);
   EXPECT_EQ(result.exit_code, 1);
   EXPECT_NE(result.err.find("ERROR: -partition asks for 2 processes (2 partitions of one), but "
@@ -227,7 +227,7 @@ TEST(SweepDeck, PartitionsWithoutTheirProcessesAreAClearError) {
 
 TEST(SweepDeck, PartitionSaysThatMpiIsNotBuiltIn) {
   ScratchDirectory dir;
-  copy_from_source({"tests/decks/data/in.sweep"}, dir);
+  copy_from_source({"examples/sweep/in.sweep"}, dir);
   ProcessResult result = run_polydem({"-partition", "2x1", "-in", "in.sweep"}, dir);
   EXPECT_EQ(result.exit_code, 1);
   EXPECT_NE(result.err.find("ERROR: -partition needs MPI, which is not built in"),

@@ -33,3 +33,13 @@ def test_unknown_option_is_refused():
     result = subprocess.run(["bash", SCRIPT, "-extnd"], capture_output=True, text=True, timeout=60)
     assert result.returncode == 1
     assert "unknown option '-extnd'" in result.stderr
+
+
+def test_the_manual_quotes_the_help_as_it_is():
+    """manual/study.md copies `scripts/study.sh -h` (the script's opening comment): the copy
+    must not drift from the script."""
+    result = subprocess.run(["bash", SCRIPT, "-h"], capture_output=True, text=True, timeout=60)
+    assert result.returncode == 0
+    assert result.stdout.startswith("# The whole critical-state study")
+    with open(os.path.join(ROOT, "manual", "study.md")) as page:
+        assert "```\n" + result.stdout + "```\n" in page.read()
