@@ -75,7 +75,7 @@ int run(const std::vector<std::string>& args, polydem::Log& log,
   const std::vector<polydem::script::OutputFile> outputs =
       polydem::app::start_output_files(options);
   for (const auto& file : outputs)
-    if (!options.input.empty() && polydem::same_file(file.path, options.input))
+    if (!options.input.empty() && polydem::same_file(file.path, options.input))  // not stdin
       throw polydem::Error(file.what + " '" + file.path + "' is the input deck (" +
                            options.input + "): opening it would empty the deck; give " +
                            "another file name");

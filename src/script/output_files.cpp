@@ -23,20 +23,30 @@ void refuse_deck_overwrite_if(const Interpreter& interpreter,
                   "): writing it would destroy the deck; choose another file name");
 }
 
+namespace {
+
+// The first of `files` that is `path`, or null (a pointer into `files`).
+const OutputFile* same_as_one_of(const std::vector<OutputFile>& files, const std::string& path) {
+  for (const OutputFile& file : files)
+    if (same_file(path, file.path)) return &file;
+  return nullptr;
+}
+
+}  // namespace
+
 void refuse_reading_an_output(const Interpreter& interpreter, const std::string& path,
                               const std::string& what) {
-  for (const OutputFile& file : interpreter.files_being_written())
-    if (same_file(path, file.path))
-      throw Error(what + " '" + path + "' is " + file.what +
-                  ", which polydem is writing: it holds polydem's output, not a deck");
+  const std::vector<OutputFile> written = interpreter.files_being_written();  // a copy: kept
+  if (const OutputFile* file = same_as_one_of(written, path))
+    throw Error(what + " '" + path + "' is " + file->what +
+                ", which polydem is writing: it holds polydem's output, not a deck");
 }
 
 void refuse_command_line_output(const Interpreter& interpreter, const std::string& path,
                                 const std::string& what) {
-  for (const OutputFile& file : interpreter.command_line_outputs())
-    if (same_file(path, file.path))
-      throw Error(what + " '" + path + "' is " + file.what +
-                  ", which polydem is writing already: choose another file name");
+  if (const OutputFile* file = same_as_one_of(interpreter.command_line_outputs(), path))
+    throw Error(what + " '" + path + "' is " + file->what +
+                ", which polydem is writing already: choose another file name");
 }
 
 }  // namespace polydem::script

@@ -292,13 +292,12 @@ void ShearStage::setup(Simulation& sim) {
   lab.sigma3 = options_.drainage == Drainage::Drained ? options_.sigma3 : 0.0;
   if (options_.drainage == Drainage::Cylinder) {
     if (!sim.pores) throw Error("a cylinder shear needs its pore network (prepare_shear)");
-    lab.sigma3 =
-        pair_stress(sim.walls, kPairX, sim.thickness) + sim.pores->network().mean_pressure();
+    lab.sigma3 = lateral_contact_stress + sim.pores->network().mean_pressure();
   }
   lab.height0 = sim.walls.height();
   lab.width0 = sim.walls.width();
   lab.area0 = sim.walls.area();
-  lab.lateral_stress0 = pair_stress(sim.walls, kPairX, sim.thickness);
+  lab.lateral_stress0 = lateral_contact_stress;
   lab.servo_integral = 0.0;
   lab.shear_end_height = lab.shear_end_width = 0.0;
   lab.axial_rate = capped_rate(sim);

@@ -46,12 +46,14 @@ void warn_of_soft_contacts(Context& ctx, double pressure) {
   for (const int m : sim.particles.material)
     kn = std::min(kn, sim.materials[static_cast<std::size_t>(m)].kn);
   if (!(pressure > 0.0) || !std::isfinite(kn)) return;
-  const bool area = sim.contact.normal == NormalLaw::Area;
-  const double kappa =
-      area ? kn * mean_particle_size(sim) / (pressure * sim.thickness) : kn / (pressure * sim.thickness);
+  // kn as a force per overlap depth (the area law's kn times the grain size, as the contact law
+  // takes it for the time step).
+  const double stiffness = effective_normal_stiffness(sim.contact, kn, mean_particle_size(sim));
+  const double kappa = stiffness / (pressure * sim.thickness);
   if (kappa >= kLowStiffnessNumber) return;
   std::ostringstream text;
-  text << "the stiffness number " << (area ? "kn d / (P t)" : "kn / (P t)") << " = " << kappa
+  text << "the stiffness number "
+       << (sim.contact.normal == NormalLaw::Area ? "kn d / (P t)" : "kn / (P t)") << " = " << kappa
        << " at P = " << pressure << " Pa is below " << kLowStiffnessNumber
        << ": the grains will overlap by more than about 1/" << kappa
        << " of their size, and the void ratio, strength and dilatancy depend on the contact "
