@@ -70,7 +70,7 @@ bool read_flag(const RestartGroup& g, const std::string& name) {
 }
 
 // The ranges of `undrained cylinder` (script/commands/undrained.cpp): kw, viscosity and
-// diameter positive and finite, u0 finite, remesh a whole number of steps >= 1 (checked before
+// diameter positive and finite, kw at most kMaxWaterBulkModulus, u0 finite, remesh a whole number of steps >= 1 (checked before
 // it becomes an integer: a NaN or a huge double does not convert).
 CylinderSettings read_cylinder(const RestartGroup& g) {
   const std::vector<double> c = g.get_doubles("cylinder", 5);
@@ -79,6 +79,10 @@ CylinderSettings read_cylinder(const RestartGroup& g) {
     if (!(c[k] > 0.0) || !std::isfinite(c[k]))
       g.fail("cylinder", std::string(positive[k]) + " must be positive and finite (got " +
                              value_text(c[k]) + ")");
+  if (c[0] > kMaxWaterBulkModulus)
+    g.fail("cylinder", "kw must be at most " + value_text(kMaxWaterBulkModulus) + " Pa (got " +
+                           value_text(c[0]) + "): stiffer water is not stable in the cylinder "
+                           "method; constant_volume is its limit");
   if (!std::isfinite(c[3])) g.fail("cylinder", "u0 must be finite (got " + value_text(c[3]) + ")");
   if (!(c[4] >= 1.0 && c[4] <= kMaxRemeshEvery) || c[4] != std::floor(c[4]))
     g.fail("cylinder",

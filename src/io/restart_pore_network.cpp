@@ -217,6 +217,9 @@ RestartInstall read_pore_network(const RestartGroup& g) {
   if (!(c[0] > 0.0) || !(c[1] > 0.0) || !(c[2] > 0.0) || !(c[4] > 0.0) || !(c[6] > 0.0) ||
       !(c[7] >= 0.0) || c[7] > 1e6)
     g.fail("settings", "kw, viscosity, diameter, thickness and tolerance must be positive");
+  if (c[0] > kMaxWaterBulkModulus)
+    g.fail("settings", "kw must be at most " + value_text(kMaxWaterBulkModulus) + " Pa (got " +
+                           value_text(c[0]) + ")");
   s.settings.refactor_iterations = static_cast<int>(c[7]);
   const std::string solver = g.get_string("solver");
   if (solver == "cholesky")

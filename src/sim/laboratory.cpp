@@ -377,17 +377,22 @@ std::string prepare_shear(Simulation& sim, const ShearOptions& options) {
        << " s, the contacts' step is " << contacts << " s";
     sim.log().line(os.str());
   }
-  if (!(limited < contacts)) return "";
   std::ostringstream os;
-  if (!sim.timestep_is_auto()) {
+  if (limited < contacts && !sim.timestep_is_auto()) {
     os << "the fixed time step " << contacts << " s is longer than the " << limited
        << " s the pore water's stiffness allows: the run may be unstable (timestep auto "
           "shortens it)";
-    return os.str();
+  } else if (limited < contacts) {
+    sim.pores->set_step_limit(limited);
+    os << "the pore water's stiffness shortens the time step from " << contacts << " s to "
+       << limited << " s";
   }
-  sim.pores->set_step_limit(limited);
-  os << "the pore water's stiffness shortens the time step from " << contacts << " s to " << limited
-     << " s";
+  if (c.kw > kRealWaterBulkModulus && sim.particles.size() < kFewGrainsForStiffWater) {
+    if (os.tellp() > 0) os << "; and ";
+    os << "with water stiffer than real water (Kw " << c.kw << " Pa) on " << sim.particles.size()
+       << " grains the mean pore pressure moves with the time step (undrained manual): check u "
+          "against a shorter fixed step";
+  }
   return os.str();
 }
 

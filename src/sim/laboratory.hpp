@@ -4,6 +4,7 @@
 // walls, isotropic consolidation and axial shear. The stages do O(1) work per step (walls
 // only); anything over particles or contacts runs only every `check_every` steps.
 #include <array>
+#include <cstddef>
 #include <functional>
 #include <string>
 
@@ -24,6 +25,20 @@ const char* drainage_name(Drainage d);
 // drain's reservoir pressure. 1 GPa is beyond any laboratory test, and keeps W = V (1 + u/Kw)
 // far from overflow.
 constexpr double kMaxPorePressure = 1e9;
+// The stiffest water `undrained cylinder ... kw` takes (Pa), 100 times real water's 2.2e9. Past
+// it the cylinder method's stress path no longer moves with Kw (p' and q within 0.05% at 2.2e12
+// and 1e13 on a 12-grain sample; u as 1/Kw), and the lateral servo, which holds the total
+// stress through the mean pore pressure, feeds the fastest collective motion of grains and
+// water: shears at Kw 2.2e12 and 1e13 blew up at the steps that run every shear at 2.2e11
+// (kCoupledStepFraction, manual/validation.md). The constant-volume method is the Kw -> infinity
+// limit.
+constexpr double kMaxWaterBulkModulus = 2.2e11;
+// Real water's bulk modulus (Pa), and the sample size below which a cylinder shear with stiffer
+// water warns: on 12 to 80 grains the mean pore pressure at the automatic step was 14% to 130%
+// (and on 12 grains orders of magnitude) away from its value at a step ten times shorter, on 300
+// and 1000 grains within 0.6% of p' (manual/validation.md, 2026-12-17).
+constexpr double kRealWaterBulkModulus = 2.2e9;
+constexpr std::size_t kFewGrainsForStiffWater = 300;
 
 // `undrained cylinder kw KW viscosity MU diameter D u0 U0 [remesh N]`.
 struct CylinderSettings {
@@ -189,7 +204,9 @@ ShearOptions resume_options(const Simulation& sim, double strain = 0.0);
 // (started at the current state, every pore at u0, when there is none yet or the shear is not
 // resumed; the water then changes the time step). Removes a network left by an earlier cylinder
 // shear when this one is drained or at constant volume. Returns a warning (empty if none) when
-// the water shortens the time step; the caller shows it.
+// the water shortens the time step, when a fixed step is longer than the water allows, or when
+// the water is stiffer than real water on fewer than kFewGrainsForStiffWater grains; the caller
+// shows it.
 std::string prepare_shear(Simulation& sim, const ShearOptions& options);
 
 // The inertial cap reads the particles' mean effective stress p' (Love-Weber, Pa), a measurement

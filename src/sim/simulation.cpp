@@ -10,6 +10,7 @@
 #include <sstream>
 #include <string>
 
+#include "fluid/pore_stiffness.hpp"
 #include "sim/motion_guard.hpp"
 #include "sim/value_checks.hpp"
 #include "util/error.hpp"
@@ -128,12 +129,13 @@ double Simulation::critical_timestep() const {
   return dt;
 }
 
-// The stiffness k_p the water adds to particle p through one implicit step of length dt falls
-// as dt grows (more water flows away within the step), so the limit is a fixed point: start
-// from the contacts' step and shorten it until it is within the water's limit for itself.
+// The water's stiffness through one implicit step of length dt falls as dt grows (more water
+// flows away within the step), so the limit is a fixed point: start from the contacts' step and
+// shorten it until it is within the water's limit for itself.
 double Simulation::water_step_bound(double dt) const {
   double limit = std::numeric_limits<double>::infinity();
   if (!pores || particles.empty() || !(dt > 0.0)) return limit;
+  // Each grain moving alone (its own water stiffness, the per-pore estimate).
   std::vector<double> translation, rotation;
   pores->network().added_stiffness(dt, translation, rotation);
   for (std::size_t i = 0; i < particles.size() && i < translation.size(); ++i) {
@@ -146,7 +148,15 @@ double Simulation::water_step_bound(double dt) const {
     if (rotation[i] > 0.0)
       limit = std::min(limit, 2.0 * std::sqrt(particles.inertia[i] / (k * r * r + rotation[i])));
   }
-  return kWaterStepFraction * limit;
+  // All the grains together: the contacts' largest squared frequency, (2 / critical step)^2, and
+  // the water's, collective motions included, add up to at most the coupled system's (Weyl).
+  const double critical = critical_timestep();
+  const double contacts = critical > 0.0 ? 4.0 / (critical * critical) : 0.0;
+  const double water =
+      largest_water_frequency_squared(pores->network(), dt, particles.mass, particles.inertia);
+  const double coupled = contacts + water > 0.0 ? 2.0 / std::sqrt(contacts + water)
+                                                : std::numeric_limits<double>::infinity();
+  return std::min(kWaterStepFraction * limit, kCoupledStepFraction * coupled);
 }
 
 double Simulation::water_limited_timestep(double dt) const {

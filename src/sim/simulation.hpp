@@ -27,8 +27,21 @@ namespace polydem {
 class Log;
 
 constexpr long kDefaultSortEvery = 1000;  // steps between storage sorts (LAMMPS's default)
-// The automatic time step with pore water: this fraction of the water's stability limit.
+// The automatic time step with pore water (Simulation::water_limited_timestep) is the smaller of
+// two bounds. This fraction of the limit of each grain moving alone, 2 sqrt(m / (k + k_water)),
+// k_water its own water stiffness through one implicit step (PoreNetwork::added_stiffness): the
+// study's loose cylinder members run at it.
 constexpr double kWaterStepFraction = 0.3;
+// And this fraction of the explicit limit of all the grains coupled through the water,
+// 2 / sqrt(w_c^2 + w_w^2) (largest_water_frequency_squared, fluid/pore_stiffness.hpp), which
+// with stiff water belongs to a collective motion that a grain's own stiffness misses. Measured
+// on consolidated samples of 12 to 1000 grains at Kw 2.2e10 and 2.2e11 (2026-12-17): no shear
+// blew up at 0.5 of it, and on 300 and 1000 grains the pore pressures are those of a step five to
+// ten times shorter within 0.6% of p' (on tens of grains they are not: kFewGrainsForStiffWater);
+// at Kw 2.2e12 and 1e13 the lateral servo of the cylinder method feeds that motion and some
+// shears blew up at 0.4 and 0.5, which is why `undrained` takes Kw up to kMaxWaterBulkModulus
+// only (manual/validation.md).
+constexpr double kCoupledStepFraction = 0.5;
 
 struct RunSummary {
   long steps = 0;
@@ -87,14 +100,18 @@ public:
   // Critical time step estimate 2 min(sqrt(m/k), sqrt(I/(k r^2))) over particles and
   // materials; 0 when there are no particles.
   double critical_timestep() const;
-  // With pore water (the cylinder method): the step dt shortened, where needed, to
-  // kWaterStepFraction of the water's own limit 2 sqrt(m / (k + k_water)), k_water the stiffness
-  // the water adds to each particle through one implicit step (PoreNetwork::added_stiffness; it
-  // depends on the step, so the step is found by a few fixed-point iterations). Evaluated once,
-  // at the start of a cylinder shear, and kept as PorePressure::step_limit, which bounds the
-  // automatic step from then on.
+  // With pore water (the cylinder method): the step dt shortened, where needed, to the smaller
+  // of kWaterStepFraction of each grain's own limit 2 sqrt(m / (k + k_water)) (k_water its
+  // stiffness through one implicit step, PoreNetwork::added_stiffness) and kCoupledStepFraction
+  // of the explicit limit of the grains coupled through the water, 2 / sqrt(w_c^2 + w_w^2):
+  // w_c = 2 / critical_timestep() the contacts' largest frequency, w_w^2 the largest eigenvalue
+  // of the water's stiffness over the masses (largest_water_frequency_squared,
+  // fluid/pore_stiffness.hpp; collective motions included: with stiff water they set the limit,
+  // and a grain's own stiffness stops growing with Kw). Both depend on the step, so the step is
+  // found by a few fixed-point iterations. Evaluated once, at the start of a cylinder shear, and
+  // kept as PorePressure::step_limit, which bounds the automatic step from then on.
   double water_limited_timestep(double dt) const;
-  // kWaterStepFraction of the water's limit at step dt, whatever dt (infinity without water).
+  // The water's bound at step dt, whatever dt (infinity without water).
   double water_step_bound(double dt) const;
   bool timestep_is_auto() const { return dt_auto_; }
   double timestep_safety() const { return dt_safety_; }

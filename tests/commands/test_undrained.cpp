@@ -1,4 +1,5 @@
 #include <cmath>
+#include <string>
 
 #include "analysis/thermo.hpp"
 #include "fixture.hpp"
@@ -13,9 +14,12 @@ TEST_F(DeckTest, UndrainedCylinderTakesItsSettingsAndChecksThem) {
   EXPECT_EQ(sim().lab.cylinder.remesh_every, 150);
   expect_error("undrained cylinder viscosity 1e-3 diameter 450e-6 u0 10e3\n", "'kw' is required");
   expect_error("undrained cylinder kw 0 viscosity 1e-3 diameter 450e-6 u0 10e3\n",
-               "kw \\(the bulk modulus of the water, Pa\\) must be in \\[1000, 1e\\+13\\], got 0");
+               "kw \\(the bulk modulus of the water, Pa\\) must be in \\[1000, 2.2e\\+11\\], got 0");
   expect_error("undrained cylinder kw 1e-300 viscosity 1e-3 diameter 450e-6 u0 10e3\n",
                "kw .* must be in");
+  // Stiffer than 100 times real water: refused (kMaxWaterBulkModulus says why).
+  expect_error("undrained cylinder kw 2.3e11 viscosity 1e-3 diameter 450e-6 u0 10e3\n",
+               "kw .* must be in \\[1000, 2.2e\\+11\\], got 2.3e11");
   expect_error("undrained cylinder kw 2.2e9 viscosity 1e-3 diameter 1e300 u0 10e3\n",
                "diameter .* must be in");
   expect_error("undrained cylinder kw 2.2e9 viscosity 1e-3 diameter 450e-6 u0 1e300\n",
@@ -50,4 +54,28 @@ TEST_F(DeckTest, CylinderShearNeedsASampleThatPressesOnItsLateralWalls) {
       R"(lateral walls \(their contact stress is 0 Pa\): consolidate it first)");
   EXPECT_EQ(sim().pores, nullptr);
   EXPECT_FALSE(sim().lab.shearing);
+}
+
+// Water stiffer than real water on a small sample: the mean pore pressure moves with the time
+// step there (manual/validation.md), and the shear says so; with real water it does not warn.
+TEST_F(DeckTest, CylinderShearWarnsOfStiffWaterOnASmallSample) {
+  const std::string restart = write_file("sample.h5", "");
+  run("shape sq vertices -0.0005 -0.0005 0.0005 -0.0005 0.0005 0.0005 -0.0005 0.0005\n"
+      "material sand density 2650 kn 2e8 ks 1e8 friction 0.5\n"
+      "walls box 0 0.01 0 0.01\n"
+      "create_particles random 12 shapes sq material sand seed 3\n"
+      "contact linear damping local 0.7\n"
+      "consolidate 100e3\n"
+      "write_restart " + restart + "\n");
+  const std::string shear = " viscosity 1e-3 diameter 450e-6 u0 10e3\n"
+                            "shear axial rate 10 strain 0.0001\n";
+  clear_output();
+  run("clear\nread_restart " + restart + "\nundrained cylinder kw 2.2e9" + shear);
+  EXPECT_EQ(output().find("stiffer than real water"), std::string::npos) << output();
+  clear_output();
+  run("clear\nread_restart " + restart + "\nundrained cylinder kw 2.2e10" + shear);
+  EXPECT_NE(output().find("with water stiffer than real water (Kw 2.2e+10 Pa) on 12 grains the "
+                          "mean pore pressure moves with the time step"),
+            std::string::npos)
+      << output();
 }

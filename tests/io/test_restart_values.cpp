@@ -207,6 +207,9 @@ TEST_F(RestartValuesTest, CylinderSettingsOutOfRangeAreRefused) {
   expect_refused(R"(/laboratory/cylinder: diameter must be positive and finite \(got inf\))");
   write_attribute_values("/laboratory", "cylinder", {2.2e9, 1e-3, 450e-6, -inf, 200});
   expect_refused(R"(/laboratory/cylinder: u0 must be finite \(got -inf\))");
+  // Stiffer water than `undrained cylinder` takes (a restart of a version that took it).
+  write_attribute_values("/laboratory", "cylinder", {1e13, 1e-3, 450e-6, 10e3, 200});
+  expect_refused(R"(/laboratory/cylinder: kw must be at most 2.2e\+11 Pa \(got 1e\+13\))");
 }
 
 TEST_F(RestartValuesTest, DrainsOutOfRangeAreRefused) {

@@ -292,3 +292,42 @@ TEST(Cylinder, APendingPoreStepIsNeitherReadNorRunTwice) {
   moved.position[kRight] += 1e-9;
   EXPECT_THROW(pores.complete(sim.particles, moved), Error);
 }
+
+// Water 100 times stiffer than real water (the largest Kw `undrained` takes) on the dense
+// sample: the automatic step follows the fastest collective motion of grains and water
+// (Simulation::water_step_bound), and the shear neither blows up nor rings. Bounded by each
+// grain's own water stiffness, the step was barely shortened (4.9e-7 s on the study's dense
+// 200 kPa sample), and single pores reached 118 MPa there. Against a step five times shorter
+// the pore pressures agree.
+TEST(Cylinder, StiffWaterRunsAtAStepThatResolvesItsFastestMotion) {
+  double step[2], u[2], largest[2], p[2];
+  for (int k = 0; k < 2; ++k) {
+    LabSample lab;
+    Simulation& sim = lab.sim;
+    copy_state(consolidated_sample(), sim);
+    sim.lab.cylinder.kw = 2.2e11;
+    sim.lab.cylinder.u0 = kU0;
+    ShearOptions options;
+    options.rate = 1.0;
+    options.strain = 0.003;
+    options.drainage = Drainage::Cylinder;
+    prepare_shear(sim, options);
+    if (k == 1) sim.set_timestep(0.2 * sim.timestep());
+    step[k] = sim.timestep();
+    largest[k] = 0.0;
+    sim.add_writer(std::make_unique<StepWatcher>([&](const Simulation& s) {
+      const PoreNetwork& net = s.pores->network();
+      largest[k] = std::max({largest[k], std::fabs(net.min_pressure() - kU0),
+                             std::fabs(net.max_pressure() - kU0)});
+    }));
+    shear(sim, options);
+    u[k] = excess_pore_pressure(sim);
+    p[k] = particle_mean_stress(sim);
+    std::printf("step %.4g s: u %.5g Pa, p' %.6g Pa, largest |pore excess| %.5g Pa\n", step[k],
+                u[k], p[k], largest[k]);
+  }
+  EXPECT_LT(step[0], 0.7 * consolidated_sample().timestep()) << "the water shortens the step";
+  EXPECT_LT(largest[0], 2.0 * largest[1]);
+  EXPECT_NEAR(u[0], u[1], 0.02 * p[1]);
+  EXPECT_NEAR(p[0], p[1], 0.005 * p[1]);
+}

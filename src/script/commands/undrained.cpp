@@ -26,7 +26,8 @@ CylinderSettings parse_cylinder(const Args& args) {
   c.u0 = kw.number("u0", 0.0);
   c.remesh_every = kw.integer("remesh", c.remesh_every);
   // Ranges wide enough for any water, air-water mixture or pipe a study would use, narrow
-  // enough that W = V (1 + u/Kw) and C = pi d^4 / (128 mu L) stay far from overflow.
+  // enough that W = V (1 + u/Kw) and C = pi d^4 / (128 mu L) stay far from overflow; Kw up to
+  // 100 times real water's (kMaxWaterBulkModulus says why; constant_volume is the stiff limit).
   auto in_range = [&](const char* name, double value, double lo, double hi, const char* what) {
     if (!(value >= lo && value <= hi)) {
       std::ostringstream os;
@@ -35,7 +36,7 @@ CylinderSettings parse_cylinder(const Args& args) {
       throw Error(os.str());
     }
   };
-  in_range("kw", c.kw, 1e3, 1e13, "the bulk modulus of the water, Pa");
+  in_range("kw", c.kw, 1e3, kMaxWaterBulkModulus, "the bulk modulus of the water, Pa");
   in_range("viscosity", c.viscosity, 1e-7, 1e6, "Pa s");
   in_range("diameter", c.diameter, 1e-9, 1.0, "of the pipes, m");
   in_range("u0", c.u0, -kMaxPorePressure, kMaxPorePressure, "Pa");
