@@ -123,7 +123,7 @@ double largest_water_frequency_squared(const PoreNetwork& network, double dt,
       w[static_cast<int>(i)] = dv;
     }
     const Eigen::VectorXd du = ldlt.solve(w);  // the pressure answer, A^-1 w
-    const double next = w.dot(du);            // x^T B x, |x| = 1
+    const double next = w.dot(du);             // x^T B x, |x| = 1
     // x = M^-1/2 G^T du: the forces of that answer, per unit of sqrt(mass).
     std::fill(x.begin(), x.end(), 0.0);
     for (std::size_t i = 0; i < g.pore_count(); ++i)

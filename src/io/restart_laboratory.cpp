@@ -70,8 +70,9 @@ bool read_flag(const RestartGroup& g, const std::string& name) {
 }
 
 // The ranges of `undrained cylinder` (script/commands/undrained.cpp): kw, viscosity and
-// diameter positive and finite, kw at most kMaxWaterBulkModulus, u0 finite, remesh a whole number of steps >= 1 (checked before
-// it becomes an integer: a NaN or a huge double does not convert).
+// diameter positive and finite, kw at most kMaxWaterBulkModulus, u0 finite, remesh a whole
+// number of steps >= 1 (checked before it becomes an integer: a NaN or a huge double does not
+// convert).
 CylinderSettings read_cylinder(const RestartGroup& g) {
   const std::vector<double> c = g.get_doubles("cylinder", 5);
   const char* positive[] = {"kw", "viscosity", "diameter"};

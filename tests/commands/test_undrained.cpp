@@ -13,8 +13,9 @@ TEST_F(DeckTest, UndrainedCylinderTakesItsSettingsAndChecksThem) {
   EXPECT_DOUBLE_EQ(sim().lab.cylinder.u0, 10e3);
   EXPECT_EQ(sim().lab.cylinder.remesh_every, 150);
   expect_error("undrained cylinder viscosity 1e-3 diameter 450e-6 u0 10e3\n", "'kw' is required");
-  expect_error("undrained cylinder kw 0 viscosity 1e-3 diameter 450e-6 u0 10e3\n",
-               "kw \\(the bulk modulus of the water, Pa\\) must be in \\[1000, 2.2e\\+11\\], got 0");
+  expect_error(
+      "undrained cylinder kw 0 viscosity 1e-3 diameter 450e-6 u0 10e3\n",
+      "kw \\(the bulk modulus of the water, Pa\\) must be in \\[1000, 2.2e\\+11\\], got 0");
   expect_error("undrained cylinder kw 1e-300 viscosity 1e-3 diameter 450e-6 u0 10e3\n",
                "kw .* must be in");
   // Stiffer than 100 times real water: refused (kMaxWaterBulkModulus says why).
@@ -66,9 +67,11 @@ TEST_F(DeckTest, CylinderShearWarnsOfStiffWaterOnASmallSample) {
       "create_particles random 12 shapes sq material sand seed 3\n"
       "contact linear damping local 0.7\n"
       "consolidate 100e3\n"
-      "write_restart " + restart + "\n");
-  const std::string shear = " viscosity 1e-3 diameter 450e-6 u0 10e3\n"
-                            "shear axial rate 10 strain 0.0001\n";
+      "write_restart " +
+      restart + "\n");
+  const std::string shear =
+      " viscosity 1e-3 diameter 450e-6 u0 10e3\n"
+      "shear axial rate 10 strain 0.0001\n";
   clear_output();
   run("clear\nread_restart " + restart + "\nundrained cylinder kw 2.2e9" + shear);
   EXPECT_EQ(output().find("stiffer than real water"), std::string::npos) << output();

@@ -91,9 +91,10 @@ TEST(PoreStiffness, TheWaterFrequencyIsTheLargestEigenvalueOfTheCoupledGrains) {
     const double power =
         largest_water_frequency_squared(net, kStep, s.particles.mass, s.particles.inertia);
     const double own = largest_own_frequency_squared(net, s, kStep);
-    std::printf("Kw %g: largest eigenvalue %.6g (dense), %.6g (power iteration); a grain's own "
-                "largest %.6g\n",
-                kw, dense, power, own);
+    std::printf(
+        "Kw %g: largest eigenvalue %.6g (dense), %.6g (power iteration); a grain's own "
+        "largest %.6g\n",
+        kw, dense, power, own);
     EXPECT_NEAR(power, dense, 1e-3 * dense) << "Kw " << kw;
     EXPECT_LE(power, dense * (1 + 1e-9)) << "a Rayleigh quotient cannot pass the largest";
     EXPECT_GE(power, own * (1 - 1e-9)) << "the largest eigenvalue is at least every diagonal";
@@ -118,8 +119,9 @@ TEST(PoreStiffness, CollectiveWaterStiffnessPullsAwayFromAGrainsOwnAsKwGrows) {
     collective[k] =
         largest_water_frequency_squared(net, kStep, s.particles.mass, s.particles.inertia);
     ratio[k] = collective[k] / own;
-    std::printf("Kw %g: largest w^2 of a grain alone %.4g, of all grains %.4g (1/s^2), ratio %.3g\n",
-                kw[k], own, collective[k], ratio[k]);
+    std::printf(
+        "Kw %g: largest w^2 of a grain alone %.4g, of all grains %.4g (1/s^2), ratio %.3g\n", kw[k],
+        own, collective[k], ratio[k]);
     if (k > 0) EXPECT_GT(ratio[k], ratio[k - 1]) << "Kw " << kw[k];
   }
   EXPECT_GT(ratio[0], 1.2);

@@ -317,8 +317,8 @@ TEST(Cylinder, StiffWaterRunsAtAStepThatResolvesItsFastestMotion) {
     largest[k] = 0.0;
     sim.add_writer(std::make_unique<StepWatcher>([&](const Simulation& s) {
       const PoreNetwork& net = s.pores->network();
-      largest[k] = std::max({largest[k], std::fabs(net.min_pressure() - kU0),
-                             std::fabs(net.max_pressure() - kU0)});
+      largest[k] = std::max(
+          {largest[k], std::fabs(net.min_pressure() - kU0), std::fabs(net.max_pressure() - kU0)});
     }));
     shear(sim, options);
     u[k] = excess_pore_pressure(sim);
