@@ -87,9 +87,11 @@ RestartInstall read_model(const RestartGroup& g) {
   const double skin = g.get_double("neighbor_skin");
   check_skin(g, skin);
   const double max_depth_ratio = g.get_double("max_depth_ratio_allowed");
-  if (!(max_depth_ratio > 0.0) || !std::isfinite(max_depth_ratio))
+  // A fraction of the bounding radius (0.5 in every run): above 1 the guard on overlaps deeper
+  // than a grain's half-size would be off.
+  if (!(max_depth_ratio > 0.0 && max_depth_ratio <= 1.0))
     g.fail("max_depth_ratio_allowed",
-           "must be positive and finite (got " + value_text(max_depth_ratio) + ")");
+           "must be in (0, 1] (got " + value_text(max_depth_ratio) + ")");
   return [=](Simulation& sim) {
     sim.thickness = thickness;
     sim.gravity = {gravity[0], gravity[1]};

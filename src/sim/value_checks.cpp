@@ -90,8 +90,9 @@ ValueCheck check_particle_placement(const Walls& walls, Vec2 x, double angle, lo
   if (!std::isfinite(x.x) || !std::isfinite(x.y))
     return problem("position", who + ": the position must be finite (got " + value_text(x.x) +
                                    ", " + value_text(x.y) + ")");
-  if (!std::isfinite(angle))
-    return problem("angle", who + ": the angle must be finite" + got(angle));
+  if (!(std::fabs(angle) <= kMaxParticleAngle))
+    return problem("angle", who + ": the angle must be finite and at most " +
+                                value_text(kMaxParticleAngle) + " rad in magnitude" + got(angle));
   if (walls.active && (x.x < walls.position[kLeft] || x.x > walls.position[kRight] ||
                        x.y < walls.position[kBottom] || x.y > walls.position[kTop])) {
     std::ostringstream os;
@@ -113,11 +114,13 @@ ValueCheck check_particle_inertia(double mass, double inertia, long id) {
 
 ValueCheck check_particle_motion(Vec2 velocity, double omega, long id) {
   const std::string who = "particle " + std::to_string(id);
-  if (!std::isfinite(velocity.x) || !std::isfinite(velocity.y))
-    return problem("velocity", who + ": the velocity must be finite (got " +
+  if (!(std::fabs(velocity.x) <= kMaxParticleSpeed && std::fabs(velocity.y) <= kMaxParticleSpeed))
+    return problem("velocity", who + ": the velocity must be finite and each component at most " +
+                                   value_text(kMaxParticleSpeed) + " m/s in magnitude (got " +
                                    value_text(velocity.x) + ", " + value_text(velocity.y) + ")");
-  if (!std::isfinite(omega))
-    return problem("omega", who + ": the spin must be finite" + got(omega));
+  if (!(std::fabs(omega) <= kMaxParticleSpin))
+    return problem("omega", who + ": the spin must be finite and at most " +
+                                value_text(kMaxParticleSpin) + " rad/s in magnitude" + got(omega));
   return std::nullopt;
 }
 

@@ -39,13 +39,21 @@ ValueCheck check_wall_box(const std::array<double, kWallCount>& position);
 // The walls' kn, ks, friction: negative takes the material's value; kn 0 is refused (the
 // walls would hold nothing), and each given value is finite (kn > 0, ks and friction >= 0).
 ValueCheck check_wall_properties(const Walls& walls);
-// A particle at x with angle `angle`: finite, and its centroid inside the walls when they
-// are active (as `walls` requires of the particles already there).
+// Bounds on a particle's state that keep what is computed from it finite and accurate: a speed
+// and a spin far beyond any grain's (the speed of light; a 0.1 mm grain whose rim moves at the
+// speed of sound in quartz spins at 1e8 rad/s), so that the kinetic energy and the momentum stay
+// finite numbers (`set vx 1e200` printed ke inf), and an angle whose sine is still exact to 1e-7
+// (1e300 rad has no meaningful sine).
+constexpr double kMaxParticleSpeed = 3e8;  // m/s, each component
+constexpr double kMaxParticleSpin = 1e12;  // rad/s
+constexpr double kMaxParticleAngle = 1e9;  // rad
+// A particle at x with angle `angle`: finite, |angle| <= kMaxParticleAngle, and its centroid
+// inside the walls when they are active (as `walls` requires of the particles already there).
 ValueCheck check_particle_placement(const Walls& walls, Vec2 x, double angle, long id);
 // The mass and moment of inertia a particle gets (density * area * thickness, density * polar
 // moment * thickness): positive and finite (extreme densities or sizes overflow or vanish).
 ValueCheck check_particle_inertia(double mass, double inertia, long id);
-// Finite velocity and spin.
+// Velocity components within kMaxParticleSpeed and spin within kMaxParticleSpin.
 ValueCheck check_particle_motion(Vec2 velocity, double omega, long id);
 // thickness > 0 and finite; gravity finite.
 ValueCheck check_thickness(double thickness);

@@ -88,7 +88,7 @@ const std::map<std::string, Legal>& legal_values() {
       {"/walls/tangential", {true, true}},
       {"/clock@step", {true, false}},
       {"/clock@time", {true, false}},
-      {"/clock@timestep_is_auto", {false, true, {"/clock/timestep_fixed"}}},
+      {"/clock@timestep_is_auto", {false, false, {"/clock/timestep_fixed"}}},  // 0 or 1
       {"/clock@timestep_safety", {false, false}},
       {"/clock@timestep_fixed", {true, false}},
       {"/clock@sort_every", {true, false}},

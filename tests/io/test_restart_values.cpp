@@ -114,7 +114,41 @@ TEST_F(RestartValuesTest, InfiniteVelocityIsRefused) {
   std::vector<double> v = read_dataset("/particles/velocity");
   v[7] = std::numeric_limits<double>::infinity();
   write_dataset("/particles/velocity", v);
-  expect_refused(R"(/particles/velocity: particle \d+: the velocity must be finite \(got .*inf\))");
+  expect_refused(R"(/particles/velocity: particle \d+: the velocity must be finite .*\(got .*inf\))");
+}
+
+// Finite but beyond any grain: the kinetic energy overflowed (`ke inf`), and the sine of an
+// angle of 1e300 rad means nothing (value_checks.hpp).
+TEST_F(RestartValuesTest, SpeedsSpinsAndAnglesBeyondAnyGrainAreRefused) {
+  std::vector<double> v = read_dataset("/particles/velocity");
+  v[6] = 1e200;
+  write_dataset("/particles/velocity", v);
+  expect_refused(R"(/particles/velocity: particle \d+: the velocity must be finite and each )"
+                 R"(component at most 3e\+08 m/s in magnitude \(got 1e\+200, )");
+  v[6] = 0.0;
+  write_dataset("/particles/velocity", v);
+  std::vector<double> omega = read_dataset("/particles/omega");
+  omega[2] = -1e13;
+  write_dataset("/particles/omega", omega);
+  expect_refused(R"(/particles/omega: particle \d+: the spin must be finite and at most 1e\+12 )"
+                 R"(rad/s in magnitude \(got -1e\+13\))");
+  omega[2] = 0.0;
+  write_dataset("/particles/omega", omega);
+  std::vector<double> angle = read_dataset("/particles/angle");
+  angle[4] = 1e300;
+  write_dataset("/particles/angle", angle);
+  expect_refused(R"(/particles/angle: particle \d+: the angle must be finite and at most 1e\+09 )"
+                 R"(rad in magnitude \(got 1e\+300\))");
+}
+
+// Flags and fractions the writer only ever writes as 0/1 or 0.5: a crafted 2 read as `auto`, a
+// depth ratio of 1e9 turned the guard on deep overlaps off.
+TEST_F(RestartValuesTest, FlagsAndGuardsOutOfTheirRangeAreRefused) {
+  write_attribute("/clock", "timestep_is_auto", 2.0);
+  expect_refused(R"(/clock/timestep_is_auto: must be 0 or 1 \(got 2\))");
+  write_attribute("/clock", "timestep_is_auto", 1.0);
+  write_attribute("/model", "max_depth_ratio_allowed", 1e9);
+  expect_refused(R"(/model/max_depth_ratio_allowed: must be in \(0, 1\] \(got 1e\+09\))");
 }
 
 TEST_F(RestartValuesTest, NanWallPositionIsRefused) {
