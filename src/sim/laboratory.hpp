@@ -25,13 +25,13 @@ const char* drainage_name(Drainage d);
 // drain's reservoir pressure. 1 GPa is beyond any laboratory test, and keeps W = V (1 + u/Kw)
 // far from overflow.
 constexpr double kMaxPorePressure = 1e9;
-// The stiffest water `undrained cylinder ... kw` takes (Pa), 100 times real water's 2.2e9. Past
-// it the cylinder method's stress path no longer moves with Kw (p' and q within 0.05% at 2.2e12
-// and 1e13 on a 12-grain sample; u as 1/Kw), and the lateral servo, which holds the total
-// stress through the mean pore pressure, feeds the fastest collective motion of grains and
-// water: shears at Kw 2.2e12 and 1e13 blew up at the steps that run every shear at 2.2e11
-// (kCoupledStepFraction, manual/validation.md). The constant-volume method is the Kw -> infinity
-// limit.
+// The stiffest water `undrained cylinder ... kw` takes (Pa), 100 times real water's 2.2e9. Well
+// below it the effective stress path no longer moves with Kw (the study's dense 200 kPa sample at
+// 0.2% strain: p' and q within 0.1% at Kw 2.2e9, 2.2e10 and 2.2e11), and beyond it the lateral
+// servo, which holds the total stress through the mean pore pressure, feeds the fastest
+// collective motion of grains and water: some shears at Kw 2.2e12 and 1e13 blew up at 0.4 and
+// 0.5 of its limit (kCoupledStepFraction, manual/validation.md). The constant-volume method is
+// the Kw -> infinity limit.
 constexpr double kMaxWaterBulkModulus = 2.2e11;
 // Real water's bulk modulus (Pa), and the sample size below which a cylinder shear with stiffer
 // water warns: on 12 to 80 grains the mean pore pressure at the automatic step was 14% to 130%
