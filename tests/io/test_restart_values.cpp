@@ -114,31 +114,33 @@ TEST_F(RestartValuesTest, InfiniteVelocityIsRefused) {
   std::vector<double> v = read_dataset("/particles/velocity");
   v[7] = std::numeric_limits<double>::infinity();
   write_dataset("/particles/velocity", v);
-  expect_refused(R"(/particles/velocity: particle \d+: the velocity must be finite .*\(got .*inf\))");
+  expect_refused(
+      R"(/particles/velocity: particle \d+: the velocity must be finite .*\(got .*inf\))");
 }
 
 // Finite but beyond any grain: the kinetic energy overflowed (`ke inf`), and the sine of an
 // angle of 1e300 rad means nothing (value_checks.hpp).
 TEST_F(RestartValuesTest, SpeedsSpinsAndAnglesBeyondAnyGrainAreRefused) {
-  std::vector<double> v = read_dataset("/particles/velocity");
-  v[6] = 1e200;
-  write_dataset("/particles/velocity", v);
-  expect_refused(R"(/particles/velocity: particle \d+: the velocity must be finite and each )"
-                 R"(component at most 3e\+08 m/s in magnitude \(got 1e\+200, )");
-  v[6] = 0.0;
-  write_dataset("/particles/velocity", v);
-  std::vector<double> omega = read_dataset("/particles/omega");
-  omega[2] = -1e13;
-  write_dataset("/particles/omega", omega);
-  expect_refused(R"(/particles/omega: particle \d+: the spin must be finite and at most 1e\+12 )"
-                 R"(rad/s in magnitude \(got -1e\+13\))");
-  omega[2] = 0.0;
-  write_dataset("/particles/omega", omega);
-  std::vector<double> angle = read_dataset("/particles/angle");
-  angle[4] = 1e300;
-  write_dataset("/particles/angle", angle);
-  expect_refused(R"(/particles/angle: particle \d+: the angle must be finite and at most 1e\+09 )"
-                 R"(rad in magnitude \(got 1e\+300\))");
+  // One value of a dataset changed, refused, then restored.
+  const auto refused_with = [&](const std::string& dataset, std::size_t k, double value,
+                                const std::string& error) {
+    std::vector<double> v = read_dataset(dataset);
+    const double kept = v[k];
+    v[k] = value;
+    write_dataset(dataset, v);
+    expect_refused(error);
+    v[k] = kept;
+    write_dataset(dataset, v);
+  };
+  refused_with("/particles/velocity", 6, 1e200,
+               R"(/particles/velocity: particle \d+: the velocity must be finite and each )"
+               R"(component at most 3e\+08 m/s in magnitude \(got 1e\+200, )");
+  refused_with("/particles/omega", 2, -1e13,
+               R"(/particles/omega: particle \d+: the spin must be finite and at most 1e\+12 )"
+               R"(rad/s in magnitude \(got -1e\+13\))");
+  refused_with("/particles/angle", 4, 1e300,
+               R"(/particles/angle: particle \d+: the angle must be finite and at most 1e\+09 )"
+               R"(rad in magnitude \(got 1e\+300\))");
 }
 
 // Flags and fractions the writer only ever writes as 0/1 or 0.5: a crafted 2 read as `auto`, a
