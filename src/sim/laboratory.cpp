@@ -369,11 +369,12 @@ std::string prepare_shear(Simulation& sim, const ShearOptions& options) {
   sim.pores->start(sim.particles, sim.shapes, sim.walls, sim.lab.drains);
   // The water's stiffness may need a shorter step than the contacts' (timestep auto only).
   const double contacts = sim.timestep();
-  const double limited = sim.water_limited_timestep(contacts);
+  double bound_at_contacts = 0.0;  // the water's bound at the contacts' step, for the log
+  const double limited = sim.water_limited_timestep(contacts, &bound_at_contacts);
   {
     std::ostringstream os;
     os << "pore network: " << sim.pores->network().pore_count() << " pores, Kw " << c.kw
-       << " Pa; the water allows a step of " << sim.water_step_bound(contacts)
+       << " Pa; the water allows a step of " << bound_at_contacts
        << " s, the contacts' step is " << contacts << " s";
     sim.log().line(os.str());
   }

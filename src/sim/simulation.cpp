@@ -159,10 +159,12 @@ double Simulation::water_step_bound(double dt) const {
   return std::min(kWaterStepFraction * limit, kCoupledStepFraction * coupled);
 }
 
-double Simulation::water_limited_timestep(double dt) const {
+double Simulation::water_limited_timestep(double dt, double* bound_at_dt) const {
+  if (bound_at_dt) *bound_at_dt = std::numeric_limits<double>::infinity();
   if (!pores || particles.empty() || !(dt > 0.0)) return dt;
   for (int iteration = 0; iteration < 8; ++iteration) {
     const double allowed = water_step_bound(dt);
+    if (iteration == 0 && bound_at_dt) *bound_at_dt = allowed;
     if (allowed >= dt * (1.0 - 1e-3)) return dt;
     dt = allowed;
   }

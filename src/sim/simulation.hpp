@@ -110,7 +110,8 @@ public:
   // and a grain's own stiffness stops growing with Kw). Both depend on the step, so the step is
   // found by a few fixed-point iterations. Evaluated once, at the start of a cylinder shear, and
   // kept as PorePressure::step_limit, which bounds the automatic step from then on.
-  double water_limited_timestep(double dt) const;
+  // bound_at_dt (if given): the first iteration's water_step_bound(dt), for the log.
+  double water_limited_timestep(double dt, double* bound_at_dt = nullptr) const;
   // The water's bound at step dt, whatever dt (infinity without water).
   double water_step_bound(double dt) const;
   bool timestep_is_auto() const { return dt_auto_; }
