@@ -16,6 +16,13 @@ namespace {
 
 constexpr std::size_t kImageIncrement = std::size_t{1} << 20;  // growth of the image in memory
 
+// HDF5 shuts itself down at exit (an atexit H5close). After a read that met a damaged object
+// header, the shutdown cannot close that file and prints "HDF5: infinite loop closing library"
+// and a line of interface codes below polydem's own error. Every file polydem writes is complete
+// (and on disk) before its command returns, so nothing is lost by skipping the shutdown; it
+// must be asked for before the library's first use, hence at static initialisation.
+const bool kNoShutdownAtExit = H5dont_atexit() >= 0;
+
 // An open HDF5 file, closed on scope exit. H5F_CLOSE_STRONG closes every object still open in
 // the file with it. A new file is made in memory (hdf5_image.hpp) and written to disk once
 // complete, by write_restart.
@@ -23,14 +30,22 @@ class Hdf5File {
 public:
   Hdf5File(const std::string& path, hdf5::MemoryImage* image) {
     const hid_t access = H5Pcreate(H5P_FILE_ACCESS);
-    // Format of HDF5 1.8 and later: metadata (superblock, object headers) carry checksums,
-    // so a damaged file is detected on open instead of being read as garbage.
-    H5Pset_libver_bounds(access, H5F_LIBVER_V18, H5F_LIBVER_LATEST);
+    // Format of HDF5 1.10 and later: all metadata (superblock, object headers and the chunk
+    // indices) carry checksums, so a damaged file is detected instead of being read as garbage.
+    // (The 1.8 format indexes chunks with version-1 B-trees, which have none: one damaged byte
+    // in such a tree made a dataset read back as its fill value, a friction of 0, unnoticed.)
+    H5Pset_libver_bounds(access, H5F_LIBVER_V110, H5F_LIBVER_LATEST);
     H5Pset_fclose_degree(access, H5F_CLOSE_STRONG);
     if (image == nullptr)
       id_ = H5Fopen(path.c_str(), H5F_ACC_RDONLY, access);
-    else if (image->configure(access, kImageIncrement))
-      id_ = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, access);
+    else if (image->configure(access, kImageIncrement)) {
+      // The root group without times, as every group and dataset below it (restart_group.cpp):
+      // the same state makes the same file, byte for byte.
+      const hid_t creation = H5Pcreate(H5P_FILE_CREATE);
+      H5Pset_obj_track_times(creation, false);
+      id_ = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, creation, access);
+      H5Pclose(creation);
+    }
     H5Pclose(access);
   }
   ~Hdf5File() { close(); }

@@ -81,7 +81,11 @@ std::vector<std::string> RestartGroup::children() const {
 }
 
 RestartGroup RestartGroup::create_group(const std::string& name) const {
-  const hid_t id = H5Gcreate2(*id_, name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  // No creation and modification times: the same state gives the same file, byte for byte.
+  Handle properties(H5Pcreate(H5P_GROUP_CREATE));
+  if (!properties.valid() || H5Pset_obj_track_times(properties.get(), false) < 0)
+    fail(name, "cannot create the group");
+  const hid_t id = H5Gcreate2(*id_, name.c_str(), H5P_DEFAULT, properties.get(), H5P_DEFAULT);
   if (id < 0) fail(name, "cannot create the group");
   return RestartGroup(id, file_, child_path(name));
 }

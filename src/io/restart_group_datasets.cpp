@@ -26,6 +26,7 @@ bool write_dataset(hid_t location, const std::string& name, hid_t file_type, hid
   Handle space(H5Screate_simple(rank, dims, nullptr));
   Handle properties(H5Pcreate(H5P_DATASET_CREATE));
   if (!space.valid() || !properties.valid()) return false;
+  if (H5Pset_obj_track_times(properties.get(), false) < 0) return false;  // reproducible bytes
   if (rows > 0) {
     const hsize_t chunk[2] = {std::min<hsize_t>(rows, kChunkRows), columns};
     if (H5Pset_chunk(properties.get(), rank, chunk) < 0 || H5Pset_fletcher32(properties.get()) < 0)

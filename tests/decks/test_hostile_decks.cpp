@@ -5,6 +5,7 @@
 
 #include <chrono>
 #include <fstream>
+#include <iterator>
 #include <regex>
 
 #include "run_polydem.hpp"
@@ -122,4 +123,25 @@ TEST(HostileDecks, ByteOrderMarkIsDropped) {
   const ProcessResult result = run_deck_text("\xEF\xBB\xBFprint hello\n");
   expect_success(result);
   EXPECT_NE(result.out.find("hello\n"), std::string::npos) << result.out;
+}
+
+TEST(HostileDecks, DamagedRestartGivesOneErrorLineAndNoHdf5Noise) {
+  // Before: after the error, HDF5's shutdown at exit printed "HDF5: infinite loop closing
+  // library" and a line of interface codes. Here the root group's object header is damaged.
+  ScratchDirectory dir;
+  std::ofstream(dir / "in.write") << squares(1e-3)
+                                  << "create_particles single sq 0 0\nwrite_restart state.h5\n";
+  expect_success(run_polydem({"-in", "in.write", "-log", "none"}, dir));
+  std::string bytes;
+  {
+    std::ifstream in(dir / "state.h5", std::ios::binary);
+    bytes.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  const std::size_t header = bytes.find("OHDR");
+  ASSERT_NE(header, std::string::npos);
+  bytes[header + 8] = static_cast<char>(bytes[header + 8] ^ 0x55);
+  std::ofstream(dir / "state.h5", std::ios::binary | std::ios::trunc) << bytes;
+  std::ofstream(dir / "in.read") << "read_restart state.h5\n";
+  expect_error(run_polydem({"-in", "in.read", "-log", "none"}, dir),
+               R"(in\.read:1: read_restart: restart file 'state\.h5'.*)");
 }

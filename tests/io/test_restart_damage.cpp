@@ -105,6 +105,47 @@ TEST_F(RestartDamageTest, DamagedParticleDataFailTheChecksum) {
   expect_read_error(damaged, "/particles/position: cannot read the dataset \\(damaged file\\?\\)");
 }
 
+// Whatever byte of a restart file is damaged, reading it either fails with an Error or gives
+// back the state that was written (seen by writing it again: the same state makes the same
+// file, byte for byte). Every 5th byte is tried (a few seconds; every byte passed once, taking
+// a minute). Before the file format of HDF5 1.10 the chunks
+// of each dataset were indexed by version-1 B-trees, which carry no checksum: a damaged byte
+// there made a dataset read back as its fill value (a friction of 0, a shape name ''),
+// unnoticed.
+TEST_F(RestartDamageTest, EveryDamagedByteIsRefusedOrChangesNothing) {
+  const std::vector<char> original = read_bytes(file_);
+  ASSERT_GT(original.size(), 1000u);
+  const std::string damaged = folder_ / "damaged.h5", again = folder_ / "again.h5";
+  {  // An undamaged file written again is the same file.
+    Simulation back(log_);
+    read_restart(back, file_);
+    write_restart(back, again);
+    ASSERT_TRUE(read_bytes(again) == original) << "a restart written again differs";
+  }
+  long refused = 0, unchanged = 0;
+  constexpr std::size_t kStride = 5;
+  for (std::size_t k = 0; k < original.size(); k += kStride) {
+    std::vector<char> bytes = original;
+    bytes[k] = static_cast<char>(bytes[k] ^ 0x55);
+    write_bytes(damaged, bytes);
+    Simulation back(log_);
+    try {
+      read_restart(back, damaged);
+    } catch (const Error&) {
+      ++refused;
+      continue;
+    }
+    write_restart(back, again);
+    if (read_bytes(again) == original)
+      ++unchanged;
+    else
+      ADD_FAILURE() << "byte " << k << " of " << original.size()
+                    << " damaged: the file was read as another state";
+  }
+  EXPECT_EQ(refused + unchanged, static_cast<long>((original.size() + kStride - 1) / kStride));
+  EXPECT_GT(refused, 0);
+}
+
 TEST_F(RestartDamageTest, DamagedHeaderIsReported) {
   std::vector<char> bytes = read_bytes(file_);
   for (std::size_t k = 0; k < 8; ++k) bytes[k] = 'x';  // the HDF5 signature
