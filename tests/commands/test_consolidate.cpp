@@ -27,10 +27,20 @@ TEST_F(DeckTest, ConsolidateReachesPressureAndRestoresFriction) {
 }
 
 TEST_F(DeckTest, ConsolidateNotConvergedSaysWhatWasReached) {
+  // The default hold (5000 steps) cannot end within 50 steps: the message says so too.
   expect_error(std::string(kSample) + "consolidate 100e3 max_steps 50\n",
-               R"(test\.in:10: consolidate: not converged in 50 steps: wall stresses x .* Pa)");
+               R"(test\.in:10: consolidate: not converged in 50 steps: wall stresses x .* Pa.*)"
+               R"(the hold \(5000 steps\) alone is longer than max_steps)");
   EXPECT_EQ(sim().contact.friction_override, -1.0);
   EXPECT_LT(sim().lab.consolidation_pressure, 0.0);
+}
+
+// A hold that cannot end within max_steps is refused before anything runs, not after
+// max_steps of consolidation.
+TEST_F(DeckTest, ConsolidateRefusesAHoldThatCannotEndWithinMaxSteps) {
+  expect_error(std::string(kSample) + "consolidate 100e3 hold 500 max_steps 500\n",
+               R"(test\.in:10: consolidate: hold 500 cannot end within max_steps 500)");
+  EXPECT_EQ(sim().step, 0);
 }
 
 TEST_F(DeckTest, ConsolidateRejectsBadInput) {

@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <string>
 
 #include "analysis/measure.hpp"
 #include "io/thermo_writer.hpp"
@@ -82,6 +83,11 @@ void consolidate_command(Context& ctx, const Args& args) {
     throw Error("ufr must be positive (got " + polydem::value_text(options.ufr_limit) + ")");
   if (kw.has("friction") && friction < 0.0) throw Error("friction must be non-negative");
   if (max_steps < 1) throw Error("max_steps must be positive");
+  if (kw.has("hold") && options.hold_steps >= max_steps)
+    throw Error("hold " + std::to_string(options.hold_steps) + " cannot end within max_steps " +
+                std::to_string(max_steps) +
+                ": the walls are held still for the hold after the stress is reached; give "
+                "max_steps above hold");
   Simulation& sim = ctx.sim;
   if (!sim.walls.active) throw Error("no walls: give `walls box ...` first");
   if (sim.particles.empty()) throw Error("no particles to consolidate");
@@ -101,8 +107,10 @@ void consolidate_command(Context& ctx, const Args& args) {
   }
   if (!stage.converged()) {
     std::ostringstream os;
-    os << "not converged in " << max_steps << " steps: " << stage.report(sim)
-       << "; raise max_steps, loosen tol or ufr, or check the stiffness";
+    os << "not converged in " << max_steps << " steps: " << stage.report(sim);
+    if (options.hold_steps >= max_steps)
+      os << "; the hold (" << options.hold_steps << " steps) alone is longer than max_steps";
+    os << "; raise max_steps, loosen tol or ufr, or check the stiffness";
     throw Error(os.str());
   }
   sim.lab.consolidation_pressure = options.pressure;
