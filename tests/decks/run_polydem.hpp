@@ -7,6 +7,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -38,7 +39,7 @@ inline std::vector<std::string> lines_of(const std::string& text) {
 }
 
 // A fresh, empty directory named after the current test (one per test: a second call empties
-// the same directory). It is left in the temporary directory; ScratchDirectory removes its own.
+// the same directory), in the temporary directory, where it is left.
 inline std::filesystem::path scratch_directory() {
   const auto* test = ::testing::UnitTest::GetInstance()->current_test_info();
   std::filesystem::path dir =
@@ -49,11 +50,17 @@ inline std::filesystem::path scratch_directory() {
   return dir;
 }
 
-// The same directory as scratch_directory(), removed with everything in it at the end of scope.
+// The same directory as scratch_directory(), removed with everything in it at the end of scope
+// if the test has passed so far; a failed test's directory is kept (and named) so that its
+// files can be looked at.
 class ScratchDirectory {
 public:
   ScratchDirectory() : path_(scratch_directory()) {}
   ~ScratchDirectory() {
+    if (::testing::Test::HasFailure()) {
+      std::fprintf(stderr, "the failed test's files are kept in %s\n", path_.c_str());
+      return;
+    }
     std::error_code ignored;
     std::filesystem::remove_all(path_, ignored);
   }

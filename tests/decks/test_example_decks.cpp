@@ -11,7 +11,7 @@
 using polydem_test::lines_of;
 using polydem_test::read_text;
 using polydem_test::run_polydem;
-using polydem_test::scratch_directory;
+using polydem_test::ScratchDirectory;
 
 namespace {
 
@@ -45,7 +45,8 @@ void expect_clean_exit(const polydem_test::ProcessResult& r) {
 }  // namespace
 
 TEST(ExampleDecks, CollisionConservesKineticEnergyAndMomentum) {
-  const fs::path dir = scratch_directory();
+  const ScratchDirectory scratch;
+  const fs::path& dir = scratch;
   copy_example("collision", dir);
   const auto r = run_polydem({"-in", "in.collision", "-log", "none"}, dir / "collision");
   expect_clean_exit(r);
@@ -81,7 +82,8 @@ TEST(ExampleDecks, CollisionConservesKineticEnergyAndMomentum) {
 }
 
 TEST(ExampleDecks, BadKeywordStopsWithFileLineCommandAndWord) {
-  const fs::path dir = scratch_directory();
+  const ScratchDirectory scratch;
+  const fs::path& dir = scratch;
   copy_example("errors", dir);
   const auto r = run_polydem({"-in", "in.bad_keyword", "-log", "none"}, dir / "errors");
   EXPECT_FALSE(r.signaled);
@@ -93,7 +95,8 @@ TEST(ExampleDecks, BadKeywordStopsWithFileLineCommandAndWord) {
 }
 
 TEST(ExampleDecks, QuickstartRunsABiaxialTestAndWritesItsFiles) {
-  const fs::path dir = scratch_directory();
+  const ScratchDirectory scratch;
+  const fs::path& dir = scratch;
   copy_example("quickstart", dir);
   copy_example("biaxial", dir);
   const fs::path run_dir = dir / "quickstart";
@@ -115,7 +118,8 @@ TEST(ExampleDecks, QuickstartRunsABiaxialTestAndWritesItsFiles) {
 }
 
 TEST(ExampleDecks, CylinderDeckRunsAsWrittenOnASmallSample) {
-  const fs::path dir = scratch_directory();
+  const ScratchDirectory scratch;
+  const fs::path& dir = scratch;
   copy_example("biaxial", dir);
   const fs::path run_dir = dir / "biaxial";
   // The restart it reads: a small dense sample, consolidated as in.drained does.
