@@ -67,9 +67,9 @@ const char* const kRestartSample =
     "create_particles random 100 shapes sq material sand seed 1\n"
     "thermo 0\n";
 
-// 100 squares in a box. A restart of this sample is about 80 kB; the limit lets polydem start but
+// 100 squares in a box. A restart of this sample is about 28 kB; the limit lets polydem start but
 // not write it.
-constexpr rlim_t kLimit = 16 * 1024;
+constexpr rlim_t kLimit = 8 * 1024;
 
 void expect_clean_failure(const ProcessResult& result, const std::string& message_regex) {
   EXPECT_FALSE(result.signaled) << "killed by signal " << result.signal << "\n" << result.err;
