@@ -14,7 +14,9 @@
 // (manual/commands/contact.md: thirteen variants on these samples, and six 1000-grain samples,
 // where the gap at 1/s is 2.5% +- 3.8); the half rate's large-strain q/p (-3.0% +- 6.6) and
 // local 0.3's (-0.3% +- 3.3) are within 3% only as means; local 0.3 leaves the large-strain e
-// 4.0% +- 3.0 lower.
+// 4.0% +- 3.0 lower. Sheared on to 40%, the e of local damping keeps rising while the dashpots'
+// stays (viscous against local 0.7: -10.2% +- 4.8 at 30-40%; manual/validation.md, "Beyond
+// 20%"): no damping design tried brings the two within 3%.
 #include <gtest/gtest.h>
 
 #include <algorithm>
