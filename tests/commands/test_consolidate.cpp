@@ -30,7 +30,7 @@ TEST_F(DeckTest, ConsolidateNotConvergedSaysWhatWasReached) {
   // The default hold (5000 steps) cannot end within 50 steps: the message says so too.
   expect_error(std::string(kSample) + "consolidate 100e3 max_steps 50\n",
                R"(test\.in:10: consolidate: not converged in 50 steps: wall stresses x .* Pa.*)"
-               R"(the hold \(5000 steps\) alone is longer than max_steps)");
+               R"(max_steps is not longer than the hold \(5000 steps\))");
   EXPECT_EQ(sim().contact.friction_override, -1.0);
   EXPECT_LT(sim().lab.consolidation_pressure, 0.0);
 }

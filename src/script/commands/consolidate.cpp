@@ -109,7 +109,7 @@ void consolidate_command(Context& ctx, const Args& args) {
     std::ostringstream os;
     os << "not converged in " << max_steps << " steps: " << stage.report(sim);
     if (options.hold_steps >= max_steps)
-      os << "; the hold (" << options.hold_steps << " steps) alone is longer than max_steps";
+      os << "; max_steps is not longer than the hold (" << options.hold_steps << " steps)";
     os << "; raise max_steps, loosen tol or ufr, or check the stiffness";
     throw Error(os.str());
   }
