@@ -5,6 +5,7 @@
 #include <cmath>
 #include <vector>
 
+#include "fluid/pore_forces.hpp"
 #include "util/error.hpp"
 
 namespace polydem {
@@ -104,6 +105,9 @@ double largest_water_frequency_squared(const PoreNetwork& network, double dt,
   for (std::size_t k = 0; k < x.size(); ++k)
     x[k] = 1.0 + static_cast<double>((k * 2654435761u) % 1000u) / 2000.0;
   Eigen::VectorXd w(n);
+  std::vector<double> pressure(static_cast<std::size_t>(n));
+  std::vector<Vec2> force(particles);
+  std::vector<double> torque(particles);
   double lambda = 0.0;
   for (int iteration = 0; iteration < kPowerIterations; ++iteration) {
     double norm = 0.0;
@@ -124,16 +128,17 @@ double largest_water_frequency_squared(const PoreNetwork& network, double dt,
     }
     const Eigen::VectorXd du = ldlt.solve(w);  // the pressure answer, A^-1 w
     const double next = w.dot(du);             // x^T B x, |x| = 1
-    // x = M^-1/2 G^T du: the forces of that answer, per unit of sqrt(mass).
-    std::fill(x.begin(), x.end(), 0.0);
-    for (std::size_t i = 0; i < g.pore_count(); ++i)
-      for (int k = g.row_begin[i]; k < g.row_begin[i + 1]; ++k) {
-        const std::size_t p = static_cast<std::size_t>(g.particle[k]);
-        const double u = du[static_cast<int>(i)];
-        x[3 * p] += scale[3 * p] * g.d_position[k].x * u;
-        x[3 * p + 1] += scale[3 * p + 1] * g.d_position[k].y * u;
-        x[3 * p + 2] += scale[3 * p + 2] * g.d_angle[k] * u;
-      }
+    // x = M^-1/2 G^T du: the forces of that answer (as the step computes pressure forces),
+    // per unit of sqrt(mass).
+    for (int i = 0; i < n; ++i) pressure[static_cast<std::size_t>(i)] = du[i];
+    std::fill(force.begin(), force.end(), Vec2{});
+    std::fill(torque.begin(), torque.end(), 0.0);
+    add_pressure_forces(g, pressure, force.data(), torque.data());
+    for (std::size_t p = 0; p < particles; ++p) {
+      x[3 * p] = scale[3 * p] * force[p].x;
+      x[3 * p + 1] = scale[3 * p + 1] * force[p].y;
+      x[3 * p + 2] = scale[3 * p + 2] * torque[p];
+    }
     const bool settled = std::fabs(next - lambda) <= kPowerTolerance * next;
     lambda = next;
     if (settled) break;

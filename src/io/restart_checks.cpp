@@ -2,8 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <sstream>
+#include <string>
 
+#include "sim/laboratory.hpp"
 #include "util/error.hpp"
 
 namespace polydem {
@@ -14,6 +17,20 @@ constexpr double kRelativeTolerance = 1e-9;
 
 void refuse(const RestartGroup& g, const ValueCheck& check) {
   if (check) g.fail(check->field, check->message);
+}
+
+bool read_flag(const RestartGroup& g, const std::string& name) {
+  const std::int64_t flag = g.get_integer(name);
+  if (flag != 0 && flag != 1) g.fail(name, "must be 0 or 1 (got " + std::to_string(flag) + ")");
+  return flag == 1;
+}
+
+void check_water_bulk_modulus(const RestartGroup& g, const std::string& field, double kw) {
+  if (kw > kMaxWaterBulkModulus)
+    g.fail(field, "kw must be at most " + value_text(kMaxWaterBulkModulus) + " Pa (got " +
+                      value_text(kw) +
+                      "): stiffer water is not stable in the cylinder method; constant_volume "
+                      "is its limit");
 }
 
 void require_finite(const RestartGroup& g, const std::string& name,

@@ -33,6 +33,13 @@ void check_stored_shape(const RestartGroup& g, const Shape& stored);
 // radius of the file's shapes (a larger skin makes every pair a candidate).
 void check_skin(const RestartGroup& g, double skin);
 
+// Integer attribute `name` read as a flag: 0 or 1, anything else refused.
+bool read_flag(const RestartGroup& g, const std::string& name);
+
+// The water's bulk modulus of a cylinder shear, stored in dataset `field`: at most
+// kMaxWaterBulkModulus, as `undrained cylinder` takes it (sim/laboratory.hpp says why).
+void check_water_bulk_modulus(const RestartGroup& g, const std::string& field, double kw);
+
 // |value - expected| <= 1e-9 |expected|, expected finite.
 bool agrees(double value, double expected);
 

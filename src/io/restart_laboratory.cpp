@@ -63,12 +63,6 @@ void write_laboratory(const Simulation& sim, const RestartGroup& g) {
   g.set_doubles("drains", drains);
 }
 
-bool read_flag(const RestartGroup& g, const std::string& name) {
-  const std::int64_t flag = g.get_integer(name);
-  if (flag != 0 && flag != 1) g.fail(name, "must be 0 or 1 (got " + std::to_string(flag) + ")");
-  return flag == 1;
-}
-
 // The ranges of `undrained cylinder` (script/commands/undrained.cpp): kw, viscosity and
 // diameter positive and finite, kw at most kMaxWaterBulkModulus, u0 finite, remesh a whole
 // number of steps >= 1 (checked before it becomes an integer: a NaN or a huge double does not
@@ -80,10 +74,7 @@ CylinderSettings read_cylinder(const RestartGroup& g) {
     if (!(c[k] > 0.0) || !std::isfinite(c[k]))
       g.fail("cylinder", std::string(positive[k]) + " must be positive and finite (got " +
                              value_text(c[k]) + ")");
-  if (c[0] > kMaxWaterBulkModulus)
-    g.fail("cylinder", "kw must be at most " + value_text(kMaxWaterBulkModulus) + " Pa (got " +
-                           value_text(c[0]) + "): stiffer water is not stable in the cylinder "
-                           "method; constant_volume is its limit");
+  check_water_bulk_modulus(g, "cylinder", c[0]);
   if (!std::isfinite(c[3])) g.fail("cylinder", "u0 must be finite (got " + value_text(c[3]) + ")");
   if (!(c[4] >= 1.0 && c[4] <= kMaxRemeshEvery) || c[4] != std::floor(c[4]))
     g.fail("cylinder",

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "io/restart_checks.hpp"
 #include "io/restart_state_sections.hpp"
 #include "sim/simulation.hpp"
 #include "sim/value_checks.hpp"
@@ -143,11 +144,6 @@ void write_pore_network(const Simulation& sim, const RestartGroup& g) {
   }
 }
 
-void require_finite(const RestartGroup& g, const std::string& name, const std::vector<double>& v) {
-  for (std::size_t i = 0; i < v.size(); ++i)
-    if (!std::isfinite(v[i])) g.fail(name, "value " + std::to_string(i + 1) + " is not finite");
-}
-
 template <typename T>
 std::vector<int> to_int(const RestartGroup& g, const std::string& name, const std::vector<T>& v,
                         std::int64_t lo, std::int64_t hi) {
@@ -217,9 +213,7 @@ RestartInstall read_pore_network(const RestartGroup& g) {
   if (!(c[0] > 0.0) || !(c[1] > 0.0) || !(c[2] > 0.0) || !(c[4] > 0.0) || !(c[6] > 0.0) ||
       !(c[7] >= 0.0) || c[7] > 1e6)
     g.fail("settings", "kw, viscosity, diameter, thickness and tolerance must be positive");
-  if (c[0] > kMaxWaterBulkModulus)
-    g.fail("settings", "kw must be at most " + value_text(kMaxWaterBulkModulus) + " Pa (got " +
-                           value_text(c[0]) + ")");
+  check_water_bulk_modulus(g, "settings", c[0]);
   s.settings.refactor_iterations = static_cast<int>(c[7]);
   const std::string solver = g.get_string("solver");
   if (solver == "cholesky")

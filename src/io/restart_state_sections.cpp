@@ -269,10 +269,7 @@ RestartInstall read_clock(const RestartGroup& g) {
   const std::int64_t step = g.get_integer("step");
   if (step < 0) g.fail("step", "negative step");
   const double time = g.get_double("time");
-  const std::int64_t auto_flag = g.get_integer("timestep_is_auto");
-  if (auto_flag != 0 && auto_flag != 1)
-    g.fail("timestep_is_auto", "must be 0 or 1 (got " + std::to_string(auto_flag) + ")");
-  const bool automatic = auto_flag == 1;
+  const bool automatic = read_flag(g, "timestep_is_auto");
   const double safety = g.get_double("timestep_safety");
   const double fixed = g.get_double("timestep_fixed");
   // Absent from files written before the storage sort: the defaults.

@@ -12,27 +12,17 @@
 #include "fluid/pore_network.hpp"
 #include "fluid/pore_remap.hpp"
 #include "fluid/pore_stiffness.hpp"
+#include "fluid/study_water.hpp"
 
 using namespace polydem;
 using polydem::test::Scene;
+using polydem::test::study_water;
 
 namespace {
 
 double sum_of(const std::vector<double>& v) {
   double s = 0.0;
   for (double x : v) s += x;
-  return s;
-}
-
-PoreNetworkSettings study_settings(double kw = 2.2e9) {
-  PoreNetworkSettings s;
-  s.kw = kw;
-  s.viscosity = 1e-3;
-  s.diameter = 450e-6;
-  s.u0 = 10e3;
-  s.thickness = 1.0;
-  s.tolerance = 1e-7;  // closed forms to 1e-9 and better: solve tightly (the default is 10 Pa)
-  s.refactor_iterations = 3;
   return s;
 }
 
@@ -60,7 +50,7 @@ TEST(PoreNetwork, ClosedNetworkUnderImposedVolumeChangeRisesByKwDvOverV) {
   std::vector<double> means;
   for (double diameter : {450e-6, 45e-6, 4.5e-6}) {
     Scene s = test::dense_packing();
-    PoreNetworkSettings settings = study_settings();
+    PoreNetworkSettings settings = study_water();
     settings.diameter = diameter;
     PoreNetwork net(settings);
     net.start(s.particles, s.shapes, s.walls);
@@ -119,7 +109,7 @@ TEST(PoreNetwork, EmptyBoxIsTwoPoresWhosePressuresEvenOutAsTheClosedForm) {
   Scene s;
   s.shapes = test::study_shapes();
   s.set_box(0.0, 0.01, 0.0, 0.01);
-  PoreNetwork net(study_settings());
+  PoreNetwork net(study_water());
   net.start(s.particles, s.shapes, s.walls);
   ASSERT_EQ(net.pore_count(), 2u);
   net.set_pressure({2e5, 1e4});
@@ -143,7 +133,7 @@ TEST(PoreNetwork, EmptyBoxIsTwoPoresWhosePressuresEvenOutAsTheClosedForm) {
 // through them and spinning.
 TEST(PoreNetwork, TotalVoidIsExactAtEveryStepWhileWallsPushGrains) {
   Scene s = test::dense_packing();
-  PoreNetwork net(study_settings());
+  PoreNetwork net(study_water());
   net.start(s.particles, s.shapes, s.walls);
   Random rng(12);
   for (std::size_t i = 0; i < s.particles.size(); ++i) {
@@ -181,7 +171,7 @@ TEST(PoreNetwork, PermeameterFluxIsProportionalToPressureDifferenceAndToD4) {
   const double diameters[3] = {450e-6, 450e-6, 225e-6};
   const double differences[3] = {1e4, 2e4, 1e4};
   for (int run = 0; run < 3; ++run) {
-    PoreNetworkSettings settings = study_settings();
+    PoreNetworkSettings settings = study_water();
     settings.diameter = diameters[run];
     PoreNetwork net(settings);
     net.start(s.particles, s.shapes, s.walls);
@@ -260,7 +250,7 @@ TEST(PoreRemap, WaterIsHandedOverExactlyAndUniformOrLinearFieldsStayInPlace) {
 // drifted from the exact volumes (the pressure jump of the remesh is Kw times that).
 TEST(PoreNetwork, RemeshAfterMotionConservesWater) {
   Scene s = test::dense_packing();
-  PoreNetwork net(study_settings());
+  PoreNetwork net(study_water());
   net.start(s.particles, s.shapes, s.walls);
   Random rng(6);
   for (std::size_t i = 0; i < s.particles.size(); ++i) {
@@ -293,7 +283,7 @@ TEST(PoreNetwork, DegenerateScenesGiveNoNaN) {
     s.shapes = {make_shape("big", {{0, 0}, {0.02, 0}, {0.02, 0.02}, {0, 0.02}})};
     s.set_box(0.0, 0.01, 0.0, 0.01);
     s.add(0, {0.005, 0.005}, 0.1);
-    PoreNetwork net(study_settings());
+    PoreNetwork net(study_water());
     net.start(s.particles, s.shapes, s.walls);
     s.particles.omega[0] = 10.0;
     for (int step = 0; step < 10; ++step) {
@@ -310,7 +300,7 @@ TEST(PoreNetwork, DegenerateScenesGiveNoNaN) {
     s.add(1, s.particles.position[0], 0.7);
     s.add(5, {0.0121, 0.006}, 0.0);
     s.add(8, s.particles.position[5] + Vec2{1e-4, 1e-4}, 2.0);
-    PoreNetwork net(study_settings());
+    PoreNetwork net(study_water());
     net.start(s.particles, s.shapes, s.walls);
     Random rng(1);
     for (std::size_t i = 0; i < s.particles.size(); ++i)
@@ -325,7 +315,7 @@ TEST(PoreNetwork, DegenerateScenesGiveNoNaN) {
 
 TEST(PoreNetwork, RestoredStateAndPermutedStorageContinueBitIdentically) {
   Scene s = test::dense_packing();
-  PoreNetworkSettings settings = study_settings();
+  PoreNetworkSettings settings = study_water();
   settings.spacing = 0.0;
   // The default solver settings: their refactorisations must repeat after a restore too.
   settings.tolerance = PoreNetworkSettings{}.tolerance;
@@ -393,7 +383,7 @@ TEST(PoreNetwork, RestoredStateAndPermutedStorageContinueBitIdentically) {
 // estimate of PoreNetwork::added_stiffness stays within a factor 2 of the exact value.
 TEST(PoreNetwork, ImplicitFlowRelaxesTheWaterStiffnessAndTheEstimateFollowsIt) {
   const Scene s = test::dense_packing();
-  PoreNetwork net(study_settings());
+  PoreNetwork net(study_water());
   net.start(s.particles, s.shapes, s.walls);
   const double dt = 5.55e-7;
   std::vector<double> k_translation, k_rotation;

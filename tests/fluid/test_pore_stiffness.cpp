@@ -14,20 +14,11 @@
 #include "fluid/packing.hpp"
 #include "fluid/pore_network.hpp"
 #include "fluid/pore_stiffness.hpp"
+#include "fluid/study_water.hpp"
 
 using namespace polydem;
 
 namespace {
-
-PoreNetworkSettings settings(double kw) {
-  PoreNetworkSettings s;
-  s.kw = kw;
-  s.viscosity = 1e-3;
-  s.diameter = 450e-6;
-  s.u0 = 10e3;
-  s.thickness = 1.0;
-  return s;
-}
 
 // The drained time step of these grains at kn = 2e8 N/m (timestep auto 0.1).
 constexpr double kStep = 5.55e-7;
@@ -55,7 +46,7 @@ double largest_own_frequency_squared(const PoreNetwork& net, const test::Scene& 
 TEST(PoreStiffness, TheWaterFrequencyIsTheLargestEigenvalueOfTheCoupledGrains) {
   const test::Scene s = test::dense_packing();
   for (double kw : {2.2e9, 2.2e12}) {
-    PoreNetwork net(settings(kw));
+    PoreNetwork net(test::study_water(kw));
     net.start(s.particles, s.shapes, s.walls);
     const FlowLinks& links = net.links();
     const int n = static_cast<int>(links.pores);
@@ -113,7 +104,7 @@ TEST(PoreStiffness, CollectiveWaterStiffnessPullsAwayFromAGrainsOwnAsKwGrows) {
   const double kw[] = {2.2e9, 2.2e10, 2.2e11, 2.2e12};
   double ratio[4], collective[4];
   for (int k = 0; k < 4; ++k) {
-    PoreNetwork net(settings(kw[k]));
+    PoreNetwork net(test::study_water(kw[k]));
     net.start(s.particles, s.shapes, s.walls);
     const double own = largest_own_frequency_squared(net, s, kStep);
     collective[k] =
