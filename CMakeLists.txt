@@ -4,6 +4,8 @@ project(polydem VERSION 0.1.0 LANGUAGES C CXX)
 # polydem: 2D discrete-element simulation of granular soil made of convex polygons.
 # Layers (each its own target, a lower one never links a higher one):
 #   util -> core -> physics -> boundary -> fluid -> sim -> analysis -> io -> script -> app
+# Nor may a lower layer include a higher one. Linking does not catch that for a header that is
+# all inline (a struct, a constexpr); scripts/check_layers.py does (ctest include_layers).
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)

@@ -1,5 +1,6 @@
-# One static library per layer. A layer links only the layers below it, so an include of a
-# higher layer fails the build.
+# One static library per layer. A layer links only the layers below it, so a call into a higher
+# layer fails the build; an include of a higher layer's inline header is caught by
+# scripts/check_layers.py (ctest include_layers).
 function(polydem_layer name)
   cmake_parse_arguments(L "" "" "DEPS" ${ARGN})
   file(GLOB _sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cpp)

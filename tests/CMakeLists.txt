@@ -55,3 +55,11 @@ add_test(NAME tools_pytest
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(tools_pytest PROPERTIES LABELS tools TIMEOUT 600
                      ENVIRONMENT "MPLBACKEND=Agg;PYTHONDONTWRITEBYTECODE=1;POLYDEM_EXECUTABLE=$<TARGET_FILE:polydem>;OMP_NUM_THREADS=1")
+
+# No #include in src/ points up a layer (util -> core -> ... -> app): linking catches a call
+# into a higher layer but not an include of a header that is all inline. scripts/check_layers.py
+# reads the order from its LAYERS list; tests/tools/test_check_layers.py tests the script.
+add_test(NAME include_layers
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/check_layers.py ${PROJECT_SOURCE_DIR}/src)
+set_tests_properties(include_layers PROPERTIES LABELS layers TIMEOUT 60
+                     ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
