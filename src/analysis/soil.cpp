@@ -4,6 +4,7 @@
 
 #include "boundary/servo.hpp"
 #include "core/overlap.hpp"
+#include "sim/pore_pressure.hpp"
 #include "sim/simulation.hpp"
 #include "util/error.hpp"
 
@@ -57,8 +58,10 @@ Stress2 dynamic_stress(const Simulation& sim) {
   const Particles& p = sim.particles;
   const Vec2 centre = sim.walls.imposed_field().centre;
   double sum[2][2] = {{0, 0}, {0, 0}};
+  // The net contact force of each particle: its net force without the force terms' (gravity,
+  // the pore water) of the same evaluation.
   for (std::size_t i = 0; i < p.size(); ++i)
-    add_term(sum, p.force[i] - sim.gravity * p.mass[i], p.position[i] - centre);
+    add_term(sum, p.force[i] - sim.term_force_on(i), p.position[i] - centre);
   const double volume = sim.walls.area() * sim.thickness;
   Stress2 s;
   if (!(volume > 0.0)) return s;
@@ -150,8 +153,8 @@ double inertial_number(const Simulation& sim) {
 }
 
 double excess_pore_pressure(const Simulation& sim) {
-  if (sim.pores) {
-    const PoreNetwork& net = sim.pores->network();
+  if (const PorePressure* water = sim.find_force<PorePressure>()) {
+    const PoreNetwork& net = water->network();
     return net.mean_pressure() - net.settings().u0;
   }
   const Laboratory& lab = sim.lab;
@@ -162,8 +165,9 @@ double excess_pore_pressure(const Simulation& sim) {
 
 PoreWaterReading pore_water(const Simulation& sim) {
   PoreWaterReading r;
-  if (!sim.pores) return r;
-  const PoreNetwork& net = sim.pores->network();
+  const PorePressure* water = sim.find_force<PorePressure>();
+  if (!water) return r;
+  const PoreNetwork& net = water->network();
   const double u0 = net.settings().u0;
   r.umin = net.min_pressure() - u0;
   r.umax = net.max_pressure() - u0;

@@ -33,11 +33,12 @@ PrincipalStresses principal_stresses(const Stress2& s);
 
 // The dynamic stress (PHYSICS.md 3): what the walls carry beyond the Love-Weber stress,
 //   sigma_dyn = -(1 / (A t)) sum_p F_p (x) (x_p - x_c), symmetrised,
-// F_p the net contact and wall force on particle p of the last force evaluation (gravity taken
-// out), x_c the centre of the box. The pair terms of sum_p sum_c f (x) x_c cancel, so the
-// boundary stress is exactly love_weber_stress + dynamic_stress: the term vanishes in static
-// equilibrium, and during a shear it is the stress that inertia and damping carry. Throws
-// without walls.
+// F_p the net contact and wall force on particle p of the last force evaluation (every force
+// term's force taken out: gravity, the pore water; Simulation::term_force_on), x_c the centre
+// of the box. The pair terms of sum_p sum_c f (x) x_c cancel, so the boundary stress of the
+// contacts is exactly love_weber_stress + dynamic_stress: the term vanishes in static
+// equilibrium without force terms, and during a shear it is the stress that inertia, damping
+// and the force terms carry. Throws without walls.
 Stress2 dynamic_stress(const Simulation& sim);
 
 // How far from quasi-static: |sigma_dyn| / p, |s| = sqrt((sxx^2 + syy^2 + 2 sxy^2) / 2) (the

@@ -21,6 +21,7 @@
 
 #include "io/dump_kind.hpp"
 #include "io/vtk_polydata.hpp"
+#include "sim/pore_pressure.hpp"
 #include "sim/simulation.hpp"
 
 namespace polydem {
@@ -32,8 +33,9 @@ public:
   std::string name() const override { return "pores"; }
 
   vtkSmartPointer<vtkPolyData> snapshot(const Simulation& sim) const override {
-    if (!sim.pores) return empty_polydata();
-    const PoreNetwork& net = sim.pores->network();
+    const PorePressure* water = sim.find_force<PorePressure>();
+    if (!water) return empty_polydata();
+    const PoreNetwork& net = water->network();
     const PoreMesh& mesh = net.mesh();
     const std::vector<Vec2> x = net.vertex_positions(sim.particles, sim.walls);
     const std::size_t n_vertices = x.size();

@@ -11,6 +11,7 @@
 
 #include "io/restart_checks.hpp"
 #include "io/restart_state_sections.hpp"
+#include "sim/pore_pressure.hpp"
 #include "sim/simulation.hpp"
 #include "sim/value_checks.hpp"
 
@@ -57,15 +58,16 @@ std::vector<double> read_optional(const RestartGroup& g, const std::string& name
 }
 
 void write_pore_network(const Simulation& sim, const RestartGroup& g) {
-  g.set_integer("present", sim.pores ? 1 : 0);
-  if (!sim.pores) return;
-  const PoreNetwork::State s = sim.pores->network().state(sim.particles);
+  const PorePressure* water = sim.find_force<PorePressure>();
+  g.set_integer("present", water ? 1 : 0);
+  if (!water) return;
+  const PoreNetwork::State s = water->network().state(sim.particles);
   const PoreNetworkSettings& c = s.settings;
   g.set_doubles("settings", {c.kw, c.viscosity, c.diameter, c.u0, c.thickness, c.spacing,
                              c.tolerance, static_cast<double>(c.refactor_iterations)});
   g.set_string("solver", c.solver == SolverKind::kCholesky ? "cholesky" : "kept_factor");
-  g.set_integer("remesh_every", sim.pores->remesh_every());
-  const double limit = sim.pores->step_limit();
+  g.set_integer("remesh_every", water->remesh_every());
+  const double limit = water->step_limit();
   g.set_double("step_limit", std::isfinite(limit) ? limit : 0.0);  // 0: no limit
   g.set_integer("steps_since_remesh", s.steps_since_remesh);
   g.set_double("spacing", s.spacing);
@@ -195,7 +197,7 @@ void check_vertices(const RestartGroup& g, const PoreNetwork::State& s) {
 RestartInstall read_pore_network(const RestartGroup& g) {
   const std::int64_t present = g.get_integer("present");
   if (present != 0 && present != 1) g.fail("present", "must be 0 or 1");
-  if (present == 0) return [](Simulation& sim) { sim.pores.reset(); };
+  if (present == 0) return [](Simulation& sim) { sim.remove_force(PorePressure::kKind); };
   const RestartGroup particles = g.root().group("particles");
   const std::int64_t n_particles = static_cast<std::int64_t>(particles.rows("position"));
   constexpr std::int64_t kMaxIndex = 1'000'000'000;
@@ -386,9 +388,10 @@ RestartInstall read_pore_network(const RestartGroup& g) {
   return [s = std::move(s), remesh_every, step_limit](Simulation& sim) {
     // Every size, index and id that from_state checks was checked above against this file
     // (ids against its particles, which are installed before this section).
-    sim.pores = std::make_unique<PorePressure>(PoreNetwork::from_state(s, sim.particles, sim.walls),
-                                               static_cast<long>(remesh_every), sim.particles);
-    sim.pores->set_step_limit(step_limit);
+    auto water = std::make_unique<PorePressure>(PoreNetwork::from_state(s, sim.particles, sim.walls),
+                                                static_cast<long>(remesh_every), sim.particles);
+    water->set_step_limit(step_limit);
+    sim.add_force(std::move(water));
   };
 }
 
@@ -396,7 +399,7 @@ RestartInstall read_pore_network(const RestartGroup& g) {
 
 RestartSection pore_network_restart_section() {
   return {"pore_network", false, write_pore_network, read_pore_network,
-          [](Simulation& sim) { sim.pores.reset(); }};
+          [](Simulation& sim) { sim.remove_force(PorePressure::kKind); }};
 }
 
 }  // namespace polydem

@@ -33,7 +33,7 @@ const char* damping_name(Damping damping) {
 
 void write_model(const Simulation& sim, const RestartGroup& g) {
   g.set_double("thickness", sim.thickness);
-  g.set_doubles("gravity", {sim.gravity.x, sim.gravity.y});
+  g.set_doubles("gravity", {sim.gravity().x, sim.gravity().y});
   g.set_string("normal_law", normal_law_name(sim.contact.normal));
   g.set_string("damping", damping_name(sim.contact.damping));
   g.set_double("local_alpha", sim.contact.local_alpha);
@@ -94,7 +94,7 @@ RestartInstall read_model(const RestartGroup& g) {
            "must be in (0, 1] (got " + value_text(max_depth_ratio) + ")");
   return [=](Simulation& sim) {
     sim.thickness = thickness;
-    sim.gravity = {gravity[0], gravity[1]};
+    sim.set_gravity({gravity[0], gravity[1]});
     sim.contact = contact;
     sim.grid = NeighborGrid{};
     sim.grid.set_skin(skin);

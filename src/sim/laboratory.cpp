@@ -5,6 +5,7 @@
 #include <sstream>
 #include <utility>
 
+#include "sim/pore_pressure.hpp"
 #include "sim/simulation.hpp"
 #include "sim/value_checks.hpp"
 #include "util/error.hpp"
@@ -95,7 +96,7 @@ ConsolidationStage::ConsolidationStage(ConsolidationOptions options, Measure unb
 
 void ConsolidationStage::setup(Simulation& sim) {
   require_walls(sim, "consolidate");
-  sim.pores.reset();  // consolidation is drained: the pore water of a cylinder shear goes
+  sim.remove_force(PorePressure::kKind);  // consolidation is drained: the pore water goes
   servo_ = make_servo(sim, options_.alpha, options_.max_speed);
   passed_ = 0;
   hold_start_ = -1;
@@ -273,7 +274,7 @@ void ShearStage::setup(Simulation& sim) {
   // shear as loose grains in water at p = q = 0.
   const double lateral_contact_stress = pair_stress(sim.walls, kPairX, sim.thickness);
   if (options_.drainage == Drainage::Cylinder && !(lateral_contact_stress > 0.0)) {
-    sim.pores.reset();  // a refused shear leaves no pore network of its own behind
+    sim.remove_force(PorePressure::kKind);  // a refused shear leaves no pore network behind
     throw Error("an undrained cylinder shear needs a sample that presses on its lateral walls "
                 "(their contact stress is " +
                 value_text(lateral_contact_stress == 0.0 ? 0.0 : lateral_contact_stress) +
@@ -291,8 +292,9 @@ void ShearStage::setup(Simulation& sim) {
   // pore water at u0) for the cylinder method.
   lab.sigma3 = options_.drainage == Drainage::Drained ? options_.sigma3 : 0.0;
   if (options_.drainage == Drainage::Cylinder) {
-    if (!sim.pores) throw Error("a cylinder shear needs its pore network (prepare_shear)");
-    lab.sigma3 = lateral_contact_stress + sim.pores->network().mean_pressure();
+    const PorePressure* water = sim.find_force<PorePressure>();
+    if (!water) throw Error("a cylinder shear needs its pore network (prepare_shear)");
+    lab.sigma3 = lateral_contact_stress + water->network().mean_pressure();
   }
   lab.height0 = sim.walls.height();
   lab.width0 = sim.walls.width();
@@ -333,7 +335,7 @@ void ShearStage::set_wall_velocities(Simulation& sim) {
       // the skeleton and the water's own compressibility change. All of it is a function of the
       // current state (restarts continue bit-identically).
       // The network's reading at the positions of the contacts' (sim/pore_pressure.hpp).
-      const PorePressure::ServoReading water = sim.pores->servo_reading();
+      const PorePressure::ServoReading water = sim.find_force<PorePressure>()->servo_reading();
       servo_.water_stiffness[kPairX] =
           water.sealed_stiffness[kLeft] + water.sealed_stiffness[kRight];
       const double effective_target = sim.lab.sigma3 - water.mean_pressure;
@@ -350,10 +352,10 @@ std::string prepare_shear(Simulation& sim, const ShearOptions& options) {
   // Before the run's first force evaluation, which reads the walls' velocities.
   if (options.resume_ended) sim.walls.velocity = sim.lab.shear_end_velocity;
   if (options.drainage != Drainage::Cylinder) {
-    if (!options.resume) sim.pores.reset();
+    if (!options.resume) sim.remove_force(PorePressure::kKind);
     return "";
   }
-  if (options.resume && sim.pores) return "";
+  if (options.resume && sim.find_force<PorePressure>()) return "";
   if (options.resume)
     throw Error("shear resume: the restart file has no pore network for this cylinder shear");
   require_walls(sim, "shear");
@@ -365,15 +367,17 @@ std::string prepare_shear(Simulation& sim, const ShearOptions& options) {
   settings.u0 = c.u0;
   settings.thickness = sim.thickness;
   sim.update_outlines();
-  sim.pores = std::make_unique<PorePressure>(settings, c.remesh_every);
-  sim.pores->start(sim.particles, sim.shapes, sim.walls, sim.lab.drains);
+  auto made = std::make_unique<PorePressure>(settings, c.remesh_every);
+  made->start(sim.particles, sim.shapes, sim.walls, sim.lab.drains);
+  PorePressure& water = *made;
+  sim.add_force(std::move(made));
   // The water's stiffness may need a shorter step than the contacts' (timestep auto only).
   const double contacts = sim.timestep();
   double bound_at_contacts = 0.0;  // the water's bound at the contacts' step, for the log
-  const double limited = sim.water_limited_timestep(contacts, &bound_at_contacts);
+  const double limited = water_limited_timestep(sim, water, contacts, &bound_at_contacts);
   {
     std::ostringstream os;
-    os << "pore network: " << sim.pores->network().pore_count() << " pores, Kw " << c.kw
+    os << "pore network: " << water.network().pore_count() << " pores, Kw " << c.kw
        << " Pa; the water allows a step of " << bound_at_contacts
        << " s, the contacts' step is " << contacts << " s";
     sim.log().line(os.str());
@@ -384,7 +388,7 @@ std::string prepare_shear(Simulation& sim, const ShearOptions& options) {
        << " s the pore water's stiffness allows: the run may be unstable (timestep auto "
           "shortens it)";
   } else if (limited < contacts) {
-    sim.pores->set_step_limit(limited);
+    water.set_step_limit(limited);
     os << "the pore water's stiffness shortens the time step from " << contacts << " s to "
        << limited << " s";
   }

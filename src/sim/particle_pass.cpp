@@ -15,8 +15,8 @@ void particle_pass(Particles& p, const ContactList& contacts, const ParticleTerm
   WallForceStats deepest;
   long fast = -1;
   for (long i = first; i < last; ++i) {
-    Vec2 f = terms.gravity * p.mass[i];
-    double torque = 0.0;
+    Vec2 f = terms.before.force ? terms.before.force[i] : Vec2{};
+    double torque = terms.before.torque ? terms.before.torque[i] : 0.0;
     add_pair_forces(contacts, p.position[i], i, f, torque);
     if (walls.active) {
       double* history = wall_histories + kWallCount * i;
@@ -26,8 +26,8 @@ void particle_pass(Particles& p, const ContactList& contacts, const ParticleTerm
       else if (step)
         history[0] = history[1] = history[2] = history[3] = 0.0;
     }
-    if (terms.external.force) f += terms.external.force[i];
-    if (terms.external.torque) torque += terms.external.torque[i];
+    if (terms.after.force) f += terms.after.force[i];
+    if (terms.after.torque) torque += terms.after.torque[i];
     p.force[i] = f;
     p.torque[i] = torque;
     if (!step) continue;

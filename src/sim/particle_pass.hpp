@@ -1,6 +1,7 @@
 #pragma once
-// The particle phase of a step, for a range of particles: each particle's net force (its pair
-// forces, gravity, its wall contacts, and any external term such as the pore pressure), then,
+// The particle phase of a step, for a range of particles: each particle's net force (the force
+// terms that come before the contacts, such as gravity, its pair forces, its wall contacts, and
+// the force terms that come after them, such as the pore pressure: sim/force_term.hpp), then,
 // in a stepping pass, damping, kick, drift and the new outline, and the blow-up check. The sum
 // of a particle reads only the pair slots of the last pair evaluation and its own state, so
 // particles can be moved as soon as their sum is known, and disjoint ranges can run on
@@ -25,7 +26,7 @@ enum class ForceMode {
   Step,     // one time step: springs advanced, particles damped, kicked, drifted, re-outlined
 };
 
-// Forces on particles from outside the contact model (e.g. pore pressure), per storage index;
+// Forces on particles from outside the contact model (the force terms'), per storage index;
 // null: none.
 struct ExternalForces {
   const Vec2* force = nullptr;
@@ -39,8 +40,9 @@ struct ParticleTerms {
   const ContactSettings& contact;
   const Walls& walls;
   VelocityField field;  // walls.imposed_field() (damping in the relative frame)
-  Vec2 gravity;
-  ExternalForces external;
+  // The force terms' forces, added first and last: f = before + pairs + walls + after.
+  ExternalForces before;
+  ExternalForces after;
 };
 
 // What a range of particles found.

@@ -10,7 +10,7 @@
 #include <sstream>
 #include <string>
 
-#include "fluid/pore_stiffness.hpp"
+#include "sim/gravity.hpp"
 #include "sim/motion_guard.hpp"
 #include "sim/value_checks.hpp"
 #include "util/error.hpp"
@@ -35,7 +35,6 @@ Simulation::~Simulation() = default;
 void Simulation::clear() {
   Log* log = log_;
   thickness = 1.0;
-  gravity = Vec2{};
   contact = ContactSettings{};
   shapes.clear();
   materials.clear();
@@ -44,7 +43,7 @@ void Simulation::clear() {
   lab = Laboratory{};
   contacts.clear();
   grid = NeighborGrid{};
-  pores.reset();
+  forces_.clear();
   rng = Random{};
   step = 0;
   time = 0.0;
@@ -129,48 +128,6 @@ double Simulation::critical_timestep() const {
   return dt;
 }
 
-// The water's stiffness through one implicit step of length dt falls as dt grows (more water
-// flows away within the step), so the limit is a fixed point: start from the contacts' step and
-// shorten it until it is within the water's limit for itself.
-double Simulation::water_step_bound(double dt) const {
-  double limit = std::numeric_limits<double>::infinity();
-  if (!pores || particles.empty() || !(dt > 0.0)) return limit;
-  // Each grain moving alone (its own water stiffness, the per-pore estimate).
-  std::vector<double> translation, rotation;
-  pores->network().added_stiffness(dt, translation, rotation);
-  for (std::size_t i = 0; i < particles.size() && i < translation.size(); ++i) {
-    const Material& m = materials[particles.material[i]];
-    const Shape& s = shapes[particles.shape[i]];
-    const double k = std::max(effective_normal_stiffness(contact, m.kn, 2.0 * s.radius), m.ks);
-    const double r = s.radius;
-    if (translation[i] > 0.0)
-      limit = std::min(limit, 2.0 * std::sqrt(particles.mass[i] / (k + translation[i])));
-    if (rotation[i] > 0.0)
-      limit = std::min(limit, 2.0 * std::sqrt(particles.inertia[i] / (k * r * r + rotation[i])));
-  }
-  // All the grains together: the contacts' largest squared frequency, (2 / critical step)^2, and
-  // the water's, collective motions included, add up to at most the coupled system's (Weyl).
-  const double critical = critical_timestep();
-  const double contacts = critical > 0.0 ? 4.0 / (critical * critical) : 0.0;
-  const double water =
-      largest_water_frequency_squared(pores->network(), dt, particles.mass, particles.inertia);
-  const double coupled = contacts + water > 0.0 ? 2.0 / std::sqrt(contacts + water)
-                                                : std::numeric_limits<double>::infinity();
-  return std::min(kWaterStepFraction * limit, kCoupledStepFraction * coupled);
-}
-
-double Simulation::water_limited_timestep(double dt, double* bound_at_dt) const {
-  if (bound_at_dt) *bound_at_dt = std::numeric_limits<double>::infinity();
-  if (!pores || particles.empty() || !(dt > 0.0)) return dt;
-  for (int iteration = 0; iteration < 8; ++iteration) {
-    const double allowed = water_step_bound(dt);
-    if (iteration == 0 && bound_at_dt) *bound_at_dt = allowed;
-    if (allowed >= dt * (1.0 - 1e-3)) return dt;
-    dt = allowed;
-  }
-  return dt;
-}
-
 std::string Simulation::set_timestep(double dt) {
   if (!(dt > 0.0) || !std::isfinite(dt)) throw Error("time step must be positive");
   dt_fixed_ = dt;
@@ -191,11 +148,58 @@ void Simulation::set_timestep_auto(double safety) {
 
 double Simulation::timestep() const {
   if (!dt_auto_) return dt_fixed_;
-  const double dt = dt_safety_ * critical_timestep();
-  return pores ? std::min(dt, pores->step_limit()) : dt;
+  double dt = dt_safety_ * critical_timestep();
+  for (const auto& term : forces_) dt = std::min(dt, term->timestep_bound());
+  return dt;
 }
 
 // ---------------------------------------------------------------- components
+
+void Simulation::add_force(std::unique_ptr<ForceTerm> term) {
+  for (auto& t : forces_) {
+    if (t->kind() == term->kind()) {
+      t = std::move(term);
+      return;
+    }
+  }
+  forces_.push_back(std::move(term));
+}
+
+bool Simulation::remove_force(const std::string& kind) {
+  const auto it = std::find_if(forces_.begin(), forces_.end(),
+                               [&](const auto& t) { return t->kind() == kind; });
+  if (it == forces_.end()) return false;
+  forces_.erase(it);
+  return true;
+}
+
+ForceTerm* Simulation::find_force(const std::string& kind) const {
+  for (const auto& t : forces_)
+    if (t->kind() == kind) return t.get();
+  return nullptr;
+}
+
+void Simulation::set_gravity(Vec2 acceleration) {
+  throw_if(check_gravity(acceleration));
+  if (acceleration.x == 0.0 && acceleration.y == 0.0)
+    remove_force(Gravity::kKind);
+  else
+    add_force(std::make_unique<Gravity>(acceleration));
+}
+
+Vec2 Simulation::gravity() const {
+  const Gravity* g = find_force<Gravity>();
+  return g ? g->acceleration() : Vec2{};
+}
+
+void Simulation::complete_force_terms() {
+  bool any = false;
+  for (const auto& term : forces_) {
+    any = any || term->pending();
+    term->complete(*this);
+  }
+  if (any) set_wall_term_forces();
+}
 
 void Simulation::add_writer(std::unique_ptr<Writer> writer) {
   for (auto& w : writers_) {
@@ -264,34 +268,39 @@ void Simulation::compute_forces(double dt, ForceMode mode) {
   if (walls.active) walls.tangential.resize(kWallCount * particles.size(), 0.0);
   timer_.lap(Section::Neigh);
 
-  // The pore pressure's forces G^T u: of the pending step (the last drift), which the first
-  // thread completes at the start of the pair phase while the others evaluate pairs, or of the
-  // current pressures. Their arrays keep their addresses (PorePressure::forces).
-  if (pores && pores->particle_count() != particles.size())
-    throw Error("the pore network was made for " + std::to_string(pores->particle_count()) +
-                " particles, not " + std::to_string(particles.size()) +
-                ": particles added or deleted after a cylinder shear need a new one (consolidate "
-                "or shear again)");
-  const bool pore_step = pores && pores->pending();
-  double pore_seconds = 0.0;
-  bool pore_remeshed = false;
-  std::exception_ptr pore_error;
-  const ExternalForces water = pores ? pores->forces() : ExternalForces{};
-  const ParticleTerms terms{shapes,  materials, contact, walls, walls.imposed_field(),
-                            gravity, water};
+  // The force terms: their checks, and the work the last step deferred to this one (the pore
+  // network's pressure solve), which the first thread does at the start of the pair phase while
+  // the others evaluate pairs; their forces are summed per part after it.
+  for (const auto& term : forces_) term->prepare_step(*this);
+  const bool term_work = std::any_of(forces_.begin(), forces_.end(),
+                                     [](const auto& term) { return term->pending(); });
+  double term_seconds = 0.0;
+  bool term_unusual = false;
+  std::exception_ptr term_error;
+  for (int order = 0; order < 2; ++order) {
+    const bool used = std::any_of(forces_.begin(), forces_.end(), [&](const auto& term) {
+      return static_cast<int>(term->order()) == order;
+    });
+    term_force_[order].resize(used ? particles.size() : 0);
+    term_torque_[order].resize(used ? particles.size() : 0);
+  }
+  ParticleTerms terms{shapes, materials, contact, walls, walls.imposed_field(), {}, {}};
+  terms.before = term_forces(ForceTerm::Order::BeforeContacts);
+  terms.after = term_forces(ForceTerm::Order::AfterContacts);
   Particles& p = particles;
   using clock = SectionTimer::clock;
 #pragma omp parallel num_threads(parts) if (parts > 1)
   {
-    if (pore_step && thread_index() == 0) {
+    if (term_work && thread_index() == 0) {
       // Errors (a mesh that cannot be made) leave the parallel region as exceptions after it.
       const clock::time_point start = clock::now();
       try {
-        pore_remeshed = pores->complete(p, walls);
+        for (const auto& term : forces_)
+          if (term->pending()) term_unusual = term->pair_phase(*this) || term_unusual;
       } catch (...) {
-        pore_error = std::current_exception();
+        term_error = std::current_exception();
       }
-      pore_seconds = std::chrono::duration<double>(clock::now() - start).count();
+      term_seconds = std::chrono::duration<double>(clock::now() - start).count();
     }
     // One part per thread; should the runtime give fewer threads, they share the parts. Each
     // part is timed, for the next split.
@@ -306,12 +315,13 @@ void Simulation::compute_forces(double dt, ForceMode mode) {
     }
 #pragma omp barrier
 #pragma omp master
-    timer_.lap(Section::Pair, Section::Pore, pore_seconds);
+    timer_.lap(Section::Pair, Section::Pore, term_seconds);
     for (int t = thread_index(); t < parts; t += team_size()) {
       const clock::time_point start = clock::now();
       PartResult& result = part_results_[t];
       const long first = split_.first_particle(t);
       const long last = split_.last_particle(t);
+      if (!term_error) sum_term_forces(first, last);
       particle_pass(p, contacts, terms, walls.tangential.data(), dt, mode, first, last,
                     result.particles);
       // The neighbour-list check, on the particles this thread has just moved (no serial loop
@@ -321,13 +331,14 @@ void Simulation::compute_forces(double dt, ForceMode mode) {
                          std::chrono::duration<double>(clock::now() - start).count());
     }
   }
-  if (pore_error) std::rethrow_exception(pore_error);
-  // The first part's pairs start after the pore step: the next split gives it fewer (a remesh,
-  // some hundred times an ordinary step, once in a few hundred steps, is left out).
-  if (pore_step && !pore_remeshed) split_.add_seconds(WorkSplit::kPairs, 0, pore_seconds);
+  if (term_error) std::rethrow_exception(term_error);
+  // The first part's pairs start after the terms' work: the next split gives it fewer (a
+  // remesh, some hundred times an ordinary step, once in a few hundred steps, is left out).
+  if (term_work && !term_unusual) split_.add_seconds(WorkSplit::kPairs, 0, term_seconds);
   if (step) walls.move(dt);
-  walls.water = pores ? pores->wall_forces() : std::array<double, kWallCount>{};
-  if (pores && step) pores->defer(walls, dt);
+  set_wall_term_forces();
+  if (step)
+    for (const auto& term : forces_) term->after_drift(*this, dt);
   timer_.lap(Section::Update);
 
   // Serial: the few wall contacts in particle order (parts are consecutive ranges), the flags
@@ -349,6 +360,43 @@ void Simulation::compute_forces(double dt, ForceMode mode) {
   collect_wall_forces(walls);
   check_depth(pair_worst, wall_worst);
   timer_.lap(Section::Other);
+}
+
+void Simulation::sum_term_forces(long first, long last) {
+  for (int order = 0; order < 2; ++order) {
+    if (term_force_[order].empty()) continue;
+    Vec2* force = term_force_[order].data();
+    double* torque = term_torque_[order].data();
+    std::fill(force + first, force + last, Vec2{});
+    std::fill(torque + first, torque + last, 0.0);
+    for (const auto& term : forces_)
+      if (static_cast<int>(term->order()) == order)
+        term->add_particle_forces(*this, first, last, force, torque);
+  }
+}
+
+ExternalForces Simulation::term_forces(ForceTerm::Order order) const {
+  const int k = static_cast<int>(order);
+  if (term_force_[k].empty()) return {};
+  return {term_force_[k].data(), term_torque_[k].data()};
+}
+
+Vec2 Simulation::term_force_on(std::size_t i) const {
+  Vec2 f;
+  const auto& before = term_force_[static_cast<int>(ForceTerm::Order::BeforeContacts)];
+  const auto& after = term_force_[static_cast<int>(ForceTerm::Order::AfterContacts)];
+  if (i < before.size()) f = before[i];
+  if (i < after.size()) f += after[i];
+  return f;
+}
+
+void Simulation::set_wall_term_forces() {
+  std::array<double, kWallCount> sum{};
+  for (const auto& term : forces_) {
+    const std::array<double, kWallCount> f = term->boundary_forces();
+    for (int s = 0; s < kWallCount; ++s) sum[s] += f[s];
+  }
+  walls.water = sum;
 }
 
 void Simulation::check_depth(const PairForceStats& pair_worst, const WallForceStats& wall_worst) {
@@ -381,14 +429,8 @@ void Simulation::step_once() {
   time += dt_;
 }
 
-void Simulation::complete_pore_step() {
-  if (!pores || !pores->pending()) return;
-  pores->complete(particles, walls);
-  walls.water = pores->wall_forces();
-}
-
 void Simulation::prepare_run() {
-  complete_pore_step();  // the time step reads the network's stiffness
+  complete_force_terms();  // the time step reads the terms' bounds
   if (materials.empty() && !particles.empty()) throw Error("no material defined");
   pair_table_.build(materials);
   dt_ = timestep();
@@ -439,10 +481,10 @@ RunSummary Simulation::run(long steps, Stage* stage) {
     check_walls_apart(walls, step);
     const bool last = done == steps || (stage && stage->finished(*this));
     timer_.lap(Section::Other);
-    if (pores && pores->pending() &&
+    if (std::any_of(forces_.begin(), forces_.end(), [](const auto& t) { return t->pending(); }) &&
         std::any_of(writers_.begin(), writers_.end(),
                     [&](const auto& w) { return w->due(*this, last); })) {
-      complete_pore_step();
+      complete_force_terms();
       timer_.lap(Section::Pore);
     }
     for (auto& w : writers_) w->after_step(*this, last);
@@ -465,7 +507,7 @@ RunSummary Simulation::run(long steps, Stage* stage) {
     }
     timer_.lap(Section::Other);
   }
-  complete_pore_step();  // the state a run leaves is complete (output, restarts, commands)
+  complete_force_terms();  // the state a run leaves is complete (output, restarts, commands)
   timer_.lap(Section::Pore);
   if (done == 0) {
     for (auto& w : writers_) w->after_step(*this, true);

@@ -1,7 +1,7 @@
 #pragma once
 // The Simulation owns the model (shapes, materials, contact law), the state (particles, walls,
-// contacts, clock), and the components that act on it (the running stage and the writers), and
-// runs the step loop. Commands call its API; it knows nothing of decks.
+// contacts, clock), and the components that act on it (the running stage, the force terms and
+// the writers), and runs the step loop. Commands call its API; it knows nothing of decks.
 #include <array>
 #include <memory>
 #include <string>
@@ -15,9 +15,9 @@
 #include "physics/contacts.hpp"
 #include "physics/material.hpp"
 #include "sim/component.hpp"
+#include "sim/force_term.hpp"
 #include "sim/laboratory.hpp"
 #include "sim/particle_pass.hpp"
-#include "sim/pore_pressure.hpp"
 #include "sim/work_split.hpp"
 #include "util/random.hpp"
 #include "util/section_timer.hpp"
@@ -27,22 +27,6 @@ namespace polydem {
 class Log;
 
 constexpr long kDefaultSortEvery = 1000;  // steps between storage sorts (LAMMPS's default)
-// The automatic time step with pore water (Simulation::water_limited_timestep) is the smaller of
-// two bounds. This fraction of the limit of each grain moving alone, 2 sqrt(m / (k + k_water)),
-// k_water its own water stiffness through one implicit step (PoreNetwork::added_stiffness): the
-// study's loose cylinder members run at it.
-constexpr double kWaterStepFraction = 0.3;
-// And this fraction of the explicit limit of all the grains coupled through the water,
-// 2 / sqrt(w_c^2 + w_w^2) (largest_water_frequency_squared, fluid/pore_stiffness.hpp), which
-// with stiff water belongs to a collective motion that a grain's own stiffness misses. Measured
-// on consolidated samples of 12 to 1000 grains at Kw 2.2e10 and 2.2e11 (2026-12-17): no shear
-// blew up at 0.5 of it, and on 300 and 1000 grains the pore pressures are those of a step five to
-// ten times shorter within 0.6% of p' (on tens of grains they are not: kFewGrainsForStiffWater);
-// at Kw 2.2e12 and 1e13 the lateral servo of the cylinder method feeds that motion and some
-// shears blew up at 0.4 and 0.5, which is why `undrained` takes Kw up to kMaxWaterBulkModulus
-// only (manual/validation.md).
-constexpr double kCoupledStepFraction = 0.5;
-
 struct RunSummary {
   long steps = 0;
   double wall_seconds = 0.0;
@@ -63,7 +47,6 @@ public:
 
   // ---- model ----
   double thickness = 1.0;  // out-of-plane thickness t (m)
-  Vec2 gravity;
   ContactSettings contact;
   std::vector<Shape> shapes;
   std::vector<Material> materials;
@@ -78,12 +61,6 @@ public:
   Laboratory lab;
   ContactList contacts;
   NeighborGrid grid;
-  // The force compute of the cylinder method (sim/pore_pressure.hpp); null without pore water.
-  std::unique_ptr<PorePressure> pores;
-  // Runs the pore network's pending step, if any (sim/pore_pressure.hpp), and sets the walls'
-  // water forces from it: what every reader of the network between steps calls first. The run
-  // loop calls it before due output, the storage sort and at the end of a run.
-  void complete_pore_step();
   Random rng;
   long step = 0;
   double time = 0.0;
@@ -100,20 +77,6 @@ public:
   // Critical time step estimate 2 min(sqrt(m/k), sqrt(I/(k r^2))) over particles and
   // materials; 0 when there are no particles.
   double critical_timestep() const;
-  // With pore water (the cylinder method): the step dt shortened, where needed, to the smaller
-  // of kWaterStepFraction of each grain's own limit 2 sqrt(m / (k + k_water)) (k_water its
-  // stiffness through one implicit step, PoreNetwork::added_stiffness) and kCoupledStepFraction
-  // of the explicit limit of the grains coupled through the water, 2 / sqrt(w_c^2 + w_w^2):
-  // w_c = 2 / critical_timestep() the contacts' largest frequency, w_w^2 the largest eigenvalue
-  // of the water's stiffness over the masses (largest_water_frequency_squared,
-  // fluid/pore_stiffness.hpp; collective motions included: with stiff water they set the limit,
-  // and a grain's own stiffness stops growing with Kw). Both depend on the step, so the step is
-  // found by a few fixed-point iterations. Evaluated once, at the start of a cylinder shear, and
-  // kept as PorePressure::step_limit, which bounds the automatic step from then on.
-  // bound_at_dt (if given): the first iteration's water_step_bound(dt), for the log.
-  double water_limited_timestep(double dt, double* bound_at_dt = nullptr) const;
-  // The water's bound at step dt, whatever dt (infinity without water).
-  double water_step_bound(double dt) const;
   bool timestep_is_auto() const { return dt_auto_; }
   double timestep_safety() const { return dt_safety_; }
   double timestep_fixed() const { return dt_fixed_; }
@@ -125,6 +88,27 @@ public:
   }
 
   // ---- components ----
+  // The force terms (sim/force_term.hpp), in the order they act. add_force replaces a term of
+  // the same kind; remove_force returns whether there was one.
+  void add_force(std::unique_ptr<ForceTerm> term);
+  bool remove_force(const std::string& kind);
+  ForceTerm* find_force(const std::string& kind) const;
+  template <class Term>
+  Term* find_force() const {
+    return dynamic_cast<Term*>(find_force(Term::kKind));
+  }
+  const std::vector<std::unique_ptr<ForceTerm>>& forces() const { return forces_; }
+  // Runs the force terms' deferred work (the pore network's pending step) and sets the walls'
+  // forces from them: what every reader of the state between steps calls first. The run loop
+  // calls it before due output, the storage sort and at the end of a run.
+  void complete_force_terms();
+  // The force terms' force on particle i (storage index) in the last force evaluation: what
+  // Particles::force holds besides the contacts' (0 without terms).
+  Vec2 term_force_on(std::size_t i) const;
+  // Gravity (sim/gravity.hpp): `gravity GX GY` installs the term, (0, 0) removes it.
+  void set_gravity(Vec2 acceleration);
+  Vec2 gravity() const;
+
   void add_writer(std::unique_ptr<Writer> writer);  // replaces one with the same id
   bool remove_writer(const std::string& id);
   Writer* find_writer(const std::string& id) const;
@@ -165,6 +149,12 @@ private:
   // Throws when the deepest overlap of the last evaluation exceeds max_depth_ratio_allowed.
   void check_depth(const PairForceStats& pair_worst, const WallForceStats& wall_worst);
   void check_motion() const;  // throws for the particle the last step found too fast
+  // The force terms' forces on particles first <= i < last into term_force_ and term_torque_.
+  void sum_term_forces(long first, long last);
+  // Pointers to them for the particle pass (null where no term has that order).
+  ExternalForces term_forces(ForceTerm::Order order) const;
+  // walls.water: the sum of the terms' forces on each wall.
+  void set_wall_term_forces();
   void prepare_run();
   void log_section_table(const RunSummary& summary) const;
 
@@ -176,6 +166,11 @@ private:
   double max_depth_ratio_ = 0.0;
   PairTable pair_table_;
   std::vector<PairIndex> fresh_pairs_;
+  std::vector<std::unique_ptr<ForceTerm>> forces_;
+  // The force terms' forces and torques on the particles in this step, by ForceTerm::Order
+  // (before and after the contacts); empty when no term has that order.
+  std::array<std::vector<Vec2>, 2> term_force_;
+  std::array<std::vector<double>, 2> term_torque_;
   std::vector<std::unique_ptr<Writer>> writers_;
   const Stage* stage_ = nullptr;
   SectionTimer timer_;

@@ -12,7 +12,7 @@ namespace polydem {
 // data it writes in the update is the data it reads in the contact loop. Ties go by id: the
 // order is a function of the state alone.
 void Simulation::sort_particles() {
-  complete_pore_step();
+  complete_force_terms();
   const std::size_t n = particles.size();
   if (n < 2) return;
   Vec2 lo = particles.position[0], hi = lo;
@@ -59,7 +59,20 @@ void Simulation::sort_particles() {
     walls.tangential.swap(moved);
   }
   contacts.renumber(new_index);
-  if (pores) pores->permute(order);
+  for (const auto& term : forces_) term->permute(order);
+  // The force terms' forces of the last evaluation follow their particles (for measurements
+  // until the next evaluation).
+  for (int k = 0; k < 2; ++k) {
+    if (term_force_[k].size() != n) continue;
+    std::vector<Vec2> force(n);
+    std::vector<double> torque(n);
+    for (std::size_t j = 0; j < n; ++j) {
+      force[j] = term_force_[k][order[j]];
+      torque[j] = term_torque_[k][order[j]];
+    }
+    term_force_[k].swap(force);
+    term_torque_[k].swap(torque);
+  }
   // The wall contacts of the last evaluation (for measurements until the next one), renamed
   // and put back in particle order.
   for (WallContact& w : walls.touching)

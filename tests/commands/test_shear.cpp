@@ -1,6 +1,7 @@
 #include <cmath>
 
 #include "analysis/thermo.hpp"
+#include "sim/pore_pressure.hpp"
 #include "fixture.hpp"
 
 namespace {
@@ -69,8 +70,8 @@ std::vector<double> kinematics(const polydem::Simulation& s) {
     out.push_back(s.particles.omega[i]);
   }
   for (double w : s.walls.position) out.push_back(w);
-  if (s.pores)
-    for (double u : s.pores->network().pressure()) out.push_back(u);
+  if (s.find_force<polydem::PorePressure>())
+    for (double u : s.find_force<polydem::PorePressure>()->network().pressure()) out.push_back(u);
   return out;
 }
 }  // namespace
@@ -99,7 +100,7 @@ TEST_F(DeckTest, ShearResumedFromACheckpointEndsBitIdenticalToTheUninterruptedSh
       run("shear resume\n");
       EXPECT_EQ(sim().step, end_step) << what;
       EXPECT_EQ(kinematics(sim()), uninterrupted) << what;
-      EXPECT_EQ(sim().pores != nullptr, std::string(mode).find("cylinder") != std::string::npos);
+      EXPECT_EQ(sim().find_force<polydem::PorePressure>() != nullptr, std::string(mode).find("cylinder") != std::string::npos);
     }
   expect_error("clear\n" + std::string(kSample) + "shear resume\n", "no shear to resume");
 }
@@ -186,14 +187,14 @@ TEST_F(DeckTest, ARefusedCylinderShearLeavesNoPoreNetwork) {
   run(std::string(kSample) + "consolidate 100e3\n" +
       "undrained cylinder kw 2.2e9 viscosity 1e-3 diameter 450e-6 u0 10e3\n");
   expect_error("shear axial rate 1e9 strain 0.5\n", "shear: ");
-  EXPECT_EQ(sim().pores, nullptr);
+  EXPECT_EQ(sim().find_force<polydem::PorePressure>(), nullptr);
 }
 
 TEST_F(DeckTest, ParticlesAddedAfterACylinderShearNeedANewPoreNetwork) {
   run(std::string(kSample) + "consolidate 100e3\n" +
       "undrained cylinder kw 2.2e9 viscosity 1e-3 diameter 450e-6 u0 10e3\n" +
       "shear axial rate 5.0 strain 0.002\n");
-  ASSERT_NE(sim().pores, nullptr);
+  ASSERT_NE(sim().find_force<polydem::PorePressure>(), nullptr);
   // The network persists after the shear; a grain it does not know must not run without water.
   expect_error("create_particles single sq 0.004 0.004\nrun 10\n",
                "the pore network was made for 6 particles, not 7");

@@ -2,6 +2,7 @@
 #include <string>
 
 #include "analysis/thermo.hpp"
+#include "sim/pore_pressure.hpp"
 #include "fixture.hpp"
 
 TEST_F(DeckTest, UndrainedCylinderTakesItsSettingsAndChecksThem) {
@@ -53,7 +54,7 @@ TEST_F(DeckTest, CylinderShearNeedsASampleThatPressesOnItsLateralWalls) {
       "shear axial rate 1 strain 0.01\n",
       R"(test\.in:8: shear: an undrained cylinder shear needs a sample that presses on its )"
       R"(lateral walls \(their contact stress is 0 Pa\): consolidate it first)");
-  EXPECT_EQ(sim().pores, nullptr);
+  EXPECT_EQ(sim().find_force<polydem::PorePressure>(), nullptr);
   EXPECT_FALSE(sim().lab.shearing);
 }
 

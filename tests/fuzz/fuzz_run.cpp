@@ -33,6 +33,7 @@
 #include "sim/simulation.hpp"
 #include "util/error.hpp"
 #include "util/log.hpp"
+#include "sim/pore_pressure.hpp"
 
 namespace {
 
@@ -53,7 +54,8 @@ public:
   explicit StepBudget(double& spent) : Writer(std::string("fuzz\0budget", 11)), spent_(spent) {}
   void after_step(const polydem::Simulation& sim, bool) override {
     spent_ += 1.0;
-    if (sim.pores) spent_ += static_cast<double>(sim.pores->pore_count()) / kPoresPerStep;
+    if (const PorePressure* water = sim.find_force<PorePressure>())
+      spent_ += static_cast<double>(water->pore_count()) / kPoresPerStep;
     if (spent_ > kMaxSteps) throw Error("fuzz: the step budget of this input is spent");
   }
 

@@ -47,7 +47,7 @@ inline void jostled_pack(Simulation& sim, int columns = 8, int rows = 8,
   sim.add_material(sand());
   sim.contact.damping = Damping::Local;
   sim.contact.local_alpha = 0.7;
-  sim.gravity = {0.0, -9.81};
+  sim.set_gravity({0.0, -9.81});
   sim.walls.active = true;
   sim.walls.position = {0.0, columns * spacing, 0.0, rows * spacing};
   sim.walls.velocity = {0.01, -0.01, 0.0, -0.01};

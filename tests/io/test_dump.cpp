@@ -287,12 +287,13 @@ TEST_F(DumpTest, PoresSnapshotHasThePipesThenThePoresOfTheNetwork) {
   PoreNetworkSettings settings;
   settings.u0 = 10e3;
   sim_.update_outlines();
-  sim_.pores = std::make_unique<PorePressure>(settings, 200);
-  sim_.pores->start(sim_.particles, sim_.shapes, sim_.walls, {});
+  auto water = std::make_unique<PorePressure>(settings, 200);
+  water->start(sim_.particles, sim_.shapes, sim_.walls, {});
+  sim_.add_force(std::move(water));
   add_dump("pores", 1000, folder_ / "pores");
   sim_.run(0);
   vtkSmartPointer<vtkPolyData> data = read_vtp(folder_ / "pores_0000000000.vtp");
-  const PoreNetwork& net = sim_.pores->network();
+  const PoreNetwork& net = sim_.find_force<PorePressure>()->network();
   const std::size_t pipes = net.links().pipe_pores.size(), pores = net.pore_count();
   ASSERT_GT(pipes, 0u);
   ASSERT_EQ(static_cast<std::size_t>(data->GetNumberOfCells()), pipes + pores);

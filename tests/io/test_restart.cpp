@@ -126,7 +126,7 @@ TEST_F(RestartTest, RoundTripRestoresModelAndStateExactly) {
   Simulation back(log_);
   EXPECT_TRUE(read_restart(back, file).empty());
   EXPECT_EQ(back.thickness, 0.5);
-  EXPECT_EQ(back.gravity, sim.gravity);
+  EXPECT_EQ(back.gravity(), sim.gravity());
   EXPECT_EQ(back.contact.normal, NormalLaw::Area);
   EXPECT_EQ(back.contact.damping, Damping::Viscous);
   EXPECT_EQ(back.contact.viscous_zeta, 0.3);

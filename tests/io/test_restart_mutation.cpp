@@ -23,6 +23,7 @@
 #include "sim/laboratory.hpp"
 #include "util/error.hpp"
 #include "util/log.hpp"
+#include "sim/pore_pressure.hpp"
 
 using namespace polydem;
 using namespace polydem::test;
@@ -324,7 +325,7 @@ bool finite_state(const Simulation& sim) {
   for (double x : sim.walls.position)
     if (!std::isfinite(x)) return false;
   // A NaN in any pore makes the storage-weighted mean NaN.
-  return !sim.pores || std::isfinite(sim.pores->network().mean_pressure());
+  return !sim.find_force<PorePressure>() || std::isfinite(sim.find_force<PorePressure>()->network().mean_pressure());
 }
 
 struct SweepCounts {

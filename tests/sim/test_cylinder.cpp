@@ -83,10 +83,10 @@ std::vector<Row> undrained_shear(LabSample& lab, Drainage drainage, double kw, d
     r.ev = lab_strains(s).volumetric;
     r.u = excess_pore_pressure(s);
     r.wxx = pair_stress(s.walls, kPairX, s.thickness);
-    if (s.pores) {
-      r.water = s.pores->network().water();
-      r.total_lateral = r.wxx + s.pores->network().mean_pressure();
-      r.remeshes = s.pores->remeshes();
+    if (s.find_force<PorePressure>()) {
+      r.water = s.find_force<PorePressure>()->network().water();
+      r.total_lateral = r.wxx + s.find_force<PorePressure>()->network().mean_pressure();
+      r.remeshes = s.find_force<PorePressure>()->remeshes();
     }
     return r;
   };
@@ -190,7 +190,7 @@ TEST(Cylinder, OnALooseSampleEvenPressuresApproachTheConstantVolumeMethod) {
   const double p_cv = mean_stress(cv), q_cv = deviator_stress(cv);
   const double p_stiff = mean_stress(stiff), q_stiff = deviator_stress(stiff);
   const double p_soft = mean_stress(soft), q_soft = deviator_stress(soft);
-  const PoreNetwork& net = stiff_lab.sim.pores->network();
+  const PoreNetwork& net = stiff_lab.sim.find_force<PorePressure>()->network();
   std::printf(
       "loose, 1%%: constant volume p' %.0f q %.0f; Kw 2.2e9 p' %.0f q %.0f (pores %.0f "
       "to %.0f); Kw 2.2e7 p' %.0f q %.0f Pa\n",
@@ -222,8 +222,8 @@ TEST(Cylinder, OneAndTwoThreadsAndTheMomentOfThePoreStepGiveBitIdenticalStates) 
       out.push_back(s.particles.angle[i]);
     }
     for (double w : s.walls.position) out.push_back(w);
-    ASSERT_TRUE(s.pores);
-    for (double u : s.pores->network().pressure()) out.push_back(u);
+    ASSERT_TRUE(s.find_force<PorePressure>());
+    for (double u : s.find_force<PorePressure>()->network().pressure()) out.push_back(u);
   }
   EXPECT_EQ(states[0], states[1]) << "1 and 2 threads, nothing read between steps";
   EXPECT_EQ(states[0], states[2]) << "completed in the pair phase or after every step";
@@ -238,17 +238,21 @@ TEST(Cylinder, TheWaterPushesTheGrains) {
   LabSample lab;
   undrained_shear(lab, Drainage::Cylinder, 2.2e9, 0.003, 1000000);
   Simulation& sim = lab.sim;
-  ASSERT_TRUE(sim.pores);
+  const PorePressure* pores = sim.find_force<PorePressure>();
+  ASSERT_TRUE(pores);
   sim.set_timestep(sim.timestep());  // the same step (the contacts' damping) without the network
   sim.setup_forces();
   const std::vector<Vec2> with_water = sim.particles.force;
   const std::vector<double> torque_with_water = sim.particles.torque;
-  std::unique_ptr<PorePressure> pores = std::move(sim.pores);
+  const long n = static_cast<long>(sim.particles.size());
+  std::vector<Vec2> water_force(n);
+  std::vector<double> water_torque(n);
+  pores->add_particle_forces(sim, 0, n, water_force.data(), water_torque.data());
+  sim.remove_force(PorePressure::kKind);
   sim.setup_forces();
   const std::vector<Vec2> contacts_only = sim.particles.force;
   const std::vector<double> torque_contacts_only = sim.particles.torque;
-  sim.pores = std::move(pores);
-  const ExternalForces water = sim.pores->forces();
+  const ExternalForces water{water_force.data(), water_torque.data()};
   double largest_water = 0.0, largest_contact = 0.0;
   for (std::size_t i = 0; i < with_water.size(); ++i) {
     const double scale = 1e-9 * (norm(contacts_only[i]) + norm(water.force[i])) + 1e-12;
@@ -275,22 +279,21 @@ TEST(Cylinder, APendingPoreStepIsNeitherReadNorRunTwice) {
   pores.start(sim.particles, sim.shapes, sim.walls, {});
   const double water = pores.network().water();
   const double dt = 1e-7;
-  pores.defer(sim.walls, dt);
+  pores.after_drift(sim, dt);
   EXPECT_TRUE(pores.pending());
   EXPECT_THROW(pores.network(), Error);
   EXPECT_THROW(pores.permute(std::vector<int>(sim.particles.size(), 0)), Error);
-  EXPECT_THROW(pores.defer(sim.walls, dt), Error);
+  EXPECT_THROW(pores.after_drift(sim, dt), Error);
   EXPECT_THROW(pores.set_drain(kLeft, Drain{true, 1e4}), Error);
-  EXPECT_FALSE(pores.complete(sim.particles, sim.walls));  // no remesh after one step
+  EXPECT_FALSE(pores.pair_phase(sim));  // no remesh after one step
   EXPECT_FALSE(pores.pending());
   EXPECT_EQ(pores.steps(), 1);
-  EXPECT_FALSE(pores.complete(sim.particles, sim.walls));
+  EXPECT_FALSE(pores.pair_phase(sim));
   EXPECT_EQ(pores.steps(), 1) << "a completed step is not run again";
   EXPECT_NEAR(pores.network().water(), water, 1e-14 * water);
-  pores.defer(sim.walls, dt);
-  Walls moved = sim.walls;
-  moved.position[kRight] += 1e-9;
-  EXPECT_THROW(pores.complete(sim.particles, moved), Error);
+  pores.after_drift(sim, dt);
+  sim.walls.position[kRight] += 1e-9;
+  EXPECT_THROW(pores.pair_phase(sim), Error);
 }
 
 // Water 100 times stiffer than real water (the largest Kw `undrained` takes) on the dense
@@ -316,7 +319,7 @@ TEST(Cylinder, StiffWaterRunsAtAStepThatResolvesItsFastestMotion) {
     step[k] = sim.timestep();
     largest[k] = 0.0;
     sim.add_writer(std::make_unique<StepWatcher>([&](const Simulation& s) {
-      const PoreNetwork& net = s.pores->network();
+      const PoreNetwork& net = s.find_force<PorePressure>()->network();
       largest[k] = std::max(
           {largest[k], std::fabs(net.min_pressure() - kU0), std::fabs(net.max_pressure() - kU0)});
     }));

@@ -52,7 +52,7 @@ void packed_box(Simulation& sim) {
   sim.walls.active = true;
   sim.walls.position = {0.0, 0.05, 0.0, 0.06};
   sim.sort_every = 250;
-  sim.gravity = {0.0, -9.81};
+  sim.set_gravity({0.0, -9.81});
   RandomSampleSpec spec;
   spec.count = 300;
   for (int s = 0; s < 9; ++s) spec.shapes.push_back(s);

@@ -129,7 +129,7 @@ TEST(Dynamics, SettledColumnBaseReactionEqualsWeight) {
   sim.walls.active = true;
   sim.walls.position = {0.0, 0.012, 0.0, 0.05};
   sim.walls.friction = 0.0;  // frictionless side walls carry no weight (no silo effect)
-  sim.gravity = {0.0, -9.81};
+  sim.set_gravity({0.0, -9.81});
   Random rng(3);
   double weight = 0.0;
   for (int row = 0; row < 8; ++row)
@@ -169,7 +169,7 @@ Slide slide(double gx, double gy, double mu, Damping damping, int steps) {
   sim.walls.active = true;
   sim.walls.position = {-1.0, 1.0, 0.0, 1.0};
   sim.walls.friction = mu;
-  sim.gravity = {gx, gy};
+  sim.set_gravity({gx, gy});
   sim.add_particle(0, 0, {0.0, 1e-3}, 0.0);
   // Start at the static overlap depth m g / kn, so that the block does not bounce.
   const double m = sim.particles.mass[0];

@@ -101,7 +101,7 @@ inline bool consolidate_loose(Simulation& sim, double pressure,
 // sample serves several tests.
 inline void copy_state(const Simulation& from, Simulation& to) {
   to.thickness = from.thickness;
-  to.gravity = from.gravity;
+  to.set_gravity(from.gravity());
   to.contact = from.contact;
   to.shapes = from.shapes;
   to.materials = from.materials;

@@ -3,6 +3,7 @@
 #include <sstream>
 
 #include "script/args.hpp"
+#include "sim/pore_pressure.hpp"
 #include "sim/simulation.hpp"
 #include "util/error.hpp"
 
@@ -42,7 +43,8 @@ void drain_command(Context& ctx, const Args& args) {
   }
   Simulation& sim = ctx.sim;
   sim.lab.drains[side] = drain;
-  if (sim.pores) sim.pores->set_drain(side, drain);  // at once in a running pore network
+  if (PorePressure* water = sim.find_force<PorePressure>())
+    water->set_drain(side, drain);  // at once in a running pore network
 }
 
 }  // namespace

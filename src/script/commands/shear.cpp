@@ -9,6 +9,7 @@
 #include "script/interpreter.hpp"
 #include "sim/laboratory.hpp"
 #include "sim/motion_guard.hpp"
+#include "sim/pore_pressure.hpp"
 #include "sim/simulation.hpp"
 #include "sim/value_checks.hpp"
 #include "util/error.hpp"
@@ -110,7 +111,8 @@ void shear_command(Context& ctx, const Args& args) {
     check_shear_speeds(sim, options, dt);
   } catch (const Error&) {
     // A refused shear leaves no pore network of its own behind.
-    if (!options.resume && options.drainage == Drainage::Cylinder) sim.pores.reset();
+    if (!options.resume && options.drainage == Drainage::Cylinder)
+      sim.remove_force(PorePressure::kKind);
     throw;
   }
   const double done = options.resume ? shear_axial_strain(sim) : 0.0;
@@ -145,8 +147,9 @@ void shear_command(Context& ctx, const Args& args) {
       ctx.interpreter.warning(floor.str());
     }
   }
-  if (sim.pores && sim.pores->steps() > 0) {
-    const PorePressure& pores = *sim.pores;
+  const PorePressure* water = sim.find_force<PorePressure>();
+  if (water && water->steps() > 0) {
+    const PorePressure& pores = *water;
     const double per_1000 = 1000.0 / static_cast<double>(pores.steps());
     std::ostringstream net;
     net << "pore network: " << pores.remeshes() << " remeshes in " << pores.steps()
