@@ -41,18 +41,20 @@ The slope error reported is the least-squares standard error enlarged for the la
 autocorrelation r1 of the residuals by sqrt((1 + r1) / (1 - r1)) (an AR(1) model of the
 fluctuations; conservative when they decorrelate faster, as DEM fluctuations do).
 """
-import argparse
 import json
+import os
 import sys
 
 import numpy as np
 
+import tool_options
 from thermo_table import ThermoError, read
 
 DEFAULT_WINDOW = 0.20
 DEFAULT_MIN_STRAIN = 0.30
 DEFAULT_TOLERANCES = {"q": 0.8, "p": 0.4, "e": 0.15}
 DEFAULT_MIN_ROWS = 20
+MIN_ROWS_LEAST = 3  # a line through fewer rows has no residual, hence no slope error
 STEADY = ("q", "p", "e")  # the quantities that must be steady
 REPORTED = ("q", "p", "e", "u", "ev")  # mean and spread reported when the column exists
 
@@ -77,6 +79,22 @@ def relative_slope(ea, values):
     return slope / scale, stderr / scale
 
 
+def check_options(window, tolerances, min_strain, min_rows):
+    """ValueError unless the detection options are in their ranges (those of the command line:
+    add_detection_options)."""
+    if not 0.0 < window < 1.0:
+        raise ValueError(f"window must be in (0, 1) (got {window})")
+    if not 0.0 <= min_strain < 1.0:
+        raise ValueError(f"min_strain must be in [0, 1) (got {min_strain})")
+    for k, v in tolerances.items():
+        if k not in DEFAULT_TOLERANCES:
+            raise ValueError(f"no tolerance '{k}' (tolerances: {', '.join(DEFAULT_TOLERANCES)})")
+        if not (0.0 < v < np.inf):
+            raise ValueError(f"the tolerance of {k} must be a positive finite number (got {v})")
+    if isinstance(min_rows, bool) or int(min_rows) != min_rows or min_rows < MIN_ROWS_LEAST:
+        raise ValueError(f"min_rows must be an integer >= {MIN_ROWS_LEAST} (got {min_rows})")
+
+
 def detect(shear, window=DEFAULT_WINDOW, tolerances=None, min_strain=DEFAULT_MIN_STRAIN,
            min_rows=DEFAULT_MIN_ROWS, columns=None):
     """Critical state of one shear (a ThermoTable of its rows).
@@ -87,6 +105,7 @@ def detect(shear, window=DEFAULT_WINDOW, tolerances=None, min_strain=DEFAULT_MIN
     slope_error (per quantity), tolerance, and only when reached: mean and spread (std) per
     quantity."""
     tol = dict(DEFAULT_TOLERANCES, **(tolerances or {}))
+    check_options(window, tol, min_strain, min_rows)
     names = {k: k for k in REPORTED}
     names.update(columns or {})
     result = {"reached": False, "window": window, "tolerance": tol, "min_strain": min_strain}
@@ -95,6 +114,9 @@ def detect(shear, window=DEFAULT_WINDOW, tolerances=None, min_strain=DEFAULT_MIN
         result["reason"] = "no rows"
         return result
     end = float(ea[-1])
+    if not np.isfinite(end):
+        result["reason"] = "ea is not finite at the end of the shear"
+        return result
     rows = ea >= end - window - 1e-9  # 1e-9: a row at exactly end - window, up to rounding
     result.update(ea_start=float(ea[rows][0]), ea_end=end, rows=int(np.count_nonzero(rows)))
     if end < min_strain:
@@ -102,6 +124,9 @@ def detect(shear, window=DEFAULT_WINDOW, tolerances=None, min_strain=DEFAULT_MIN
         return result
     if result["rows"] < min_rows:
         result["reason"] = f"{result['rows']} rows in the window, fewer than {min_rows}"
+        return result
+    if not np.ptp(ea[rows]) > 0.0:
+        result["reason"] = "ea does not change in the window"
         return result
     missing = [names[k] for k in STEADY if names[k] not in shear]
     if missing:
@@ -173,18 +198,23 @@ def format_result(result, label=""):
 
 
 def add_detection_options(parser):
-    """The options of detect(), shared by the tools that call it."""
-    parser.add_argument("--window", type=float, default=DEFAULT_WINDOW,
-                        help=f"axial strain of the window (default {DEFAULT_WINDOW})")
-    parser.add_argument("--min-strain", type=float, default=DEFAULT_MIN_STRAIN,
-                        help=f"least final axial strain (default {DEFAULT_MIN_STRAIN})")
+    """The options of detect(), shared by the tools that call it, with their ranges."""
+    parser.add_argument("--window", type=tool_options.fraction_open, default=DEFAULT_WINDOW,
+                        help=f"axial strain of the window, in (0, 1) (default {DEFAULT_WINDOW})")
+    parser.add_argument("--min-strain", type=tool_options.fraction_from_zero,
+                        default=DEFAULT_MIN_STRAIN,
+                        help=f"least final axial strain, in [0, 1) (default {DEFAULT_MIN_STRAIN})")
     for k, v in DEFAULT_TOLERANCES.items():
-        parser.add_argument(f"--tol-{k}", type=float, default=v,
-                            help=f"tolerance on |d{k}/dea|/{k} (default {v})")
-    parser.add_argument("--min-rows", type=int, default=DEFAULT_MIN_ROWS,
-                        help=f"least rows in the window (default {DEFAULT_MIN_ROWS})")
-    parser.add_argument("--p-column", default="p", help="column of p' (default p)")
-    parser.add_argument("--q-column", default="q", help="column of q (default q)")
+        parser.add_argument(f"--tol-{k}", type=tool_options.positive_float, default=v,
+                            help=f"tolerance on |d{k}/dea|/{k}, > 0 (default {v})")
+    parser.add_argument("--min-rows", type=tool_options.int_at_least(MIN_ROWS_LEAST),
+                        default=DEFAULT_MIN_ROWS,
+                        help=f"least rows in the window, >= {MIN_ROWS_LEAST} "
+                             f"(default {DEFAULT_MIN_ROWS})")
+    parser.add_argument("--p-column", type=tool_options.column_name, default="p",
+                        help="column of p' (default p)")
+    parser.add_argument("--q-column", type=tool_options.column_name, default="q",
+                        help="column of q (default q)")
 
 
 def detection_options(args):
@@ -193,13 +223,22 @@ def detection_options(args):
             "columns": {"p": args.p_column, "q": args.q_column}}
 
 
-def main(argv=None):
-    parser = argparse.ArgumentParser(
+def build_parser():
+    """The command line, every option with its type and range (tool_options)."""
+    parser = tool_options.parser(
+        prog=os.path.basename(__file__),
         description="Critical state of the last shear of a polydem thermo table or log. "
-                    "Exit status 0 when reached, 3 when not, 1 on an error.")
-    parser.add_argument("file", help="thermo table (thermo_modify table) or log.polydem")
+                    "Exit status 0 when reached, 3 when not, 1 on an unreadable input, 2 on a "
+                    "bad command line.")
+    parser.add_argument("file", type=tool_options.existing_file,
+                        help="thermo table (thermo_modify table) or log.polydem")
     add_detection_options(parser)
     parser.add_argument("--json", action="store_true", help="print the result as JSON")
+    return parser
+
+
+def main(argv=None):
+    parser = build_parser()
     args = parser.parse_args(argv)
     try:
         result = detect_in_file(args.file, **detection_options(args))

@@ -22,7 +22,6 @@ a table are listed as missing.
 of its shear, the members that more strain may bring to a critical state
 (examples/study/in.extend continues exactly those), and removes the NAME.more of the others.
 """
-import argparse
 import csv
 import json
 import math
@@ -32,6 +31,7 @@ import sys
 import numpy as np
 
 import critical_state
+import tool_options
 from stats import fit_line, fit_through_origin
 from study import ManifestError, read_manifest
 from thermo_table import ThermoError, read
@@ -214,39 +214,72 @@ def write_more_markers(folder, entries):
     return marked
 
 
-def main(argv=None):
-    parser = argparse.ArgumentParser(description="Critical state line of a polydem study.")
-    parser.add_argument("manifest", help="study manifest (JSON or JSON Lines, see study.py)")
+def member_inputs(runs):
+    """(label, path) of every file the members of a study are read from (their tables and
+    continuations): the inputs an output may not overwrite."""
+    inputs = []
+    for run in runs:
+        inputs.append((f"table of member {run.name}", run.table))
+        inputs += [(f"continuation of member {run.name}", path) for path in run.continued]
+    return inputs
+
+
+def build_parser():
+    """The command line, every option with its type and range (tool_options)."""
+    parser = tool_options.parser(
+        prog=os.path.basename(__file__),
+        description="Critical state line of a polydem study. Exit status 0, 1 when the manifest "
+                    "or a member's table is unreadable, 2 on a bad command line.")
+    parser.add_argument("manifest", type=tool_options.existing_file,
+                        help="study manifest (JSON or JSON Lines, see study.py)")
     critical_state.add_detection_options(parser)
-    parser.add_argument("--confidence", type=float, default=0.95,
-                        help="confidence level of the intervals (default 0.95)")
-    parser.add_argument("--json", metavar="FILE", help="write the fits and members as JSON")
-    parser.add_argument("--csv", metavar="FILE", help="write one CSV row per member")
-    parser.add_argument("--text", metavar="FILE", help="write the text table to FILE as well")
-    parser.add_argument("--more", metavar="DIR",
+    parser.add_argument("--confidence", type=tool_options.fraction_open, default=0.95,
+                        help="confidence level of the intervals, in (0, 1) (default 0.95)")
+    parser.add_argument("--json", metavar="FILE", type=tool_options.writable_output,
+                        help="write the fits and members as JSON")
+    parser.add_argument("--csv", metavar="FILE", type=tool_options.writable_output,
+                        help="write one CSV row per member")
+    parser.add_argument("--text", metavar="FILE", type=tool_options.writable_output,
+                        help="write the text table to FILE as well")
+    parser.add_argument("--more", metavar="DIR", type=tool_options.existing_folder,
                         help="write DIR/NAME.more for each member still moving (for in.extend)")
+    return parser
+
+
+def main(argv=None):
+    parser = build_parser()
     args = parser.parse_args(argv)
+    outputs = [("--json", args.json), ("--csv", args.csv), ("--text", args.text)]
+    inputs = [("manifest", args.manifest)]
+    tool_options.check_outputs(parser, outputs, inputs)
     try:
-        entries = analyse(read_manifest(args.manifest), critical_state.detection_options(args))
+        runs = read_manifest(args.manifest)
     except ManifestError as err:
         print(f"csl: {err}", file=sys.stderr)
         return 1
+    inputs += member_inputs(runs)
+    if args.more:  # the markers written, and the stale ones removed, may not be inputs either
+        outputs += [(f"--more marker of {run.name}", os.path.join(args.more, run.name + ".more"))
+                    for run in runs]
+    tool_options.check_outputs(parser, outputs, inputs)
+    entries = analyse(runs, critical_state.detection_options(args))
     fits = fit_study(entries, args.confidence)
     text = report(entries, fits, args.confidence)
     print(text)
-    if args.text:
-        with open(args.text, "w", encoding="utf-8") as f:
-            f.write(text + "\n")
-    if args.json:
-        write_json(args.json, entries, fits, args.confidence)
-    if args.csv:
-        write_csv(args.csv, entries)
-    if args.more:
-        if not os.path.isdir(args.more):
-            print(f"csl: --more {args.more}: no such folder", file=sys.stderr)
-            return 1
-        marked = write_more_markers(args.more, entries)
-        print(f"{len(marked)} members still moving: marked for more strain in {args.more}")
+    try:
+        if args.text:
+            with open(args.text, "w", encoding="utf-8") as f:
+                f.write(text + "\n")
+        if args.json:
+            write_json(args.json, entries, fits, args.confidence)
+        if args.csv:
+            write_csv(args.csv, entries)
+        if args.more:
+            marked = write_more_markers(args.more, entries)
+            print(f"{len(marked)} members still moving: marked for more strain in {args.more}")
+    except OSError as err:
+        print(f"csl: cannot write {err.filename}: {err.strerror}", file=sys.stderr)
+        return 1
     return 1 if any(x["status"] == "unreadable" for x in entries) else 0
 
 

@@ -13,11 +13,12 @@ over that window: a block bootstrap (blocks of --block of strain, default 0.02, 
 from r with a fixed seed and joined to the window's length), a straight line fitted to each of
 2000 samples. A tolerance at that percentile passes a steady run of this kind 95% of the time.
 """
-import argparse
+import os
 import sys
 
 import numpy as np
 
+import tool_options
 from thermo_table import ThermoError, read
 
 QUANTITIES = ("q", "p", "e")
@@ -61,9 +62,15 @@ def analyse(shear, start=0.15, windows=(0.1, 0.15, 0.2, 0.25), block=0.02):
         raise ThermoError(f"{shear.source}: fewer than 10 rows beyond ea = {start:g}")
     ea = ea[keep]
     row_strain = float(np.mean(np.diff(ea)))
+    if not row_strain > 0.0:
+        raise ThermoError(f"{shear.source}: ea does not grow beyond ea = {start:g}")
     out = {}
     for name in QUANTITIES:
-        r = residuals(ea, np.asarray(shear[name], float)[keep])
+        values = np.asarray(shear[name], float)[keep]
+        if not np.all(np.isfinite(values)) or float(np.mean(values)) == 0.0:
+            raise ThermoError(f"{shear.source}: {name} is not finite, or its mean is 0, beyond "
+                              f"ea = {start:g}: no relative fluctuations")
+        r = residuals(ea, values)
         out[name] = {"sd": float(np.std(r)),
                      "r_half": autocorrelation(r, int(round(0.005 / row_strain))),
                      "r_one": autocorrelation(r, int(round(0.01 / row_strain))),
@@ -72,15 +79,29 @@ def analyse(shear, start=0.15, windows=(0.1, 0.15, 0.2, 0.25), block=0.02):
     return out, row_strain
 
 
+def build_parser():
+    """The command line, every option with its type and range (tool_options)."""
+    parser = tool_options.parser(
+        prog=os.path.basename(__file__),
+        description="Fluctuations of the last shear of a polydem thermo table or log. Exit "
+                    "status 0, 1 on an unreadable input, 2 on a bad command line.")
+    parser.add_argument("file", type=tool_options.existing_file,
+                        help="thermo table (thermo_modify table) or log.polydem")
+    parser.add_argument("--from", dest="start", type=tool_options.fraction_from_zero,
+                        default=0.15,
+                        help="analyse the rows beyond this axial strain, in [0, 1) "
+                             "(default 0.15)")
+    parser.add_argument("--windows", type=tool_options.fraction_open, nargs="+",
+                        default=[0.1, 0.15, 0.2, 0.25],
+                        help="window lengths in axial strain, each in (0, 1) "
+                             "(default 0.1 0.15 0.2 0.25)")
+    parser.add_argument("--block", type=tool_options.fraction_open, default=0.02,
+                        help="bootstrap block length in axial strain, in (0, 1) (default 0.02)")
+    return parser
+
+
 def main(argv=None):
-    parser = argparse.ArgumentParser(description="Fluctuations of the last shear of a polydem "
-                                                 "thermo table or log.")
-    parser.add_argument("file")
-    parser.add_argument("--from", dest="start", type=float, default=0.15,
-                        help="analyse the rows beyond this axial strain (default 0.15)")
-    parser.add_argument("--windows", type=float, nargs="+", default=[0.1, 0.15, 0.2, 0.25])
-    parser.add_argument("--block", type=float, default=0.02,
-                        help="bootstrap block length in axial strain (default 0.02)")
+    parser = build_parser()
     args = parser.parse_args(argv)
     try:
         stats, row_strain = analyse(read(args.file).last_shear(), args.start, args.windows,

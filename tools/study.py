@@ -23,6 +23,7 @@ a name appears twice the later line wins, so a resumed study may append again). 
 A member whose table does not exist (yet) is missing: the tools list it and go on.
 """
 import json
+import math
 import os
 from dataclasses import dataclass
 
@@ -65,8 +66,8 @@ def _number(record, key, where, required):
             value = float(value)
         except ValueError:
             value = None
-    if not isinstance(value, (int, float)) or isinstance(value, bool) or not value > 0:
-        raise ManifestError(f"{where}: '{key}' must be a positive number (Pa)")
+    if not isinstance(value, (int, float)) or isinstance(value, bool) or not 0 < value < math.inf:
+        raise ManifestError(f"{where}: '{key}' must be a positive finite number (Pa)")
     return float(value)
 
 
@@ -133,6 +134,8 @@ def read_manifest(path):
             text = f.read()
     except OSError as err:
         raise ManifestError(f"{path}: {err.strerror}") from None
+    except UnicodeDecodeError as err:
+        raise ManifestError(f"{path}: not a text file (byte {err.start}: {err.reason})") from None
     folder = os.path.dirname(os.path.abspath(path))
     runs = {}
     for where, record in _records(path, text):

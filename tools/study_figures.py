@@ -21,7 +21,6 @@ that did not are drawn as curves and marked "no critical state" in the legend. A
 members are not in the study (e.g. no cylinder members yet) is still written and says so.
 p' and q are drawn from the columns given by --p-column and --q-column (default p and q).
 """
-import argparse
 import os
 import sys
 
@@ -33,6 +32,7 @@ import numpy as np  # noqa: E402
 
 import critical_state  # noqa: E402
 import csl  # noqa: E402
+import tool_options  # noqa: E402
 from study import METHODS, ManifestError, read_manifest  # noqa: E402
 from thermo_table import ThermoTable  # noqa: E402
 
@@ -270,21 +270,39 @@ def write_figures(entries, fits, folder, compare_pc=200e3):
     return paths
 
 
-def main(argv=None):
-    parser = argparse.ArgumentParser(description="Standard figures of a polydem study (PNG).")
-    parser.add_argument("manifest", help="study manifest (JSON or JSON Lines, see study.py)")
-    parser.add_argument("--out", default="figures", help="output folder (default figures)")
-    parser.add_argument("--compare-pc", type=float, default=200e3,
+def build_parser():
+    """The command line, every option with its type and range (tool_options)."""
+    parser = tool_options.parser(
+        prog=os.path.basename(__file__),
+        description="Standard figures of a polydem study (PNG). Exit status 0, 1 when the "
+                    "manifest is unreadable or no member has a table, 2 on a bad command line.")
+    parser.add_argument("manifest", type=tool_options.existing_file,
+                        help="study manifest (JSON or JSON Lines, see study.py)")
+    parser.add_argument("--out", type=tool_options.output_folder, default="figures",
+                        help="output folder, created if missing in a folder that exists "
+                             "(default figures)")
+    parser.add_argument("--compare-pc", type=tool_options.positive_float, default=200e3,
                         help="confining pressure of the constant volume / cylinder comparison "
-                             "(Pa, default 200e3)")
+                             "(Pa, > 0, default 200e3)")
     critical_state.add_detection_options(parser)
+    return parser
+
+
+def main(argv=None):
+    parser = build_parser()
     args = parser.parse_args(argv)
     options = critical_state.detection_options(args)
+    outputs = [(f"figure {name}.png of --out", os.path.join(args.out, f"{name}.png")) for name in FIGURES]
+    inputs = [("manifest", args.manifest)]
+    tool_options.check_outputs(parser, outputs, inputs)
     try:
-        entries = csl.analyse(read_manifest(args.manifest), options)
+        runs = read_manifest(args.manifest)
     except ManifestError as err:
         print(f"study_figures: {err}", file=sys.stderr)
         return 1
+    inputs += csl.member_inputs(runs)
+    tool_options.check_outputs(parser, outputs, inputs)
+    entries = csl.analyse(runs, options)
     use_columns(entries, options["columns"])
     for x in entries:
         if x["status"] in ("missing", "unreadable"):
@@ -293,7 +311,12 @@ def main(argv=None):
     if not any("shear" in x for x in entries):
         print("study_figures: no member has a table to draw", file=sys.stderr)
         return 1
-    for path in write_figures(entries, csl.fit_study(entries), args.out, args.compare_pc):
+    try:
+        paths = write_figures(entries, csl.fit_study(entries), args.out, args.compare_pc)
+    except OSError as err:
+        print(f"study_figures: cannot write {err.filename}: {err.strerror}", file=sys.stderr)
+        return 1
+    for path in paths:
         print(path)
     return 0
 

@@ -27,15 +27,17 @@ new shear restarts ea at 0). Without a stage column, a shear is a maximal block 
 which ea strictly increases, starting at the row it increases from: consolidation rows
 (ea = 0 before any shear) and plain runs after a shear (walls at rest, ea constant) are left out.
 """
-import argparse
-import re
+import os
 import sys
+import warnings
 
 import numpy as np
 
+import tool_options
+
 TEXT_COLUMNS = ("stage",)  # the only columns whose values are words; any other must be numbers
 STAGE_COMMANDS = ("consolidate", "shear", "run")  # commands that start a run with thermo output
-_NAME = re.compile(r"^[A-Za-z_][A-Za-z0-9_\[\].]*$")
+_NAME = tool_options.COLUMN_NAME
 
 
 class ThermoError(Exception):
@@ -77,17 +79,26 @@ class ThermoTable:
         """The distinct stages in order of first appearance ([] without a stage column)."""
         if not self.has_stage:
             return []
+        stage = self.columns["stage"]
+        if len(stage) == 0:
+            return []
+        changes = np.concatenate([[0], np.flatnonzero(stage[1:] != stage[:-1]) + 1])
         seen = []
-        for s in self.columns["stage"]:
-            if s not in seen:
+        for s in stage[changes]:  # the stage at each change: few, however long the table
+            if str(s) not in seen:
                 seen.append(str(s))
         return seen
 
     def stage(self, name):
-        """The rows written by one stage (consolidate, shear, run, ...)."""
+        """The rows written by one stage (consolidate, shear, run, ...); an error naming the
+        stages there are if none of the rows is of that stage."""
         if not self.has_stage:
             raise ThermoError(f"{self.source}: no stage column")
-        return self.take(self.columns["stage"] == name)
+        rows = self.columns["stage"] == name
+        if not np.any(rows):
+            raise ThermoError(f"{self.source}: no row of stage '{name}' (stages: "
+                              f"{' '.join(self.stages()) or 'none'})")
+        return self.take(rows)
 
     def shear_ranges(self):
         """(first, last + 1) row ranges of the shears, in order."""
@@ -127,27 +138,30 @@ class ThermoTable:
 
 
 def _ranges_by_stage(is_shear, ea):
-    ranges, start = [], None
-    for i in range(len(ea) + 1):
-        inside = i < len(ea) and is_shear[i]
-        if start is not None and (not inside or ea[i] < ea[i - 1]):
-            ranges.append((start, i))
-            start = None
-        if inside and start is None:
-            start = i
-    return ranges
+    """Maximal blocks of shear rows along which ea does not decrease (vectorised)."""
+    is_shear = np.asarray(is_shear, bool)
+    n = len(is_shear)
+    if n == 0:
+        return []
+    ea = np.asarray(ea, float)
+    joined = np.zeros(n, bool)  # row i continues the shear of row i - 1
+    joined[1:] = is_shear[1:] & is_shear[:-1] & ~(ea[1:] < ea[:-1])
+    starts = np.flatnonzero(is_shear & ~joined)
+    ends = np.flatnonzero(is_shear & ~np.append(joined[1:], False)) + 1
+    return [(int(a), int(b)) for a, b in zip(starts, ends)]
 
 
 def _ranges_by_strain(ea):
-    ranges, start = [], None
-    for i in range(1, len(ea) + 1):
-        grows = i < len(ea) and ea[i] > ea[i - 1]
-        if grows and start is None:
-            start = i - 1
-        if not grows and start is not None:
-            ranges.append((start, i))
-            start = None
-    return ranges
+    """Maximal blocks of rows along which ea strictly increases, from the row it increases
+    from (vectorised)."""
+    ea = np.asarray(ea, float)
+    if len(ea) < 2:
+        return []
+    grows = np.concatenate([[False], ea[1:] > ea[:-1], [False]])
+    edges = np.diff(grows.astype(np.int8))
+    starts = np.flatnonzero(edges == 1)  # grows[starts + 1]: the block starts at row starts
+    ends = np.flatnonzero(edges == -1) + 1  # the last growing row is ends - 1
+    return [(int(a), int(b)) for a, b in zip(starts, ends)]
 
 
 def _is_number(token):
@@ -174,26 +188,123 @@ def _columns_from_rows(names, rows, where):
     return columns
 
 
+CHUNK_ROWS = 10000  # rows held as text at a time: the memory of reading is that of the arrays
+
+
+class _ColumnBuilder:
+    """Columns built from rows of tokens, converted to arrays every CHUNK_ROWS rows, so that
+    the text of a long table is never all in memory."""
+
+    def __init__(self, names, where):
+        self.names, self.where = list(names), where
+        self.pending, self.parts = [], {n: [] for n in self.names}
+
+    def add(self, line, tokens):
+        self.pending.append((line, tokens))
+        if len(self.pending) >= CHUNK_ROWS:
+            self._flush()
+
+    def _flush(self):
+        if self.pending:
+            for name, values in _columns_from_rows(self.names, self.pending, self.where).items():
+                self.parts[name].append(values)
+            self.pending = []
+
+    def rows(self):
+        return sum(len(p) for p in self.parts[self.names[0]]) + len(self.pending) \
+            if self.names else 0
+
+    def columns(self):
+        self._flush()
+        out = {}
+        for name in self.names:
+            parts = self.parts.pop(name)
+            if not parts:
+                out[name] = np.array([], dtype=str if name in TEXT_COLUMNS else float)
+            else:
+                out[name] = parts[0] if len(parts) == 1 else np.concatenate(parts)
+        return out
+
+
+def _lines(path, errors="strict"):
+    """(line number, line) of a text file, read as it goes."""
+    with open(path, encoding="utf-8", errors=errors) as f:
+        yield from enumerate(f, 1)
+
+
+def _table_header(path):
+    """(line number, names) of the first non-blank line of a table."""
+    for n, line in _lines(path):
+        names = line.split()
+        if names:
+            return n, names
+    raise ThermoError(f"{path}: empty thermo table")
+
+
+def _read_table_rows(path, header_line, names):
+    """The rows of a table read line by line: slower than numpy's reader, but names the line
+    of the first error."""
+    builder = _ColumnBuilder(names, path)
+    for n, line in _lines(path):
+        if n <= header_line:
+            continue
+        tokens = line.split()
+        if not tokens:
+            continue
+        if len(tokens) != len(names):
+            raise ThermoError(
+                f"{path}:{n}: {len(tokens)} values for {len(names)} columns (did thermo_style "
+                "change between runs? read the log file instead)")
+        builder.add(n, tokens)
+    return builder.columns()
+
+
+def _load_table_rows(path, header_line, names):
+    """The rows of a table by numpy's C reader (fast, and the memory of the float array alone);
+    a text column is read through a converter to category codes. ValueError on any row that is
+    not as the header says."""
+    text = [k for k, name in enumerate(names) if name in TEXT_COLUMNS]
+    categories = {}
+
+    def code(value):
+        found = categories.get(value)
+        if found is None:
+            found = categories[value] = float(len(categories))
+        return found
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", UserWarning)  # "input contained no data": a header alone
+        values = np.loadtxt(path, skiprows=header_line, comments=None, ndmin=2, encoding="utf-8",
+                            converters={k: code for k in text}, dtype=float)
+    if values.size == 0:
+        values = np.zeros((0, len(names)))
+    if values.shape[1] != len(names):
+        raise ValueError("not the header's number of columns")
+    labels = np.array(sorted(categories, key=categories.get) or [""], dtype=str)
+    columns = {}
+    for k, name in enumerate(names):
+        if k in text:
+            columns[name] = labels[values[:, k].astype(np.intp)]
+        else:
+            columns[name] = values[:, k]  # a view: the table's memory is the array's
+    return columns
+
+
 def read_table(path):
     """A thermo table file: first line the column names, then one row per thermo output."""
-    with open(path, encoding="utf-8") as f:
-        lines = f.read().splitlines()
-    numbered = [(n, line.split()) for n, line in enumerate(lines, 1) if line.strip()]
-    if not numbered:
-        raise ThermoError(f"{path}: empty thermo table")
-    header_line, names = numbered[0]
+    header_line, names = _table_header(path)
     bad = [n for n in names if not _NAME.match(n) or _is_number(n)]
     if bad:
         raise ThermoError(f"{path}:{header_line}: not a header of column names: '{bad[0]}'")
     if len(set(names)) != len(names):
         raise ThermoError(f"{path}:{header_line}: a column name appears twice")
-    rows = numbered[1:]
-    for n, tokens in rows:
-        if len(tokens) != len(names):
-            raise ThermoError(
-                f"{path}:{n}: {len(tokens)} values for {len(names)} columns (did thermo_style "
-                "change between runs? read the log file instead)")
-    return ThermoTable(names, _columns_from_rows(names, rows, path), str(path))
+    try:
+        columns = _load_table_rows(path, header_line, names)
+    except ValueError:  # a bad row: read again line by line (below) to name it
+        columns = None
+    if columns is None:
+        columns = _read_table_rows(path, header_line, names)
+    return ThermoTable(names, columns, str(path))
 
 
 def _is_header(tokens):
@@ -206,66 +317,80 @@ def _is_row(tokens, header):
         _is_number(t) or name in TEXT_COLUMNS for t, name in zip(tokens, header))
 
 
-def _log_blocks(lines):
-    """Yields (stage, header tokens, [(line number, row tokens)]) for every thermo block."""
+def _log_blocks(lines, path=""):
+    """Yields (stage, header tokens, {name: array}) for every thermo block of (line number,
+    line) pairs; the rows are converted to arrays as they are read."""
     stage, stage_of_block, header, pending, rows = None, None, None, None, None
-    for n, line in enumerate(lines, 1):
+    for n, line in lines:
         tokens = line.split()
         if not tokens:
             continue
         if rows is not None and line.startswith("Loop time"):
-            yield stage_of_block, header, rows
+            yield stage_of_block, header, rows.columns()
             header, rows = None, None
             continue
         if rows is not None and _is_row(tokens, header):
-            rows.append((n, tokens))
+            rows.add(n, tokens)
             continue
         if _is_row(tokens, pending):
-            if rows:
-                yield stage_of_block, header, rows  # a run that ended without Loop time
-            header, stage_of_block, rows = pending, stage, [(n, tokens)]
+            if rows is not None and rows.rows():
+                yield stage_of_block, header, rows.columns()  # a run that ended without Loop time
+            header, stage_of_block = pending, stage
+            rows = _ColumnBuilder(header, path)
+            rows.add(n, tokens)
             pending, stage = None, None  # the next block needs its own command
             continue
         if _is_header(tokens):
             pending = tokens
         if tokens[0] in STAGE_COMMANDS and rows is None:
             stage = tokens[0]
-    if rows:
-        yield stage_of_block, header, rows  # the log of a run still going
+    if rows is not None and rows.rows():
+        yield stage_of_block, header, rows.columns()  # the log of a run still going
 
 
 def read_log(path):
     """The thermo blocks of a log file, one after the other (a column missing from a block
     reads NaN there); a `stage` column when every block's command was echoed."""
-    with open(path, encoding="utf-8", errors="replace") as f:
-        lines = f.read().splitlines()
-    blocks = list(_log_blocks(lines))
+    blocks = list(_log_blocks(_lines(path, errors="replace"), path))
     if not blocks:
         raise ThermoError(f"{path}: no thermo rows (a header line followed by numeric rows)")
     names = []
     for _, header, _ in blocks:
         names += [n for n in header if n not in names]
-    parts = {n: [] for n in names}
-    for _, header, rows in blocks:
-        columns = _columns_from_rows(header, rows, path)
-        for n in names:
-            parts[n].append(columns[n] if n in columns else np.full(len(rows), np.nan))
-    columns = {n: np.concatenate(parts[n]) for n in names}
+    sizes = [len(next(iter(columns.values()))) for _, _, columns in blocks]
+    columns = {}
+    for n in names:
+        parts = [block[n] if n in block else np.full(size, np.nan)
+                 for (_, _, block), size in zip(blocks, sizes)]
+        columns[n] = parts[0] if len(parts) == 1 else np.concatenate(parts)
+        for _, _, block in blocks:
+            block.pop(n, None)  # each column's blocks are freed once joined
     if "stage" not in names and all(stage is not None for stage, _, _ in blocks):
         columns["stage"] = np.concatenate(
-            [np.full(len(rows), stage, dtype=object) for stage, _, rows in blocks]).astype(str)
+            [np.full(size, stage) for (stage, _, _), size in zip(blocks, sizes)]).astype(str)
         names.append("stage")
     return ThermoTable(names, columns, str(path))
 
 
 def is_table_file(path):
     """True when the first non-blank line is a header of names and no run ends in the file
-    (a log has "Loop time" lines; a table never has)."""
-    with open(path, encoding="utf-8", errors="replace") as f:
-        lines = [line for line in f.read().splitlines() if line.strip()]
-    if not lines or not _is_header(lines[0].split()):
+    (a log has "Loop time" lines; a table never has). Reads the file in blocks."""
+    header = None
+    for _, line in _lines(path, errors="replace"):
+        if line.strip():
+            header = line.split()
+            break
+    if header is None or not _is_header(header):
         return False
-    return not any(line.startswith("Loop time") for line in lines)
+    with open(path, "rb") as f:
+        tail = b"\n"  # the end of the block before (a line starts after a newline)
+        while True:
+            block = f.read(1 << 20)
+            if not block:
+                return True
+            if b"\nLoop time" in tail + block:
+                return False
+            tail = block[-16:]
 
 
 def read(path):
@@ -274,6 +399,8 @@ def read(path):
         return read_table(path) if is_table_file(path) else read_log(path)
     except OSError as err:
         raise ThermoError(f"{path}: {err.strerror}") from None
+    except UnicodeDecodeError as err:
+        raise ThermoError(f"{path}: not a text file (byte {err.start}: {err.reason})") from None
 
 
 def _selected(table, args):
@@ -296,15 +423,28 @@ def _describe_stages(table):
     return out or ["no stage column and no ea column"]
 
 
-def main(argv=None):
-    parser = argparse.ArgumentParser(description="Read polydem thermo output (table or log).")
-    parser.add_argument("file", help="thermo table (thermo_modify table) or log.polydem")
+def build_parser():
+    """The command line, every option with its type and range (tool_options)."""
+    parser = tool_options.parser(
+        prog=os.path.basename(__file__),
+        description="Read polydem thermo output (table or log). Exit status 0, 1 on an "
+                    "unreadable input or a column or stage it does not have, 2 on a bad "
+                    "command line.")
+    parser.add_argument("file", type=tool_options.existing_file,
+                        help="thermo table (thermo_modify table) or log.polydem")
     parser.add_argument("--columns", action="store_true", help="list the column names")
     parser.add_argument("--stages", action="store_true", help="list the stages and the shears")
     group = parser.add_mutually_exclusive_group()
-    group.add_argument("--stage", help="only the rows of this stage (consolidate, shear, run)")
+    group.add_argument("--stage", type=tool_options.word,
+                       help="only the rows of this stage (consolidate, shear, run)")
     group.add_argument("--last-shear", action="store_true", help="only the rows of the last shear")
-    parser.add_argument("--print", nargs="+", metavar="COLUMN", help="print these columns")
+    parser.add_argument("--print", nargs="+", metavar="COLUMN", type=tool_options.column_name,
+                        help="print these columns")
+    return parser
+
+
+def main(argv=None):
+    parser = build_parser()
     args = parser.parse_args(argv)
     try:
         table = _selected(read(args.file), args)

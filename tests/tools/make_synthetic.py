@@ -241,5 +241,32 @@ def write_all(folder):
                                    "run          2000"]))
 
 
+def write_large_table(path, rows, seed=11):
+    """A thermo table of `rows` rows (step ea ev e p q s3 u stage) as polydem writes it: 1% of
+    them a consolidation, then one drained shear to 40% with the fluctuations above; for the
+    memory and speed of the tools on long runs. Returns the file's size in bytes."""
+    rng = np.random.default_rng(seed)
+    n_cons = max(rows // 100, 1)
+    n_shear = rows - n_cons
+    pc = 200e3
+    ea = np.linspace(0.0, FINAL_STRAIN, n_shear)
+    curves = drained_curves(ea, pc, "dense", rng)
+    shear = shear_rows(curves, ea, 0)
+    s = np.linspace(0.3, 1.0, n_cons)
+    cons = {"step": np.arange(n_cons), "ea": np.zeros(n_cons), "ev": np.zeros(n_cons),
+            "e": curves["e"][0] + 0.2 * (1.0 - s), "p": pc * s, "q": 0.05 * pc * (1.0 - s),
+            "s3": pc * s, "u": np.zeros(n_cons)}
+    shear["step"] = shear["step"] // STEPS_PER_ROW + n_cons
+    fmt = "%10d" + " %14.7g" * (len(COLUMNS) - 1) + " %14s\n"
+    with open(path, "w", encoding="utf-8") as f:
+        f.write(table_lines([], True)[0] + "\n")
+        for stage, block in (("consolidate", cons), ("shear", shear)):
+            columns = [block[n] for n in COLUMNS]
+            columns[0] = columns[0].astype(int)
+            for i in range(len(columns[0])):
+                f.write(fmt % (*(c[i] for c in columns), stage))
+    return os.path.getsize(path)
+
+
 if __name__ == "__main__":
     write_all(sys.argv[1] if len(sys.argv) > 1 else os.path.join(HERE, "data"))

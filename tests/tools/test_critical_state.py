@@ -145,8 +145,8 @@ def test_cli_exit_status_and_json(data):
     out = run_tool("critical_state.py", data("dense_drained_200kPa.txt"), "--window", "0.3",
                    "--tol-q", "0.01")
     assert out.returncode == 3 and "window ea 10.0-40.0%" in out.stdout
-    out = run_tool("critical_state.py", data("nothing.txt"))
-    assert out.returncode == 1 and "nothing.txt" in out.stderr
+    out = run_tool("critical_state.py", data("nothing.txt"))  # a bad command line: exit 2
+    assert out.returncode == 2 and "no such file" in out.stderr and "nothing.txt" in out.stderr
 
 
 def test_real_short_shear_is_not_a_critical_state(data):

@@ -135,7 +135,11 @@ def test_manifest_as_json_lines_later_line_wins(tmp_path, data):
     ('{"runs": [{"table": "a.txt", "method": "wet", "density": "dense", "pc": 1}]}',
      "run 1: 'method' must be one of drained, constant_volume, cylinder"),
     ('{"runs": [{"table": "a.txt", "method": "drained", "density": "dense", "pc": -5}]}',
-     "'pc' must be a positive number"),
+     "'pc' must be a positive finite number"),
+    ('{"runs": [{"table": "a.txt", "method": "drained", "density": "dense", "pc": Infinity}]}',
+     "'pc' must be a positive finite number"),
+    ('{"runs": [{"table": "a.txt", "method": "drained", "density": "dense", "pc": "nan"}]}',
+     "'pc' must be a positive finite number"),
     ('{"runs": [{"table": "a.txt", "method": "drained", "density": "dense", "pc": 1, '
      '"Kw": 1}]}', "unknown key 'Kw'"),
     ('{"runs": [{"method": "drained", "density": "dense", "pc": 1}]}', "'table' must be"),
@@ -151,8 +155,12 @@ def test_manifest_errors_name_the_file_and_member(tmp_path, text, message):
 
 
 def test_cli_bad_manifest_and_unreadable_member(tmp_path):
-    out = run_tool("csl.py", tmp_path / "none.json")
-    assert out.returncode == 1 and "none.json" in out.stderr
+    out = run_tool("csl.py", tmp_path / "none.json")  # not there: a bad command line
+    assert out.returncode == 2 and "none.json" in out.stderr
+    (tmp_path / "binary.json").write_bytes(b"\xff\xfe\x00garbage")
+    out = run_tool("csl.py", tmp_path / "binary.json")  # there, but unreadable
+    assert out.returncode == 1 and "not a text file" in out.stderr
+    assert "Traceback" not in out.stderr
     (tmp_path / "bad.txt").write_text("step ea q\n0 0 1 2\n")
     (tmp_path / "s.json").write_text('{"runs": [{"table": "bad.txt", "method": "drained", '
                                      '"density": "dense", "pc": 200e3}]}')

@@ -129,4 +129,4 @@ def test_csl_more_option_writes_the_markers(tmp_path):
     assert "1 members still moving" in result.stdout
     assert (folder / "dense_drained_200e3.more").exists()
     missing = run_tool("csl.py", str(tmp_path / "study.jsonl"), "--more", str(tmp_path / "no"))
-    assert missing.returncode == 1 and "no such folder" in missing.stderr
+    assert missing.returncode == 2 and "no such folder" in missing.stderr

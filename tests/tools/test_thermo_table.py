@@ -181,8 +181,8 @@ def test_cli_columns_stages_and_print(data):
 
 
 def test_cli_error_exit_status(data, tmp_path):
-    out = run_tool("thermo_table.py", str(tmp_path / "absent.txt"))
-    assert out.returncode == 1 and "absent.txt" in out.stderr
+    out = run_tool("thermo_table.py", str(tmp_path / "absent.txt"))  # a bad command line
+    assert out.returncode == 2 and "no such file" in out.stderr and "absent.txt" in out.stderr
     out = run_tool("thermo_table.py", data("formats", "with_stage.txt"), "--print", "zz")
     assert out.returncode == 1 and "no column 'zz'" in out.stderr
 
