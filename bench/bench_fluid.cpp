@@ -83,13 +83,13 @@ Options parse(int argc, char** argv) {
 
 // The storage order after a sort: order[k] = old index of the particle now at k.
 bool follow_sort(const Simulation& sim, std::vector<int>& ids, PoreNetwork& net) {
-  if (ids == sim.particles.id) return false;
+  if (ids == sim.particles().id) return false;
   std::vector<int> old_index(ids.size());
   for (std::size_t i = 0; i < ids.size(); ++i) old_index[ids[i] - 1] = static_cast<int>(i);
   std::vector<int> order(ids.size());
-  for (std::size_t k = 0; k < order.size(); ++k) order[k] = old_index[sim.particles.id[k] - 1];
+  for (std::size_t k = 0; k < order.size(); ++k) order[k] = old_index[sim.particles().id[k] - 1];
   net.permute_particles(order);
-  ids = sim.particles.id;
+  ids = sim.particles().id;
   return true;
 }
 
@@ -113,12 +113,12 @@ public:
   void end_of_step(Simulation& sim) override {
     if (follow_sort(sim, ids_, net_)) ++sorts;
     if (!(dt_ > 0.0)) dt_ = sim.timestep();  // auto: recomputed at each call; fixed in a run
-    const bool inverted = net_.advance(sim.particles, sim.walls, dt_);
+    const bool inverted = net_.advance(sim.particles(), sim.walls(), dt_);
     iterations += net_.last_solve().iterations;
     factorisations += net_.last_solve().factorised;
     if (inverted || net_.steps_since_remesh() >= remesh_) {
       inversions += inverted;
-      net_.remesh(sim.particles, sim.walls);
+      net_.remesh(sim.particles(), sim.walls());
       ++remeshes;
       const RemeshReport& r = net_.last_remesh();
       max_drift = std::max(max_drift, r.max_volume_drift);
@@ -127,7 +127,7 @@ public:
       if (std::getenv("BENCH_FLUID_VERBOSE"))
         std::printf(
             "remesh at step %ld: shift %.4g Pa, drift max %.3g rms %.3g, %d pores remapped\n",
-            sim.step, r.pressure_shift, r.max_volume_drift, r.rms_volume_drift,
+            sim.step(), r.pressure_shift, r.max_volume_drift, r.rms_volume_drift,
             r.remap.changed_new);
     }
     forces(net_, force_, torque_);
@@ -145,9 +145,9 @@ private:
 };
 
 void stiffness_report(const Simulation& sim, const PoreNetwork& net) {
-  const Particles& p = sim.particles;
+  const Particles& p = sim.particles();
   double kn = 0.0;
-  for (const Material& m : sim.materials) kn = std::max(kn, m.kn);
+  for (const Material& m : sim.materials()) kn = std::max(kn, m.kn);
   const double dt0 = sim.timestep();
   std::printf("contact stiffness kn %.3g N/m, drained time step %.4g s (safety %.2g)\n", kn, dt0,
               sim.timestep_safety());
@@ -232,21 +232,21 @@ int main(int argc, char** argv) {
   read_restart(sim, o.restart);
   PoreNetworkSettings settings;
   settings.kw = o.kw;
-  settings.thickness = sim.thickness;
+  settings.thickness = sim.thickness();
   settings.solver = o.solver;
   settings.tolerance = o.tolerance;
   PoreNetwork net(settings);
-  net.start(sim.particles, sim.shapes, sim.walls);
+  net.start(sim.particles(), sim.shapes(), sim.walls());
   std::printf("particles %zu, pores %zu, pipes %zu, wall faces %zu, spacing %.4g m\n",
-              sim.particles.size(), net.pore_count(), net.mesh().pipes.size(),
+              sim.particles().size(), net.pore_count(), net.mesh().pipes.size(),
               net.mesh().wall_faces.size(), net.settings().spacing);
   if (o.stiffness) {
     stiffness_report(sim, net);
     return 0;
   }
-  const double v = 0.5 * o.rate * sim.walls.height();
-  sim.walls.velocity = {0.0, 0.0, v, -v};
-  FollowNetwork follow(net, o.remesh, sim.particles.size(), sim.particles.id);
+  const double v = 0.5 * o.rate * sim.walls().height();
+  sim.modify_walls([&](Walls& w) { w.velocity = {0.0, 0.0, v, -v}; });
+  FollowNetwork follow(net, o.remesh, sim.particles().size(), sim.particles().id);
   const double w0 = net.water();
   sim.run(o.steps, &follow);
   const double dt = sim.timestep();

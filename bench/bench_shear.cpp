@@ -58,14 +58,14 @@ void add_study_shapes(Simulation& sim) {
 
 double mean_wall_stress(const Simulation& sim) {
   double s = 0.0;
-  for (int side = 0; side < kWallCount; ++side) s += sim.walls.stress(side, sim.thickness);
+  for (int side = 0; side < kWallCount; ++side) s += sim.walls().stress(side, sim.thickness());
   return 0.25 * s;
 }
 
 double solid_fraction(const Simulation& sim) {
   double solid = 0.0;
-  for (int shape : sim.particles.shape) solid += sim.shapes[shape].area;
-  return solid / sim.walls.area();
+  for (int shape : sim.particles().shape) solid += sim.shapes()[shape].area;
+  return solid / sim.walls().area();
 }
 
 // Walls close fast to a solid fraction of 0.7, then a PFC-style servo on each wall pair,
@@ -73,41 +73,47 @@ double solid_fraction(const Simulation& sim) {
 // until the mean stress stays within 10% of `target`.
 void compact(Simulation& sim, double target, double speed) {
   while (solid_fraction(sim) < 0.7) {
-    sim.walls.velocity = {speed, -speed, speed, -speed};
+    sim.modify_walls([&](Walls& w) { w.velocity = {speed, -speed, speed, -speed}; });
     sim.run(200);
   }
   const long chunk = 50;
   const double dt = sim.timestep();
-  const double kn = sim.materials[0].kn;
+  const double kn = sim.materials()[0].kn;
   int settled = 0;
   for (int k = 0; k < 20000 && settled < 10; ++k) {
     for (int pair = 0; pair < 2; ++pair) {
       const int a = 2 * pair;
-      const double s =
-          0.5 * (sim.walls.stress(a, sim.thickness) + sim.walls.stress(a + 1, sim.thickness));
-      const double nc = std::max(1, sim.walls.contacts[a] + sim.walls.contacts[a + 1]) * 0.5;
-      const double gain = 0.5 / chunk * sim.walls.length(a) * sim.thickness / (kn * nc * dt);
+      const double s = 0.5 * (sim.walls().stress(a, sim.thickness()) +
+                              sim.walls().stress(a + 1, sim.thickness()));
+      const double nc = std::max(1, sim.walls().contacts[a] + sim.walls().contacts[a + 1]) * 0.5;
+      const double gain = 0.5 / chunk * sim.walls().length(a) * sim.thickness() / (kn * nc * dt);
       const double v = std::clamp(gain * (target - s), -speed, speed);
-      sim.walls.velocity[a] = v;
-      sim.walls.velocity[a + 1] = -v;
+      sim.modify_walls([&](Walls& w) {
+        w.velocity[a] = v;
+        w.velocity[a + 1] = -v;
+      });
     }
     sim.run(chunk);
     settled = std::fabs(mean_wall_stress(sim) - target) < 0.1 * target ? settled + 1 : 0;
     if (std::getenv("POLYDEM_BENCH_VERBOSE") && k % 20 == 0)
-      std::fprintf(stderr, "compact: step %ld stress %.4g solid fraction %.4f\n", sim.step,
+      std::fprintf(stderr, "compact: step %ld stress %.4g solid fraction %.4f\n", sim.step(),
                    mean_wall_stress(sim), solid_fraction(sim));
   }
-  sim.walls.velocity = {0, 0, 0, 0};
+  sim.modify_walls([&](Walls& w) { w.velocity = {0, 0, 0, 0}; });
 }
 
 void prepare_tile(Simulation& sim) {
   add_study_shapes(sim);
   sim.add_material({"soft", 2650, 2.0e6, 1.0e6, 0.0});  // frictionless: dense
-  sim.contact.damping = Damping::Local;
-  sim.contact.local_alpha = 0.7;
-  sim.walls.active = true;
-  sim.walls.position = {0.0, kWidth, 0.0, kHeight};
-  sim.walls.friction = 0.0;
+  sim.modify_contact([&](ContactSettings& c) {
+    c.damping = Damping::Local;
+    c.local_alpha = 0.7;
+  });
+  sim.modify_walls([&](Walls& w) {
+    w.active = true;
+    w.position = {0.0, kWidth, 0.0, kHeight};
+    w.friction = 0.0;
+  });
   RandomSampleSpec spec;
   spec.count = 1000;
   for (int s = 0; s < 9; ++s) spec.shapes.push_back(s);
@@ -124,20 +130,22 @@ void prepare_tile(Simulation& sim) {
 // Copies the tile nx * ny times into `out`, side by side.
 void tile(const Simulation& tile, int nx, int ny, Simulation& out) {
   add_study_shapes(out);
-  out.add_material(tile.materials[0]);
-  out.contact = tile.contact;
-  const double w = tile.walls.width();
-  const double h = tile.walls.height();
-  const Vec2 origin{tile.walls.position[kLeft], tile.walls.position[kBottom]};
+  out.add_material(tile.materials()[0]);
+  out.set_contact(tile.contact());
+  const double w = tile.walls().width();
+  const double h = tile.walls().height();
+  const Vec2 origin{tile.walls().position[kLeft], tile.walls().position[kBottom]};
   for (int ty = 0; ty < ny; ++ty)
     for (int tx = 0; tx < nx; ++tx)
-      for (std::size_t i = 0; i < tile.particles.size(); ++i) {
-        const Vec2 x = tile.particles.position[i] - origin + Vec2{tx * w, ty * h};
-        out.add_particle(tile.particles.shape[i], 0, x, tile.particles.angle[i]);
+      for (std::size_t i = 0; i < tile.particles().size(); ++i) {
+        const Vec2 x = tile.particles().position[i] - origin + Vec2{tx * w, ty * h};
+        out.add_particle(tile.particles().shape[i], 0, x, tile.particles().angle[i]);
       }
-  out.walls.active = true;
-  out.walls.position = {0.0, nx * w, 0.0, ny * h};
-  out.walls.friction = 0.0;
+  out.modify_walls([&](Walls& walls) {
+    walls.active = true;
+    walls.position = {0.0, nx * w, 0.0, ny * h};
+    walls.friction = 0.0;
+  });
   out.set_timestep_auto(0.1);
 }
 
@@ -205,20 +213,22 @@ int main(int argc, char** argv) {
   // The tiles abut along straight seams (the walls of the tile); the seams stay a little
   // looser than the tiles, which the benchmark accepts: a compaction of 100 tiles at the soft
   // stiffness would take far longer than the measurement.
-  sim.materials[0].kn = 2.0e8;
-  sim.materials[0].ks = 1.0e8;
-  sim.materials[0].friction = 0.5;
+  Material sand = sim.materials()[0];
+  sand.kn = 2.0e8;
+  sand.ks = 1.0e8;
+  sand.friction = 0.5;
+  sim.add_material(sand);
   sim.set_timestep_auto(0.1);
   sim.run(1000);
 
   // Measured segment: slow axial compression, 0.1/s.
   const double rate = 0.1;
-  const double v = 0.5 * rate * sim.walls.height();
-  sim.walls.velocity = {0.0, 0.0, v, -v};
-  const long builds_before = sim.grid.builds();
+  const double v = 0.5 * rate * sim.walls().height();
+  sim.modify_walls([&](Walls& w) { w.velocity = {0.0, 0.0, v, -v}; });
+  const long builds_before = sim.grid().builds();
   // The measured steps in `repeat` consecutive runs, each timed: the best and the median
   // segment tell the speed of the code from the noise of a shared machine.
-  const double n = static_cast<double>(sim.particles.size());
+  const double n = static_cast<double>(sim.particles().size());
   std::vector<double> rates;
   RunSummary summary;
   double seconds = 0.0;
@@ -258,14 +268,14 @@ int main(int argc, char** argv) {
   }
   omp_set_num_threads(threads);
 #endif
-  std::printf("particles            %ld\n", static_cast<long>(sim.particles.size()));
+  std::printf("particles            %ld\n", static_cast<long>(sim.particles().size()));
   std::printf("threads              %d\n", threads);
   std::printf("steps                %ld\n", steps);
   std::printf("time step            %.4g s\n", sim.timestep());
   std::printf("wall stress          %.4g Pa\n", mean_wall_stress(sim));
   std::printf("contacts/particle    %.3f\n", static_cast<double>(contact_count(sim)) / n);
-  std::printf("candidate pairs/part %.3f\n", static_cast<double>(sim.contacts.size()) / n);
-  std::printf("neighbour builds     %ld\n", sim.grid.builds() - builds_before);
+  std::printf("candidate pairs/part %.3f\n", static_cast<double>(sim.contacts().size()) / n);
+  std::printf("neighbour builds     %ld\n", sim.grid().builds() - builds_before);
   std::printf("seconds              %.3f\n", seconds);
   std::printf("particle-steps/s     %.4g\n", n * static_cast<double>(steps) / seconds);
   if (repeat > 1) {

@@ -5,7 +5,7 @@
 namespace polydem {
 
 double kinetic_energy(const Simulation& sim) {
-  const Particles& p = sim.particles;
+  const Particles& p = sim.particles();
   double e = 0.0;
   for (std::size_t i = 0; i < p.size(); ++i)
     e += 0.5 * (p.mass[i] * norm2(p.velocity[i]) + p.inertia[i] * p.omega[i] * p.omega[i]);
@@ -13,22 +13,22 @@ double kinetic_energy(const Simulation& sim) {
 }
 
 Vec2 momentum(const Simulation& sim) {
-  const Particles& p = sim.particles;
+  const Particles& p = sim.particles();
   Vec2 m;
   for (std::size_t i = 0; i < p.size(); ++i) m += p.velocity[i] * p.mass[i];
   return m;
 }
 
-std::size_t contact_count(const Simulation& sim) { return sim.contacts.touching_count(); }
+std::size_t contact_count(const Simulation& sim) { return sim.contacts().touching_count(); }
 
 double coordination_number(const Simulation& sim) {
-  const std::size_t n = sim.particles.size();
+  const std::size_t n = sim.particles().size();
   return n ? 2.0 * static_cast<double>(contact_count(sim)) / static_cast<double>(n) : 0.0;
 }
 
 double unbalanced_force_ratio(const Simulation& sim) {
-  const Particles& p = sim.particles;
-  const ContactList& c = sim.contacts;
+  const Particles& p = sim.particles();
+  const ContactList& c = sim.contacts();
   double net = 0.0;
   for (std::size_t i = 0; i < p.size(); ++i) net += norm(p.force[i]);
   double contact_sum = 0.0;
@@ -40,8 +40,8 @@ double unbalanced_force_ratio(const Simulation& sim) {
   }
   for (int s = 0; s < kWallCount; ++s) {
     // Wall contacts count as contact forces too: their mean is taken per contact.
-    touching += static_cast<std::size_t>(sim.walls.contacts[s]);
-    contact_sum += norm(sim.walls.force[s]);
+    touching += static_cast<std::size_t>(sim.boundary().face_contacts(s));
+    contact_sum += norm(sim.boundary().face_force(s));
   }
   if (touching == 0 || contact_sum == 0.0 || p.empty()) return 0.0;
   return (net / static_cast<double>(p.size())) / (contact_sum / static_cast<double>(touching));

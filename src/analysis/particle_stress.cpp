@@ -36,8 +36,8 @@ StressTensor love_weber_stress(Vec2 centroid, double volume, const ParticleConta
 }
 
 std::vector<StressTensor> particle_stresses(const Simulation& sim) {
-  const Particles& p = sim.particles;
-  const ContactList& c = sim.contacts;
+  const Particles& p = sim.particles();
+  const ContactList& c = sim.contacts();
   // Contact forces of every particle, gathered in pair order (then walls), so the sums have an
   // order fixed by the state.
   std::vector<std::vector<ParticleContactForce>> forces(p.size());
@@ -47,18 +47,19 @@ std::vector<StressTensor> particle_stresses(const Simulation& sim) {
     forces[pair.i].push_back({c.force[k], c.point[k]});
     forces[pair.j].push_back({-c.force[k], c.point[k]});
   }
-  for (const WallContact& w : sim.walls.touching) forces[w.particle].push_back({w.force, w.point});
+  for (const WallContact& w : sim.boundary().touching)
+    forces[w.particle].push_back({w.force, w.point});
   std::vector<StressTensor> stress(p.size());
   for (std::size_t i = 0; i < p.size(); ++i) {
-    const double volume = sim.shapes[p.shape[i]].area * sim.thickness;
+    const double volume = sim.shapes()[p.shape[i]].area * sim.thickness();
     stress[i] = love_weber_stress(p.position[i], volume, forces[i].data(), forces[i].size());
   }
   return stress;
 }
 
 std::vector<int> particle_coordination(const Simulation& sim) {
-  const ContactList& c = sim.contacts;
-  std::vector<int> count(sim.particles.size(), 0);
+  const ContactList& c = sim.contacts();
+  std::vector<int> count(sim.particles().size(), 0);
   for (std::size_t k = 0; k < c.size() && k < c.touching.size(); ++k) {
     if (!c.touching[k]) continue;
     ++count[c.pairs[k].i];

@@ -37,7 +37,7 @@ StressTensor love_weber_stress(Vec2 centroid, double volume, const ParticleConta
                                std::size_t count);
 
 // Stress of every particle, in particle order. Particle-particle contacts come from the last
-// force evaluation (sim.contacts); wall contacts are evaluated read-only at the current
+// force evaluation (sim.contacts()); wall contacts are evaluated read-only at the current
 // configuration with the stored tangential history (see particle_stress.cpp).
 std::vector<StressTensor> particle_stresses(const Simulation& sim);
 

@@ -12,11 +12,6 @@ namespace polydem {
 
 namespace {
 
-void require_walls(const Simulation& sim, const char* what) {
-  if (!sim.walls.active)
-    throw Error(std::string(what) + " needs walls: give `walls box ...` first");
-}
-
 // Adds -f (x) r of one contact (f the force on the particle, r its arm from the centroid).
 void add_term(double sum[2][2], Vec2 f, Vec2 r) {
   sum[0][0] -= f.x * r.x;
@@ -27,24 +22,24 @@ void add_term(double sum[2][2], Vec2 f, Vec2 r) {
 
 // The wall contact forces on the particles, as the last force evaluation found them.
 void add_wall_terms(const Simulation& sim, double sum[2][2]) {
-  for (const WallContact& c : sim.walls.touching)
-    add_term(sum, c.force, c.point - sim.particles.position[c.particle]);
+  for (const WallContact& c : sim.boundary().touching)
+    add_term(sum, c.force, c.point - sim.particles().position[c.particle]);
 }
 
 }  // namespace
 
 Stress2 love_weber_stress(const Simulation& sim) {
-  require_walls(sim, "the Love-Weber stress");
+  require_box(sim, "the Love-Weber stress");
   double sum[2][2] = {{0, 0}, {0, 0}};
-  const ContactList& c = sim.contacts;
-  const Particles& p = sim.particles;
+  const ContactList& c = sim.contacts();
+  const Particles& p = sim.particles();
   for (std::size_t k = 0; k < c.size(); ++k) {
     if (!c.touching[k]) continue;
     const PairIndex pr = c.pairs[k];
     add_term(sum, c.force[k], p.position[pr.j] - p.position[pr.i]);
   }
   add_wall_terms(sim, sum);
-  const double volume = sim.walls.area() * sim.thickness;
+  const double volume = sim.boundary().area() * sim.thickness();
   Stress2 s;
   if (!(volume > 0.0)) return s;
   s.xx = sum[0][0] / volume;
@@ -54,15 +49,15 @@ Stress2 love_weber_stress(const Simulation& sim) {
 }
 
 Stress2 dynamic_stress(const Simulation& sim) {
-  require_walls(sim, "the dynamic stress");
-  const Particles& p = sim.particles;
-  const Vec2 centre = sim.walls.imposed_field().centre;
+  require_box(sim, "the dynamic stress");
+  const Particles& p = sim.particles();
+  const Vec2 centre = sim.boundary().imposed_field().centre;
   double sum[2][2] = {{0, 0}, {0, 0}};
   // The net contact force of each particle: its net force without the force terms' (gravity,
   // the pore water) of the same evaluation.
   for (std::size_t i = 0; i < p.size(); ++i)
     add_term(sum, p.force[i] - sim.term_force_on(i), p.position[i] - centre);
-  const double volume = sim.walls.area() * sim.thickness;
+  const double volume = sim.boundary().area() * sim.thickness();
   Stress2 s;
   if (!(volume > 0.0)) return s;
   s.xx = sum[0][0] / volume;
@@ -79,10 +74,10 @@ double dynamic_stress_ratio(const Simulation& sim) {
 }
 
 Stress2 boundary_stress(const Simulation& sim) {
-  require_walls(sim, "the boundary stress");
+  require_box(sim, "the boundary stress");
   Stress2 s;
-  s.xx = pair_stress(sim.walls, kPairX, sim.thickness);
-  s.yy = pair_stress(sim.walls, kPairY, sim.thickness);
+  s.xx = pair_stress(sim.boundary(), kPairX, sim.thickness());
+  s.yy = pair_stress(sim.boundary(), kPairY, sim.thickness());
   return s;
 }
 
@@ -102,19 +97,19 @@ PrincipalStresses principal_stresses(const Stress2& s) {
 }
 
 double void_ratio(const Simulation& sim) {
-  require_walls(sim, "the void ratio");
+  require_box(sim, "the void ratio");
   const double as = solid_area(sim);
   if (!(as > 0.0)) throw Error("the void ratio needs particles");
-  return (sim.walls.area() - as) / as;
+  return (sim.boundary().area() - as) / as;
 }
 
 LabStrains lab_strains(const Simulation& sim) {
-  const Laboratory& lab = sim.lab;
+  const Laboratory& lab = sim.lab();
   LabStrains e;
-  if (!lab.sheared || !sim.walls.active) return e;
+  if (!lab.sheared || !sim.boundary().present()) return e;
   e.axial = shear_axial_strain(sim);  // the strain the shear stage stops at
-  e.lateral = (lab.width0 - sim.walls.width()) / lab.width0;
-  e.volumetric = (lab.area0 - sim.walls.area()) / lab.area0;
+  e.lateral = (lab.width0 - sim.boundary().width()) / lab.width0;
+  e.volumetric = (lab.area0 - sim.boundary().area()) / lab.area0;
   return e;
 }
 
@@ -138,18 +133,18 @@ double fabric_anisotropy(const std::vector<Vec2>& normals) {
 
 double contact_fabric_anisotropy(const Simulation& sim) {
   std::vector<Vec2> normals;
-  const ContactList& c = sim.contacts;
+  const ContactList& c = sim.contacts();
   for (std::size_t k = 0; k < c.size(); ++k)
     if (c.touching[k]) normals.push_back(c.normal[k]);
   return fabric_anisotropy(normals);
 }
 
 double inertial_number(const Simulation& sim) {
-  if (!sim.lab.shearing || !sim.walls.active || sim.particles.empty()) return 0.0;
+  if (!sim.lab().shearing || !sim.boundary().present() || sim.particles().empty()) return 0.0;
   const double p = particle_mean_stress(sim);
   if (!(p > 0.0)) return 0.0;
   // The rate in force: R, or less under the shear's inertial cap.
-  return sim.lab.axial_rate * mean_particle_size(sim) * std::sqrt(grain_density(sim) / p);
+  return sim.lab().axial_rate * mean_particle_size(sim) * std::sqrt(grain_density(sim) / p);
 }
 
 double excess_pore_pressure(const Simulation& sim) {
@@ -157,10 +152,10 @@ double excess_pore_pressure(const Simulation& sim) {
     const PoreNetwork& net = water->network();
     return net.mean_pressure() - net.settings().u0;
   }
-  const Laboratory& lab = sim.lab;
-  if (!lab.sheared || lab.shear_drainage != Drainage::ConstantVolume || !sim.walls.active)
+  const Laboratory& lab = sim.lab();
+  if (!lab.sheared || lab.shear_drainage != Drainage::ConstantVolume || !sim.boundary().present())
     return 0.0;
-  return lab.lateral_stress0 - pair_stress(sim.walls, kPairX, sim.thickness);
+  return lab.lateral_stress0 - pair_stress(sim.boundary(), kPairX, sim.thickness());
 }
 
 PoreWaterReading pore_water(const Simulation& sim) {
@@ -178,9 +173,9 @@ PoreWaterReading pore_water(const Simulation& sim) {
 }
 
 double total_mean_stress(const Simulation& sim) {
-  require_walls(sim, "the total stress");
-  return 0.5 * (pair_total_stress(sim.walls, kPairX, sim.thickness) +
-                pair_total_stress(sim.walls, kPairY, sim.thickness));
+  require_box(sim, "the total stress");
+  return 0.5 * (pair_total_stress(sim.boundary(), kPairX, sim.thickness()) +
+                pair_total_stress(sim.boundary(), kPairY, sim.thickness()));
 }
 
 }  // namespace polydem

@@ -16,18 +16,18 @@ namespace {
 
 using Getter = std::function<double(const Simulation&)>;
 
-const Walls& active_walls(const Simulation& s) {
-  if (!s.walls.active) throw Error("needs walls: give `walls box ...` first");
-  return s.walls;
+const Boundary& active_walls(const Simulation& s) {
+  if (!s.boundary().present()) throw Error("needs walls: give `walls box ...` first");
+  return s.boundary();
 }
 
 const std::map<std::string, Getter>& getters() {
   static const std::map<std::string, Getter> table = {
-      {"step", [](const Simulation& s) { return static_cast<double>(s.step); }},
-      {"time", [](const Simulation& s) { return s.time; }},
+      {"step", [](const Simulation& s) { return static_cast<double>(s.step()); }},
+      {"time", [](const Simulation& s) { return s.time(); }},
       {"dt", [](const Simulation& s) { return s.timestep(); }},
-      {"atoms", [](const Simulation& s) { return static_cast<double>(s.particles.size()); }},
-      {"particles", [](const Simulation& s) { return static_cast<double>(s.particles.size()); }},
+      {"atoms", [](const Simulation& s) { return static_cast<double>(s.particles().size()); }},
+      {"particles", [](const Simulation& s) { return static_cast<double>(s.particles().size()); }},
       {"ke", [](const Simulation& s) { return kinetic_energy(s); }},
       {"px", [](const Simulation& s) { return momentum(s).x; }},
       {"py", [](const Simulation& s) { return momentum(s).y; }},
@@ -35,7 +35,7 @@ const std::map<std::string, Getter>& getters() {
       {"cn", [](const Simulation& s) { return coordination_number(s); }},
       {"ufr", [](const Simulation& s) { return unbalanced_force_ratio(s); }},
       // Biaxial laboratory (analysis/soil.hpp, manual/thermo_keywords.md).
-      {"npart", [](const Simulation& s) { return static_cast<double>(s.particles.size()); }},
+      {"npart", [](const Simulation& s) { return static_cast<double>(s.particles().size()); }},
       {"ea", [](const Simulation& s) { return lab_strains(s).axial; }},
       {"el", [](const Simulation& s) { return lab_strains(s).lateral; }},
       {"ev", [](const Simulation& s) { return lab_strains(s).volumetric; }},
@@ -66,12 +66,12 @@ const std::map<std::string, Getter>& getters() {
       {"qdrain", [](const Simulation& s) { return pore_water(s).drain_flow; }},
       {"ptot", [](const Simulation& s) { return total_mean_stress(s); }},
       {"wxx",
-       [](const Simulation& s) { return pair_stress(active_walls(s), kPairX, s.thickness); }},
+       [](const Simulation& s) { return pair_stress(active_walls(s), kPairX, s.thickness()); }},
       {"wyy",
-       [](const Simulation& s) { return pair_stress(active_walls(s), kPairY, s.thickness); }},
+       [](const Simulation& s) { return pair_stress(active_walls(s), kPairY, s.thickness()); }},
       {"inertial", [](const Simulation& s) { return inertial_number(s); }},
       // The axial strain rate in force (1/s; 0 when no shear runs).
-      {"erate", [](const Simulation& s) { return s.lab.shearing ? s.lab.axial_rate : 0.0; }},
+      {"erate", [](const Simulation& s) { return s.lab().shearing ? s.lab().axial_rate : 0.0; }},
       {"ac", [](const Simulation& s) { return contact_fabric_anisotropy(s); }},
       {"width", [](const Simulation& s) { return active_walls(s).width(); }},
       {"height", [](const Simulation& s) { return active_walls(s).height(); }},

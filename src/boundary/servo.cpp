@@ -23,38 +23,8 @@ double servo_speed(double gain, double measured, double target, double max_speed
   return std::clamp(v, -max_speed, max_speed);
 }
 
-double pair_stress(const Walls& walls, int pair, double thickness) {
-  const int a = pair == kPairX ? kLeft : kBottom;
-  return 0.5 * (walls.stress(a, thickness) + walls.stress(a + 1, thickness));
-}
-
-double pair_spring_stress(const Walls& walls, int pair, double thickness) {
-  const int a = pair == kPairX ? kLeft : kBottom;
-  return 0.5 * (walls.spring_stress(a, thickness) + walls.spring_stress(a + 1, thickness));
-}
-
-double pair_total_stress(const Walls& walls, int pair, double thickness) {
-  const int a = pair == kPairX ? kLeft : kBottom;
-  return 0.5 * (walls.total_stress(a, thickness) + walls.total_stress(a + 1, thickness));
-}
-
-int pair_contacts(const Walls& walls, int pair) {
-  const int a = pair == kPairX ? kLeft : kBottom;
-  return walls.contacts[a] + walls.contacts[a + 1];
-}
-
-double pair_length(const Walls& walls, int pair) {
-  return pair == kPairX ? walls.height() : walls.width();
-}
-
-void set_pair_outward_speed(Walls& walls, int pair, double outward_speed) {
-  const int a = pair == kPairX ? kLeft : kBottom;
-  walls.velocity[a] = -outward_speed;     // left / bottom: outward is -x / -y
-  walls.velocity[a + 1] = outward_speed;  // right / top
-}
-
-double servo_pair(Walls& walls, int pair, double target, const ServoSettings& s, double* integral,
-                  double feed_forward) {
+double servo_pair(Boundary& walls, int pair, double target, const ServoSettings& s,
+                  double* integral, double feed_forward) {
   const int per_wall = (pair_contacts(walls, pair) + 1) / 2;
   const double gain = servo_gain(s.alpha, pair_length(walls, pair), s.thickness, s.kn, per_wall,
                                  s.dt, s.water_stiffness[pair]);

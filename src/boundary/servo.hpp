@@ -37,11 +37,9 @@
 // capped (anti-windup).
 #include <array>
 
-#include "boundary/walls.hpp"
+#include "boundary/boundary.hpp"
 
 namespace polydem {
-
-enum WallPair : int { kPairX = 0, kPairY = 1 };  // left/right, bottom/top
 
 // Default cap on a servo wall's travel per step, as a fraction of the mean particle size.
 constexpr double kDefaultServoStepFraction = 2e-4;
@@ -58,18 +56,27 @@ double servo_gain(double alpha, double wall_length, double thickness, double kn,
 // max_speed must be positive.
 double servo_speed(double gain, double measured, double target, double max_speed);
 
-// Mean compressive stress of the contacts on the two walls of a pair (Pa), of the contacts and
-// the pore water (the total stress), and their total contact count.
-double pair_stress(const Walls& walls, int pair, double thickness);
+// The servo acts on any box (boundary/boundary.hpp), a pair being the two faces normal to an
+// axis. Mean compressive stress of the contacts on the two walls of a pair (Pa), of the contacts
+// and the pore water (the total stress), and their total contact count.
+inline double pair_stress(const Boundary& box, int pair, double thickness) {
+  return box.axis_stress(pair, thickness);
+}
 // The springs' part of pair_stress (without the contacts' dashpots).
-double pair_spring_stress(const Walls& walls, int pair, double thickness);
-double pair_total_stress(const Walls& walls, int pair, double thickness);
-int pair_contacts(const Walls& walls, int pair);
+inline double pair_spring_stress(const Boundary& box, int pair, double thickness) {
+  return box.axis_spring_stress(pair, thickness);
+}
+inline double pair_total_stress(const Boundary& box, int pair, double thickness) {
+  return box.axis_total_stress(pair, thickness);
+}
+inline int pair_contacts(const Boundary& box, int pair) { return box.axis_contacts(pair); }
 // Length of the walls of a pair (height for the x pair, width for the y pair).
-double pair_length(const Walls& walls, int pair);
+inline double pair_length(const Boundary& box, int pair) { return box.face_length(pair); }
 
 // Sets the velocities of a pair so that each wall moves out of the sample at outward_speed.
-void set_pair_outward_speed(Walls& walls, int pair, double outward_speed);
+inline void set_pair_outward_speed(Boundary& box, int pair, double outward_speed) {
+  box.set_outward_speed(pair, outward_speed);
+}
 
 // One servo update of a pair: gain from the current contacts, speed towards the target.
 // Returns the outward speed set.
@@ -88,7 +95,7 @@ struct ServoSettings {
 // integral_steps 0: proportional only. `feed_forward` (m/s): an outward speed the pair needs
 // whatever the error (the cylinder method: the speed that keeps the area, since the water is
 // nearly incompressible next to the skeleton), added to the servo's correction before the cap.
-double servo_pair(Walls& walls, int pair, double target, const ServoSettings& settings,
+double servo_pair(Boundary& box, int pair, double target, const ServoSettings& settings,
                   double* integral = nullptr, double feed_forward = 0.0);
 
 }  // namespace polydem

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 
 #include "core/overlap.hpp"
 
@@ -58,6 +59,69 @@ double Walls::water_stress(int side, double thickness) const {
 void Walls::move(double dt) {
   for (int s = 0; s < kWallCount; ++s) position[s] += velocity[s] * dt;
 }
+
+// ---------------------------------------------------------------- the Boundary interface
+
+namespace {
+int first_side(int axis) { return axis == kPairX ? kLeft : kBottom; }
+}  // namespace
+
+bool Walls::contains(Vec2 x) const {
+  return !(x.x < position[kLeft] || x.x > position[kRight] || x.y < position[kBottom] ||
+           x.y > position[kTop]);
+}
+
+std::string Walls::describe() const {
+  std::ostringstream os;
+  os << "x " << position[kLeft] << " to " << position[kRight] << ", y " << position[kBottom]
+     << " to " << position[kTop];
+  return os.str();
+}
+
+double Walls::axis_stress(int axis, double thickness) const {
+  const int a = first_side(axis);
+  return 0.5 * (stress(a, thickness) + stress(a + 1, thickness));
+}
+
+double Walls::axis_spring_stress(int axis, double thickness) const {
+  const int a = first_side(axis);
+  return 0.5 * (spring_stress(a, thickness) + spring_stress(a + 1, thickness));
+}
+
+double Walls::axis_total_stress(int axis, double thickness) const {
+  const int a = first_side(axis);
+  return 0.5 * (total_stress(a, thickness) + total_stress(a + 1, thickness));
+}
+
+int Walls::axis_contacts(int axis) const {
+  const int a = first_side(axis);
+  return contacts[a] + contacts[a + 1];
+}
+
+void Walls::set_outward_speed(int axis, double outward_speed) {
+  const int a = first_side(axis);
+  velocity[a] = -outward_speed;     // left / bottom: outward is -x / -y
+  velocity[a + 1] = outward_speed;  // right / top
+}
+
+double Walls::extent_after(int axis, double dt) const {
+  const int a = first_side(axis);
+  return (position[a + 1] + velocity[a + 1] * dt) - (position[a] + velocity[a] * dt);
+}
+
+void Walls::particle_contacts(const Particles& p, std::size_t i,
+                              const std::vector<Material>& materials,
+                              const ContactSettings& settings, const VelocityField& field,
+                              double dt, bool update_history, double* history, Vec2& force,
+                              double& torque, std::vector<WallContact>& out,
+                              WallForceStats& stats) const {
+  particle_wall_contacts(p, i, materials, settings, field, dt, update_history, *this, history,
+                         force, torque, out, stats);
+}
+
+void Walls::collect_contacts() { collect_wall_forces(*this); }
+
+// ---------------------------------------------------------------- contacts
 
 void particle_wall_contacts(const Particles& p, std::size_t i,
                             const std::vector<Material>& materials, const ContactSettings& settings,

@@ -3,29 +3,18 @@
 // (lines y = const). Walls translate along their normal but do not rotate; a particle meets a
 // wall through the same overlap law as two particles (the wall is a solid half-plane).
 #include <array>
-#include <cstdint>
+#include <memory>
+#include <string>
 #include <vector>
 
+#include "boundary/boundary.hpp"
 #include "core/particles.hpp"
 #include "physics/contact_law.hpp"
 #include "physics/material.hpp"
 
 namespace polydem {
 
-enum WallSide : int { kLeft = 0, kRight = 1, kBottom = 2, kTop = 3 };
-constexpr int kWallCount = 4;
-const char* wall_name(int side);
-
-// One particle-wall contact of the last force evaluation, in particle order.
-struct WallContact {
-  int particle = 0;
-  int side = 0;
-  Vec2 force;            // on the particle, N
-  Vec2 point;            // force point (overlap centroid)
-  double dashpot = 0.0;  // the normal dashpot's part of the force on the wall, N (compressive > 0)
-};
-
-struct Walls {
+struct Walls final : Boundary {
   bool active = false;
   std::array<double, kWallCount> position{};  // x of left/right, y of bottom/top (m)
   std::array<double, kWallCount> velocity{};  // along x (left/right) or y (bottom/top), m/s
@@ -40,12 +29,9 @@ struct Walls {
   // The part of each wall's normal force that its contacts' dashpots carry (N, compressive > 0;
   // 0 without viscous damping): the rest is the springs'.
   std::array<double, kWallCount> dashpot{};
-  std::vector<WallContact> touching;  // the contacts themselves, for measurements and dumps
   // Force of the pore water on each wall along its axis (+x left/right, +y bottom/top), N: set
   // by the pore network of the cylinder method after each step, 0 without one.
   std::array<double, kWallCount> water{};
-  // Tangential history per particle and wall: tangential[4 * i + side].
-  std::vector<double> tangential;
 
   static Vec2 inward_normal(int side);
   Vec2 point(int side) const;     // a point on the wall line
@@ -55,14 +41,14 @@ struct Walls {
   double area() const { return width() * height(); }
   // A particle of bounding radius r at x can touch a wall (the walls' inside is x0 < x < x1,
   // y0 < y < y1); most particles are further than r from every wall.
-  bool within_reach(Vec2 x, double r) const {
+  bool within_reach(Vec2 x, double r) const override {
     return !(x.x - position[kLeft] >= r && position[kRight] - x.x >= r &&
              x.y - position[kBottom] >= r && position[kTop] - x.y >= r);
   }
   // The homogeneous deformation the walls impose (physics/damping.hpp): the box centre, its
   // velocity and the strain rates (v_right - v_left) / W and (v_top - v_bottom) / H. At rest
   // when the walls are not active.
-  VelocityField imposed_field() const;
+  VelocityField imposed_field() const override;
   // Compressive normal stress of the contacts on a wall: normal force / (length * thickness),
   // Pa (the effective stress on the wall).
   double stress(int side, double thickness) const;
@@ -76,13 +62,34 @@ struct Walls {
   double total_stress(int side, double thickness) const {
     return stress(side, thickness) + water_stress(side, thickness);
   }
-  void move(double dt);
-};
+  void move(double dt) override;
 
-struct WallForceStats {
-  double max_depth_ratio = 0.0;
-  int worst_particle = -1;
-  int worst_wall = -1;
+  // ---- the Boundary interface (boundary/boundary.hpp) ----
+  const char* kind() const override { return "walls"; }
+  std::unique_ptr<Boundary> clone() const override { return std::make_unique<Walls>(*this); }
+  bool present() const override { return active; }
+  double extent(int axis) const override { return axis == 0 ? width() : height(); }
+  std::array<double, kWallCount> bounds() const override { return position; }
+  bool contains(Vec2 x) const override;
+  std::string describe() const override;
+  double axis_stress(int axis, double thickness) const override;
+  double axis_spring_stress(int axis, double thickness) const override;
+  double axis_total_stress(int axis, double thickness) const override;
+  int axis_contacts(int axis) const override;
+  Vec2 face_force(int side) const override { return force[side]; }
+  int face_contacts(int side) const override { return contacts[side]; }
+  double face_length(int axis) const override { return axis == 0 ? height() : width(); }
+  void set_outward_speed(int axis, double outward_speed) override;
+  std::array<double, kWallCount> face_velocities() const override { return velocity; }
+  void set_face_velocities(const std::array<double, kWallCount>& v) override { velocity = v; }
+  double extent_after(int axis, double dt) const override;
+  void particle_contacts(const Particles& p, std::size_t i, const std::vector<Material>& materials,
+                         const ContactSettings& settings, const VelocityField& field, double dt,
+                         bool update_history, double* history, Vec2& force, double& torque,
+                         std::vector<WallContact>& out, WallForceStats& stats) const override;
+  double normal_stiffness() const override { return kn; }
+  void collect_contacts() override;
+  void set_term_forces(const std::array<double, kWallCount>& force) override { water = force; }
 };
 
 // The contacts of particle i with the walls, at the walls' current positions: adds their

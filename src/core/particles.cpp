@@ -79,6 +79,14 @@ void Particles::permute(const std::vector<int>& order) {
   reorder(torque, order);
 }
 
+double mean_particle_size(const Particles& particles, const std::vector<Shape>& shapes) {
+  if (particles.empty()) return 0.0;
+  double sum = 0.0;
+  for (std::size_t i = 0; i < particles.size(); ++i)
+    sum += equivalent_diameter(shapes[particles.shape[i]]);
+  return sum / static_cast<double>(particles.size());
+}
+
 void Particles::clear() { *this = Particles{}; }
 
 }  // namespace polydem

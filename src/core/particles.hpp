@@ -55,4 +55,9 @@ struct Particles {
   void clear();
 };
 
+// The mean particle size d (m): the equivalent_diameter of each particle's shape, averaged over
+// the particles; 0 without particles. The laboratory's d (servo, inertial number) and the pore
+// mesh's spacing.
+double mean_particle_size(const Particles& particles, const std::vector<Shape>& shapes);
+
 }  // namespace polydem

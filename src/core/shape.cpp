@@ -14,6 +14,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "util/constants.hpp"
 #include "util/error.hpp"
 
 namespace polydem {
@@ -22,7 +23,6 @@ namespace {
 // Two vertices closer than this fraction of the outline's diameter are the same vertex; a turn
 // with |sin(angle)| below it is a straight line.
 constexpr double kRelativeTolerance = 1e-12;
-constexpr double kPi = 3.14159265358979323846;
 // The range of a shape's coordinates (m); see check_counts_and_numbers.
 constexpr double kMinShapeExtent = 1e-30;
 constexpr double kMaxShapeExtent = 1e30;
@@ -234,6 +234,8 @@ Shape make_shape(const std::string& name, std::vector<Vec2> vertices, double sca
   compute_extents(shape);
   return shape;
 }
+
+double equivalent_diameter(const Shape& s) { return 2.0 * std::sqrt(s.area / kPi); }
 
 Shape make_regular_shape(const std::string& name, int n, double radius) {
   if (n < kMinVertices || n > kMaxVertices) {

@@ -29,6 +29,9 @@ struct Shape {
 Shape make_shape(const std::string& name, std::vector<Vec2> vertices, double scale = 1.0,
                  std::vector<std::string>* warnings = nullptr);
 
+// The diameter of the disk of the same area, 2 sqrt(A / pi) (m): a grain's size.
+double equivalent_diameter(const Shape& s);
+
 // Regular N-gon with circumradius R, first vertex on the +x axis.
 Shape make_regular_shape(const std::string& name, int n, double radius);
 

@@ -5,11 +5,10 @@
 
 #include "core/clip.hpp"
 #include "fluid/particle_bins.hpp"
+#include "util/constants.hpp"
 
 namespace polydem {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 // One row of the gradient while it is assembled: the entries of the particles met so far.
 struct RowBuilder {

@@ -9,12 +9,11 @@
 #include <utility>
 
 #include "fluid/triangulation.hpp"
+#include "util/constants.hpp"
 #include "util/error.hpp"
 
 namespace polydem {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 // Wall-point code: distinct for every (side, segment count, index), negative (ids are > 0).
 std::int64_t wall_key(int side, int segments, int index) {
@@ -139,14 +138,6 @@ void connect_mesh(PoreMesh& mesh) {
             [](const WallFace& x, const WallFace& y) {
               return x.pore != y.pore ? x.pore < y.pore : x.side < y.side;
             });
-}
-
-double mean_particle_size(const Particles& particles, const std::vector<Shape>& shapes) {
-  if (particles.empty()) return 0.0;
-  double sum = 0.0;
-  for (int s : particles.shape)
-    sum += std::sqrt(4.0 * shapes[static_cast<std::size_t>(s)].area / kPi);
-  return sum / static_cast<double>(particles.size());
 }
 
 Vec2 vertex_position(const MeshVertex& v, const Particles& particles, const Walls& walls) {

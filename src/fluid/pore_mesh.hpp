@@ -73,9 +73,6 @@ struct PoreMesh {
   std::size_t pore_count() const { return triangles.size(); }
 };
 
-// Mean diameter of the particles, sqrt(4 A / pi) averaged over particles: the default spacing.
-double mean_particle_size(const Particles& particles, const std::vector<Shape>& shapes);
-
 // A new mesh at the current positions. `previous` (may be null) lends its wall segment counts
 // when they stay within 0.6 segment of the walls' length / spacing, and its triangles when they
 // are still a Delaunay triangulation of the same points (kept_triangles). Throws polydem::Error

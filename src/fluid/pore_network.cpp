@@ -18,7 +18,8 @@ PoreNetwork::PoreNetwork(const PoreNetworkSettings& settings)
 
 void PoreNetwork::start(const Particles& particles, const std::vector<Shape>& shapes,
                         const Walls& walls) {
-  if (!(settings_.spacing > 0.0)) settings_.spacing = mean_particle_size(particles, shapes);
+  if (!(settings_.spacing > 0.0))
+    settings_.spacing = mean_particle_size(particles, shapes);  // core/particles.hpp
   if (!(settings_.spacing > 0.0))
     settings_.spacing = std::min(walls.width(), walls.height());  // no particles: corners only
   mesh_ = PoreMesh{};

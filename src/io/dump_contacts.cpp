@@ -21,8 +21,8 @@ public:
   std::string name() const override { return "contacts"; }
 
   vtkSmartPointer<vtkPolyData> snapshot(const Simulation& sim) const override {
-    const Particles& p = sim.particles;
-    const ContactList& c = sim.contacts;
+    const Particles& p = sim.particles();
+    const ContactList& c = sim.contacts();
     auto data = vtkSmartPointer<vtkPolyData>::New();
     vtkNew<vtkPoints> points;
     points->SetDataTypeToDouble();

@@ -36,7 +36,7 @@ public:
   std::string name() const override { return "particles"; }
 
   vtkSmartPointer<vtkPolyData> snapshot(const Simulation& sim) const override {
-    const Particles& p = sim.particles;
+    const Particles& p = sim.particles();
     auto data = vtkSmartPointer<vtkPolyData>::New();
     // Cells and their vertices in id order: cell k is particle k + 1 and its vertices follow
     // those of cell k - 1, whatever the storage order of the moment.
@@ -55,14 +55,14 @@ public:
     data->SetPoints(points);
     data->SetPolys(polygons);
     add_cell_data(sim, data->GetCellData());
-    add_names(data, "shape_names", sim.shapes);
-    add_names(data, "material_names", sim.materials);
+    add_names(data, "shape_names", sim.shapes());
+    add_names(data, "material_names", sim.materials());
     return data;
   }
 
 private:
   static void add_cell_data(const Simulation& sim, vtkCellData* cells) {
-    const Particles& p = sim.particles;
+    const Particles& p = sim.particles();
     const std::size_t n = p.size();
     const std::vector<int> index = p.index_of_id();
     const auto by_id = [&index](const auto& values) {

@@ -37,7 +37,7 @@ public:
     if (!water) return empty_polydata();
     const PoreNetwork& net = water->network();
     const PoreMesh& mesh = net.mesh();
-    const std::vector<Vec2> x = net.vertex_positions(sim.particles, sim.walls);
+    const std::vector<Vec2> x = net.vertex_positions(sim.particles(), sim.walls());
     const std::size_t n_vertices = x.size();
     const std::size_t n_pores = mesh.pore_count();
     const FlowLinks& links = net.links();

@@ -21,7 +21,7 @@ public:
   std::string name() const override { return "walls"; }
 
   vtkSmartPointer<vtkPolyData> snapshot(const Simulation& sim) const override {
-    const Walls& w = sim.walls;
+    const Walls& w = sim.walls();
     if (!w.active) return empty_polydata();
     auto data = vtkSmartPointer<vtkPolyData>::New();
     // Corners: 0 bottom-left, 1 bottom-right, 2 top-right, 3 top-left.
@@ -51,7 +51,7 @@ public:
       position.push_back(w.position[s]);
       velocity.push_back(s <= kRight ? Vec2{w.velocity[s], 0.0} : Vec2{0.0, w.velocity[s]});
       force.push_back(w.force[s]);
-      stress.push_back(w.stress(s, sim.thickness));
+      stress.push_back(w.stress(s, sim.thickness()));
       contacts.push_back(w.contacts[s]);
     }
     vtkCellData* cells = data->GetCellData();

@@ -69,15 +69,15 @@ void DumpWriter::after_step(const Simulation& sim, bool last) {
 }
 
 void DumpWriter::write_snapshot(const Simulation& sim) {
-  if (sim.step == last_written_step_) return;
-  const std::string path = snapshot_path(sim.step);
+  if (sim.step() == last_written_step_) return;
+  const std::string path = snapshot_path(sim.step());
   ensure_parent_directory(path);
   vtkSmartPointer<vtkPolyData> data = kind_->snapshot(sim);
-  add_time(data, sim.time, sim.step);
+  add_time(data, sim.time(), sim.step());
   write_vtp(data, path);
-  last_written_step_ = sim.step;
+  last_written_step_ = sim.step();
   interval_.mark_written(sim);
-  collection_.add(sim.time, path);
+  collection_.add(sim.time(), path);
 }
 
 std::string single_snapshot_path(const std::string& file) {

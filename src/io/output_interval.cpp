@@ -49,7 +49,7 @@ std::string OutputInterval::describe() const {
 
 bool OutputInterval::due(const Simulation& sim) const {
   if (by_strain()) return strain_index(sim, strain_) > strain_index_;
-  return steps_ > 0 && sim.step % steps_ == 0;
+  return steps_ > 0 && sim.step() % steps_ == 0;
 }
 
 void OutputInterval::mark_written(const Simulation& sim) {

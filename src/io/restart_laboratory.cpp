@@ -31,7 +31,7 @@ Drainage read_drainage(const RestartGroup& g, const std::string& name) {
 }
 
 void write_laboratory(const Simulation& sim, const RestartGroup& g) {
-  const Laboratory& lab = sim.lab;
+  const Laboratory& lab = sim.lab();
   g.set_string("drainage", drainage_name(lab.drainage));
   g.set_double("consolidation_pressure", lab.consolidation_pressure);
   g.set_integer("sheared", lab.sheared ? 1 : 0);
@@ -200,14 +200,14 @@ RestartInstall read_laboratory(const RestartGroup& g) {
   if (g.has_attribute("cylinder")) lab.cylinder = read_cylinder(g);
   if (g.has_attribute("drains")) lab.drains = read_drains(g);
   check_laboratory(g, lab);
-  return [lab](Simulation& sim) { sim.lab = lab; };
+  return [lab](Simulation& sim) { sim.lab() = lab; };
 }
 
 }  // namespace
 
 RestartSection laboratory_restart_section() {
   return {"laboratory", false, write_laboratory, read_laboratory,
-          [](Simulation& sim) { sim.lab = Laboratory{}; }};
+          [](Simulation& sim) { sim.lab() = Laboratory{}; }};
 }
 
 }  // namespace polydem

@@ -61,7 +61,7 @@ void write_pore_network(const Simulation& sim, const RestartGroup& g) {
   const PorePressure* water = sim.find_force<PorePressure>();
   g.set_integer("present", water ? 1 : 0);
   if (!water) return;
-  const PoreNetwork::State s = water->network().state(sim.particles);
+  const PoreNetwork::State s = water->network().state(sim.particles());
   const PoreNetworkSettings& c = s.settings;
   g.set_doubles("settings", {c.kw, c.viscosity, c.diameter, c.u0, c.thickness, c.spacing,
                              c.tolerance, static_cast<double>(c.refactor_iterations)});
@@ -388,8 +388,9 @@ RestartInstall read_pore_network(const RestartGroup& g) {
   return [s = std::move(s), remesh_every, step_limit](Simulation& sim) {
     // Every size, index and id that from_state checks was checked above against this file
     // (ids against its particles, which are installed before this section).
-    auto water = std::make_unique<PorePressure>(PoreNetwork::from_state(s, sim.particles, sim.walls),
-                                                static_cast<long>(remesh_every), sim.particles);
+    auto water =
+        std::make_unique<PorePressure>(PoreNetwork::from_state(s, sim.particles(), sim.walls()),
+                                       static_cast<long>(remesh_every), sim.particles());
     water->set_step_limit(step_limit);
     sim.add_force(std::move(water));
   };

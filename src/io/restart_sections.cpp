@@ -32,18 +32,18 @@ const char* damping_name(Damping damping) {
 // ---------------------------------------------------------------- /model
 
 void write_model(const Simulation& sim, const RestartGroup& g) {
-  g.set_double("thickness", sim.thickness);
+  g.set_double("thickness", sim.thickness());
   g.set_doubles("gravity", {sim.gravity().x, sim.gravity().y});
-  g.set_string("normal_law", normal_law_name(sim.contact.normal));
-  g.set_string("damping", damping_name(sim.contact.damping));
-  g.set_double("local_alpha", sim.contact.local_alpha);
-  g.set_double("viscous_zeta", sim.contact.viscous_zeta);
-  g.set_double("tangential_zeta", sim.contact.tangential_ratio());
+  g.set_string("normal_law", normal_law_name(sim.contact().normal));
+  g.set_string("damping", damping_name(sim.contact().damping));
+  g.set_double("local_alpha", sim.contact().local_alpha);
+  g.set_double("viscous_zeta", sim.contact().viscous_zeta);
+  g.set_double("tangential_zeta", sim.contact().tangential_ratio());
   g.set_string("damping_frame",
-               sim.contact.frame == DampingFrame::Relative ? "relative" : "absolute");
-  g.set_double("friction_override", sim.contact.friction_override);
-  g.set_double("neighbor_skin", sim.grid.skin());
-  g.set_double("max_depth_ratio_allowed", sim.max_depth_ratio_allowed);
+               sim.contact().frame == DampingFrame::Relative ? "relative" : "absolute");
+  g.set_double("friction_override", sim.contact().friction_override);
+  g.set_double("neighbor_skin", sim.neighbor_skin());
+  g.set_double("max_depth_ratio_allowed", sim.max_depth_ratio_allowed());
 }
 
 RestartInstall read_model(const RestartGroup& g) {
@@ -93,12 +93,10 @@ RestartInstall read_model(const RestartGroup& g) {
     g.fail("max_depth_ratio_allowed",
            "must be in (0, 1] (got " + value_text(max_depth_ratio) + ")");
   return [=](Simulation& sim) {
-    sim.thickness = thickness;
+    sim.restore_model(thickness, contact);
     sim.set_gravity({gravity[0], gravity[1]});
-    sim.contact = contact;
-    sim.grid = NeighborGrid{};
-    sim.grid.set_skin(skin);
-    sim.max_depth_ratio_allowed = max_depth_ratio;
+    sim.set_neighbor_skin(skin);
+    sim.set_max_depth_ratio_allowed(max_depth_ratio);
   };
 }
 
@@ -108,7 +106,7 @@ void write_shapes(const Simulation& sim, const RestartGroup& g) {
   std::vector<std::string> names;
   std::vector<std::int64_t> counts;
   std::vector<double> vertices, area, polar_moment, radius, min_width;
-  for (const Shape& s : sim.shapes) {
+  for (const Shape& s : sim.shapes()) {
     names.push_back(s.name);
     counts.push_back(static_cast<std::int64_t>(s.vertices.size()));
     for (const Vec2& v : s.vertices) {
@@ -159,7 +157,7 @@ RestartInstall read_shapes(const RestartGroup& g) {
     s.min_width = min_width[k];
     check_stored_shape(g, s);
   }
-  return [shapes = std::move(shapes)](Simulation& sim) { sim.shapes = shapes; };
+  return [shapes = std::move(shapes)](Simulation& sim) { sim.restore_shapes(shapes); };
 }
 
 // ---------------------------------------------------------------- /materials
@@ -167,7 +165,7 @@ RestartInstall read_shapes(const RestartGroup& g) {
 void write_materials(const Simulation& sim, const RestartGroup& g) {
   std::vector<std::string> names;
   std::vector<double> density, kn, ks, friction;
-  for (const Material& m : sim.materials) {
+  for (const Material& m : sim.materials()) {
     names.push_back(m.name);
     density.push_back(m.density);
     kn.push_back(m.kn);
@@ -177,7 +175,7 @@ void write_materials(const Simulation& sim, const RestartGroup& g) {
   g.write_strings("name", names);
   g.write_doubles("density", density, 1, "kg/m^3");
   // The unit of kn follows the normal law of /model.
-  g.write_doubles("kn", kn, 1, sim.contact.normal == NormalLaw::Area ? "N/m^2" : "N/m");
+  g.write_doubles("kn", kn, 1, sim.contact().normal == NormalLaw::Area ? "N/m^2" : "N/m");
   g.write_doubles("ks", ks, 1, "N/m");
   g.write_doubles("friction", friction, 1, "");
 }
@@ -195,7 +193,7 @@ RestartInstall read_materials(const RestartGroup& g) {
     materials.push_back({names[k], density[k], kn[k], ks[k], friction[k]});
     refuse(g, check_material(materials.back()));
   }
-  return [materials = std::move(materials)](Simulation& sim) { sim.materials = materials; };
+  return [materials = std::move(materials)](Simulation& sim) { sim.restore_materials(materials); };
 }
 
 }  // namespace

@@ -46,7 +46,7 @@ std::size_t particle_count(const RestartGroup& g) {
 // ---------------------------------------------------------------- /particles
 
 void write_particles(const Simulation& sim, const RestartGroup& g) {
-  const Particles& p = sim.particles;
+  const Particles& p = sim.particles();
   // Rows in storage order (which the contacts' i and j refer to), with each particle's id.
   g.write_integers("id", widen(p.id));
   g.write_integers("shape", widen(p.shape));
@@ -145,13 +145,12 @@ RestartInstall read_particles(const RestartGroup& g) {
   return [r](Simulation& sim) {
     // Through Particles::add (so that every array, present and future, gets its size and
     // default), then the stored exact values over the recomputed ones.
-    Particles& p = sim.particles;
-    p.clear();
+    Particles p;
     for (std::size_t i = 0; i < r->position.size(); ++i) {
       const int shape = static_cast<int>(r->shape[i]);
       const int material = static_cast<int>(r->material[i]);
-      p.add(sim.shapes[shape], shape, material, sim.materials[material].density, sim.thickness,
-            r->position[i], r->angle[i]);
+      p.add(sim.shapes()[shape], shape, material, sim.materials()[material].density,
+            sim.thickness(), r->position[i], r->angle[i]);
       p.id[i] = static_cast<int>(r->id[i]);
       p.mass[i] = r->mass[i];
       p.inertia[i] = r->inertia[i];
@@ -159,13 +158,14 @@ RestartInstall read_particles(const RestartGroup& g) {
       p.velocity[i] = r->velocity[i];
       p.omega[i] = r->omega[i];
     }
+    sim.restore_particles(std::move(p));
   };
 }
 
 // ---------------------------------------------------------------- /contacts
 
 void write_contacts(const Simulation& sim, const RestartGroup& g) {
-  const ContactList& c = sim.contacts;
+  const ContactList& c = sim.contacts();
   std::vector<std::int64_t> first, second;
   std::vector<double> tangential;
   for (std::size_t k = 0; k < c.size(); ++k) {
@@ -203,17 +203,17 @@ RestartInstall read_contacts(const RestartGroup& g) {
     // replace_pairs sizes the arrays of the last evaluation (all open until the next step);
     // then the stored histories. The first neighbour rebuild merges them into its fresh list.
     std::vector<PairIndex> fresh = pairs;
-    sim.contacts.clear();
-    sim.contacts.replace_pairs(fresh);
-    sim.contacts.tangential = tangential;
-    sim.grid.invalidate();
+    ContactList contacts;
+    contacts.replace_pairs(fresh);
+    contacts.tangential = tangential;
+    sim.restore_contacts(std::move(contacts));
   };
 }
 
 // ---------------------------------------------------------------- /walls
 
 void write_walls(const Simulation& sim, const RestartGroup& g) {
-  const Walls& w = sim.walls;
+  const Walls& w = sim.walls();
   g.set_integer("active", w.active ? 1 : 0);
   g.set_double("kn", w.kn);
   g.set_double("ks", w.ks);
@@ -249,20 +249,20 @@ RestartInstall read_walls(const RestartGroup& g) {
   if (rows != 0 && rows != particle_count(g))
     g.fail("tangential", "expected one row per particle, found " + std::to_string(rows));
   check_walls_record(g, w);
-  return [w = std::move(w)](Simulation& sim) { sim.walls = w; };
+  return [w = std::move(w)](Simulation& sim) { sim.set_walls(w); };
 }
 
 // ---------------------------------------------------------------- /clock
 
 void write_clock(const Simulation& sim, const RestartGroup& g) {
-  g.set_integer("step", sim.step);
-  g.set_double("time", sim.time);
+  g.set_integer("step", sim.step());
+  g.set_double("time", sim.time());
   g.set_integer("timestep_is_auto", sim.timestep_is_auto() ? 1 : 0);
   g.set_double("timestep_safety", sim.timestep_safety());
   g.set_double("timestep_fixed", sim.timestep_fixed());
   // The storage sort happens at fixed steps: part of the clock, for bit-identical continuation.
-  g.set_integer("sort_every", sim.sort_every);
-  g.set_double("sort_bin", sim.sort_bin);
+  g.set_integer("sort_every", sim.sort_every());
+  g.set_double("sort_bin", sim.sort_bin());
 }
 
 RestartInstall read_clock(const RestartGroup& g) {
@@ -283,18 +283,16 @@ RestartInstall read_clock(const RestartGroup& g) {
   if (!(sort_bin >= 0.0) || !std::isfinite(sort_bin))
     g.fail("sort_bin", "must be 0 or positive and finite (got " + value_text(sort_bin) + ")");
   return [=](Simulation& sim) {
-    sim.step = static_cast<long>(step);
-    sim.time = time;
+    sim.restore_clock(static_cast<long>(step), time);
     sim.restore_timestep(automatic, safety, fixed);
-    sim.sort_every = static_cast<long>(sort_every);
-    sim.sort_bin = sort_bin;
+    sim.set_sort(static_cast<long>(sort_every), sort_bin);
   };
 }
 
 // ---------------------------------------------------------------- /random
 
 void write_random(const Simulation& sim, const RestartGroup& g) {
-  const auto& state = sim.rng.state();
+  const auto& state = sim.rng().state();
   g.write_unsigned("state", std::vector<std::uint64_t>(state.begin(), state.end()));
 }
 
@@ -305,7 +303,7 @@ RestartInstall read_random(const RestartGroup& g) {
   // xoshiro256** never leaves the all-zero state: it would draw 0 forever.
   if (std::all_of(state.begin(), state.end(), [](std::uint64_t w) { return w == 0; }))
     g.fail("state", "the generator state is all zero");
-  return [state](Simulation& sim) { sim.rng.set_state(state); };
+  return [state](Simulation& sim) { sim.rng().set_state(state); };
 }
 
 }  // namespace

@@ -13,16 +13,17 @@ RestartWriter::RestartWriter(long every, std::string pattern)
   check_restart_file_pattern(pattern_);
 }
 
-void RestartWriter::start_of_run(const Simulation& sim) { run_start_step_ = sim.step; }
+void RestartWriter::start_of_run(const Simulation& sim) { run_start_step_ = sim.step(); }
 
 bool RestartWriter::due(const Simulation& sim, bool /*last*/) const {
-  return sim.step % every_ == 0 && sim.step != run_start_step_ && sim.step != last_written_step_;
+  return sim.step() % every_ == 0 && sim.step() != run_start_step_ &&
+         sim.step() != last_written_step_;
 }
 
 void RestartWriter::after_step(const Simulation& sim, bool last) {
   if (!due(sim, last)) return;
-  write_restart(sim, restart_file_name(pattern_, sim.step));
-  last_written_step_ = sim.step;
+  write_restart(sim, restart_file_name(pattern_, sim.step()));
+  last_written_step_ = sim.step();
 }
 
 }  // namespace polydem

@@ -97,16 +97,16 @@ std::string ThermoWriter::row(const Simulation& sim) {
 }
 
 void ThermoWriter::write_row(const Simulation& sim) {
-  if (last_written_ == sim.step) return;
+  if (last_written_ == sim.step()) return;
   const std::string text = row(sim);
-  last_written_ = sim.step;
+  last_written_ = sim.step();
   interval_.mark_written(sim);
   sim.log().line(text);
   if (table_) {
     try {
       table_->write_row(
-          sim.step, keywords_, [&](const std::string& k) { return value(sim, k); }, run_stage(sim),
-          flush_);
+          sim.step(), keywords_, [&](const std::string& k) { return value(sim, k); },
+          run_stage(sim), flush_);
     } catch (const Error&) {
       table_.reset();  // reported once; the run stops with the error
       throw;

@@ -85,8 +85,13 @@ struct Laboratory {
   std::array<Drain, kWallCount> drains{};
 };
 
+// Throws polydem::Error when there is no box (`what`, "the void ratio", needs one), or, for a
+// sample, no box or no particles (`what`, "consolidate", "shear", needs both).
+void require_box(const Simulation& sim, const char* what);
+void require_sample(const Simulation& sim, const char* what);
+
 // Mean particle size d: mean equivalent-disk diameter 2 sqrt(A/pi) of the particles (m);
-// 0 without particles.
+// 0 without particles (core/particles.hpp).
 double mean_particle_size(const Simulation& sim);
 
 // Sum of the particles' shape areas As (m^2).
@@ -102,6 +107,10 @@ double servo_stiffness(const Simulation& sim);
 
 // Servo cap: `max_speed` when positive, else kDefaultServoStepFraction * d / dt.
 double servo_max_speed(const Simulation& sim, double max_speed, double dt);
+
+// The servo settings of a stage at the current state: the time step, the stiffness, whether the
+// contacts have dashpots, the cap.
+ServoSettings make_servo(const Simulation& sim, double alpha, double max_speed);
 
 // Steps a consolidated sample is held with the walls still before it counts as converged.
 constexpr long kDefaultConsolidationHold = 5000;
@@ -189,7 +198,7 @@ struct ShearOptions {
 // Axial strain of the walls since the start of the last shear, (H0 - H) / H0; 0 before any.
 double shear_axial_strain(const Simulation& sim);
 
-// The options of the shear recorded in sim.lab, for `shear resume`: to its target, or with
+// The options of the shear recorded in sim.lab(), for `shear resume`: to its target, or with
 // strain > 0 to that axial strain (also for a shear that has ended, as long as the walls have
 // not moved since). Throws polydem::Error when there is no shear to continue.
 ShearOptions resume_options(const Simulation& sim, double strain = 0.0);
@@ -197,9 +206,9 @@ ShearOptions resume_options(const Simulation& sim, double strain = 0.0);
 // Axial shear: top and bottom walls move towards each other at R * H0 / 2 each (so the axial
 // strain ea = (H0 - H)/H0 grows as R t) until ea >= S. Lateral walls: drained, servo at
 // sigma3; constant volume, moved each step so that W * H stays A0; cylinder, servo of the total
-// stress (contacts plus pore water) at its value at the start (sim.lab.sigma3), with the water's
-// stiffness in the gain. setup() records the reference state in sim.lab and sets
-// sim.lab.shearing. A cylinder shear needs the pore network (prepare_shear).
+// stress (contacts plus pore water) at its value at the start (sim.lab().sigma3), with the water's
+// stiffness in the gain. setup() records the reference state in sim.lab() and sets
+// sim.lab().shearing. A cylinder shear needs the pore network (prepare_shear).
 // What a shear needs before its steps are counted: for the cylinder method the pore network
 // (started at the current state, every pore at u0, when there is none yet or the shear is not
 // resumed; the water then changes the time step). Removes a network left by an earlier cylinder

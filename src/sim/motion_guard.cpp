@@ -26,10 +26,10 @@ void check_wall_step(const Simulation& sim, double speed, double dt, const std::
   throw Error(os.str());
 }
 
-void check_walls_apart(const Walls& walls, long step) {
-  if (!walls.active) return;
-  const double width = walls.width();
-  const double height = walls.height();
+void check_boundary_apart(const Boundary& box, long step) {
+  if (!box.present()) return;
+  const double width = box.width();
+  const double height = box.height();
   if (width > 0.0 && height > 0.0 && std::isfinite(width) && std::isfinite(height)) return;
   std::ostringstream os;
   os << "step " << step << ": the walls no longer make a box (width " << value_text(width)
@@ -48,13 +48,13 @@ struct Deepest {
 };
 
 Deepest deepest_pair(const Simulation& sim) {
-  const Particles& p = sim.particles;
+  const Particles& p = sim.particles();
   // The candidate pairs of the step loop while they are still valid, else a fresh list.
   std::vector<PairIndex> fresh;
-  const bool current = sim.grid.valid_for(p) && !sim.grid.moved_beyond_skin(p, 0, p.size()) &&
-                       sim.contacts.pairs.size() == sim.contacts.tangential.size();
+  const bool current = sim.grid().valid_for(p) && !sim.grid().moved_beyond_skin(p, 0, p.size()) &&
+                       sim.contacts().pairs.size() == sim.contacts().tangential.size();
   if (!current) NeighborGrid().build(p, fresh);
-  const std::vector<PairIndex>& pairs = current ? sim.contacts.pairs : fresh;
+  const std::vector<PairIndex>& pairs = current ? sim.contacts().pairs : fresh;
   Deepest worst;
   for (const PairIndex& pair : pairs) {
     const double reach = p.radius[pair.i] + p.radius[pair.j];
@@ -71,22 +71,31 @@ Deepest deepest_pair(const Simulation& sim) {
   return worst;
 }
 
+// Through the box's own contacts (their stats find the deepest, the first on a tie); the forces
+// they compute are dropped and no history changes.
 Deepest deepest_wall(const Simulation& sim) {
-  const Particles& p = sim.particles;
-  const Walls& w = sim.walls;
+  const Particles& p = sim.particles();
+  const Boundary& box = sim.boundary();
   Deepest worst;
-  if (!w.active) return worst;
+  if (!box.present()) return worst;
+  const VelocityField field = box.imposed_field();
+  const double dt = sim.timestep();
+  WallForceStats stats;
+  std::vector<WallContact> dropped;
   for (std::size_t i = 0; i < p.size(); ++i) {
-    if (!w.within_reach(p.position[i], p.radius[i])) continue;
-    for (int s = 0; s < kWallCount; ++s) {
-      Overlap ov;
-      if (!halfplane_overlap(p.outline(i), p.vertex_count(i), w.point(s), Walls::inward_normal(s),
-                             ov) ||
-          !(ov.chord > 0.0))
-        continue;
-      const double ratio = ov.area / ov.chord / p.radius[i];
-      if (ratio > worst.ratio) worst = {ratio, i, i, s};
-    }
+    if (!box.within_reach(p.position[i], p.radius[i])) continue;
+    double history[kWallCount] = {};
+    if (box.tangential.size() == kWallCount * p.size())
+      std::copy_n(box.tangential.begin() + kWallCount * i, kWallCount, history);
+    Vec2 force;
+    double torque = 0.0;
+    box.particle_contacts(p, i, sim.materials(), sim.contact(), field, dt, false, history, force,
+                          torque, dropped, stats);
+    dropped.clear();
+  }
+  if (stats.worst_particle >= 0) {
+    const auto i = static_cast<std::size_t>(stats.worst_particle);
+    worst = {stats.max_depth_ratio, i, i, stats.worst_wall};
   }
   return worst;
 }
@@ -94,14 +103,14 @@ Deepest deepest_wall(const Simulation& sim) {
 }  // namespace
 
 void check_final_overlaps(const Simulation& sim) {
-  if (sim.particles.empty()) return;
+  if (sim.particles().empty()) return;
   const Deepest pair = deepest_pair(sim);
   const Deepest wall = deepest_wall(sim);
   const Deepest& worst = pair.ratio >= wall.ratio ? pair : wall;
-  if (!(worst.ratio > sim.max_depth_ratio_allowed)) return;
-  const Particles& p = sim.particles;
+  if (!(worst.ratio > sim.max_depth_ratio_allowed())) return;
+  const Particles& p = sim.particles();
   std::ostringstream os;
-  os << "step " << sim.step << ": overlap too deep (depth " << worst.ratio
+  os << "step " << sim.step() << ": overlap too deep (depth " << worst.ratio
      << " of the particle radius) between ";
   if (worst.wall < 0)
     os << "particles " << p.id[worst.i] << " and " << p.id[worst.j];
@@ -113,12 +122,12 @@ void check_final_overlaps(const Simulation& sim) {
 }
 
 std::string too_fast_message(const Simulation& sim, std::size_t i) {
-  const Particles& p = sim.particles;
+  const Particles& p = sim.particles();
   const Vec2 v = p.velocity[i];
   const double dt = sim.timestep();
   const double critical = sim.critical_timestep();
   std::ostringstream os;
-  os << "step " << sim.step << ": particle " << p.id[i] << " moved too far in one step (velocity "
+  os << "step " << sim.step() << ": particle " << p.id[i] << " moved too far in one step (velocity "
      << value_text(v.x) << " " << value_text(v.y) << " m/s, spin " << value_text(p.omega[i])
      << " rad/s): the run is unstable";
   if (critical > 0.0 && dt > critical)

@@ -9,8 +9,8 @@
 
 namespace polydem {
 
+class Boundary;
 class Simulation;
-struct Walls;
 
 // Largest travel of a wall in one time step, as a fraction of the mean particle size d.
 constexpr double kMaxWallStepFraction = 0.05;
@@ -23,12 +23,12 @@ void check_wall_step(const Simulation& sim, double speed, double dt, const std::
 
 // The walls still make a box: a finite, positive width and height. Throws polydem::Error
 // naming the step otherwise. O(1): called after every step.
-void check_walls_apart(const Walls& walls, long step);
+void check_boundary_apart(const Boundary& box, long step);
 
 // The overlap-depth guard of the step loop on the state the last step of a run left (the loop
 // checks each state when it computes its forces, which the final state never gets): throws
 // polydem::Error when two particles, or a particle and a wall, overlap deeper than
-// sim.max_depth_ratio_allowed of the (smaller) bounding radius. Changes nothing: forces and
+// sim.max_depth_ratio_allowed() of the (smaller) bounding radius. Changes nothing: forces and
 // contacts stay those of the last step, as the writers saw them.
 void check_final_overlaps(const Simulation& sim);
 

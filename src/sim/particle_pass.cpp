@@ -9,7 +9,8 @@ void particle_pass(Particles& p, const ContactList& contacts, const ParticleTerm
   const bool local = terms.contact.damping == Damping::Local;
   const double alpha = terms.contact.local_alpha;
   const bool relative = terms.contact.frame == DampingFrame::Relative;
-  const Walls& walls = terms.walls;
+  const Boundary& box = terms.box;
+  const bool boxed = box.present();
   std::vector<WallContact>& records = result.wall_contacts;
   records.clear();
   WallForceStats deepest;
@@ -18,11 +19,11 @@ void particle_pass(Particles& p, const ContactList& contacts, const ParticleTerm
     Vec2 f = terms.before.force ? terms.before.force[i] : Vec2{};
     double torque = terms.before.torque ? terms.before.torque[i] : 0.0;
     add_pair_forces(contacts, p.position[i], i, f, torque);
-    if (walls.active) {
+    if (boxed) {
       double* history = wall_histories + kWallCount * i;
-      if (walls.within_reach(p.position[i], p.radius[i]))  // inline: most are not
-        particle_wall_contacts(p, i, terms.materials, terms.contact, terms.field, dt, step, walls,
-                               history, f, torque, records, deepest);
+      if (box.within_reach(p.position[i], p.radius[i]))  // most are not
+        box.particle_contacts(p, i, terms.materials, terms.contact, terms.field, dt, step, history,
+                              f, torque, records, deepest);
       else if (step)
         history[0] = history[1] = history[2] = history[3] = 0.0;
     }

@@ -9,7 +9,7 @@
 #include <cstddef>
 #include <vector>
 
-#include "boundary/walls.hpp"
+#include "boundary/boundary.hpp"
 #include "core/particles.hpp"
 #include "core/shape.hpp"
 #include "physics/contact_law.hpp"
@@ -38,8 +38,8 @@ struct ParticleTerms {
   const std::vector<Shape>& shapes;
   const std::vector<Material>& materials;
   const ContactSettings& contact;
-  const Walls& walls;
-  VelocityField field;  // walls.imposed_field() (damping in the relative frame)
+  const Boundary& box;
+  VelocityField field;  // box.imposed_field() (damping in the relative frame)
   // The force terms' forces, added first and last: f = before + pairs + walls + after.
   ExternalForces before;
   ExternalForces after;

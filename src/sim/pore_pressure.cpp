@@ -33,9 +33,9 @@ void PorePressure::start(const Particles& particles, const std::vector<Shape>& s
 }
 
 void PorePressure::prepare_step(const Simulation& sim) const {
-  if (particle_count() != sim.particles.size())
+  if (particle_count() != sim.particles().size())
     throw Error("the pore network was made for " + std::to_string(particle_count()) +
-                " particles, not " + std::to_string(sim.particles.size()) +
+                " particles, not " + std::to_string(sim.particles().size()) +
                 ": particles added or deleted after a cylinder shear need a new one (consolidate "
                 "or shear again)");
 }
@@ -49,7 +49,7 @@ void PorePressure::add_particle_forces(const Simulation& /*sim*/, long first, lo
 }
 
 void PorePressure::after_drift(const Simulation& sim, double dt) {
-  const Walls& walls = sim.walls;
+  const Walls& walls = sim.walls();
   if (pending_) throw Error("internal: a pore network step deferred while one is pending");
   pending_ = true;
   pending_dt_ = dt;
@@ -57,7 +57,9 @@ void PorePressure::after_drift(const Simulation& sim, double dt) {
   pending_wall_position_ = walls.position;
 }
 
-bool PorePressure::pair_phase(const Simulation& sim) { return advance(sim.particles, sim.walls); }
+bool PorePressure::pair_phase(const Simulation& sim) {
+  return advance(sim.particles(), sim.walls());
+}
 
 bool PorePressure::advance(const Particles& particles, const Walls& walls) {
   if (!pending_) return false;
@@ -116,15 +118,16 @@ void PorePressure::permute(const std::vector<int>& order) {
 // shorten it until it is within the water's limit for itself.
 double water_step_bound(const Simulation& sim, const PorePressure& water, double dt) {
   double limit = std::numeric_limits<double>::infinity();
-  const Particles& particles = sim.particles;
+  const Particles& particles = sim.particles();
   if (particles.empty() || !(dt > 0.0)) return limit;
   // Each grain moving alone (its own water stiffness, the per-pore estimate).
   std::vector<double> translation, rotation;
   water.network().added_stiffness(dt, translation, rotation);
   for (std::size_t i = 0; i < particles.size() && i < translation.size(); ++i) {
-    const Material& m = sim.materials[particles.material[i]];
-    const Shape& s = sim.shapes[particles.shape[i]];
-    const double k = std::max(effective_normal_stiffness(sim.contact, m.kn, 2.0 * s.radius), m.ks);
+    const Material& m = sim.materials()[particles.material[i]];
+    const Shape& s = sim.shapes()[particles.shape[i]];
+    const double k =
+        std::max(effective_normal_stiffness(sim.contact(), m.kn, 2.0 * s.radius), m.ks);
     const double r = s.radius;
     if (translation[i] > 0.0)
       limit = std::min(limit, 2.0 * std::sqrt(particles.mass[i] / (k + translation[i])));
@@ -146,7 +149,7 @@ double water_step_bound(const Simulation& sim, const PorePressure& water, double
 double water_limited_timestep(const Simulation& sim, const PorePressure& water, double dt,
                               double* bound_at_dt) {
   if (bound_at_dt) *bound_at_dt = std::numeric_limits<double>::infinity();
-  if (sim.particles.empty() || !(dt > 0.0)) return dt;
+  if (sim.particles().empty() || !(dt > 0.0)) return dt;
   for (int iteration = 0; iteration < 8; ++iteration) {
     const double allowed = water_step_bound(sim, water, dt);
     if (iteration == 0 && bound_at_dt) *bound_at_dt = allowed;

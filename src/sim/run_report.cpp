@@ -1,13 +1,54 @@
-// What the log says about a run: the LAMMPS-style time per section of the step.
+// What the log says about a run: the progress line of a long one, and at its end the loop time,
+// the speed and the LAMMPS-style time per section of the step.
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <sstream>
+#include <string>
 
 #include "sim/simulation.hpp"
 #include "util/log.hpp"
 
 namespace polydem {
 
-// The LAMMPS-style breakdown of the loop time: what each part of the step cost.
-void Simulation::log_section_table(const RunSummary& summary) const {
+namespace {
+
+std::string format_duration(double seconds) {
+  const long s = std::lround(std::max(seconds, 0.0));
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%ld:%02ld:%02ld", s / 3600, (s / 60) % 60, s % 60);
+  return buf;
+}
+
+}  // namespace
+
+// "shear: step 120000, 35% done, about 0:02:10 left": the stage's own progress where it knows
+// it (a shear's strain), else the fraction of the steps.
+void Simulation::report_progress(const Stage* stage, long done, long steps, double elapsed) const {
+  double fraction = static_cast<double>(done) / static_cast<double>(steps);
+  if (stage && stage->progress(*this) >= 0.0) fraction = stage->progress(*this);
+  std::ostringstream os;
+  os << (stage ? stage->name() : std::string("run")) << ": step " << step_ << ", "
+     << static_cast<int>(100.0 * fraction) << "% done";
+  if (fraction > 0.0)
+    os << ", about " << format_duration(elapsed * (1.0 - fraction) / fraction) << " left";
+  log_->progress(os.str());
+}
+
+void Simulation::log_run_summary(const RunSummary& summary) const {
+  std::ostringstream os;
+  os << "Loop time of " << summary.wall_seconds << " on " << summary.threads << " threads for "
+     << summary.steps << " steps with " << particles_.size() << " particles";
+  log_->line(os.str());
+  const double rate = summary.wall_seconds > 0.0 ? static_cast<double>(summary.steps) *
+                                                       particles_.size() / summary.wall_seconds
+                                                 : 0.0;
+  std::ostringstream perf;
+  perf.precision(4);
+  perf << "Performance: " << rate << " particle-steps/s";
+  log_->line(perf.str());
+  if (summary.steps == 0) return;
+  // The breakdown of the loop time: what each part of the step cost.
   double total = 0.0;
   for (double t : summary.section_seconds) total += t;
   log_->line("Section |  time (s)  | %total");

@@ -9,14 +9,13 @@
 
 #include "core/overlap.hpp"
 #include "sim/simulation.hpp"
+#include "util/constants.hpp"
 #include "util/error.hpp"
 #include "util/random.hpp"
 
 namespace polydem {
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 // Uniform grid over the region holding the indices of placed particles, for overlap checks.
 // Cells are at least `reach` wide (the 3x3 block around a cell holds every particle that can
@@ -80,11 +79,12 @@ void check_sample_fits(const Simulation& sim, const RandomSampleSpec& spec,
                        const std::vector<double>& cumulative) {
   const double width = spec.x1 - spec.x0, height = spec.y1 - spec.y0;
   if (!std::isfinite(width * height)) throw Error("the region's area is not a finite number");
-  const Walls& w = sim.walls;
-  if (w.active && (spec.x0 < w.position[kLeft] || spec.x1 > w.position[kRight] ||
-                   spec.y0 < w.position[kBottom] || spec.y1 > w.position[kTop]))
+  const std::array<double, kWallCount> box = sim.boundary().bounds();
+  if (sim.boundary().present() && (spec.x0 < box[kLeft] || spec.x1 > box[kRight] ||
+                                   spec.y0 < box[kBottom] || spec.y1 > box[kTop]))
     throw Error("the region reaches outside the walls: particles must be created inside them");
-  const double count = static_cast<double>(spec.count) + static_cast<double>(sim.particles.size());
+  const double count =
+      static_cast<double>(spec.count) + static_cast<double>(sim.particles().size());
   std::ostringstream os;
   if (count > kMaxParticles) {
     os << spec.count << " particles: polydem holds at most " << kMaxParticles << " particles";
@@ -100,7 +100,7 @@ void check_sample_fits(const Simulation& sim, const RandomSampleSpec& spec,
   double mean_area = 0.0;
   for (std::size_t k = 0; k < spec.shapes.size(); ++k) {
     const double f = cumulative[k] - (k > 0 ? cumulative[k - 1] : 0.0);
-    mean_area += f * sim.shapes[spec.shapes[k]].area;
+    mean_area += f * sim.shapes()[spec.shapes[k]].area;
   }
   mean_area /= cumulative.back();
   const double solid = static_cast<double>(spec.count) * mean_area;
@@ -138,21 +138,21 @@ long create_random_sample(Simulation& sim, const RandomSampleSpec& spec) {
   }
   // Largest first; ties keep the drawing order (stable), so the result depends on the seed only.
   std::stable_sort(drawn.begin(), drawn.end(),
-                   [&](int a, int b) { return sim.shapes[a].area > sim.shapes[b].area; });
+                   [&](int a, int b) { return sim.shapes()[a].area > sim.shapes()[b].area; });
 
   // Particles already there are obstacles too.
   double rmax = 0.0;
-  for (int s : spec.shapes) rmax = std::max(rmax, sim.shapes[s].radius);
-  for (double r : sim.particles.radius) rmax = std::max(rmax, r);
+  for (int s : spec.shapes) rmax = std::max(rmax, sim.shapes()[s].radius);
+  for (double r : sim.particles().radius) rmax = std::max(rmax, r);
   PlacementGrid grid(spec.x0, spec.y0, spec.x1, spec.y1, 2.0 * rmax,
-                     spec.count + static_cast<long>(sim.particles.size()));
-  for (std::size_t j = 0; j < sim.particles.size(); ++j)
-    grid.insert(static_cast<int>(j), sim.particles.position[j]);
+                     spec.count + static_cast<long>(sim.particles().size()));
+  for (std::size_t j = 0; j < sim.particles().size(); ++j)
+    grid.insert(static_cast<int>(j), sim.particles().position[j]);
 
   std::vector<Vec2> outline;
   long placed = 0;
   for (int s : drawn) {
-    const Shape& shape = sim.shapes[s];
+    const Shape& shape = sim.shapes()[s];
     const double r = shape.radius;
     bool ok = false;
     for (long attempt = 0; attempt < spec.attempts_per_particle && !ok; ++attempt) {
@@ -168,7 +168,7 @@ long create_random_sample(Simulation& sim, const RandomSampleSpec& spec) {
         outline.push_back(w);
       }
       if (!inside) continue;
-      const Particles& p = sim.particles;
+      const Particles& p = sim.particles();
       const bool blocked = grid.any_near(x, [&](int j) {
         const double reach = r + p.radius[j];
         if (norm2(p.position[j] - x) >= reach * reach) return false;

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "boundary/boundary.hpp"
 #include "boundary/walls.hpp"
 #include "core/neighbor_grid.hpp"
 #include "core/particles.hpp"
@@ -34,6 +35,11 @@ struct RunSummary {
   std::array<double, kSectionCount> section_seconds{};  // time per section of the loop
 };
 
+// Every data member is private: the commands, the restart readers and the stages change the
+// Simulation through functions that keep its invariants (a moved grain keeps its outline and
+// the neighbour grid current; new contact settings, a thickness or gravity are checked by the
+// one check a deck and a restart share, sim/value_checks.hpp), and read it through const
+// accessors.
 class Simulation {
 public:
   explicit Simulation(Log& log);
@@ -46,27 +52,84 @@ public:
   void clear();
 
   // ---- model ----
-  double thickness = 1.0;  // out-of-plane thickness t (m)
-  ContactSettings contact;
-  std::vector<Shape> shapes;
-  std::vector<Material> materials;
+  // The out-of-plane thickness t (m): masses are rho A t, stresses force / (length t). Only
+  // before particles exist (their masses follow from it).
+  double thickness() const { return thickness_; }
+  void set_thickness(double t);
+  const ContactSettings& contact() const { return contact_; }
+  void set_contact(const ContactSettings& settings);  // checked (check_contact_settings)
+  // Changes some of the contact settings, then checks them: modify_contact([](auto& c) {...}).
+  template <class Change>
+  void modify_contact(Change change) {
+    ContactSettings c = contact_;
+    change(c);
+    set_contact(c);
+  }
+  const std::vector<Shape>& shapes() const { return shapes_; }
+  const std::vector<Material>& materials() const { return materials_; }
   int find_shape(const std::string& name) const;     // -1 when absent
   int find_material(const std::string& name) const;  // -1 when absent
   void add_shape(Shape shape);           // replaces a shape of the same name if no particle uses it
   void add_material(Material material);  // replaces a material of the same name
+  // The model as a restart saved it (checked by its reader): the thickness and contact
+  // settings (particles may exist: they are replaced next), every shape and material at once.
+  void restore_model(double thickness, const ContactSettings& contact);
+  void restore_shapes(std::vector<Shape> shapes);
+  void restore_materials(std::vector<Material> materials);
 
   // ---- state ----
-  Particles particles;
-  Walls walls;
-  Laboratory lab;
-  ContactList contacts;
-  NeighborGrid grid;
-  Random rng;
-  long step = 0;
-  double time = 0.0;
-
+  const Particles& particles() const { return particles_; }
   // Adds one particle at rest; throws if shape or material index is invalid.
   std::size_t add_particle(int shape, int material, Vec2 position, double angle);
+  // Moves particle i (storage index) to `position` and `angle`, or sets its motion; its
+  // outline and the neighbour grid follow. Checked as a new particle would be.
+  void place_particle(std::size_t i, Vec2 position, double angle);
+  void set_particle_motion(std::size_t i, Vec2 velocity, double omega);
+  // Every particle as a restart saved it (checked by its reader); outlines are recomputed.
+  void restore_particles(Particles particles);
+
+  // The box (boundary/boundary.hpp): four walls by default. The stages move its faces through
+  // boundary(); set_boundary replaces it (the laboratory's record of the old one stays: the
+  // `walls` command clears it).
+  const Boundary& boundary() const { return *boundary_; }
+  Boundary& boundary() { return *boundary_; }
+  void set_boundary(std::unique_ptr<Boundary> boundary);
+  void set_walls(const Walls& walls);
+  // Changes the walls (their contacts and histories kept): modify_walls([](Walls& w) {...}).
+  template <class Change>
+  void modify_walls(Change change) {
+    Walls w = walls_ ? *walls_ : Walls{};
+    change(w);
+    set_walls(w);
+  }
+  // The box as four walls, for what is made of walls (the pore mesh, the walls' dumps and
+  // restart section); throws when the box is another kind.
+  const Walls& walls() const;
+
+  // What the laboratory remembers between commands (sim/laboratory.hpp): the stages and the
+  // laboratory's commands write it.
+  const Laboratory& lab() const { return lab_; }
+  Laboratory& lab() { return lab_; }
+
+  // The contacts of the last force evaluation (candidate pairs, forces, tangential springs).
+  const ContactList& contacts() const { return contacts_; }
+  // The tangential springs of the pairs as a restart saved them, by pair (checked by its
+  // reader: the pairs are those of the current neighbour list).
+  void restore_contacts(ContactList contacts);
+  // The neighbour list of the last force evaluation (read-only: the step loop keeps it).
+  const NeighborGrid& grid() const { return grid_; }
+  // The neighbour list's skin (m; 0: chosen at the next run from the particles' size).
+  double neighbor_skin() const { return grid_.skin(); }
+  void set_neighbor_skin(double skin);
+
+  // The deck's random generator (create_particles draws from it; restarts keep its state).
+  Random& rng() { return rng_; }
+  const Random& rng() const { return rng_; }
+
+  long step() const { return step_; }
+  double time() const { return time_; }
+  // The clock as a restart saved it.
+  void restore_clock(long step, double time);
 
   // ---- time step ----
   // Fixed step or automatic: safety * critical. set_timestep returns a warning (empty if
@@ -128,18 +191,23 @@ public:
   // Largest particle-particle or particle-wall depth / radius of the last force evaluation.
   double last_max_depth_ratio() const { return max_depth_ratio_; }
 
-  // Lower bound of the stop-the-run guard on depth / radius (blow-up detection).
-  double max_depth_ratio_allowed = 0.5;
+  // The stop-the-run guard on depth / radius (blow-up detection): a run stops when an overlap
+  // is deeper than this fraction of a grain's bounding radius (restarts hold it to (0, 1]; tests
+  // of the forces on random clouds turn it off with a huge value).
+  double max_depth_ratio_allowed() const { return max_depth_ratio_allowed_; }
+  void set_max_depth_ratio_allowed(double ratio);
   // Storage sort (`atom_modify sort`): every `sort_every` steps (0: never), at the start of the
   // step, the particles are reordered in memory along rows of square bins of side `sort_bin`
   // (0: the largest bounding diameter), so that neighbours sit near each other in memory and
   // each thread works on its own region of the sample. Ids do not change.
-  long sort_every = kDefaultSortEvery;
-  double sort_bin = 0.0;
+  long sort_every() const { return sort_every_; }
+  double sort_bin() const { return sort_bin_; }
+  void set_sort(long every, double bin);
   void sort_particles();
 
   // Seconds between progress lines on the screen during long runs.
-  double progress_interval = 5.0;
+  double progress_interval() const { return progress_interval_; }
+  void set_progress_interval(double seconds) { progress_interval_ = seconds; }
 
 private:
   void step_once();
@@ -156,9 +224,31 @@ private:
   // walls.water: the sum of the terms' forces on each wall.
   void set_wall_term_forces();
   void prepare_run();
-  void log_section_table(const RunSummary& summary) const;
+  // What the log says of a run (run_report.cpp): the progress line of a long one, and the
+  // LAMMPS-style loop time, performance and time per section at its end.
+  void report_progress(const Stage* stage, long done, long steps, double elapsed) const;
+  void log_run_summary(const RunSummary& summary) const;
 
   Log* log_;
+  // The model.
+  double thickness_ = 1.0;
+  ContactSettings contact_;
+  std::vector<Shape> shapes_;
+  std::vector<Material> materials_;
+  // The state.
+  Particles particles_;
+  std::unique_ptr<Boundary> boundary_;
+  Walls* walls_ = nullptr;  // boundary_ when it is four walls
+  Laboratory lab_;
+  ContactList contacts_;
+  NeighborGrid grid_;
+  Random rng_;
+  long step_ = 0;
+  double time_ = 0.0;
+  double max_depth_ratio_allowed_ = 0.5;
+  long sort_every_ = kDefaultSortEvery;
+  double sort_bin_ = 0.0;
+  double progress_interval_ = 5.0;
   double dt_fixed_ = 0.0;
   double dt_safety_ = 0.1;
   bool dt_auto_ = true;

@@ -13,17 +13,17 @@ namespace polydem {
 // order is a function of the state alone.
 void Simulation::sort_particles() {
   complete_force_terms();
-  const std::size_t n = particles.size();
+  const std::size_t n = particles_.size();
   if (n < 2) return;
-  Vec2 lo = particles.position[0], hi = lo;
+  Vec2 lo = particles_.position[0], hi = lo;
   double rmax = 0.0;
   for (std::size_t i = 0; i < n; ++i) {
-    const Vec2 x = particles.position[i];
+    const Vec2 x = particles_.position[i];
     lo = {std::min(lo.x, x.x), std::min(lo.y, x.y)};
     hi = {std::max(hi.x, x.x), std::max(hi.y, x.y)};
-    rmax = std::max(rmax, particles.radius[i]);
+    rmax = std::max(rmax, particles_.radius[i]);
   }
-  const double bin = sort_bin > 0.0 ? sort_bin : 2.0 * rmax;
+  const double bin = sort_bin_ > 0.0 ? sort_bin_ : 2.0 * rmax;
   if (!(bin > 0.0)) return;
   const bool rows_along_x = (hi.y - lo.y) >= (hi.x - lo.x);  // rows across the longer side
   const auto cell = [&](double v, double origin) {
@@ -33,13 +33,13 @@ void Simulation::sort_particles() {
   const long per_row = (rows_along_x ? cell(hi.x, lo.x) : cell(hi.y, lo.y)) + 1;
   std::vector<long> key(n);
   for (std::size_t i = 0; i < n; ++i) {
-    const Vec2 x = particles.position[i];
+    const Vec2 x = particles_.position[i];
     key[i] = rows_along_x ? cell(x.y, lo.y) * per_row + cell(x.x, lo.x)
                           : cell(x.x, lo.x) * per_row + cell(x.y, lo.y);
   }
   std::vector<int> order(n);
   for (std::size_t k = 0; k < n; ++k) order[k] = static_cast<int>(k);
-  const std::vector<int>& id = particles.id;
+  const std::vector<int>& id = particles_.id;
   std::sort(order.begin(), order.end(),
             [&](int a, int b) { return key[a] < key[b] || (key[a] == key[b] && id[a] < id[b]); });
   bool identity = true;
@@ -49,16 +49,17 @@ void Simulation::sort_particles() {
   std::vector<int> new_index(n);
   for (std::size_t k = 0; k < n; ++k)
     new_index[static_cast<std::size_t>(order[k])] = static_cast<int>(k);
-  particles.permute(order);
-  if (!walls.tangential.empty()) {
-    walls.tangential.resize(kWallCount * n, 0.0);
-    std::vector<double> moved(walls.tangential.size());
+  particles_.permute(order);
+  Boundary& box = *boundary_;
+  if (!box.tangential.empty()) {
+    box.tangential.resize(kWallCount * n, 0.0);
+    std::vector<double> moved(box.tangential.size());
     for (std::size_t k = 0; k < n; ++k)
       for (int s = 0; s < kWallCount; ++s)
-        moved[kWallCount * k + s] = walls.tangential[kWallCount * order[k] + s];
-    walls.tangential.swap(moved);
+        moved[kWallCount * k + s] = box.tangential[kWallCount * order[k] + s];
+    box.tangential.swap(moved);
   }
-  contacts.renumber(new_index);
+  contacts_.renumber(new_index);
   for (const auto& term : forces_) term->permute(order);
   // The force terms' forces of the last evaluation follow their particles (for measurements
   // until the next evaluation).
@@ -75,12 +76,11 @@ void Simulation::sort_particles() {
   }
   // The wall contacts of the last evaluation (for measurements until the next one), renamed
   // and put back in particle order.
-  for (WallContact& w : walls.touching)
-    w.particle = new_index[static_cast<std::size_t>(w.particle)];
+  for (WallContact& w : box.touching) w.particle = new_index[static_cast<std::size_t>(w.particle)];
   std::stable_sort(
-      walls.touching.begin(), walls.touching.end(),
+      box.touching.begin(), box.touching.end(),
       [](const WallContact& a, const WallContact& b) { return a.particle < b.particle; });
-  grid.invalidate();
+  grid_.invalidate();
 }
 
 }  // namespace polydem

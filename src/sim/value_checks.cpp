@@ -85,7 +85,7 @@ ValueCheck check_wall_properties(const Walls& w) {
   return std::nullopt;
 }
 
-ValueCheck check_particle_placement(const Walls& walls, Vec2 x, double angle, long id) {
+ValueCheck check_particle_placement(const Boundary& box, Vec2 x, double angle, long id) {
   const std::string who = "particle " + std::to_string(id);
   if (!std::isfinite(x.x) || !std::isfinite(x.y))
     return problem("position", who + ": the position must be finite (got " + value_text(x.x) +
@@ -93,12 +93,10 @@ ValueCheck check_particle_placement(const Walls& walls, Vec2 x, double angle, lo
   if (!(std::fabs(angle) <= kMaxParticleAngle))
     return problem("angle", who + ": the angle must be finite and at most " +
                                 value_text(kMaxParticleAngle) + " rad in magnitude" + got(angle));
-  if (walls.active && (x.x < walls.position[kLeft] || x.x > walls.position[kRight] ||
-                       x.y < walls.position[kBottom] || x.y > walls.position[kTop])) {
+  if (box.present() && !box.contains(x)) {
     std::ostringstream os;
-    os << who << " at (" << x.x << ", " << x.y << ") lies outside the walls (x "
-       << walls.position[kLeft] << " to " << walls.position[kRight] << ", y "
-       << walls.position[kBottom] << " to " << walls.position[kTop] << ")";
+    os << who << " at (" << x.x << ", " << x.y << ") lies outside the " << box.kind() << " ("
+       << box.describe() << ")";
     return problem("position", os.str());
   }
   return std::nullopt;

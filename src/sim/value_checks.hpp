@@ -48,8 +48,8 @@ constexpr double kMaxParticleSpeed = 3e8;  // m/s, each component
 constexpr double kMaxParticleSpin = 1e12;  // rad/s
 constexpr double kMaxParticleAngle = 1e9;  // rad
 // A particle at x with angle `angle`: finite, |angle| <= kMaxParticleAngle, and its centroid
-// inside the walls when they are active (as `walls` requires of the particles already there).
-ValueCheck check_particle_placement(const Walls& walls, Vec2 x, double angle, long id);
+// inside the box when there is one (as `walls` requires of the particles already there).
+ValueCheck check_particle_placement(const Boundary& box, Vec2 x, double angle, long id);
 // The mass and moment of inertia a particle gets (density * area * thickness, density * polar
 // moment * thickness): positive and finite (extreme densities or sizes overflow or vanish).
 ValueCheck check_particle_inertia(double mass, double inertia, long id);

@@ -72,11 +72,11 @@ TEST(SoilStress, LoveWeberOfSquareChainEqualsWallStress) {
   const int n = 4;
   const double pitch = a - depth;
   for (int i = 0; i < n; ++i) sim.add_particle(0, 0, {(i + 0.5) * pitch, 0.0}, 0.0);
-  sim.walls.active = true;
+  sim.modify_walls([&](Walls& w) { w.active = true; });
   const double off = 0.5 * pitch - 0.5 * a + depth;  // inside the outer faces by `depth`
-  sim.walls.position = {off, n * pitch - off, -2 * a, 2 * a};
+  sim.modify_walls([&](Walls& w) { w.position = {off, n * pitch - off, -2 * a, 2 * a}; });
   sim.setup_forces();
-  const double sx = pair_stress(sim.walls, kPairX, 1.0);
+  const double sx = pair_stress(sim.walls(), kPairX, 1.0);
   EXPECT_NEAR(sx, 1e8 * depth / (4 * a), 1e-6 * sx);
   const Stress2 lw = love_weber_stress(sim);
   EXPECT_NEAR(lw.xx / sx, 1.0, 0.01);
@@ -84,15 +84,17 @@ TEST(SoilStress, LoveWeberOfSquareChainEqualsWallStress) {
   EXPECT_NEAR(lw.xy / sx, 0.0, 1e-9);
   double e = 0.0;
   ASSERT_TRUE(thermo_value(sim, "e", e));
-  EXPECT_NEAR(e, (sim.walls.area() - n * a * a) / (n * a * a), 1e-9);
+  EXPECT_NEAR(e, (sim.walls().area() - n * a * a) / (n * a * a), 1e-9);
 }
 
 TEST(SoilStress, StrainsAndPorePressureAreZeroBeforeAnyShear) {
   Log log;
   log.set_screen(false);
   Simulation sim(log);
-  sim.walls.active = true;
-  sim.walls.position = {0, 1, 0, 1};
+  sim.modify_walls([&](Walls& w) {
+    w.active = true;
+    w.position = {0, 1, 0, 1};
+  });
   for (const char* k : {"ea", "el", "ev", "u", "inertial"}) {
     double v = 1.0;
     ASSERT_TRUE(thermo_value(sim, k, v)) << k;

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "boundary/servo.hpp"
+#include "boundary/walls.hpp"
 #include "util/error.hpp"
 
 using namespace polydem;

@@ -1,13 +1,13 @@
 #include "fixture.hpp"
 
 TEST_F(DeckTest, AtomModifySortSetsTheIntervalAndTheBin) {
-  EXPECT_EQ(sim().sort_every, 1000);
-  EXPECT_EQ(sim().sort_bin, 0.0);
+  EXPECT_EQ(sim().sort_every(), 1000);
+  EXPECT_EQ(sim().sort_bin(), 0.0);
   run("atom_modify sort 250 2.5e-3\n");
-  EXPECT_EQ(sim().sort_every, 250);
-  EXPECT_EQ(sim().sort_bin, 2.5e-3);
+  EXPECT_EQ(sim().sort_every(), 250);
+  EXPECT_EQ(sim().sort_bin(), 2.5e-3);
   run("atom_modify sort 0 0\n");
-  EXPECT_EQ(sim().sort_every, 0);
+  EXPECT_EQ(sim().sort_every(), 0);
 }
 
 TEST_F(DeckTest, AtomModifySortReordersStorageButNotIds) {
@@ -20,7 +20,7 @@ TEST_F(DeckTest, AtomModifySortReordersStorageButNotIds) {
       "atom_modify sort 1 0.001\n"
       "timestep 1e-7\n"
       "run 1\n");
-  const polydem::Particles& p = sim().particles;
+  const polydem::Particles& p = sim().particles();
   // The three lie in a row along x, the longer side: storage runs from left to right.
   EXPECT_EQ(p.id, (std::vector<int>{2, 3, 1}));
   EXPECT_LT(p.position[0].x, p.position[1].x);

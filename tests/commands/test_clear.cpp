@@ -19,6 +19,6 @@ TEST_F(DeckTest, ClearTakesNoArguments) {
 
 TEST_F(DeckTest, ClearRestoresTheDefaultStorageSort) {
   run("atom_modify sort 5 0.001\nclear\n");
-  EXPECT_EQ(sim().sort_every, polydem::kDefaultSortEvery);
-  EXPECT_EQ(sim().sort_bin, 0.0);
+  EXPECT_EQ(sim().sort_every(), polydem::kDefaultSortEvery);
+  EXPECT_EQ(sim().sort_bin(), 0.0);
 }

@@ -18,8 +18,8 @@ const char* kSample =
 
 TEST_F(DeckTest, ConsolidateReachesPressureAndRestoresFriction) {
   run(std::string(kSample) + "consolidate 100e3 friction 0.0\n");
-  EXPECT_DOUBLE_EQ(sim().lab.consolidation_pressure, 100e3);
-  EXPECT_EQ(sim().contact.friction_override, -1.0);
+  EXPECT_DOUBLE_EQ(sim().lab().consolidation_pressure, 100e3);
+  EXPECT_EQ(sim().contact().friction_override, -1.0);
   double wxx = 0.0;
   ASSERT_TRUE(polydem::thermo_value(sim(), "wxx", wxx));
   EXPECT_NEAR(wxx / 100e3, 1.0, 0.01);
@@ -31,8 +31,8 @@ TEST_F(DeckTest, ConsolidateNotConvergedSaysWhatWasReached) {
   expect_error(std::string(kSample) + "consolidate 100e3 max_steps 50\n",
                R"(test\.in:10: consolidate: not converged in 50 steps: wall stresses x .* Pa.*)"
                R"(max_steps is not longer than the hold \(5000 steps\))");
-  EXPECT_EQ(sim().contact.friction_override, -1.0);
-  EXPECT_LT(sim().lab.consolidation_pressure, 0.0);
+  EXPECT_EQ(sim().contact().friction_override, -1.0);
+  EXPECT_LT(sim().lab().consolidation_pressure, 0.0);
 }
 
 // A hold that cannot end within max_steps is refused before anything runs, not after
@@ -40,7 +40,7 @@ TEST_F(DeckTest, ConsolidateNotConvergedSaysWhatWasReached) {
 TEST_F(DeckTest, ConsolidateRefusesAHoldThatCannotEndWithinMaxSteps) {
   expect_error(std::string(kSample) + "consolidate 100e3 hold 500 max_steps 500\n",
                R"(test\.in:10: consolidate: hold 500 cannot end within max_steps 500)");
-  EXPECT_EQ(sim().step, 0);
+  EXPECT_EQ(sim().step(), 0);
 }
 
 TEST_F(DeckTest, ConsolidateRejectsBadInput) {

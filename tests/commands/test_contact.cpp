@@ -2,19 +2,19 @@
 
 TEST_F(DeckTest, ContactChoosesLawAndDamping) {
   run("contact linear damping local 0.7\n");
-  EXPECT_EQ(sim().contact.damping, polydem::Damping::Local);
-  EXPECT_DOUBLE_EQ(sim().contact.local_alpha, 0.7);
-  EXPECT_EQ(sim().contact.normal, polydem::NormalLaw::Depth);
+  EXPECT_EQ(sim().contact().damping, polydem::Damping::Local);
+  EXPECT_DOUBLE_EQ(sim().contact().local_alpha, 0.7);
+  EXPECT_EQ(sim().contact().normal, polydem::NormalLaw::Depth);
   run("contact linear normal area damping viscous 0.2\n");
-  EXPECT_EQ(sim().contact.normal, polydem::NormalLaw::Area);
-  EXPECT_EQ(sim().contact.damping, polydem::Damping::Viscous);
-  EXPECT_DOUBLE_EQ(sim().contact.viscous_zeta, 0.2);
-  EXPECT_DOUBLE_EQ(sim().contact.tangential_ratio(), 0.2);  // the normal ratio by default
+  EXPECT_EQ(sim().contact().normal, polydem::NormalLaw::Area);
+  EXPECT_EQ(sim().contact().damping, polydem::Damping::Viscous);
+  EXPECT_DOUBLE_EQ(sim().contact().viscous_zeta, 0.2);
+  EXPECT_DOUBLE_EQ(sim().contact().tangential_ratio(), 0.2);  // the normal ratio by default
   run("contact linear damping viscous 0.3 tangential 0.1\n");
-  EXPECT_DOUBLE_EQ(sim().contact.viscous_zeta, 0.3);
-  EXPECT_DOUBLE_EQ(sim().contact.tangential_ratio(), 0.1);
+  EXPECT_DOUBLE_EQ(sim().contact().viscous_zeta, 0.3);
+  EXPECT_DOUBLE_EQ(sim().contact().tangential_ratio(), 0.1);
   run("contact linear damping none\n");
-  EXPECT_EQ(sim().contact.damping, polydem::Damping::None);
+  EXPECT_EQ(sim().contact().damping, polydem::Damping::None);
 }
 
 TEST_F(DeckTest, ContactRejectsUnknownLawsAndDamping) {

@@ -10,7 +10,7 @@ const char* kSetup = "include " POLYDEM_SOURCE_DIR
 TEST_F(DeckTest, RandomParticlesDoNotOverlapAndStayInTheRegion) {
   run(std::string(kSetup) +
       "create_particles random 200 shapes A10 B08 C06 material sand seed 3 region 0 0.04 0 0.04\n");
-  const auto& p = sim().particles;
+  const auto& p = sim().particles();
   ASSERT_EQ(p.size(), 200u);
   for (std::size_t i = 0; i < p.size(); ++i) {
     for (int k = 0; k < p.vertex_count(i); ++k) {
@@ -31,7 +31,7 @@ TEST_F(DeckTest, RandomParticlesFollowFractionsAndSeed) {
       "create_particles random 300 shapes A10 C06 fractions 1 2 material sand seed 5 "
       "region 0 0.06 0 0.06\n");
   int c06 = 0;
-  for (int s : sim().particles.shape) c06 += s == sim().find_shape("C06");
+  for (int s : sim().particles().shape) c06 += s == sim().find_shape("C06");
   EXPECT_NEAR(c06 / 300.0, 2.0 / 3.0, 0.08);
 }
 
@@ -49,8 +49,8 @@ TEST_F(DeckTest, TooManyParticlesForTheRegionIsAClearError) {
 
 TEST_F(DeckTest, SingleParticleAtAPointWithAngle) {
   run(std::string(kSetup) + "create_particles single A10 1.0 2.0 angle 90 material sand\n");
-  EXPECT_EQ(sim().particles.position[0].x, 1.0);
-  EXPECT_NEAR(sim().particles.angle[0], 3.14159265358979 / 2, 1e-12);
+  EXPECT_EQ(sim().particles().position[0].x, 1.0);
+  EXPECT_NEAR(sim().particles().angle[0], 3.14159265358979 / 2, 1e-12);
   expect_error("create_particles single NOPE 0 0\n", "unknown shape 'NOPE'");
   expect_error("create_particles random 10 shapes A10 material sand\n", "'seed' is required");
 }

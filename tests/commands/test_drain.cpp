@@ -3,7 +3,7 @@
 TEST_F(DeckTest, DrainOpensAndClosesAWallsReservoir) {
   run("drain xlo pressure 10e3\n"
       "drain yhi pressure -5e3\n");
-  const auto& drains = sim().lab.drains;
+  const auto& drains = sim().lab().drains;
   EXPECT_TRUE(drains[polydem::kLeft].open);
   EXPECT_DOUBLE_EQ(drains[polydem::kLeft].pressure, 10e3);
   EXPECT_TRUE(drains[polydem::kTop].open);
@@ -11,8 +11,8 @@ TEST_F(DeckTest, DrainOpensAndClosesAWallsReservoir) {
   EXPECT_FALSE(drains[polydem::kRight].open);
   EXPECT_FALSE(drains[polydem::kBottom].open);
   run("drain xlo none\n");
-  EXPECT_FALSE(sim().lab.drains[polydem::kLeft].open);
-  EXPECT_TRUE(sim().lab.drains[polydem::kTop].open);
+  EXPECT_FALSE(sim().lab().drains[polydem::kLeft].open);
+  EXPECT_TRUE(sim().lab().drains[polydem::kTop].open);
 }
 
 TEST_F(DeckTest, DrainChecksItsWallAndPressure) {

@@ -93,14 +93,14 @@ std::vector<std::string> files_in(const std::string& dir) {
 TEST_F(DeckTest, DumpWritesTheLastStepOfEveryRunAndStageWhateverN) {
   const std::string dir = std::filesystem::path(write_file("x", "")).parent_path() / "out";
   run(std::string(kLabSample) + "dump d particles 1000000 " + dir + "/d\n" + "consolidate 100e3\n");
-  const long consolidated = sim().step;
+  const long consolidated = sim().step();
   ASSERT_GT(consolidated, 0);
   // The consolidated state is in the series, though no step of it is a multiple of N.
   EXPECT_TRUE(std::filesystem::exists(dump_of(sim(), "d").snapshot_path(consolidated)));
   run("shear axial rate 5.0 strain 0.002\nrun 3\n");
   const auto& entries = dump_of(sim(), "d").collection().entries();
   ASSERT_EQ(entries.size(), 4u);  // step 0, the consolidated state, the sheared state, run 3
-  EXPECT_EQ(entries.back().time, sim().time);
+  EXPECT_EQ(entries.back().time, sim().time());
   // A step ending one run and starting the next is written once.
   run("run 0\n");
   EXPECT_EQ(dump_of(sim(), "d").collection().entries().size(), 4u);

@@ -242,7 +242,7 @@ TEST(ManualText, RunSaysTheWallsStayWhereTheyAreAndTheyDo) {
   polydem::script::Interpreter interpreter(registry, sim, log);
   PageDirectory directory("run_walls");
   interpreter.run_text(std::string(kSetUp) + "consolidate 100e3\n", "set-up");
-  const auto walls = sim.walls.position;
+  const auto walls = sim.walls().position;
   interpreter.run_text("run 500\n", "run");
-  EXPECT_EQ(sim.walls.position, walls);
+  EXPECT_EQ(sim.walls().position, walls);
 }

@@ -24,8 +24,8 @@ TEST_F(DeckTest, ShearTooFastForTheTimeStepIsRefusedNamingTheRateAndTheStep) {
                R"(shear: the rate 1e\+09 /s moves a wall .* m per time step \(5e\+06 m/s with )"
                R"(the time step .* s\), more than 0\.05 of the mean particle size .* m: lower )"
                R"(the rate or the time step)");
-  EXPECT_EQ(sim().step, 0) << "refused before the first step";
-  EXPECT_GT(sim().walls.height(), 0.0);
+  EXPECT_EQ(sim().step(), 0) << "refused before the first step";
+  EXPECT_GT(sim().walls().height(), 0.0);
 }
 
 TEST_F(DeckTest, ServoCapTooFastForTheTimeStepIsRefused) {
@@ -33,20 +33,21 @@ TEST_F(DeckTest, ServoCapTooFastForTheTimeStepIsRefused) {
   expect_error("shear axial rate 1 strain 0.01 sigma3 1e5 vmax 1e6\n",
                R"(shear: vmax 1e\+06 m/s moves a wall .* m per time step)");
   expect_error("consolidate 1e5 vmax 1e6\n", R"(consolidate: vmax 1e\+06 m/s moves a wall)");
-  EXPECT_EQ(sim().step, 0);
+  EXPECT_EQ(sim().step(), 0);
 }
 
 TEST_F(DeckTest, ShearAtAnOrdinaryRatePassesTheGuard) {
   run(std::string(kSample) + "shear axial rate 5 strain 0.001 sigma3 1e5\n");
-  EXPECT_GT(sim().step, 0);
-  EXPECT_NEAR((sim().lab.height0 - sim().walls.height()) / sim().lab.height0, 0.001, 1e-4);
+  EXPECT_GT(sim().step(), 0);
+  EXPECT_NEAR((sim().lab().height0 - sim().walls().height()) / sim().lab().height0, 0.001, 1e-4);
 }
 
 TEST_F(DeckTest, WallsThatCrossStopTheRunNamingTheStep) {
   // Walls set moving by hand (the API lets a program do what no deck command does), in an empty
   // box so that no particle stops the run first: the top wall passes the bottom one.
   run("walls box 0 0.01 0 0.01\ntimestep 1e-6\n");
-  sim().walls.velocity[polydem::kTop] = -3000.0;  // 3 mm per step
+  sim().modify_walls(
+      [&](polydem::Walls& w) { w.velocity[polydem::kTop] = -3000.0; });  // 3 mm per step
   expect_error("run 100\n", R"(run: step 4: the walls no longer make a box \(width 0\.01 m, )"
                             R"(height -0\.002 m\): a wall moved too far in one step)");
 }

@@ -17,23 +17,23 @@ const char* const kSetup =
 TEST_F(DeckTest, ReadRestartContinuesExactlyWhereTheRunWas) {
   const std::string dir = std::filesystem::path(write_file("x", "")).parent_path().string();
   run(std::string(kSetup) + "run 30\nwrite_restart " + dir + "/a.h5\nrun 30\n");
-  const std::vector<polydem::Vec2> expected = sim().particles.position;
+  const std::vector<polydem::Vec2> expected = sim().particles().position;
   run("clear\nread_restart " + dir + "/a.h5\n");
-  EXPECT_EQ(sim().step, 30);
-  EXPECT_TRUE(sim().walls.active);
+  EXPECT_EQ(sim().step(), 30);
+  EXPECT_TRUE(sim().walls().active);
   EXPECT_NE(output().find("Read restart file " + dir + "/a.h5: step 30, 2 particles"),
             std::string::npos)
       << output();
   run("run 30\n");
-  EXPECT_EQ(sim().particles.position, expected);
+  EXPECT_EQ(sim().particles().position, expected);
 }
 
 TEST_F(DeckTest, ReadRestartWithStarTakesTheLatestCheckpoint) {
   const std::string dir = std::filesystem::path(write_file("x", "")).parent_path().string();
   run(std::string(kSetup) + "restart 10 " + dir + "/ck.*.h5\nrun 30\nclear\n" + "read_restart " +
       dir + "/ck.*.h5\n");
-  EXPECT_EQ(sim().step, 30);
-  EXPECT_EQ(sim().particles.size(), 2u);
+  EXPECT_EQ(sim().step(), 30);
+  EXPECT_EQ(sim().particles().size(), 2u);
 }
 
 TEST_F(DeckTest, ReadRestartErrorsNameTheFile) {

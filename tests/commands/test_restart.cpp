@@ -29,7 +29,7 @@ TEST_F(DeckTest, RestartToOneFileKeepsOnlyTheLastCheckpoint) {
   EXPECT_TRUE(std::filesystem::exists(dir + "/ck.h5"));
   EXPECT_FALSE(std::filesystem::exists(dir + "/ck.h5.tmp"));
   run("clear\nread_restart " + dir + "/ck.h5\n");
-  EXPECT_EQ(sim().step, 20);
+  EXPECT_EQ(sim().step(), 20);
 }
 
 TEST_F(DeckTest, RestartRejectsBadArguments) {

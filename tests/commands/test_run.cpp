@@ -8,8 +8,8 @@ TEST_F(DeckTest, RunAdvancesTheClockAndPrintsTheSummary) {
       "create_particles single sq 0 0\n"
       "set particle 1 vx 1.0\n"
       "run 100\n");
-  EXPECT_EQ(sim().step, 100);
-  EXPECT_GT(sim().particles.position[0].x, 0.0);
+  EXPECT_EQ(sim().step(), 100);
+  EXPECT_GT(sim().particles().position[0].x, 0.0);
   EXPECT_NE(output().find("Loop time of"), std::string::npos);
   EXPECT_NE(output().find("for 100 steps with 1 particles"), std::string::npos);
   EXPECT_NE(output().find("Performance:"), std::string::npos);
@@ -46,7 +46,7 @@ TEST_F(DeckTest, RunRefusesToPassTheLargestStepCount) {
   run("shape sq vertices 0 0 2 0 2 2 0 2 scale 1.0e-3\n"
       "material steel density 7800 kn 1.0e8 ks 5.0e7 friction 0.5\n"
       "create_particles single sq 0 0\n");
-  sim().step = std::numeric_limits<long>::max() - 5;
+  sim().restore_clock(std::numeric_limits<long>::max() - 5, sim().time());
   expect_error("run 10\n", "run: the step counter \\(9223372036854775802\\) cannot advance by 10");
-  EXPECT_EQ(sim().step, std::numeric_limits<long>::max() - 5);
+  EXPECT_EQ(sim().step(), std::numeric_limits<long>::max() - 5);
 }

@@ -6,12 +6,12 @@ TEST_F(DeckTest, SetChangesVelocityOfOneOrAllParticles) {
       "create_particles single sq 0 0\n"
       "create_particles single sq 3e-3 0\n"
       "set particle 2 vx -1.0 omega 3\n");
-  EXPECT_EQ(sim().particles.velocity[0].x, 0.0);
-  EXPECT_EQ(sim().particles.velocity[1].x, -1.0);
-  EXPECT_EQ(sim().particles.omega[1], 3.0);
+  EXPECT_EQ(sim().particles().velocity[0].x, 0.0);
+  EXPECT_EQ(sim().particles().velocity[1].x, -1.0);
+  EXPECT_EQ(sim().particles().omega[1], 3.0);
   run("set particle all vy 2\n");
-  EXPECT_EQ(sim().particles.velocity[0].y, 2.0);
-  EXPECT_EQ(sim().particles.velocity[1].y, 2.0);
+  EXPECT_EQ(sim().particles().velocity[0].y, 2.0);
+  EXPECT_EQ(sim().particles().velocity[1].y, 2.0);
   expect_error("set particle 3 vx 1\n", "no particle with id 3");
   expect_error("set particle 1 speed 1\n", "unknown keyword 'speed'");
 }
@@ -28,7 +28,7 @@ TEST_F(DeckTest, SetRefusesSpeedsSpinsAndAnglesBeyondAnyGrain) {
                R"(particle 1: the spin must be finite and at most 1e\+12 rad/s)");
   expect_error("set particle all angle 1e300\n",
                R"(particle 1: the angle must be finite and at most 1e\+09 rad)");
-  EXPECT_EQ(sim().particles.velocity[0].x, 0.0);
+  EXPECT_EQ(sim().particles().velocity[0].x, 0.0);
   run("set particle all vx 3e8 omega 1e12\n");  // the bounds themselves are allowed
-  EXPECT_EQ(sim().particles.velocity[0].x, 3e8);
+  EXPECT_EQ(sim().particles().velocity[0].x, 3e8);
 }

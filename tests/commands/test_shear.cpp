@@ -1,8 +1,8 @@
 #include <cmath>
 
 #include "analysis/thermo.hpp"
-#include "sim/pore_pressure.hpp"
 #include "fixture.hpp"
+#include "sim/pore_pressure.hpp"
 
 namespace {
 const char* kSample =
@@ -45,7 +45,7 @@ TEST_F(DeckTest, ShearDrainedAfterConsolidationReachesTheStrain) {
   ASSERT_TRUE(polydem::thermo_value(sim(), "ea", ea));
   EXPECT_GE(ea, 0.01);
   EXPECT_LT(ea, 0.0101);
-  EXPECT_FALSE(sim().lab.shearing);
+  EXPECT_FALSE(sim().lab().shearing);
   EXPECT_NE(output().find("ea="), std::string::npos);
 }
 
@@ -62,14 +62,14 @@ TEST_F(DeckTest, ShearConstantVolumeKeepsArea) {
 namespace {
 std::vector<double> kinematics(const polydem::Simulation& s) {
   std::vector<double> out;
-  for (std::size_t i = 0; i < s.particles.size(); ++i) {
-    out.push_back(s.particles.position[i].x);
-    out.push_back(s.particles.position[i].y);
-    out.push_back(s.particles.angle[i]);
-    out.push_back(s.particles.velocity[i].x);
-    out.push_back(s.particles.omega[i]);
+  for (std::size_t i = 0; i < s.particles().size(); ++i) {
+    out.push_back(s.particles().position[i].x);
+    out.push_back(s.particles().position[i].y);
+    out.push_back(s.particles().angle[i]);
+    out.push_back(s.particles().velocity[i].x);
+    out.push_back(s.particles().omega[i]);
   }
-  for (double w : s.walls.position) out.push_back(w);
+  for (double w : s.walls().position) out.push_back(w);
   if (s.find_force<polydem::PorePressure>())
     for (double u : s.find_force<polydem::PorePressure>()->network().pressure()) out.push_back(u);
   return out;
@@ -91,16 +91,17 @@ TEST_F(DeckTest, ShearResumedFromACheckpointEndsBitIdenticalToTheUninterruptedSh
       run("clear\n" + std::string(kSample) + "consolidate 100e3\n" + mode + "\n" + "restart 300 " +
           checkpoint + "\nshear axial rate 5.0 strain 0.01" + cap + "\n");
       const std::vector<double> uninterrupted = kinematics(sim());
-      const long end_step = sim().step;
+      const long end_step = sim().step();
       // A new engine state from the last checkpoint (written during the shear), then resume.
       run("clear\nread_restart " + checkpoint + "\n");
-      ASSERT_TRUE(sim().lab.shearing) << what;
-      ASSERT_LT(sim().step, end_step) << what;
-      if (!cap.empty()) EXPECT_LT(sim().lab.axial_rate, 5.0) << what << ": the cap binds";
+      ASSERT_TRUE(sim().lab().shearing) << what;
+      ASSERT_LT(sim().step(), end_step) << what;
+      if (!cap.empty()) EXPECT_LT(sim().lab().axial_rate, 5.0) << what << ": the cap binds";
       run("shear resume\n");
-      EXPECT_EQ(sim().step, end_step) << what;
+      EXPECT_EQ(sim().step(), end_step) << what;
       EXPECT_EQ(kinematics(sim()), uninterrupted) << what;
-      EXPECT_EQ(sim().find_force<polydem::PorePressure>() != nullptr, std::string(mode).find("cylinder") != std::string::npos);
+      EXPECT_EQ(sim().find_force<polydem::PorePressure>() != nullptr,
+                std::string(mode).find("cylinder") != std::string::npos);
     }
   expect_error("clear\n" + std::string(kSample) + "shear resume\n", "no shear to resume");
 }
@@ -120,25 +121,25 @@ TEST_F(DeckTest, ShearResumedToALargerStrainEndsBitIdenticalToOneShearToThatStra
       const std::string shear = "shear axial rate 5.0 strain ";
       run(start + shear + "0.01" + cap + "\n");
       const std::vector<double> straight = kinematics(sim());
-      const long end_step = sim().step;
+      const long end_step = sim().step();
       // Ended in the same deck, then continued.
       run(start + shear + "0.005" + cap + "\nshear resume strain 0.01\n");
-      EXPECT_EQ(sim().step, end_step) << what;
+      EXPECT_EQ(sim().step(), end_step) << what;
       EXPECT_EQ(kinematics(sim()), straight) << what;
-      EXPECT_FALSE(sim().lab.shearing) << what;
+      EXPECT_FALSE(sim().lab().shearing) << what;
       // Ended, written, read back, continued.
       const std::string ended = write_file("placeholder", "") + ".h5";
       run(start + shear + "0.005" + cap + "\nwrite_restart " + ended + "\n");
       run("clear\nread_restart " + ended + "\nshear resume strain 0.01\n");
-      EXPECT_EQ(sim().step, end_step) << what;
+      EXPECT_EQ(sim().step(), end_step) << what;
       EXPECT_EQ(kinematics(sim()), straight) << what;
       // From a checkpoint of a shorter shear, past its target.
       const std::string checkpoint = write_file("placeholder", "") + ".h5";
       run(start + "restart 300 " + checkpoint + "\n" + shear + "0.007" + cap + "\n");
       run("clear\nread_restart " + checkpoint + "\n");
-      ASSERT_TRUE(sim().lab.shearing) << what;
+      ASSERT_TRUE(sim().lab().shearing) << what;
       run("shear resume strain 0.01\n");
-      EXPECT_EQ(sim().step, end_step) << what;
+      EXPECT_EQ(sim().step(), end_step) << what;
       EXPECT_EQ(kinematics(sim()), straight) << what;
     }
   const std::string start = "clear\n" + std::string(kSample) + "consolidate 100e3\n";
@@ -163,9 +164,9 @@ TEST_F(DeckTest, ShearInertialCapSlowsTheShearAndIsReported) {
   run(std::string(kSample) +
       "consolidate 100e3\n"
       "shear axial rate 5.0 strain 0.005 inertial 1e-3\n");
-  EXPECT_EQ(sim().lab.shear_max_inertial, 1e-3);
-  EXPECT_LT(sim().lab.axial_rate, 5.0);
-  EXPECT_GT(sim().lab.axial_rate, 0.05);
+  EXPECT_EQ(sim().lab().shear_max_inertial, 1e-3);
+  EXPECT_LT(sim().lab().axial_rate, 5.0);
+  EXPECT_GT(sim().lab().axial_rate, 0.05);
   EXPECT_NE(output().find("inertial cap 0.001: the axial rate was below 5 /s at "),
             std::string::npos)
       << output();
@@ -174,7 +175,7 @@ TEST_F(DeckTest, ShearInertialCapSlowsTheShearAndIsReported) {
   EXPECT_EQ(erate, 0.0) << "no shear runs";
   // The floor: a warning that the inertial number was above the cap.
   run("shear axial rate 5.0 strain 0.0002 inertial 1e-12\n");
-  EXPECT_EQ(sim().lab.axial_rate, 5.0 * polydem::kInertialRateFloor);
+  EXPECT_EQ(sim().lab().axial_rate, 5.0 * polydem::kInertialRateFloor);
   EXPECT_NE(output().find("was held at its floor 0.05 /s"), std::string::npos) << output();
   for (const char* bad : {"0", "-1e-3"})
     expect_error("shear axial rate 5.0 strain 0.01 inertial " + std::string(bad) + "\n",

@@ -43,7 +43,7 @@ class DiskProbe : public polydem::Writer {
 public:
   DiskProbe(std::string table, std::string log) : Writer("probe"), table_(table), log_(log) {}
   void after_step(const polydem::Simulation& sim, bool) override {
-    if (sim.step == at_step) {
+    if (sim.step() == at_step) {
       table_lines = lines_in(table_);
       log_lines = lines_in(log_);
     }
@@ -91,7 +91,7 @@ TEST_F(DeckTest, ThermoTableSaysWhichStageWroteEachRowAndHasEachStepOnce) {
     if (stages.empty() || stages.back() != table[k][3]) stages.push_back(table[k][3]);
   }
   EXPECT_EQ(stages, (std::vector<std::string>{"consolidate", "shear", "run"}));
-  EXPECT_EQ(previous, sim().step);  // the last step of the last run (run 0 adds none)
+  EXPECT_EQ(previous, sim().step());  // the last step of the last run (run 0 adds none)
 }
 
 TEST_F(DeckTest, ThermoTableKeepsItsColumnsWhenThermoStyleChanges) {

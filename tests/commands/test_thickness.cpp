@@ -5,8 +5,8 @@ TEST_F(DeckTest, ThicknessSetsTheSlabThicknessAndScalesMass) {
       "shape sq vertices 0 0 1e-3 0 1e-3 1e-3 0 1e-3\n"
       "material m density 1000 kn 1e6 ks 1e6 friction 0.5\n"
       "create_particles single sq 0 0\n");
-  EXPECT_DOUBLE_EQ(sim().thickness, 2.0e-3);
-  EXPECT_NEAR(sim().particles.mass[0], 1000 * 1e-6 * 2e-3, 1e-15);
+  EXPECT_DOUBLE_EQ(sim().thickness(), 2.0e-3);
+  EXPECT_NEAR(sim().particles().mass[0], 1000 * 1e-6 * 2e-3, 1e-15);
 }
 
 TEST_F(DeckTest, ThicknessMustBePositiveAndComeBeforeParticles) {

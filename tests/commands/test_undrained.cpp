@@ -2,17 +2,17 @@
 #include <string>
 
 #include "analysis/thermo.hpp"
-#include "sim/pore_pressure.hpp"
 #include "fixture.hpp"
+#include "sim/pore_pressure.hpp"
 
 TEST_F(DeckTest, UndrainedCylinderTakesItsSettingsAndChecksThem) {
   run("undrained cylinder kw 2.2e8 viscosity 1.0e-3 diameter 450e-6 u0 10e3 remesh 150\n");
-  EXPECT_EQ(sim().lab.drainage, polydem::Drainage::Cylinder);
-  EXPECT_DOUBLE_EQ(sim().lab.cylinder.kw, 2.2e8);
-  EXPECT_DOUBLE_EQ(sim().lab.cylinder.viscosity, 1.0e-3);
-  EXPECT_DOUBLE_EQ(sim().lab.cylinder.diameter, 450e-6);
-  EXPECT_DOUBLE_EQ(sim().lab.cylinder.u0, 10e3);
-  EXPECT_EQ(sim().lab.cylinder.remesh_every, 150);
+  EXPECT_EQ(sim().lab().drainage, polydem::Drainage::Cylinder);
+  EXPECT_DOUBLE_EQ(sim().lab().cylinder.kw, 2.2e8);
+  EXPECT_DOUBLE_EQ(sim().lab().cylinder.viscosity, 1.0e-3);
+  EXPECT_DOUBLE_EQ(sim().lab().cylinder.diameter, 450e-6);
+  EXPECT_DOUBLE_EQ(sim().lab().cylinder.u0, 10e3);
+  EXPECT_EQ(sim().lab().cylinder.remesh_every, 150);
   expect_error("undrained cylinder viscosity 1e-3 diameter 450e-6 u0 10e3\n", "'kw' is required");
   expect_error(
       "undrained cylinder kw 0 viscosity 1e-3 diameter 450e-6 u0 10e3\n",
@@ -55,7 +55,7 @@ TEST_F(DeckTest, CylinderShearNeedsASampleThatPressesOnItsLateralWalls) {
       R"(test\.in:8: shear: an undrained cylinder shear needs a sample that presses on its )"
       R"(lateral walls \(their contact stress is 0 Pa\): consolidate it first)");
   EXPECT_EQ(sim().find_force<polydem::PorePressure>(), nullptr);
-  EXPECT_FALSE(sim().lab.shearing);
+  EXPECT_FALSE(sim().lab().shearing);
 }
 
 // Water stiffer than real water on a small sample: the mean pore pressure moves with the time

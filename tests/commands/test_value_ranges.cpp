@@ -22,7 +22,7 @@ TEST_F(DeckTest, WallsWithZeroOrNegativeStiffnessAreRefused) {
   expect_error("walls box 0 1 0 1 kn -5\n", R"(walls: kn must be positive \(got -5\))");
   expect_error("walls box 0 1 0 1 ks -1\n", "walls: ks must be non-negative");
   expect_error("walls box 0 1 0 1 friction -0.1\n", "walls: friction must be non-negative");
-  EXPECT_FALSE(sim().walls.active) << "a refused box changes nothing";
+  EXPECT_FALSE(sim().walls().active) << "a refused box changes nothing";
 }
 
 TEST_F(DeckTest, WallsWhoseWidthOverflowsAreRefused) {
@@ -33,14 +33,14 @@ TEST_F(DeckTest, WallsWhoseWidthOverflowsAreRefused) {
 TEST_F(DeckTest, ParticleCreatedOutsideTheWallsIsRefused) {
   expect_error(with_box("create_particles single sq 0.5 0.005\n"),
                R"(create_particles: particle 1 at \(0\.5, 0\.005\) lies outside the walls)");
-  EXPECT_TRUE(sim().particles.empty());
+  EXPECT_TRUE(sim().particles().empty());
 }
 
 TEST_F(DeckTest, RandomSampleWhoseRegionReachesOutsideTheWallsIsRefusedBeforePlacingAny) {
   expect_error(with_box("create_particles random 5 shapes sq material sand seed 1 region 0 0.02 "
                         "0 0.01\n"),
                "create_particles: the region reaches outside the walls");
-  EXPECT_TRUE(sim().particles.empty());
+  EXPECT_TRUE(sim().particles().empty());
 }
 
 TEST_F(DeckTest, SetRefusesAPositionOutsideTheWallsAndChangesNothing) {
@@ -49,12 +49,12 @@ TEST_F(DeckTest, SetRefusesAPositionOutsideTheWallsAndChangesNothing) {
                "create_particles single sq 0.007 0.005\n"));
   expect_error("set particle all x 0.02\n",
                R"(set: particle 1 at \(0\.02, 0\.005\) lies outside the walls)");
-  EXPECT_DOUBLE_EQ(sim().particles.position[0].x, 0.003);
-  EXPECT_DOUBLE_EQ(sim().particles.position[1].x, 0.007);
+  EXPECT_DOUBLE_EQ(sim().particles().position[0].x, 0.003);
+  EXPECT_DOUBLE_EQ(sim().particles().position[1].x, 0.007);
   // Inside is fine.
   run("set particle 2 x 0.008 vx 1.5\n");
-  EXPECT_DOUBLE_EQ(sim().particles.position[1].x, 0.008);
-  EXPECT_DOUBLE_EQ(sim().particles.velocity[1].x, 1.5);
+  EXPECT_DOUBLE_EQ(sim().particles().position[1].x, 0.008);
+  EXPECT_DOUBLE_EQ(sim().particles().velocity[1].x, 1.5);
 }
 
 TEST_F(DeckTest, RandomSampleThatCannotFitSaysSoUpFront) {
@@ -62,7 +62,7 @@ TEST_F(DeckTest, RandomSampleThatCannotFitSaysSoUpFront) {
   expect_error(with_box("create_particles random 1000 shapes sq material sand seed 1\n"),
                "create_particles: 1000 particles cannot fit: their area 0.001 m\\^2 is more than "
                "the region's 0.0001 m\\^2");
-  EXPECT_TRUE(sim().particles.empty());
+  EXPECT_TRUE(sim().particles().empty());
 }
 
 TEST_F(DeckTest, RandomSampleThatCannotBeAllocatedSaysSoUpFront) {
@@ -82,7 +82,7 @@ TEST_F(DeckTest, RandomSampleInAHugeRegionNeedsNoHugeGrid) {
   // 1 mm squares in a 1,000 km box: the placement grid is sized by the particle count.
   run(std::string(kModel) +
       "create_particles random 20 shapes sq material sand seed 1 region 0 1e6 0 1e6\n");
-  EXPECT_EQ(sim().particles.size(), 20u);
+  EXPECT_EQ(sim().particles().size(), 20u);
 }
 
 TEST_F(DeckTest, ConsolidateRefusesAnUnbalancedForceLimitAndATolerance) {
@@ -92,7 +92,7 @@ TEST_F(DeckTest, ConsolidateRefusesAnUnbalancedForceLimitAndATolerance) {
   expect_error("consolidate 1e5 ufr -0.1\n", "consolidate: ufr must be positive");
   expect_error("consolidate 1e5 tol 1\n", R"(consolidate: tol must be in \(0, 1\) \(got 1\))");
   expect_error("consolidate 1e5 tol 0\n", "consolidate: tol must be in");
-  EXPECT_EQ(sim().step, 0) << "refused before any step";
+  EXPECT_EQ(sim().step(), 0) << "refused before any step";
 }
 
 TEST_F(DeckTest, ShearSaysThatANegativeSigma3IsNotPositive) {
@@ -110,7 +110,7 @@ TEST_F(DeckTest, ShapeScaledOutOfTheComputableRangeSaysSo) {
                "shape a: the vertices reach 1e-200 m from the origin");
   expect_error("shape a regular 4 radius 1e40\n", "shape a: the vertices reach 1e\\+40 m");
   run("shape a vertices 0 0 1 0 0 1 scale 1e-9\n");  // a nanometre grain is fine
-  EXPECT_NEAR(sim().shapes[0].area, 0.5e-18, 1e-30);
+  EXPECT_NEAR(sim().shapes()[0].area, 0.5e-18, 1e-30);
 }
 
 TEST_F(DeckTest, WarningsOfCommandsNameTheFileAndLine) {
@@ -129,7 +129,8 @@ TEST_F(DeckTest, WarningsOfCommandsNameTheFileAndLine) {
 TEST_F(DeckTest, WaterThatShortensTheTimeStepIsAWarningNamingTheShear) {
   // Water on a sample of 12 grains with a long automatic step (half the contacts' critical
   // one) shortens the step of a cylinder shear. (A cylinder shear needs a consolidated sample.)
-  run(with_box("create_particles random 12 shapes sq material sand seed 3\n"
+  run(
+      with_box("create_particles random 12 shapes sq material sand seed 3\n"
                "contact linear damping local 0.7\ntimestep auto 0.1\nconsolidate 100e3\n"
                "timestep auto 0.5\n"
                "undrained cylinder kw 2.2e9 viscosity 1e-3 diameter 450e-6 u0 10e3\n"
@@ -159,5 +160,5 @@ TEST_F(DeckTest, ParticleWhoseMassOverflowsIsRefused) {
       "material dense density 1e300 kn 1e8 ks 1e8 friction 0.5\n");
   expect_error("create_particles single big 0 0\n",
                "create_particles: particle 1: its mass inf kg or moment of inertia inf kg m\\^2");
-  EXPECT_TRUE(sim().particles.empty());
+  EXPECT_TRUE(sim().particles().empty());
 }

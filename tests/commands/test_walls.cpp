@@ -5,7 +5,7 @@
 
 TEST_F(DeckTest, WallsBoxActivatesTheFourWalls) {
   run("walls box 0 0.07 0 0.14 kn 1e8 friction 0.0\n");
-  const auto& w = sim().walls;
+  const auto& w = sim().walls();
   EXPECT_TRUE(w.active);
   EXPECT_DOUBLE_EQ(w.position[polydem::kRight], 0.07);
   EXPECT_DOUBLE_EQ(w.position[polydem::kTop], 0.14);

@@ -21,9 +21,9 @@ TEST_F(DeckTest, WriteRestartSavesTheStateAndReplacesStarByStep) {
       << output();
   polydem::Simulation back(log());
   polydem::read_restart(back, file);
-  EXPECT_EQ(back.step, 10);
-  EXPECT_EQ(back.particles.position, sim().particles.position);
-  EXPECT_EQ(back.particles.velocity, sim().particles.velocity);
+  EXPECT_EQ(back.step(), 10);
+  EXPECT_EQ(back.particles().position, sim().particles().position);
+  EXPECT_EQ(back.particles().velocity, sim().particles().velocity);
 }
 
 TEST_F(DeckTest, WriteRestartErrors) {

@@ -30,10 +30,10 @@
 #include "script/interpreter.hpp"
 #include "script/registry.hpp"
 #include "sim/component.hpp"
+#include "sim/pore_pressure.hpp"
 #include "sim/simulation.hpp"
 #include "util/error.hpp"
 #include "util/log.hpp"
-#include "sim/pore_pressure.hpp"
 
 namespace {
 
@@ -54,7 +54,7 @@ public:
   explicit StepBudget(double& spent) : Writer(std::string("fuzz\0budget", 11)), spent_(spent) {}
   void after_step(const polydem::Simulation& sim, bool) override {
     spent_ += 1.0;
-    if (const PorePressure* water = sim.find_force<PorePressure>())
+    if (const auto* water = sim.find_force<polydem::PorePressure>())
       spent_ += static_cast<double>(water->pore_count()) / kPoresPerStep;
     if (spent_ > kMaxSteps) throw Error("fuzz: the step budget of this input is spent");
   }
@@ -92,7 +92,7 @@ Registry fuzz_registry() {
       };
     } else if (name == "create_particles") {
       c.execute = [inner](Context& ctx, const Args& args) {
-        const std::size_t n = ctx.sim.particles.size();
+        const std::size_t n = ctx.sim.particles().size();
         if (n >= kMaxParticles) throw Error("fuzz: tiny samples only");
         if (args.size() > 1 && args[0] == "random") {
           const long wanted = std::strtol(args[1].c_str(), nullptr, 10);
@@ -150,7 +150,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     polydem::Log log;
     log.set_screen(false);
     polydem::Simulation sim(log);
-    sim.progress_interval = 1e30;
+    sim.set_progress_interval(1e30);
     add_budget(sim);
     polydem::script::Interpreter interpreter(registry, sim, log, fuzz_options());
     interpreter.set_echo(polydem::script::Echo::none);

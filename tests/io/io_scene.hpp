@@ -45,12 +45,16 @@ inline void jostled_pack(Simulation& sim, int columns = 8, int rows = 8,
   sim.add_shape(square_shape("square", side));
   sim.add_shape(make_regular_shape("hexagon", 6, 0.55 * side));
   sim.add_material(sand());
-  sim.contact.damping = Damping::Local;
-  sim.contact.local_alpha = 0.7;
+  sim.modify_contact([&](ContactSettings& c) {
+    c.damping = Damping::Local;
+    c.local_alpha = 0.7;
+  });
   sim.set_gravity({0.0, -9.81});
-  sim.walls.active = true;
-  sim.walls.position = {0.0, columns * spacing, 0.0, rows * spacing};
-  sim.walls.velocity = {0.01, -0.01, 0.0, -0.01};
+  sim.modify_walls([&](Walls& w) {
+    w.active = true;
+    w.position = {0.0, columns * spacing, 0.0, rows * spacing};
+    w.velocity = {0.01, -0.01, 0.0, -0.01};
+  });
   Random rng(seed);
   for (int r = 0; r < rows; ++r) {
     for (int c = 0; c < columns; ++c) {
@@ -59,8 +63,8 @@ inline void jostled_pack(Simulation& sim, int columns = 8, int rows = 8,
       const Vec2 centre{(c + 0.5) * spacing + rng.uniform(-5e-6, 5e-6),
                         (r + 0.5) * spacing + rng.uniform(-5e-6, 5e-6)};
       const std::size_t i = sim.add_particle(shape, 0, centre, rng.uniform(-0.005, 0.005));
-      sim.particles.velocity[i] = {rng.uniform(-0.05, 0.05), rng.uniform(-0.05, 0.05)};
-      sim.particles.omega[i] = rng.uniform(-20.0, 20.0);
+      const Vec2 velocity{rng.uniform(-0.05, 0.05), rng.uniform(-0.05, 0.05)};
+      sim.set_particle_motion(i, velocity, rng.uniform(-20.0, 20.0));
     }
   }
   sim.set_timestep_auto(0.2);

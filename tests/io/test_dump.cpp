@@ -65,7 +65,7 @@ TEST_F(DumpTest, ParticlesSnapshotHasTheOutlinesAndTheState) {
   add_dump("particles", 100, folder_ / "out/grains");  // folder "out" is created
   sim_.run(200);
   vtkSmartPointer<vtkPolyData> data = read_vtp(folder_ / "out/grains_0000000200.vtp");
-  const Particles& p = sim_.particles;
+  const Particles& p = sim_.particles();
   ASSERT_EQ(data->GetNumberOfCells(), static_cast<vtkIdType>(p.size()));
   ASSERT_EQ(data->GetNumberOfPoints(), static_cast<vtkIdType>(p.world_vertices.size()));
   vtkDataArray* id = cell_array(data, "id");
@@ -113,7 +113,7 @@ TEST_F(DumpTest, ParticlesSnapshotHasTheOutlinesAndTheState) {
   }
   EXPECT_GT(touching_particles, 0);
   EXPECT_TRUE(reordered);
-  EXPECT_EQ(data->GetFieldData()->GetArray("TimeValue")->GetTuple1(0), sim_.time);
+  EXPECT_EQ(data->GetFieldData()->GetArray("TimeValue")->GetTuple1(0), sim_.time());
 }
 
 TEST_F(DumpTest, ContactsSnapshotHasOneLinePerTouchingContact) {
@@ -121,7 +121,7 @@ TEST_F(DumpTest, ContactsSnapshotHasOneLinePerTouchingContact) {
   add_dump("contacts", 300, folder_ / "chains");
   sim_.run(300);
   vtkSmartPointer<vtkPolyData> data = read_vtp(folder_ / "chains_0000000300.vtp");
-  const ContactList& c = sim_.contacts;
+  const ContactList& c = sim_.contacts();
   ASSERT_GT(c.touching_count(), 5u);
   ASSERT_EQ(data->GetNumberOfCells(), static_cast<vtkIdType>(c.touching_count()));
   vtkDataArray* pair = cell_array(data, "particles");
@@ -135,7 +135,7 @@ TEST_F(DumpTest, ContactsSnapshotHasOneLinePerTouchingContact) {
     if (!c.touching[k]) continue;
     // From the smaller id to the larger, the force on the first: the storage order (sorted at
     // step 0) has some pairs the other way round.
-    const Particles& p = sim_.particles;
+    const Particles& p = sim_.particles();
     const bool flip = p.id[c.pairs[k].i] > p.id[c.pairs[k].j];
     const std::size_t first = flip ? c.pairs[k].j : c.pairs[k].i;
     const std::size_t second = flip ? c.pairs[k].i : c.pairs[k].j;
@@ -170,9 +170,9 @@ TEST_F(DumpTest, WallsSnapshotHasTheFourWallsWithTheirStress) {
   vtkDataArray* force = cell_array(data, "force");
   bool loaded = false;
   for (int s = 0; s < kWallCount; ++s) {
-    EXPECT_EQ(stress->GetTuple1(s), sim_.walls.stress(s, sim_.thickness)) << wall_name(s);
-    EXPECT_EQ(force->GetComponent(s, 0), sim_.walls.force[s].x) << wall_name(s);
-    loaded = loaded || sim_.walls.stress(s, sim_.thickness) > 0.0;
+    EXPECT_EQ(stress->GetTuple1(s), sim_.walls().stress(s, sim_.thickness())) << wall_name(s);
+    EXPECT_EQ(force->GetComponent(s, 0), sim_.walls().force[s].x) << wall_name(s);
+    loaded = loaded || sim_.walls().stress(s, sim_.thickness()) > 0.0;
   }
   EXPECT_TRUE(loaded) << "no wall carries load: the test checks nothing";
   // The bottom wall spans from the left wall to the right wall at the bottom's height.
@@ -181,9 +181,9 @@ TEST_F(DumpTest, WallsSnapshotHasTheFourWallsWithTheirStress) {
   double a[3], b[3];
   data->GetPoint(ends->GetId(0), a);
   data->GetPoint(ends->GetId(1), b);
-  EXPECT_EQ(a[0], sim_.walls.position[kLeft]);
-  EXPECT_EQ(b[0], sim_.walls.position[kRight]);
-  EXPECT_EQ(a[1], sim_.walls.position[kBottom]);
+  EXPECT_EQ(a[0], sim_.walls().position[kLeft]);
+  EXPECT_EQ(b[0], sim_.walls().position[kRight]);
+  EXPECT_EQ(a[1], sim_.walls().position[kBottom]);
 }
 
 TEST_F(DumpTest, WallsSnapshotIsEmptyWithoutWalls) {
@@ -210,7 +210,7 @@ TEST_F(DumpTest, SnapshotsAtRunStartAndEveryNStepsOnceEach) {
                                              "snap_0000000005.vtp", "snap_0000000010.vtp",
                                              "snap_0000000012.vtp", "snap_0000000015.vtp"}));
   ASSERT_EQ(dump.collection().entries().size(), 5u);
-  EXPECT_EQ(dump.collection().entries().back().time, sim_.time);
+  EXPECT_EQ(dump.collection().entries().back().time, sim_.time());
 }
 
 TEST_F(DumpTest, CollectionListsEverySnapshotWithItsTime) {
@@ -237,7 +237,7 @@ TEST_F(DumpTest, CollectionListsEverySnapshotWithItsTime) {
     EXPECT_GT(time, previous);
     previous = time;
   }
-  EXPECT_EQ(previous, sim_.time);
+  EXPECT_EQ(previous, sim_.time());
   EXPECT_FALSE(std::filesystem::exists(folder_ / "series/p.pvd.tmp"));
   root->Delete();
 }
@@ -283,12 +283,12 @@ TEST_F(DumpTest, UnwritableFileIsAnErrorNamingIt) {
 
 TEST_F(DumpTest, PoresSnapshotHasThePipesThenThePoresOfTheNetwork) {
   jostled_pack(sim_);
-  ASSERT_TRUE(sim_.walls.active);
+  ASSERT_TRUE(sim_.walls().active);
   PoreNetworkSettings settings;
   settings.u0 = 10e3;
   sim_.update_outlines();
   auto water = std::make_unique<PorePressure>(settings, 200);
-  water->start(sim_.particles, sim_.shapes, sim_.walls, {});
+  water->start(sim_.particles(), sim_.shapes(), sim_.walls(), {});
   sim_.add_force(std::move(water));
   add_dump("pores", 1000, folder_ / "pores");
   sim_.run(0);

@@ -52,14 +52,16 @@ TEST(ParticleStress, SquareSqueezedBetweenWallsCarriesTheWallForce) {
   sim.add_shape(square_shape("square", a));
   sim.add_material(sand(0.0));
   sim.add_particle(0, 0, {0.0, 0.0}, 0.0);
-  sim.walls.active = true;
-  sim.walls.position = {-a / 2 + d, a / 2 - d, -1.0, 1.0};
+  sim.modify_walls([&](Walls& w) {
+    w.active = true;
+    w.position = {-a / 2 + d, a / 2 - d, -1.0, 1.0};
+  });
   sim.setup_forces();
-  const double F = sim.walls.force[kRight].x;
+  const double F = sim.walls().force[kRight].x;
   ASSERT_GT(F, 0.0);
-  ASSERT_EQ(-sim.walls.force[kLeft].x, F);
+  ASSERT_EQ(-sim.walls().force[kLeft].x, F);
   const StressTensor s = particle_stresses(sim)[0];
-  EXPECT_NEAR(s.xx, F * (a - d) / (a * a * sim.thickness), 1e-12 * s.xx);
+  EXPECT_NEAR(s.xx, F * (a - d) / (a * a * sim.thickness()), 1e-12 * s.xx);
   EXPECT_NEAR(s.yy, 0.0, 1e-12 * s.xx);
   EXPECT_NEAR(s.xy, 0.0, 1e-12 * s.xx);
   EXPECT_EQ(particle_coordination(sim)[0], 0);  // walls are not counted
@@ -76,13 +78,13 @@ TEST(ParticleStress, MiddleOfThreeSquaresInARowIsCompressedAlongTheRow) {
   sim.add_material(sand(0.0));
   for (int k = -1; k <= 1; ++k) sim.add_particle(0, 0, {k * (a - d), 0.0}, 0.0);
   sim.setup_forces();
-  ASSERT_EQ(sim.contacts.touching_count(), 2u);
+  ASSERT_EQ(sim.contacts().touching_count(), 2u);
   double F = 0.0;
-  for (std::size_t k = 0; k < sim.contacts.size(); ++k)
-    if (sim.contacts.touching[k]) F = sim.contacts.normal_force[k];
+  for (std::size_t k = 0; k < sim.contacts().size(); ++k)
+    if (sim.contacts().touching[k]) F = sim.contacts().normal_force[k];
   ASSERT_GT(F, 0.0);
   const std::vector<StressTensor> stress = particle_stresses(sim);
-  EXPECT_NEAR(stress[1].xx, F * (a - d) / (a * a * sim.thickness), 1e-9 * stress[1].xx);
+  EXPECT_NEAR(stress[1].xx, F * (a - d) / (a * a * sim.thickness()), 1e-9 * stress[1].xx);
   EXPECT_NEAR(stress[1].yy, 0.0, 1e-9 * stress[1].xx);
   EXPECT_NEAR(stress[1].xy, 0.0, 1e-9 * stress[1].xx);
   // The end squares have one contact each: half the moment of the middle one.

@@ -25,27 +25,27 @@ namespace {
 // histories must not.
 std::map<std::pair<int, int>, double> histories(const Simulation& sim) {
   std::map<std::pair<int, int>, double> out;
-  const ContactList& c = sim.contacts;
+  const ContactList& c = sim.contacts();
   for (std::size_t k = 0; k < c.size(); ++k)
     if (c.tangential[k] != 0.0) out[{c.pairs[k].i, c.pairs[k].j}] = c.tangential[k];
   return out;
 }
 
 void expect_identical_state(const Simulation& a, const Simulation& b) {
-  ASSERT_EQ(a.particles.size(), b.particles.size());
-  EXPECT_EQ(a.particles.id, b.particles.id);
-  EXPECT_EQ(a.step, b.step);
-  EXPECT_EQ(a.time, b.time);
-  for (std::size_t i = 0; i < a.particles.size(); ++i) {
-    EXPECT_EQ(a.particles.position[i], b.particles.position[i]) << "particle " << i + 1;
-    EXPECT_EQ(a.particles.velocity[i], b.particles.velocity[i]) << "particle " << i + 1;
-    EXPECT_EQ(a.particles.angle[i], b.particles.angle[i]) << "particle " << i + 1;
-    EXPECT_EQ(a.particles.omega[i], b.particles.omega[i]) << "particle " << i + 1;
+  ASSERT_EQ(a.particles().size(), b.particles().size());
+  EXPECT_EQ(a.particles().id, b.particles().id);
+  EXPECT_EQ(a.step(), b.step());
+  EXPECT_EQ(a.time(), b.time());
+  for (std::size_t i = 0; i < a.particles().size(); ++i) {
+    EXPECT_EQ(a.particles().position[i], b.particles().position[i]) << "particle " << i + 1;
+    EXPECT_EQ(a.particles().velocity[i], b.particles().velocity[i]) << "particle " << i + 1;
+    EXPECT_EQ(a.particles().angle[i], b.particles().angle[i]) << "particle " << i + 1;
+    EXPECT_EQ(a.particles().omega[i], b.particles().omega[i]) << "particle " << i + 1;
   }
   EXPECT_EQ(histories(a), histories(b));
-  EXPECT_EQ(a.walls.tangential, b.walls.tangential);
-  EXPECT_EQ(a.walls.position, b.walls.position);
-  EXPECT_EQ(a.rng.state(), b.rng.state());
+  EXPECT_EQ(a.walls().tangential, b.walls().tangential);
+  EXPECT_EQ(a.walls().position, b.walls().position);
+  EXPECT_EQ(a.rng().state(), b.rng().state());
 }
 
 class RestartTest : public ::testing::Test {
@@ -63,20 +63,20 @@ TEST_F(RestartTest, ContinuationFromRestartIsBitIdentical) {
   constexpr long kHalf = 400;
   Simulation whole(log_);
   jostled_pack(whole);
-  whole.sort_every = 150;
+  whole.set_sort(150, whole.sort_bin());
   whole.run(2 * kHalf);
 
   Simulation first(log_);
   jostled_pack(first);
-  first.sort_every = 150;
+  first.set_sort(150, first.sort_bin());
   first.run(kHalf);
   // The test means something only if the restart carries contact and wall histories.
-  ASSERT_GT(first.contacts.touching_count(), 10u);
+  ASSERT_GT(first.contacts().touching_count(), 10u);
   ASSERT_GT(histories(first).size(), 10u);
   std::size_t wall_histories = 0;
-  for (double t : first.walls.tangential) wall_histories += t != 0.0;
+  for (double t : first.walls().tangential) wall_histories += t != 0.0;
   ASSERT_GT(wall_histories, 0u);
-  first.rng.next();  // the generator state must travel too
+  first.rng().next();  // the generator state must travel too
   const std::string file = folder_ / "half.h5";
   write_restart(first, file);
 
@@ -84,99 +84,105 @@ TEST_F(RestartTest, ContinuationFromRestartIsBitIdentical) {
   read_restart(continued, file);
   continued.run(kHalf);
   first.run(kHalf);
-  whole.rng.next();
+  whole.rng().next();
   expect_identical_state(whole, continued);
   expect_identical_state(first, continued);
 }
 
 TEST_F(RestartTest, RoundTripRestoresModelAndStateExactly) {
   Simulation sim(log_);
-  sim.thickness = 0.5;  // before the particles, whose masses it sets (as `thickness` requires)
+  sim.set_thickness(0.5);  // before the particles, whose masses it sets (as `thickness` requires)
   jostled_pack(sim, 6, 5);
-  sim.contact.normal = NormalLaw::Area;
-  sim.contact.damping = Damping::Viscous;
-  sim.contact.viscous_zeta = 0.3;
-  sim.contact.tangential_zeta = 0.15;
-  sim.contact.friction_override = 0.1;
-  sim.contact.frame = DampingFrame::Absolute;
-  sim.walls.kn = 3e8;
-  sim.walls.friction = 0.25;
+  sim.modify_contact([&](ContactSettings& c) {
+    c.normal = NormalLaw::Area;
+    c.damping = Damping::Viscous;
+    c.viscous_zeta = 0.3;
+    c.tangential_zeta = 0.15;
+    c.friction_override = 0.1;
+    c.frame = DampingFrame::Absolute;
+  });
+  sim.modify_walls([&](Walls& w) {
+    w.kn = 3e8;
+    w.friction = 0.25;
+  });
   sim.set_timestep(1.25e-7);
-  sim.materials[0].kn = 1e11;  // area law: N/m^2
-  sim.sort_every = 7;
-  sim.sort_bin = 2.5e-3;
+  Material stiff = sim.materials()[0];
+  stiff.kn = 1e11;  // area law: N/m^2
+  sim.add_material(stiff);
+  sim.set_sort(7, sim.sort_bin());
+  sim.set_sort(sim.sort_every(), 2.5e-3);
   sim.run(50);
-  sim.rng.seed_with(99);
-  sim.lab.drainage = Drainage::ConstantVolume;
-  sim.lab.consolidation_pressure = 2e5;
-  sim.lab.sheared = true;
-  sim.lab.height0 = 0.14;
-  sim.lab.width0 = 0.07;  // a shear that has started has its whole reference state
-  sim.lab.area0 = 0.0098;
-  sim.lab.lateral_stress0 = 1.99e5;
-  sim.lab.servo_integral = -123.5;
-  sim.lab.shear_rate = 2.0;
-  sim.lab.shear_max_inertial = 5e-4;
-  sim.lab.axial_rate = 0.625;
-  sim.lab.cylinder = {2.2e8, 2e-3, 300e-6, -5e3, 150};
-  sim.lab.drains[kTop] = {true, 12.5e3};
+  sim.rng().seed_with(99);
+  sim.lab().drainage = Drainage::ConstantVolume;
+  sim.lab().consolidation_pressure = 2e5;
+  sim.lab().sheared = true;
+  sim.lab().height0 = 0.14;
+  sim.lab().width0 = 0.07;  // a shear that has started has its whole reference state
+  sim.lab().area0 = 0.0098;
+  sim.lab().lateral_stress0 = 1.99e5;
+  sim.lab().servo_integral = -123.5;
+  sim.lab().shear_rate = 2.0;
+  sim.lab().shear_max_inertial = 5e-4;
+  sim.lab().axial_rate = 0.625;
+  sim.lab().cylinder = {2.2e8, 2e-3, 300e-6, -5e3, 150};
+  sim.lab().drains[kTop] = {true, 12.5e3};
   const std::string file = folder_ / "sub/state.h5";  // the folder is created
   write_restart(sim, file);
 
   Simulation back(log_);
   EXPECT_TRUE(read_restart(back, file).empty());
-  EXPECT_EQ(back.thickness, 0.5);
+  EXPECT_EQ(back.thickness(), 0.5);
   EXPECT_EQ(back.gravity(), sim.gravity());
-  EXPECT_EQ(back.contact.normal, NormalLaw::Area);
-  EXPECT_EQ(back.contact.damping, Damping::Viscous);
-  EXPECT_EQ(back.contact.viscous_zeta, 0.3);
-  EXPECT_EQ(back.contact.tangential_ratio(), 0.15);
-  EXPECT_EQ(back.contact.friction_override, 0.1);
-  EXPECT_EQ(back.contact.frame, DampingFrame::Absolute);
-  EXPECT_EQ(back.grid.skin(), sim.grid.skin());
-  EXPECT_EQ(back.sort_every, 7);
-  EXPECT_EQ(back.sort_bin, 2.5e-3);
-  ASSERT_EQ(back.shapes.size(), sim.shapes.size());
-  for (std::size_t k = 0; k < sim.shapes.size(); ++k) {
-    EXPECT_EQ(back.shapes[k].name, sim.shapes[k].name);
-    EXPECT_EQ(back.shapes[k].vertices, sim.shapes[k].vertices);
-    EXPECT_EQ(back.shapes[k].area, sim.shapes[k].area);
-    EXPECT_EQ(back.shapes[k].polar_moment, sim.shapes[k].polar_moment);
-    EXPECT_EQ(back.shapes[k].radius, sim.shapes[k].radius);
-    EXPECT_EQ(back.shapes[k].min_width, sim.shapes[k].min_width);
+  EXPECT_EQ(back.contact().normal, NormalLaw::Area);
+  EXPECT_EQ(back.contact().damping, Damping::Viscous);
+  EXPECT_EQ(back.contact().viscous_zeta, 0.3);
+  EXPECT_EQ(back.contact().tangential_ratio(), 0.15);
+  EXPECT_EQ(back.contact().friction_override, 0.1);
+  EXPECT_EQ(back.contact().frame, DampingFrame::Absolute);
+  EXPECT_EQ(back.grid().skin(), sim.grid().skin());
+  EXPECT_EQ(back.sort_every(), 7);
+  EXPECT_EQ(back.sort_bin(), 2.5e-3);
+  ASSERT_EQ(back.shapes().size(), sim.shapes().size());
+  for (std::size_t k = 0; k < sim.shapes().size(); ++k) {
+    EXPECT_EQ(back.shapes()[k].name, sim.shapes()[k].name);
+    EXPECT_EQ(back.shapes()[k].vertices, sim.shapes()[k].vertices);
+    EXPECT_EQ(back.shapes()[k].area, sim.shapes()[k].area);
+    EXPECT_EQ(back.shapes()[k].polar_moment, sim.shapes()[k].polar_moment);
+    EXPECT_EQ(back.shapes()[k].radius, sim.shapes()[k].radius);
+    EXPECT_EQ(back.shapes()[k].min_width, sim.shapes()[k].min_width);
   }
-  ASSERT_EQ(back.materials.size(), 1u);
-  EXPECT_EQ(back.materials[0].name, "sand");
-  EXPECT_EQ(back.materials[0].kn, 1e11);
-  EXPECT_EQ(back.materials[0].friction, sim.materials[0].friction);
-  EXPECT_EQ(back.particles.mass, sim.particles.mass);
-  EXPECT_EQ(back.particles.inertia, sim.particles.inertia);
-  EXPECT_EQ(back.particles.shape, sim.particles.shape);
-  EXPECT_EQ(back.particles.world_vertices, sim.particles.world_vertices);
-  EXPECT_TRUE(back.walls.active);
-  EXPECT_EQ(back.walls.kn, 3e8);
-  EXPECT_EQ(back.walls.ks, -1.0);
-  EXPECT_EQ(back.walls.friction, 0.25);
-  EXPECT_EQ(back.walls.velocity, sim.walls.velocity);
-  EXPECT_EQ(back.lab.drainage, Drainage::ConstantVolume);
-  EXPECT_EQ(back.lab.shear_drainage, Drainage::Drained);
-  EXPECT_EQ(back.lab.consolidation_pressure, 2e5);
-  EXPECT_TRUE(back.lab.sheared);
-  EXPECT_FALSE(back.lab.shearing);
-  EXPECT_EQ(back.lab.height0, 0.14);
-  EXPECT_EQ(back.lab.lateral_stress0, 1.99e5);
-  EXPECT_EQ(back.lab.servo_integral, -123.5);
-  EXPECT_EQ(back.lab.shear_rate, 2.0);
-  EXPECT_EQ(back.lab.shear_max_inertial, 5e-4);
-  EXPECT_EQ(back.lab.axial_rate, 0.625);
-  EXPECT_EQ(back.lab.cylinder.kw, 2.2e8);
-  EXPECT_EQ(back.lab.cylinder.viscosity, 2e-3);
-  EXPECT_EQ(back.lab.cylinder.diameter, 300e-6);
-  EXPECT_EQ(back.lab.cylinder.u0, -5e3);
-  EXPECT_EQ(back.lab.cylinder.remesh_every, 150);
+  ASSERT_EQ(back.materials().size(), 1u);
+  EXPECT_EQ(back.materials()[0].name, "sand");
+  EXPECT_EQ(back.materials()[0].kn, 1e11);
+  EXPECT_EQ(back.materials()[0].friction, sim.materials()[0].friction);
+  EXPECT_EQ(back.particles().mass, sim.particles().mass);
+  EXPECT_EQ(back.particles().inertia, sim.particles().inertia);
+  EXPECT_EQ(back.particles().shape, sim.particles().shape);
+  EXPECT_EQ(back.particles().world_vertices, sim.particles().world_vertices);
+  EXPECT_TRUE(back.walls().active);
+  EXPECT_EQ(back.walls().kn, 3e8);
+  EXPECT_EQ(back.walls().ks, -1.0);
+  EXPECT_EQ(back.walls().friction, 0.25);
+  EXPECT_EQ(back.walls().velocity, sim.walls().velocity);
+  EXPECT_EQ(back.lab().drainage, Drainage::ConstantVolume);
+  EXPECT_EQ(back.lab().shear_drainage, Drainage::Drained);
+  EXPECT_EQ(back.lab().consolidation_pressure, 2e5);
+  EXPECT_TRUE(back.lab().sheared);
+  EXPECT_FALSE(back.lab().shearing);
+  EXPECT_EQ(back.lab().height0, 0.14);
+  EXPECT_EQ(back.lab().lateral_stress0, 1.99e5);
+  EXPECT_EQ(back.lab().servo_integral, -123.5);
+  EXPECT_EQ(back.lab().shear_rate, 2.0);
+  EXPECT_EQ(back.lab().shear_max_inertial, 5e-4);
+  EXPECT_EQ(back.lab().axial_rate, 0.625);
+  EXPECT_EQ(back.lab().cylinder.kw, 2.2e8);
+  EXPECT_EQ(back.lab().cylinder.viscosity, 2e-3);
+  EXPECT_EQ(back.lab().cylinder.diameter, 300e-6);
+  EXPECT_EQ(back.lab().cylinder.u0, -5e3);
+  EXPECT_EQ(back.lab().cylinder.remesh_every, 150);
   for (int s = 0; s < kWallCount; ++s) {
-    EXPECT_EQ(back.lab.drains[s].open, s == kTop) << wall_name(s);
-    EXPECT_EQ(back.lab.drains[s].pressure, s == kTop ? 12.5e3 : 0.0) << wall_name(s);
+    EXPECT_EQ(back.lab().drains[s].open, s == kTop) << wall_name(s);
+    EXPECT_EQ(back.lab().drains[s].pressure, s == kTop ? 12.5e3 : 0.0) << wall_name(s);
   }
   EXPECT_FALSE(back.timestep_is_auto());
   EXPECT_EQ(back.timestep(), 1.25e-7);
@@ -185,15 +191,15 @@ TEST_F(RestartTest, RoundTripRestoresModelAndStateExactly) {
 
 TEST_F(RestartTest, EmptySimulationRoundTrips) {
   Simulation sim(log_);
-  sim.step = 7;
+  sim.restore_clock(7, sim.time());
   const std::string file = folder_ / "empty.h5";
   write_restart(sim, file);
   Simulation back(log_);
-  back.step = 3;
+  back.restore_clock(3, back.time());
   read_restart(back, file);
-  EXPECT_EQ(back.step, 7);
-  EXPECT_TRUE(back.particles.empty());
-  EXPECT_FALSE(back.walls.active);
+  EXPECT_EQ(back.step(), 7);
+  EXPECT_TRUE(back.particles().empty());
+  EXPECT_FALSE(back.walls().active);
 }
 
 TEST_F(RestartTest, UnknownGroupOfANewerFileIsIgnored) {
@@ -209,7 +215,7 @@ TEST_F(RestartTest, UnknownGroupOfANewerFileIsIgnored) {
   write_restart(sim, file, newer);
   Simulation back(log_);
   EXPECT_EQ(read_restart(back, file), std::vector<std::string>{"pores"});
-  EXPECT_EQ(back.particles.position, sim.particles.position);
+  EXPECT_EQ(back.particles().position, sim.particles().position);
 }
 
 TEST_F(RestartTest, NewSectionRoundTripsAndAbsentOptionalSectionIsReset) {
@@ -219,18 +225,18 @@ TEST_F(RestartTest, NewSectionRoundTripsAndAbsentOptionalSectionIsReset) {
   extension.name = "extension";
   extension.required = false;
   extension.write = [](const Simulation& s, const RestartGroup& g) {
-    g.set_double("progress_interval", s.progress_interval);
+    g.set_double("progress_interval", s.progress_interval());
   };
   extension.read = [](const RestartGroup& g) -> RestartInstall {
     const double interval = g.get_double("progress_interval");
-    return [interval](Simulation& s) { s.progress_interval = interval; };
+    return [interval](Simulation& s) { s.set_progress_interval(interval); };
   };
-  extension.absent = [](Simulation& s) { s.progress_interval = -1.0; };
+  extension.absent = [](Simulation& s) { s.set_progress_interval(-1.0); };
   std::vector<RestartSection> with_extension = restart_sections();
   with_extension.push_back(extension);
 
   Simulation sim(log_);
-  sim.progress_interval = 42.0;
+  sim.set_progress_interval(42.0);
   const std::string new_file = folder_ / "with_extension.h5";
   const std::string old_file = folder_ / "version1.h5";
   write_restart(sim, new_file, with_extension);
@@ -238,9 +244,9 @@ TEST_F(RestartTest, NewSectionRoundTripsAndAbsentOptionalSectionIsReset) {
 
   Simulation back(log_);
   read_restart(back, new_file, with_extension);
-  EXPECT_EQ(back.progress_interval, 42.0);
+  EXPECT_EQ(back.progress_interval(), 42.0);
   read_restart(back, old_file, with_extension);
-  EXPECT_EQ(back.progress_interval, -1.0);
+  EXPECT_EQ(back.progress_interval(), -1.0);
 }
 
 TEST_F(RestartTest, MissingRequiredGroupIsAnErrorAndChangesNothing) {
@@ -253,7 +259,7 @@ TEST_F(RestartTest, MissingRequiredGroupIsAnErrorAndChangesNothing) {
   write_restart(sim, file, without_walls);
 
   Simulation back(log_);
-  back.step = 5;
+  back.restore_clock(5, back.time());
   try {
     read_restart(back, file);
     FAIL() << "expected an error";
@@ -261,8 +267,8 @@ TEST_F(RestartTest, MissingRequiredGroupIsAnErrorAndChangesNothing) {
     EXPECT_NE(std::string(e.what()).find("no_walls.h5"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("/walls: missing group"), std::string::npos) << e.what();
   }
-  EXPECT_EQ(back.step, 5);
-  EXPECT_TRUE(back.particles.empty());
+  EXPECT_EQ(back.step(), 5);
+  EXPECT_TRUE(back.particles().empty());
 }
 
 TEST_F(RestartTest, RestartFileNameReplacesStarByStep) {
@@ -289,7 +295,7 @@ TEST_F(RestartTest, CheckpointsEveryNStepsButNotAtRunStart) {
   EXPECT_EQ(files, 2u);
   Simulation back(log_);
   read_restart(back, folder_ / "ck/step.20.h5");
-  EXPECT_EQ(back.step, 20);
+  EXPECT_EQ(back.step(), 20);
 }
 
 TEST_F(RestartTest, RestartWriterRejectsBadInterval) {
@@ -303,10 +309,10 @@ TEST_F(RestartTest, RestartWriterRejectsBadInterval) {
 TEST_F(RestartTest, FileWithoutDampingFrameReadsAsAbsoluteDamping) {
   Simulation sim(log_);
   jostled_pack(sim, 4, 3);
-  sim.lab.servo_integral = 10.0;
-  sim.lab.shear_rate = 1.5;
-  sim.lab.shear_max_inertial = 1e-3;
-  sim.lab.axial_rate = 0.5;
+  sim.lab().servo_integral = 10.0;
+  sim.lab().shear_rate = 1.5;
+  sim.lab().shear_max_inertial = 1e-3;
+  sim.lab().axial_rate = 0.5;
   const std::string file = folder_ / "old.h5";
   write_restart(sim, file);
   const hid_t h = H5Fopen(file.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
@@ -318,9 +324,9 @@ TEST_F(RestartTest, FileWithoutDampingFrameReadsAsAbsoluteDamping) {
   H5Fclose(h);
   Simulation back(log_);
   read_restart(back, file);
-  EXPECT_EQ(back.contact.frame, DampingFrame::Absolute);
-  EXPECT_EQ(back.lab.servo_integral, 0.0);
-  EXPECT_EQ(back.lab.shear_max_inertial, 0.0);
-  EXPECT_EQ(back.lab.axial_rate, 1.5);
-  EXPECT_EQ(sim.contact.frame, DampingFrame::Relative);  // the default
+  EXPECT_EQ(back.contact().frame, DampingFrame::Absolute);
+  EXPECT_EQ(back.lab().servo_integral, 0.0);
+  EXPECT_EQ(back.lab().shear_max_inertial, 0.0);
+  EXPECT_EQ(back.lab().axial_rate, 1.5);
+  EXPECT_EQ(sim.contact().frame, DampingFrame::Relative);  // the default
 }

@@ -49,7 +49,7 @@ protected:
   // that simulation untouched.
   void expect_read_error(const std::string& path, const std::string& pattern) {
     Simulation target(log_);
-    target.step = 123;
+    target.restore_clock(123, target.time());
     try {
       read_restart(target, path);
       ADD_FAILURE() << "expected an error reading " << path;
@@ -59,8 +59,8 @@ protected:
       EXPECT_NE(std::string(e.what()).find(path), std::string::npos)
           << "the message names the file: " << e.what();
     }
-    EXPECT_EQ(target.step, 123);
-    EXPECT_TRUE(target.particles.empty());
+    EXPECT_EQ(target.step(), 123);
+    EXPECT_TRUE(target.particles().empty());
   }
 
   ssize_t open_before_ = 0;
@@ -94,7 +94,7 @@ TEST_F(RestartDamageTest, TruncatedFileIsReported) {
 TEST_F(RestartDamageTest, DamagedParticleDataFailTheChecksum) {
   // Flip one byte inside the stored positions: the Fletcher-32 checksum of the chunk catches it.
   std::vector<char> bytes = read_bytes(file_);
-  const Vec2 first = sim_.particles.position[0];
+  const Vec2 first = sim_.particles().position[0];
   const double pair[2] = {first.x, first.y};
   const char* pattern = reinterpret_cast<const char*>(pair);
   auto at = std::search(bytes.begin(), bytes.end(), pattern, pattern + sizeof pair);
@@ -179,7 +179,7 @@ TEST_F(RestartDamageTest, WrongShapeOfADatasetIsNamed) {
   const hid_t file = H5Fopen(file_.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
   ASSERT_GE(file, 0);
   ASSERT_GE(H5Ldelete(file, "/particles/velocity", H5P_DEFAULT), 0);
-  const hsize_t rows = sim_.particles.size();
+  const hsize_t rows = sim_.particles().size();
   const hid_t space = H5Screate_simple(1, &rows, nullptr);
   const hid_t dataset = H5Dcreate2(file, "/particles/velocity", H5T_IEEE_F64LE, space, H5P_DEFAULT,
                                    H5P_DEFAULT, H5P_DEFAULT);
@@ -197,14 +197,14 @@ TEST_F(RestartDamageTest, CrashedWriteLeavesThePreviousCheckpoint) {
   write_bytes(file_ + ".tmp", partial);
   Simulation back(log_);
   read_restart(back, file_);
-  EXPECT_EQ(back.particles.position, sim_.particles.position);
+  EXPECT_EQ(back.particles().position, sim_.particles().position);
   // The next checkpoint replaces the stale temporary and then the file.
   sim_.run(5);
   write_restart(sim_, file_);
   EXPECT_FALSE(std::filesystem::exists(file_ + ".tmp"));
   read_restart(back, file_);
-  EXPECT_EQ(back.step, 5);
-  EXPECT_EQ(back.particles.position, sim_.particles.position);
+  EXPECT_EQ(back.step(), 5);
+  EXPECT_EQ(back.particles().position, sim_.particles().position);
 }
 
 TEST_F(RestartDamageTest, WriterKilledAtAnyMomentLeavesAReadableCheckpoint) {
@@ -231,9 +231,9 @@ TEST_F(RestartDamageTest, WriterKilledAtAnyMomentLeavesAReadableCheckpoint) {
     ASSERT_TRUE(WIFSIGNALED(status)) << "the writer must have been killed, not have failed";
     Simulation back(log_);
     ASSERT_NO_THROW(read_restart(back, file_)) << "round " << round;
-    EXPECT_TRUE(back.step == 0 || back.step == 3) << back.step;
-    const Simulation& expected = back.step == 0 ? sim_ : later;
-    EXPECT_EQ(back.particles.position, expected.particles.position);
+    EXPECT_TRUE(back.step() == 0 || back.step() == 3) << back.step();
+    const Simulation& expected = back.step() == 0 ? sim_ : later;
+    EXPECT_EQ(back.particles().position, expected.particles().position);
   }
 }
 
@@ -274,7 +274,7 @@ void rewrite_ids(const std::string& path, const std::vector<long long>& ids) {
 }  // namespace
 
 TEST_F(RestartDamageTest, IdsThatAreNotAPermutationAreRefused) {
-  std::vector<long long> ids(sim_.particles.size());
+  std::vector<long long> ids(sim_.particles().size());
   for (std::size_t i = 0; i < ids.size(); ++i) ids[i] = static_cast<long long>(i) + 1;
   ids[7] = ids[3];  // rows 4 and 8 with one id
   rewrite_ids(file_, ids);
@@ -286,7 +286,7 @@ TEST_F(RestartDamageTest, FileWithoutIdsNumbersTheRowsInOrder) {
   rewrite_ids(file_, {});
   Simulation back(log_);
   read_restart(back, file_);
-  ASSERT_EQ(back.particles.size(), sim_.particles.size());
-  for (std::size_t i = 0; i < back.particles.size(); ++i)
-    EXPECT_EQ(back.particles.id[i], static_cast<int>(i) + 1);
+  ASSERT_EQ(back.particles().size(), sim_.particles().size());
+  for (std::size_t i = 0; i < back.particles().size(); ++i)
+    EXPECT_EQ(back.particles().id[i], static_cast<int>(i) + 1);
 }

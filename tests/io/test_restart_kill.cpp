@@ -77,8 +77,8 @@ TEST(RestartKill, KilledRunLeavesTheLastCompleteCheckpoint) {
 
     Simulation back(log);
     ASSERT_NO_THROW(read_restart(back, checkpoint)) << "round " << round;
-    EXPECT_GT(back.step, 0);
-    EXPECT_EQ(back.step % 5, 0);
-    EXPECT_EQ(back.particles.size(), 60u);
+    EXPECT_GT(back.step(), 0);
+    EXPECT_EQ(back.step() % 5, 0);
+    EXPECT_EQ(back.particles().size(), 60u);
   }
 }

@@ -21,9 +21,9 @@
 #include "io/restart.hpp"
 #include "io_scene.hpp"
 #include "sim/laboratory.hpp"
+#include "sim/pore_pressure.hpp"
 #include "util/error.hpp"
 #include "util/log.hpp"
-#include "sim/pore_pressure.hpp"
 
 using namespace polydem;
 using namespace polydem::test;
@@ -317,15 +317,16 @@ bool names_target(const std::string& message, const Target& t, const Legal& l) {
 }
 
 bool finite_state(const Simulation& sim) {
-  for (std::size_t i = 0; i < sim.particles.size(); ++i)
-    if (!std::isfinite(sim.particles.position[i].x) ||
-        !std::isfinite(sim.particles.position[i].y) ||
-        !std::isfinite(sim.particles.velocity[i].x) || !std::isfinite(sim.particles.omega[i]))
+  for (std::size_t i = 0; i < sim.particles().size(); ++i)
+    if (!std::isfinite(sim.particles().position[i].x) ||
+        !std::isfinite(sim.particles().position[i].y) ||
+        !std::isfinite(sim.particles().velocity[i].x) || !std::isfinite(sim.particles().omega[i]))
       return false;
-  for (double x : sim.walls.position)
+  for (double x : sim.walls().position)
     if (!std::isfinite(x)) return false;
   // A NaN in any pore makes the storage-weighted mean NaN.
-  return !sim.find_force<PorePressure>() || std::isfinite(sim.find_force<PorePressure>()->network().mean_pressure());
+  return !sim.find_force<PorePressure>() ||
+         std::isfinite(sim.find_force<PorePressure>()->network().mean_pressure());
 }
 
 struct SweepCounts {
@@ -360,7 +361,7 @@ SweepCounts mutate_each_quantity(const std::string& valid, const ScratchFolder& 
         ++counts.refused;
         EXPECT_NE(std::string(e.what()).find(file), std::string::npos) << what << ": " << e.what();
         EXPECT_TRUE(names_target(e.what(), t, row->second)) << what << ": " << e.what();
-        EXPECT_TRUE(sim.particles.empty()) << what << ": a refused file installs nothing";
+        EXPECT_TRUE(sim.particles().empty()) << what << ": a refused file installs nothing";
         continue;
       }
       ++counts.accepted;
@@ -390,14 +391,14 @@ std::string jostled_restart(const ScratchFolder& folder, Log& log) {
 std::string cylinder_restart(const ScratchFolder& folder, Log& log) {
   Simulation sim(log);
   jostled_pack(sim, 5, 4);
-  sim.walls.velocity.fill(0.0);
+  sim.boundary().stop();
   sim.run(20);
   ShearOptions options;
   options.rate = 1.0;
   options.strain = 0.1;
   options.drainage = Drainage::Cylinder;
-  sim.lab.drainage = Drainage::Cylinder;
-  sim.lab.drains[kTop] = {true, 5e3};
+  sim.lab().drainage = Drainage::Cylinder;
+  sim.lab().drains[kTop] = {true, 5e3};
   prepare_shear(sim, options);
   ShearStage stage(options);
   sim.run(20, &stage);

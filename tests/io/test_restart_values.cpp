@@ -97,8 +97,8 @@ protected:
           << "message: " << e.what() << "\ndoes not match: " << pattern;
       EXPECT_NE(std::string(e.what()).find(file_), std::string::npos) << e.what();
     }
-    EXPECT_TRUE(target.particles.empty());
-    EXPECT_TRUE(target.shapes.empty());
+    EXPECT_TRUE(target.particles().empty());
+    EXPECT_TRUE(target.shapes().empty());
   }
 
   Log log_;
@@ -171,7 +171,7 @@ TEST_F(RestartValuesTest, InvertedWallsAreRefused) {
 TEST_F(RestartValuesTest, ZeroStiffnessAndNegativeDensityAreRefused) {
   write_dataset("/materials/kn", {0.0});
   expect_refused(R"(/materials/kn: kn of material 'sand' must be positive and finite \(got 0\))");
-  write_dataset("/materials/kn", {sim_.materials[0].kn});
+  write_dataset("/materials/kn", {sim_.materials()[0].kn});
   write_dataset("/materials/density", {-2650.0});
   expect_refused(R"(/materials/density: density of material 'sand' must be positive)");
 }
@@ -269,5 +269,5 @@ TEST_F(RestartValuesTest, ServoIntegralMustBeFinite) {
 TEST_F(RestartValuesTest, AnUneditedFileStillReads) {
   Simulation back(log_);
   ASSERT_NO_THROW(read_restart(back, file_));
-  EXPECT_EQ(back.particles.position, sim_.particles.position);
+  EXPECT_EQ(back.particles().position, sim_.particles().position);
 }

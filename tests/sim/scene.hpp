@@ -72,10 +72,10 @@ inline void overlapping_cloud(Simulation& sim, int n, double size, unsigned seed
   Random rng(seed);
   for (int k = 0; k < n; ++k) {
     const int shape = static_cast<int>(rng.uniform() * 9.0);
-    sim.add_particle(shape, 0, {rng.uniform(0, size), rng.uniform(0, size)},
-                     rng.uniform(0, 6.283185307179586));
-    sim.particles.velocity.back() = {rng.uniform(-0.01, 0.01), rng.uniform(-0.01, 0.01)};
-    sim.particles.omega.back() = rng.uniform(-1, 1);
+    const std::size_t i = sim.add_particle(shape, 0, {rng.uniform(0, size), rng.uniform(0, size)},
+                                           rng.uniform(0, 6.283185307179586));
+    const Vec2 velocity{rng.uniform(-0.01, 0.01), rng.uniform(-0.01, 0.01)};
+    sim.set_particle_motion(i, velocity, rng.uniform(-1, 1));
   }
 }
 

@@ -26,8 +26,8 @@ std::string error_after(int threads, int id, Spoil spoil) {
   Simulation sim(log);
   jostled_pack(sim, 20, 15);
   sim.run(20);
-  EXPECT_FALSE(in_creation_order(sim.particles));
-  spoil(sim, static_cast<std::size_t>(sim.particles.index_of_id()[id - 1]));
+  EXPECT_FALSE(in_creation_order(sim.particles()));
+  spoil(sim, static_cast<std::size_t>(sim.particles().index_of_id()[id - 1]));
   std::string message;
   try {
     sim.run(50);
@@ -41,7 +41,7 @@ std::string error_after(int threads, int id, Spoil spoil) {
 
 TEST(BlowUp, AParticleTooFastIsNamedByItsId) {
   const auto spoil = [](Simulation& sim, std::size_t i) {
-    sim.particles.velocity[i] = {500.0, 0.0};
+    sim.set_particle_motion(i, {500.0, 0.0}, sim.particles().omega[i]);
   };
   const std::string one = error_after(1, 137, spoil);
   EXPECT_NE(one.find("step 21: particle 137 moved too far in one step"), std::string::npos) << one;
@@ -50,7 +50,10 @@ TEST(BlowUp, AParticleTooFastIsNamedByItsId) {
 
 TEST(BlowUp, ANanVelocityIsCaught) {
   const auto spoil = [](Simulation& sim, std::size_t i) {
-    sim.particles.omega[i] = std::numeric_limits<double>::quiet_NaN();
+    // Past the API's checks (a NaN is refused there), as a damaged state would be.
+    Particles spoilt = sim.particles();
+    spoilt.omega[i] = std::numeric_limits<double>::quiet_NaN();
+    sim.restore_particles(spoilt);
   };
   // NaN spreads to the neighbours through their contacts within the step; the error names the
   // particle with the smallest id among those that went wrong: 42 or a neighbour.
@@ -66,9 +69,8 @@ TEST(BlowUp, ANanVelocityIsCaught) {
 TEST(BlowUp, ADeepOverlapNamesBothParticles) {
   // Particle 190 put half a side onto its right-hand neighbour, 191 (same row of the lattice).
   const auto spoil = [](Simulation& sim, std::size_t i) {
-    sim.particles.position[i].x += 1e-3;
-    sim.particles.update_outline(i, sim.shapes[sim.particles.shape[i]]);
-    sim.grid.invalidate();
+    const Vec2 x = sim.particles().position[i];
+    sim.place_particle(i, {x.x + 1e-3, x.y}, sim.particles().angle[i]);
   };
   const std::string one = error_after(1, 190, spoil);
   EXPECT_NE(one.find("step 20: overlap too deep"), std::string::npos) << one;
@@ -80,9 +82,8 @@ TEST(BlowUp, ADeepOverlapNamesBothParticles) {
 
 TEST(BlowUp, ADeepWallOverlapNamesTheParticleAndTheWall) {
   const auto spoil = [](Simulation& sim, std::size_t i) {
-    sim.particles.position[i].x = sim.walls.position[kLeft] + 2e-4;  // most of it in the wall
-    sim.particles.update_outline(i, sim.shapes[sim.particles.shape[i]]);
-    sim.grid.invalidate();
+    const Vec2 x = sim.particles().position[i];  // most of it in the wall:
+    sim.place_particle(i, {sim.walls().position[kLeft] + 2e-4, x.y}, sim.particles().angle[i]);
   };
   const std::string one = error_after(1, 21, spoil);  // 21: first of the second row, at the left
   EXPECT_NE(one.find("overlap too deep"), std::string::npos) << one;

@@ -68,10 +68,10 @@ std::vector<Row> undrained_shear(LabSample& lab, Drainage drainage, double kw, d
                                  long every, bool watch = true, const Variation& change = {}) {
   Simulation& sim = lab.sim;
   copy_state(change.sample != nullptr ? *change.sample : consolidated_sample(), sim);
-  if (change.diameter > 0.0) sim.lab.cylinder.diameter = change.diameter;
-  sim.lab.cylinder.kw = kw;
-  if (change.remesh_every > 0) sim.lab.cylinder.remesh_every = change.remesh_every;
-  sim.lab.cylinder.u0 = kU0;
+  if (change.diameter > 0.0) sim.lab().cylinder.diameter = change.diameter;
+  sim.lab().cylinder.kw = kw;
+  if (change.remesh_every > 0) sim.lab().cylinder.remesh_every = change.remesh_every;
+  sim.lab().cylinder.u0 = kU0;
   ShearOptions options;
   options.rate = 1.0;
   options.strain = strain;
@@ -82,7 +82,7 @@ std::vector<Row> undrained_shear(LabSample& lab, Drainage drainage, double kw, d
     r.ea = lab_strains(s).axial;
     r.ev = lab_strains(s).volumetric;
     r.u = excess_pore_pressure(s);
-    r.wxx = pair_stress(s.walls, kPairX, s.thickness);
+    r.wxx = pair_stress(s.walls(), kPairX, s.thickness());
     if (s.find_force<PorePressure>()) {
       r.water = s.find_force<PorePressure>()->network().water();
       r.total_lateral = r.wxx + s.find_force<PorePressure>()->network().mean_pressure();
@@ -216,12 +216,12 @@ TEST(Cylinder, OneAndTwoThreadsAndTheMomentOfThePoreStepGiveBitIdenticalStates) 
     undrained_shear(lab, Drainage::Cylinder, 2.2e9, 0.002, 1000000, watch);
     const Simulation& s = lab.sim;
     auto& out = states[run];
-    for (std::size_t i = 0; i < s.particles.size(); ++i) {
-      out.push_back(s.particles.position[i].x);
-      out.push_back(s.particles.position[i].y);
-      out.push_back(s.particles.angle[i]);
+    for (std::size_t i = 0; i < s.particles().size(); ++i) {
+      out.push_back(s.particles().position[i].x);
+      out.push_back(s.particles().position[i].y);
+      out.push_back(s.particles().angle[i]);
     }
-    for (double w : s.walls.position) out.push_back(w);
+    for (double w : s.walls().position) out.push_back(w);
     ASSERT_TRUE(s.find_force<PorePressure>());
     for (double u : s.find_force<PorePressure>()->network().pressure()) out.push_back(u);
   }
@@ -242,16 +242,16 @@ TEST(Cylinder, TheWaterPushesTheGrains) {
   ASSERT_TRUE(pores);
   sim.set_timestep(sim.timestep());  // the same step (the contacts' damping) without the network
   sim.setup_forces();
-  const std::vector<Vec2> with_water = sim.particles.force;
-  const std::vector<double> torque_with_water = sim.particles.torque;
-  const long n = static_cast<long>(sim.particles.size());
+  const std::vector<Vec2> with_water = sim.particles().force;
+  const std::vector<double> torque_with_water = sim.particles().torque;
+  const long n = static_cast<long>(sim.particles().size());
   std::vector<Vec2> water_force(n);
   std::vector<double> water_torque(n);
   pores->add_particle_forces(sim, 0, n, water_force.data(), water_torque.data());
   sim.remove_force(PorePressure::kKind);
   sim.setup_forces();
-  const std::vector<Vec2> contacts_only = sim.particles.force;
-  const std::vector<double> torque_contacts_only = sim.particles.torque;
+  const std::vector<Vec2> contacts_only = sim.particles().force;
+  const std::vector<double> torque_contacts_only = sim.particles().torque;
   const ExternalForces water{water_force.data(), water_torque.data()};
   double largest_water = 0.0, largest_contact = 0.0;
   for (std::size_t i = 0; i < with_water.size(); ++i) {
@@ -276,13 +276,13 @@ TEST(Cylinder, APendingPoreStepIsNeitherReadNorRunTwice) {
   Simulation& sim = lab.sim;
   copy_state(consolidated_sample(), sim);
   PorePressure pores(PoreNetworkSettings{}, 200);
-  pores.start(sim.particles, sim.shapes, sim.walls, {});
+  pores.start(sim.particles(), sim.shapes(), sim.walls(), {});
   const double water = pores.network().water();
   const double dt = 1e-7;
   pores.after_drift(sim, dt);
   EXPECT_TRUE(pores.pending());
   EXPECT_THROW(pores.network(), Error);
-  EXPECT_THROW(pores.permute(std::vector<int>(sim.particles.size(), 0)), Error);
+  EXPECT_THROW(pores.permute(std::vector<int>(sim.particles().size(), 0)), Error);
   EXPECT_THROW(pores.after_drift(sim, dt), Error);
   EXPECT_THROW(pores.set_drain(kLeft, Drain{true, 1e4}), Error);
   EXPECT_FALSE(pores.pair_phase(sim));  // no remesh after one step
@@ -292,7 +292,7 @@ TEST(Cylinder, APendingPoreStepIsNeitherReadNorRunTwice) {
   EXPECT_EQ(pores.steps(), 1) << "a completed step is not run again";
   EXPECT_NEAR(pores.network().water(), water, 1e-14 * water);
   pores.after_drift(sim, dt);
-  sim.walls.position[kRight] += 1e-9;
+  sim.modify_walls([&](Walls& w) { w.position[kRight] += 1e-9; });
   EXPECT_THROW(pores.pair_phase(sim), Error);
 }
 
@@ -308,8 +308,8 @@ TEST(Cylinder, StiffWaterRunsAtAStepThatResolvesItsFastestMotion) {
     LabSample lab;
     Simulation& sim = lab.sim;
     copy_state(consolidated_sample(), sim);
-    sim.lab.cylinder.kw = 2.2e11;
-    sim.lab.cylinder.u0 = kU0;
+    sim.lab().cylinder.kw = 2.2e11;
+    sim.lab().cylinder.u0 = kU0;
     ShearOptions options;
     options.rate = 1.0;
     options.strain = 0.003;

@@ -22,7 +22,7 @@ std::uint64_t hash_state(const Simulation& sim) {
     std::memcpy(&bits, &v, sizeof bits);
     h = (h ^ bits) * 1099511628211ULL;
   };
-  const Particles& p = sim.particles;
+  const Particles& p = sim.particles();
   for (std::size_t i = 0; i < p.size(); ++i) {
     mix(static_cast<double>(p.id[i]));  // the storage order too
     mix(p.position[i].x);
@@ -35,9 +35,9 @@ std::uint64_t hash_state(const Simulation& sim) {
     mix(p.force[i].y);
     mix(p.torque[i]);
   }
-  for (double t : sim.contacts.tangential) mix(t);
-  for (double t : sim.walls.tangential) mix(t);
-  for (const Vec2& f : sim.walls.force) {
+  for (double t : sim.contacts().tangential) mix(t);
+  for (double t : sim.walls().tangential) mix(t);
+  for (const Vec2& f : sim.walls().force) {
     mix(f.x);
     mix(f.y);
   }
@@ -47,11 +47,15 @@ std::uint64_t hash_state(const Simulation& sim) {
 void packed_box(Simulation& sim) {
   for (Shape& s : study_shapes()) sim.add_shape(s);
   sim.add_material(sand());
-  sim.contact.damping = Damping::Local;
-  sim.contact.local_alpha = 0.7;
-  sim.walls.active = true;
-  sim.walls.position = {0.0, 0.05, 0.0, 0.06};
-  sim.sort_every = 250;
+  sim.modify_contact([&](ContactSettings& c) {
+    c.damping = Damping::Local;
+    c.local_alpha = 0.7;
+  });
+  sim.modify_walls([&](Walls& w) {
+    w.active = true;
+    w.position = {0.0, 0.05, 0.0, 0.06};
+  });
+  sim.set_sort(250, sim.sort_bin());
   sim.set_gravity({0.0, -9.81});
   RandomSampleSpec spec;
   spec.count = 300;
@@ -94,7 +98,7 @@ TEST(Determinism, SplitRunEqualsSingleRun) {
   two.run(766);
   EXPECT_EQ(hash_state(one), hash_state(two));
   // The storage was reordered (else the test would not test the sort).
-  EXPECT_FALSE(in_creation_order(one.particles));
+  EXPECT_FALSE(in_creation_order(one.particles()));
 }
 
 TEST(Determinism, SameSeedSameSample) {
@@ -105,5 +109,5 @@ TEST(Determinism, SameSeedSameSample) {
   Simulation b(log);
   packed_box(b);
   EXPECT_EQ(hash_state(a), hash_state(b));
-  EXPECT_EQ(a.particles.size(), 300u);
+  EXPECT_EQ(a.particles().size(), 300u);
 }

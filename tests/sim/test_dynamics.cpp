@@ -29,12 +29,14 @@ Bounce bounce(Damping damping, double zeta, double safety) {
   Simulation sim(log);
   sim.add_shape(square_shape("sq", 2e-3));
   sim.add_material({"steel", 7800, 1e8, 5e7, 0.0});
-  sim.contact.damping = damping;
-  sim.contact.viscous_zeta = zeta;
+  sim.modify_contact([&](ContactSettings& c) {
+    c.damping = damping;
+    c.viscous_zeta = zeta;
+  });
   sim.add_particle(0, 0, {0.0, 0.0}, 0.0);
   sim.add_particle(0, 0, {3e-3, 0.0}, 0.0);
-  sim.particles.velocity[0] = {1.0, 0.0};
-  sim.particles.velocity[1] = {-1.0, 0.0};
+  sim.set_particle_motion(0, {1.0, 0.0}, 0.0);
+  sim.set_particle_motion(1, {-1.0, 0.0}, 0.0);
   sim.set_timestep_auto(safety);
   Bounce b;
   b.v_before = 2.0;
@@ -44,7 +46,7 @@ Bounce bounce(Damping damping, double zeta, double safety) {
     sim.run(steps / 40);
     b.px_max = std::max(b.px_max, std::fabs(momentum(sim).x));
   }
-  b.v_after = sim.particles.velocity[1].x - sim.particles.velocity[0].x;
+  b.v_after = sim.particles().velocity[1].x - sim.particles().velocity[0].x;
   b.ke_after = kinetic_energy(sim);
   return b;
 }
@@ -73,16 +75,17 @@ TEST(Dynamics, ContactForcesObeyNewtonsThirdLaw) {
   log.set_screen(false);
   Simulation sim(log);
   overlapping_cloud(sim, 400, 0.03, 11);
-  sim.max_depth_ratio_allowed = 1e300;  // a random cloud overlaps deeply on purpose
+  sim.set_max_depth_ratio_allowed(1e300);  // a random cloud overlaps deeply on purpose
   sim.setup_forces();
-  ASSERT_GT(sim.contacts.touching_count(), 200u);
+  ASSERT_GT(sim.contacts().touching_count(), 200u);
   Vec2 total;
   double moment = 0.0;
   double scale = 0.0;
-  for (std::size_t i = 0; i < sim.particles.size(); ++i) {
-    total += sim.particles.force[i];
-    moment += sim.particles.torque[i] + cross(sim.particles.position[i], sim.particles.force[i]);
-    scale += norm(sim.particles.force[i]);
+  for (std::size_t i = 0; i < sim.particles().size(); ++i) {
+    total += sim.particles().force[i];
+    moment +=
+        sim.particles().torque[i] + cross(sim.particles().position[i], sim.particles().force[i]);
+    scale += norm(sim.particles().force[i]);
   }
   EXPECT_LT(norm(total), 1e-12 * scale);
   EXPECT_LT(std::fabs(moment), 1e-12 * scale * 0.03);
@@ -96,23 +99,23 @@ TEST(Dynamics, RotatingTheConfigurationRotatesEveryForce) {
   overlapping_cloud(a, 300, 0.03, 5);
   Simulation b(log);
   overlapping_cloud(b, 300, 0.03, 5);
-  a.max_depth_ratio_allowed = b.max_depth_ratio_allowed = 1e300;
-  for (std::size_t i = 0; i < b.particles.size(); ++i) {
-    b.particles.position[i] = rotate(b.particles.position[i], angle);
-    b.particles.velocity[i] = rotate(b.particles.velocity[i], angle);
-    b.particles.angle[i] += angle;
+  a.set_max_depth_ratio_allowed(1e300);
+  b.set_max_depth_ratio_allowed(1e300);
+  for (std::size_t i = 0; i < b.particles().size(); ++i) {
+    const Particles& p = b.particles();
+    b.place_particle(i, rotate(p.position[i], angle), p.angle[i] + angle);
+    b.set_particle_motion(i, rotate(p.velocity[i], angle), p.omega[i]);
   }
-  b.grid.invalidate();
   a.setup_forces();
   b.setup_forces();
-  ASSERT_GT(a.contacts.touching_count(), 100u);
-  for (std::size_t i = 0; i < a.particles.size(); ++i) {
-    const Vec2 expected = rotate(a.particles.force[i], angle);
-    const double tol = 1e-9 * (norm(a.particles.force[i]) + 1e-3);
-    EXPECT_NEAR(b.particles.force[i].x, expected.x, tol);
-    EXPECT_NEAR(b.particles.force[i].y, expected.y, tol);
-    EXPECT_NEAR(b.particles.torque[i], a.particles.torque[i],
-                1e-9 * (std::fabs(a.particles.torque[i]) + 1e-6));
+  ASSERT_GT(a.contacts().touching_count(), 100u);
+  for (std::size_t i = 0; i < a.particles().size(); ++i) {
+    const Vec2 expected = rotate(a.particles().force[i], angle);
+    const double tol = 1e-9 * (norm(a.particles().force[i]) + 1e-3);
+    EXPECT_NEAR(b.particles().force[i].x, expected.x, tol);
+    EXPECT_NEAR(b.particles().force[i].y, expected.y, tol);
+    EXPECT_NEAR(b.particles().torque[i], a.particles().torque[i],
+                1e-9 * (std::fabs(a.particles().torque[i]) + 1e-6));
   }
 }
 
@@ -124,11 +127,17 @@ TEST(Dynamics, SettledColumnBaseReactionEqualsWeight) {
   // Soft grains: a longer time step, so that the fall and the settling take fewer steps; the
   // base reaction does not depend on the stiffness.
   sim.add_material({"soft", 2650, 2e6, 1e6, 0.5});
-  sim.contact.damping = Damping::Local;
-  sim.contact.local_alpha = 0.7;
-  sim.walls.active = true;
-  sim.walls.position = {0.0, 0.012, 0.0, 0.05};
-  sim.walls.friction = 0.0;  // frictionless side walls carry no weight (no silo effect)
+  sim.modify_contact([&](ContactSettings& c) {
+    c.damping = Damping::Local;
+    c.local_alpha = 0.7;
+  });
+  sim.modify_walls([&](Walls& w) {
+    w.active = true;
+    w.position = {0.0, 0.012, 0.0, 0.05};
+  });
+  sim.modify_walls([&](Walls& w) {
+    w.friction = 0.0;
+  });  // frictionless side walls carry no weight (no silo effect)
   sim.set_gravity({0.0, -9.81});
   Random rng(3);
   double weight = 0.0;
@@ -136,7 +145,7 @@ TEST(Dynamics, SettledColumnBaseReactionEqualsWeight) {
     for (int col = 0; col < 3; ++col) {
       sim.add_particle(static_cast<int>(rng.uniform() * 9), 0,
                        {0.002 + 0.004 * col, 0.003 + 0.004 * row}, rng.uniform(0, 6.28));
-      weight += sim.particles.mass.back() * 9.81;
+      weight += sim.particles().mass.back() * 9.81;
     }
   sim.set_timestep_auto(0.1);
   // Settled: kinetic energy 1e-7 of the potential energy scale weight * height.
@@ -144,7 +153,7 @@ TEST(Dynamics, SettledColumnBaseReactionEqualsWeight) {
   for (int chunk = 0; chunk < 30 && !(chunk > 5 && kinetic_energy(sim) < settled); ++chunk)
     sim.run(20000);
   EXPECT_LT(kinetic_energy(sim), settled);
-  EXPECT_NEAR(sim.walls.force[kBottom].y, -weight, 0.01 * weight);
+  EXPECT_NEAR(sim.walls().force[kBottom].y, -weight, 0.01 * weight);
 }
 
 namespace {
@@ -163,28 +172,31 @@ Slide slide(double gx, double gy, double mu, Damping damping, int steps) {
   Simulation sim(log);
   sim.add_shape(square_shape("block", 2e-3));
   sim.add_material({"block", 2650, 2e8, 1e8, mu});
-  sim.contact.damping = damping;
-  sim.contact.viscous_zeta = 0.5;
-  sim.contact.local_alpha = 0.7;
-  sim.walls.active = true;
-  sim.walls.position = {-1.0, 1.0, 0.0, 1.0};
-  sim.walls.friction = mu;
+  sim.modify_contact([&](ContactSettings& c) {
+    c.damping = damping;
+    c.viscous_zeta = 0.5;
+    c.local_alpha = 0.7;
+  });
+  sim.modify_walls([&](Walls& w) {
+    w.active = true;
+    w.position = {-1.0, 1.0, 0.0, 1.0};
+    w.friction = mu;
+  });
   sim.set_gravity({gx, gy});
   sim.add_particle(0, 0, {0.0, 1e-3}, 0.0);
   // Start at the static overlap depth m g / kn, so that the block does not bounce.
-  const double m = sim.particles.mass[0];
-  sim.particles.position[0].y = 1e-3 - m * std::fabs(gy) / 2e8;
-  sim.particles.update_outline(0, sim.shapes[0]);
+  const double m = sim.particles().mass[0];
+  sim.place_particle(0, {0.0, 1e-3 - m * std::fabs(gy) / 2e8}, 0.0);
   sim.set_timestep_auto(0.1);
-  const double x0 = sim.particles.position[0].x;
+  const double x0 = sim.particles().position[0].x;
   sim.run(steps / 2);
-  const double v_mid = sim.particles.velocity[0].x;
-  const double t_mid = sim.time;
+  const double v_mid = sim.particles().velocity[0].x;
+  const double t_mid = sim.time();
   sim.run(steps / 2);
   Slide s;
-  s.displacement = sim.particles.position[0].x - x0;
-  s.speed = sim.particles.velocity[0].x;
-  s.acceleration = (s.speed - v_mid) / (sim.time - t_mid);
+  s.displacement = sim.particles().position[0].x - x0;
+  s.speed = sim.particles().velocity[0].x;
+  s.acceleration = (s.speed - v_mid) / (sim.time() - t_mid);
   return s;
 }
 

@@ -18,7 +18,7 @@ using namespace polydem::test;
 namespace {
 
 double wall_stress(const Simulation& sim, int pair) {
-  return pair_stress(sim.walls, pair, sim.thickness);
+  return pair_stress(sim.walls(), pair, sim.thickness());
 }
 
 }  // namespace
@@ -36,11 +36,15 @@ TEST(LaboratoryConsolidation, SquareColumnShortensAsSeriesSpringsUnderDepthLaw) 
   const int n = 4;
   sim.add_shape(square_shape("sq", a));
   sim.add_material({"m", 2650, kn, 5e7, 0.0});
-  sim.contact.damping = Damping::Local;
-  sim.contact.local_alpha = 0.7;
+  sim.modify_contact([&](ContactSettings& c) {
+    c.damping = Damping::Local;
+    c.local_alpha = 0.7;
+  });
   for (int j = 0; j < n; ++j) sim.add_particle(0, 0, {0.5 * a, (j + 0.5) * a}, 0.0);
-  sim.walls.active = true;
-  sim.walls.position = {0.0, a, 0.0, n * a};
+  sim.modify_walls([&](Walls& w) {
+    w.active = true;
+    w.position = {0.0, a, 0.0, n * a};
+  });
   sim.set_timestep_auto(0.1);
   ConsolidationOptions options;
   options.pressure = pressure;
@@ -51,13 +55,13 @@ TEST(LaboratoryConsolidation, SquareColumnShortensAsSeriesSpringsUnderDepthLaw) 
   ASSERT_TRUE(stage.converged()) << stage.report(sim);
   // Each contact carries P times its share of the current wall length: W t vertically, H t / n
   // laterally (the lengths shrink by about 1% here, which the check resolves).
-  const double delta_vertical = pressure * sim.walls.width() * sim.thickness / kn;
-  const double delta_lateral = pressure * sim.walls.height() / n * sim.thickness / kn;
-  EXPECT_NEAR((n * a - sim.walls.height()) / ((n + 1) * delta_vertical), 1.0, 0.01);
-  EXPECT_NEAR((a - sim.walls.width()) / (2 * delta_lateral), 1.0, 0.01);
+  const double delta_vertical = pressure * sim.walls().width() * sim.thickness() / kn;
+  const double delta_lateral = pressure * sim.walls().height() / n * sim.thickness() / kn;
+  EXPECT_NEAR((n * a - sim.walls().height()) / ((n + 1) * delta_vertical), 1.0, 0.01);
+  EXPECT_NEAR((a - sim.walls().width()) / (2 * delta_lateral), 1.0, 0.01);
   // Against the nominal delta = P a t / kn of PHYSICS.md 5.6: within the 1-2% length change.
-  const double delta = pressure * a * sim.thickness / kn;
-  EXPECT_NEAR((n * a - sim.walls.height()) / ((n + 1) * delta), 1.0, 0.03);
+  const double delta = pressure * a * sim.thickness() / kn;
+  EXPECT_NEAR((n * a - sim.walls().height()) / ((n + 1) * delta), 1.0, 0.03);
   // Love-Weber: equal to the walls up to the overlap depth / side (1% here).
   const Stress2 lw = love_weber_stress(sim);
   EXPECT_NEAR(lw.xx / pressure, 1.0, 0.015);
@@ -75,7 +79,7 @@ TEST_P(LaboratoryConsolidationAt, ReachesPressureWithinToleranceOnBothPairs) {
   EXPECT_NEAR(wall_stress(sim, kPairX) / p, 1.0, 0.01);
   EXPECT_NEAR(wall_stress(sim, kPairY) / p, 1.0, 0.01);
   EXPECT_LT(unbalanced_force_ratio(sim), 0.01);
-  EXPECT_EQ(sim.contact.friction_override, -1.0);
+  EXPECT_EQ(sim.contact().friction_override, -1.0);
   // Quasi-static: the Love-Weber average agrees with the walls.
   const Stress2 lw = love_weber_stress(sim);
   EXPECT_NEAR(lw.xx / wall_stress(sim, kPairX), 1.0, 0.03);
@@ -110,7 +114,7 @@ TEST(LaboratoryConsolidation, ServoWallNeverMovesFasterThanTheCap) {
   ConsolidationStage stage(options, unbalanced_force_ratio);
   double fastest = 0.0;
   sim.add_writer(std::make_unique<StepWatcher>([&](const Simulation& s) {
-    for (double v : s.walls.velocity) fastest = std::max(fastest, std::fabs(v));
+    for (double v : s.walls().velocity) fastest = std::max(fastest, std::fabs(v));
   }));
   sim.run(3000, &stage);
   EXPECT_GT(fastest, 0.0);
@@ -141,7 +145,7 @@ TEST(LaboratoryConsolidation, ProgressFollowsTheHoldAndReachesOneOnlyWhenConverg
       converged_at_one = p == 1.0;
       return;
     }
-    EXPECT_LT(p, 1.0) << "step " << s.step;
+    EXPECT_LT(p, 1.0) << "step " << s.step();
     if (stage.holding())
       ++holding;
     else
@@ -178,8 +182,8 @@ TEST(LaboratoryShear, DrainedKeepsSigma3WithinTwoPercentAndStopsAtTheStrain) {
   const LabStrains e = lab_strains(sim);
   EXPECT_GE(e.axial, 0.02);
   EXPECT_LT(e.axial, 0.02 + 2.0 * options.rate * sim.timestep());
-  EXPECT_FALSE(sim.lab.shearing);
-  for (double v : sim.walls.velocity) EXPECT_EQ(v, 0.0);
+  EXPECT_FALSE(sim.lab().shearing);
+  for (double v : sim.walls().velocity) EXPECT_EQ(v, 0.0);
 }
 
 TEST(LaboratoryShear, ConstantVolumeKeepsAreaWithinOneInAMillion) {
@@ -191,18 +195,18 @@ TEST(LaboratoryShear, ConstantVolumeKeepsAreaWithinOneInAMillion) {
   options.rate = 2.0;
   options.strain = 0.02;
   options.drainage = Drainage::ConstantVolume;
-  const double area0 = sim.walls.area();
-  const double centre_x = sim.walls.position[kLeft] + sim.walls.position[kRight];
+  const double area0 = sim.walls().area();
+  const double centre_x = sim.walls().position[kLeft] + sim.walls().position[kRight];
   double worst = 0.0;
   sim.add_writer(std::make_unique<StepWatcher>([&](const Simulation& s) {
-    worst = std::max(worst, std::fabs(s.walls.area() / area0 - 1.0));
+    worst = std::max(worst, std::fabs(s.walls().area() / area0 - 1.0));
   }));
   shear(sim, options);
   EXPECT_LT(worst, 1e-6);
   EXPECT_GE(lab_strains(sim).axial, 0.02);
   EXPECT_NEAR(lab_strains(sim).volumetric, 0.0, 1e-6);
   // The sample stays centred.
-  EXPECT_NEAR(sim.walls.position[kLeft] + sim.walls.position[kRight], centre_x, 1e-12);
+  EXPECT_NEAR(sim.walls().position[kLeft] + sim.walls().position[kRight], centre_x, 1e-12);
 }
 
 namespace {
@@ -233,19 +237,19 @@ CappedShear capped_shear(double cap, double strain) {
   CappedShear out;
   sim.add_writer(std::make_unique<StepWatcher>([&](const Simulation& s) {
     out.inertial.push_back(inertial_number(s));
-    out.rate.push_back(s.lab.axial_rate);
-    out.step.push_back(s.step);
+    out.rate.push_back(s.lab().axial_rate);
+    out.step.push_back(s.step());
   }));
   ShearOptions options;
   options.rate = 1.0;
   options.strain = strain;
   options.drainage = Drainage::ConstantVolume;
   options.max_inertial = cap;
-  const double start = sim.time;
+  const double start = sim.time();
   shear(sim, options);
   EXPECT_GE(lab_strains(sim).axial, strain);
-  out.time = sim.time - start;
-  out.positions = sim.particles.position;
+  out.time = sim.time() - start;
+  out.positions = sim.particles().position;
   return out;
 }
 

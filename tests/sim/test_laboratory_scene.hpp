@@ -44,15 +44,19 @@ inline void make_study_sample(Simulation& sim, int n, unsigned long long seed,
                               double friction = 0.5) {
   for (Shape& s : study_shapes()) sim.add_shape(s);
   sim.add_material(sand(friction));
-  sim.contact.damping = Damping::Local;
-  sim.contact.local_alpha = 0.7;
+  sim.modify_contact([&](ContactSettings& c) {
+    c.damping = Damping::Local;
+    c.local_alpha = 0.7;
+  });
   double mean_area = 0.0;
-  for (const Shape& s : sim.shapes) mean_area += s.area / sim.shapes.size();
+  for (const Shape& s : sim.shapes()) mean_area += s.area / sim.shapes().size();
   const double box_area = n * mean_area / 0.40;
   const double width = std::sqrt(box_area / 2.0);
-  sim.walls.active = true;
-  sim.walls.friction = 0.0;
-  sim.walls.position = {0.0, width, 0.0, 2.0 * width};
+  sim.modify_walls([&](Walls& w) {
+    w.active = true;
+    w.friction = 0.0;
+    w.position = {0.0, width, 0.0, 2.0 * width};
+  });
   RandomSampleSpec spec;
   spec.count = n;
   for (int k = 0; k < 9; ++k) spec.shapes.push_back(k);
@@ -75,12 +79,13 @@ inline bool consolidate(Simulation& sim, double pressure, double consolidation_f
   options.pressure = pressure;
   options.tolerance = tolerance;
   ConsolidationStage stage(options, unbalanced_force_ratio);
-  const double saved = sim.contact.friction_override;
-  if (consolidation_friction >= 0.0) sim.contact.friction_override = consolidation_friction;
+  const double saved = sim.contact().friction_override;
+  if (consolidation_friction >= 0.0)
+    sim.modify_contact([&](ContactSettings& c) { c.friction_override = consolidation_friction; });
   sim.run(max_steps, &stage);
-  sim.contact.friction_override = saved;
-  sim.walls.velocity.fill(0.0);
-  if (stage.converged()) sim.lab.consolidation_pressure = pressure;
+  sim.modify_contact([&](ContactSettings& c) { c.friction_override = saved; });
+  sim.boundary().stop();
+  if (stage.converged()) sim.lab().consolidation_pressure = pressure;
   return stage.converged();
 }
 
@@ -100,21 +105,17 @@ inline bool consolidate_loose(Simulation& sim, double pressure,
 // Copies the model and the state of `from` into `to` (a fresh Simulation): one consolidated
 // sample serves several tests.
 inline void copy_state(const Simulation& from, Simulation& to) {
-  to.thickness = from.thickness;
+  to.restore_model(from.thickness(), from.contact());
   to.set_gravity(from.gravity());
-  to.contact = from.contact;
-  to.shapes = from.shapes;
-  to.materials = from.materials;
-  to.particles = from.particles;
-  to.walls = from.walls;
-  to.lab = from.lab;
-  to.contacts = from.contacts;
-  to.grid = NeighborGrid{};
-  to.grid.set_skin(from.grid.skin());
-  to.step = from.step;
-  to.time = from.time;
-  to.sort_every = from.sort_every;
-  to.sort_bin = from.sort_bin;
+  to.restore_shapes(from.shapes());
+  to.restore_materials(from.materials());
+  to.restore_particles(from.particles());
+  to.set_walls(from.walls());
+  to.lab() = from.lab();
+  to.set_neighbor_skin(from.neighbor_skin());
+  to.restore_contacts(from.contacts());
+  to.restore_clock(from.step(), from.time());
+  to.set_sort(from.sort_every(), from.sort_bin());
   to.restore_timestep(from.timestep_is_auto(), from.timestep_safety(), from.timestep_fixed());
 }
 
@@ -124,8 +125,8 @@ inline void shear(Simulation& sim, const ShearOptions& options) {
       options.max_inertial > 0.0 ? kInertialRateFloor * options.rate : options.rate;
   const long max_steps = static_cast<long>(1.01 * options.strain / (slowest * sim.timestep())) + 10;
   sim.run(max_steps, &stage);
-  sim.walls.velocity.fill(0.0);
-  sim.lab.shearing = false;
+  sim.boundary().stop();
+  sim.lab().shearing = false;
 }
 
 }  // namespace polydem::test

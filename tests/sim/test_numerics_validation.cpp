@@ -62,7 +62,7 @@ ShearFigures drained_figures(unsigned long long seed, const ContactSettings& con
   LabSample lab;
   Simulation& sim = lab.sim;
   copy_state(dense_sample(seed), sim);
-  sim.contact = contact;
+  sim.set_contact(contact);
   ShearFigures f;
   double ratio_sum = 0.0, e_sum = 0.0;
   long window = 0, steps = 0;

@@ -19,7 +19,7 @@ namespace {
 // step), 10 x 12 polygons, run without sorting: storage in creation order.
 void settled_box(Simulation& sim) {
   jostled_pack(sim, 10, 12);
-  sim.sort_every = 0;  // these tests sort by hand or say when
+  sim.set_sort(0, sim.sort_bin());  // these tests sort by hand or say when
   sim.run(300);
 }
 
@@ -32,16 +32,16 @@ struct ById {
 
 ById by_id(const Simulation& sim) {
   ById out;
-  const Particles& p = sim.particles;
+  const Particles& p = sim.particles();
   for (std::size_t i = 0; i < p.size(); ++i) {
     out.kinematics[p.id[i]] = {p.position[i], p.velocity[i]};
     out.forces[p.id[i]] = {p.force[i], p.torque[i]};
     for (int s = 0; s < kWallCount; ++s) {
-      const double t = sim.walls.tangential[kWallCount * i + s];
+      const double t = sim.walls().tangential[kWallCount * i + s];
       if (t != 0.0) out.wall_histories[{p.id[i], s}] = t;
     }
   }
-  const ContactList& c = sim.contacts;
+  const ContactList& c = sim.contacts();
   for (std::size_t k = 0; k < c.size(); ++k) {
     if (c.tangential[k] == 0.0) continue;
     int a = p.id[c.pairs[k].i], b = p.id[c.pairs[k].j];
@@ -58,7 +58,7 @@ TEST(Sort, KeepsEveryParticleAndHistoryUnderItsId) {
   log.set_screen(false);
   Simulation sim(log);
   settled_box(sim);
-  ASSERT_TRUE(in_creation_order(sim.particles));
+  ASSERT_TRUE(in_creation_order(sim.particles()));
   sim.setup_forces();  // forces at the current state, the state left unchanged
   const ById before = by_id(sim);
   ASSERT_GT(before.histories.size(), 50u);
@@ -66,13 +66,13 @@ TEST(Sort, KeepsEveryParticleAndHistoryUnderItsId) {
 
   // Pairs whose two particles change order in storage: their ends swap in the contact list,
   // and their history must keep its value (the test means something only if there are some).
-  const std::vector<int> id_before = sim.particles.id;
+  const std::vector<int> id_before = sim.particles().id;
   std::vector<std::pair<int, int>> pairs_by_id;
-  for (const PairIndex& pr : sim.contacts.pairs)
+  for (const PairIndex& pr : sim.contacts().pairs)
     pairs_by_id.push_back({id_before[pr.i], id_before[pr.j]});
   sim.sort_particles();
-  ASSERT_FALSE(in_creation_order(sim.particles));
-  const std::vector<int> index = sim.particles.index_of_id();
+  ASSERT_FALSE(in_creation_order(sim.particles()));
+  const std::vector<int> index = sim.particles().index_of_id();
   int swapped = 0;
   for (const auto& [a, b] : pairs_by_id) swapped += index[a - 1] > index[b - 1];
   EXPECT_GT(swapped, 0);
@@ -80,12 +80,12 @@ TEST(Sort, KeepsEveryParticleAndHistoryUnderItsId) {
   EXPECT_EQ(sorted.kinematics, before.kinematics);
   EXPECT_EQ(sorted.histories, before.histories);
   EXPECT_EQ(sorted.wall_histories, before.wall_histories);
-  for (int id = 1; id <= static_cast<int>(sim.particles.size()); ++id) {
-    const int i = sim.particles.index_of_id()[id - 1];
-    EXPECT_EQ(sim.particles.outline(i)[0],
-              sim.particles.position[i] + rotate(sim.shapes[sim.particles.shape[i]].vertices[0],
-                                                 std::cos(sim.particles.angle[i]),
-                                                 std::sin(sim.particles.angle[i])));
+  for (int id = 1; id <= static_cast<int>(sim.particles().size()); ++id) {
+    const int i = sim.particles().index_of_id()[id - 1];
+    EXPECT_EQ(sim.particles().outline(i)[0],
+              sim.particles().position[i] +
+                  rotate(sim.shapes()[sim.particles().shape[i]].vertices[0],
+                         std::cos(sim.particles().angle[i]), std::sin(sim.particles().angle[i])));
   }
 
   // The same forces, summed in another order: equal to round-off.
@@ -107,9 +107,9 @@ TEST(Sort, StorageFollowsRowsOfBinsAcrossTheLongerSideAndASecondSortChangesNothi
   log.set_screen(false);
   Simulation sim(log);
   settled_box(sim);
-  sim.sort_bin = 3e-3;
+  sim.set_sort(sim.sort_every(), 3e-3);
   sim.sort_particles();
-  const Particles& p = sim.particles;
+  const Particles& p = sim.particles();
   // The box is taller than wide: rows of constant y-bin, left to right within a row.
   double ymin = p.position[0].y, xmin = p.position[0].x;
   for (const Vec2& x : p.position) {
@@ -134,13 +134,13 @@ TEST(Sort, RunsSortAtMultiplesOfTheInterval) {
   log.set_screen(false);
   Simulation sim(log);
   settled_box(sim);  // 300 steps done, never sorted
-  sim.sort_every = 500;
+  sim.set_sort(500, sim.sort_bin());
   // A step sorts first when the number of steps done before it is a multiple of the interval.
   sim.run(200);  // starts from 300 .. 499 done: none a multiple
-  EXPECT_EQ(sim.step, 500);
-  EXPECT_TRUE(in_creation_order(sim.particles));
+  EXPECT_EQ(sim.step(), 500);
+  EXPECT_TRUE(in_creation_order(sim.particles()));
   sim.run(0);  // run 0 evaluates forces only
-  EXPECT_TRUE(in_creation_order(sim.particles));
+  EXPECT_TRUE(in_creation_order(sim.particles()));
   sim.run(1);  // starts from 500 done: sorts
-  EXPECT_FALSE(in_creation_order(sim.particles));
+  EXPECT_FALSE(in_creation_order(sim.particles()));
 }

@@ -43,7 +43,7 @@ std::vector<StressRow> drained_shear(LabSample& lab, const ContactSettings& cont
                                      long every, double rate = 1.0) {
   Simulation& sim = lab.sim;
   copy_state(consolidated_sample(), sim);
-  sim.contact = contact;
+  sim.set_contact(contact);
   std::vector<StressRow> rows;
   long steps = 0;
   sim.add_writer(std::make_unique<StepWatcher>([&](const Simulation& s) {
@@ -164,13 +164,13 @@ TEST(ConsolidationEquilibrium, StressesHoldWithinToleranceWhenTheWallsStop) {
   LabSample lab;
   Simulation& sim = lab.sim;
   make_study_sample(sim, 150, 5);
-  sim.contact.frame = DampingFrame::Absolute;
+  sim.modify_contact([&](ContactSettings& c) { c.frame = DampingFrame::Absolute; });
   const double tolerance = 0.01;
   ASSERT_TRUE(consolidate(sim, kSigma3, 0.0, tolerance));
   double worst = 0.0;
   sim.add_writer(std::make_unique<StepWatcher>([&](const Simulation& s) {
     for (int pair : {kPairX, kPairY})
-      worst = std::max(worst, std::fabs(pair_stress(s.walls, pair, s.thickness) / kSigma3 - 1));
+      worst = std::max(worst, std::fabs(pair_stress(s.walls(), pair, s.thickness()) / kSigma3 - 1));
   }));
   sim.run(20000);
   EXPECT_LT(worst, tolerance);

@@ -20,8 +20,7 @@ void atom_modify_command(Context& ctx, const Args& args) {
   const double bin = parse_number(args[2], "BINSIZE");
   if (every < 0) throw Error("NFREQ must be 0 (never sort) or a positive number of steps");
   if (!(bin >= 0.0)) throw Error("BINSIZE must be 0 (automatic) or a positive length (m)");
-  ctx.sim.sort_every = every;
-  ctx.sim.sort_bin = bin;
+  ctx.sim.set_sort(every, bin);
 }
 
 }  // namespace

@@ -26,12 +26,12 @@ constexpr const char* kUsage =
 struct FrictionOverride {
   Simulation& sim;
   double saved;
-  FrictionOverride(Simulation& s, double mu) : sim(s), saved(s.contact.friction_override) {
-    if (mu >= 0.0) sim.contact.friction_override = mu;
+  FrictionOverride(Simulation& s, double mu) : sim(s), saved(s.contact().friction_override) {
+    if (mu >= 0.0) sim.modify_contact([mu](ContactSettings& c) { c.friction_override = mu; });
   }
   ~FrictionOverride() {
-    sim.contact.friction_override = saved;
-    sim.walls.velocity.fill(0.0);
+    sim.modify_contact([this](ContactSettings& c) { c.friction_override = saved; });
+    sim.boundary().stop();
   }
 };
 
@@ -44,18 +44,18 @@ constexpr double kLowStiffnessNumber = 100.0;
 void warn_of_soft_contacts(Context& ctx, double pressure) {
   const Simulation& sim = ctx.sim;
   double kn = INFINITY;  // the softest material of the grains
-  for (const int m : sim.particles.material)
-    kn = std::min(kn, sim.materials[static_cast<std::size_t>(m)].kn);
+  for (const int m : sim.particles().material)
+    kn = std::min(kn, sim.materials()[static_cast<std::size_t>(m)].kn);
   if (!(pressure > 0.0) || !std::isfinite(kn)) return;
   // kn as a force per overlap depth (the area law's kn times the grain size, as the contact law
   // takes it for the time step).
-  const double stiffness = effective_normal_stiffness(sim.contact, kn, mean_particle_size(sim));
-  const double kappa = stiffness / (pressure * sim.thickness);
+  const double stiffness = effective_normal_stiffness(sim.contact(), kn, mean_particle_size(sim));
+  const double kappa = stiffness / (pressure * sim.thickness());
   if (kappa >= kLowStiffnessNumber) return;
   std::ostringstream text;
   text << "the stiffness number "
-       << (sim.contact.normal == NormalLaw::Area ? "kn d / (P t)" : "kn / (P t)") << " = " << kappa
-       << " at P = " << pressure << " Pa is below " << kLowStiffnessNumber
+       << (sim.contact().normal == NormalLaw::Area ? "kn d / (P t)" : "kn / (P t)") << " = "
+       << kappa << " at P = " << pressure << " Pa is below " << kLowStiffnessNumber
        << ": the grains will overlap by more than about 1/" << kappa
        << " of their size, and the void ratio, strength and dilatancy depend on the contact "
           "stiffness (raise kn or lower P)";
@@ -89,8 +89,8 @@ void consolidate_command(Context& ctx, const Args& args) {
                 ": the walls are held still for the hold after the stress is reached; give "
                 "max_steps above hold");
   Simulation& sim = ctx.sim;
-  if (!sim.walls.active) throw Error("no walls: give `walls box ...` first");
-  if (sim.particles.empty()) throw Error("no particles to consolidate");
+  if (!sim.boundary().present()) throw Error("no walls: give `walls box ...` first");
+  if (sim.particles().empty()) throw Error("no particles to consolidate");
   if (options.max_speed > 0.0) {
     std::ostringstream vmax;
     vmax << "vmax " << options.max_speed << " m/s";
@@ -113,7 +113,7 @@ void consolidate_command(Context& ctx, const Args& args) {
     os << "; raise max_steps, loosen tol or ufr, or check the stiffness";
     throw Error(os.str());
   }
-  sim.lab.consolidation_pressure = options.pressure;
+  sim.lab().consolidation_pressure = options.pressure;
   ctx.log.line("consolidated: " + stage.report(sim));
 }
 

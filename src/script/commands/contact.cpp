@@ -54,8 +54,8 @@ void contact_command(Context& ctx, const Args& args) {
     settings.frame = DampingFrame::Absolute;
   else
     throw Error("frame must be 'relative' or 'absolute', got '" + frame + "'");
-  settings.friction_override = ctx.sim.contact.friction_override;
-  ctx.sim.contact = settings;
+  settings.friction_override = ctx.sim.contact().friction_override;
+  ctx.sim.set_contact(settings);
 }
 }  // namespace
 

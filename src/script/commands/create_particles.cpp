@@ -6,14 +6,13 @@
 #include "script/args.hpp"
 #include "sim/sample.hpp"
 #include "sim/simulation.hpp"
+#include "util/constants.hpp"
 #include "util/error.hpp"
 #include "util/log.hpp"
 
 namespace polydem::script {
 
 namespace {
-
-constexpr double kDegree = 3.14159265358979323846 / 180.0;
 
 int shape_index(const Simulation& sim, const std::string& name) {
   const int k = sim.find_shape(name);
@@ -23,7 +22,7 @@ int shape_index(const Simulation& sim, const std::string& name) {
 
 int material_index(const Simulation& sim, const Keywords& kw) {
   if (!kw.has("material")) {
-    if (sim.materials.empty()) throw Error("no material defined");
+    if (sim.materials().empty()) throw Error("no material defined");
     return 0;
   }
   const std::string name = kw.word("material", "");
@@ -73,11 +72,12 @@ void create_random(Context& ctx, const Args& args) {
     spec.x1 = parse_number(r[1], "x1");
     spec.y0 = parse_number(r[2], "y0");
     spec.y1 = parse_number(r[3], "y1");
-  } else if (sim.walls.active) {
-    spec.x0 = sim.walls.position[kLeft];
-    spec.x1 = sim.walls.position[kRight];
-    spec.y0 = sim.walls.position[kBottom];
-    spec.y1 = sim.walls.position[kTop];
+  } else if (sim.boundary().present()) {
+    const std::array<double, kWallCount> box = sim.boundary().bounds();
+    spec.x0 = box[kLeft];
+    spec.x1 = box[kRight];
+    spec.y0 = box[kBottom];
+    spec.y1 = box[kTop];
   } else {
     throw Error("no walls and no region: give 'region X0 X1 Y0 Y1'");
   }

@@ -42,7 +42,7 @@ void drain_command(Context& ctx, const Args& args) {
     throw Error("expected 'pressure P' or 'none', got '" + args[1] + "': " + kUsage);
   }
   Simulation& sim = ctx.sim;
-  sim.lab.drains[side] = drain;
+  sim.lab().drains[side] = drain;
   if (PorePressure* water = sim.find_force<PorePressure>())
     water->set_drain(side, drain);  // at once in a running pore network
 }

@@ -26,7 +26,7 @@ void material_command(Context& ctx, const Args& args) {
   if (!(m.kn > 0.0)) throw Error("kn must be positive");
   if (!(m.ks >= 0.0)) throw Error("ks must be non-negative");
   if (!(m.friction >= 0.0)) throw Error("friction must be non-negative");
-  if (ctx.sim.find_material(m.name) >= 0 && !ctx.sim.particles.empty())
+  if (ctx.sim.find_material(m.name) >= 0 && !ctx.sim.particles().empty())
     throw Error("material '" + m.name + "' cannot be redefined once particles exist");
   ctx.sim.add_material(m);
 }

@@ -20,10 +20,10 @@ void read_restart_command(Context& ctx, const Args& args) {
   // A restart holds positions, velocities and springs, not forces: evaluate them now (without
   // changing the state, as a run's setup does), so that contact counts, wall stresses and
   // every keyword are current at once, not only after a `run 0`.
-  const std::size_t stored_contacts = sim.contacts.size();
-  if (!sim.particles.empty()) sim.setup_forces();
-  ctx.log.line("Read restart file " + path + ": step " + std::to_string(sim.step) + ", " +
-               std::to_string(sim.particles.size()) + " particles, " +
+  const std::size_t stored_contacts = sim.contacts().size();
+  if (!sim.particles().empty()) sim.setup_forces();
+  ctx.log.line("Read restart file " + path + ": step " + std::to_string(sim.step()) + ", " +
+               std::to_string(sim.particles().size()) + " particles, " +
                std::to_string(stored_contacts) + " contacts");
 }
 

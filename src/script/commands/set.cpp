@@ -2,18 +2,17 @@
 #include "script/args.hpp"
 #include "sim/simulation.hpp"
 #include "sim/value_checks.hpp"
+#include "util/constants.hpp"
 #include "util/error.hpp"
 
 namespace polydem::script {
 
 namespace {
 
-constexpr double kDegree = 3.14159265358979323846 / 180.0;
-
 void set_command(Context& ctx, const Args& args) {
   require_args(args, 3, "set particle ID|all KEYWORD VALUE ...");
   if (args[0] != "particle") throw Error("expected 'particle', got '" + args[0] + "'");
-  Particles& p = ctx.sim.particles;
+  const Particles& p = ctx.sim.particles();
   std::size_t first = 0;
   std::size_t last = p.size();
   if (args[1] != "all") {
@@ -35,18 +34,14 @@ void set_command(Context& ctx, const Args& args) {
       const Vec2 position{kw.number("x", p.position[i].x), kw.number("y", p.position[i].y)};
       const double angle = kw.has("angle") ? kw.number("angle", 0.0) * kDegree : p.angle[i];
       if (pass == 0) {
-        throw_if(check_particle_placement(ctx.sim.walls, position, angle, p.id[i]));
+        throw_if(check_particle_placement(ctx.sim.boundary(), position, angle, p.id[i]));
         throw_if(check_particle_motion(velocity, omega, p.id[i]));
         continue;
       }
-      p.velocity[i] = velocity;
-      p.omega[i] = omega;
-      p.position[i] = position;
-      p.angle[i] = angle;
-      p.update_outline(i, ctx.sim.shapes[p.shape[i]]);
+      ctx.sim.set_particle_motion(i, velocity, omega);
+      ctx.sim.place_particle(i, position, angle);
     }
   }
-  if (kw.has("x") || kw.has("y")) ctx.sim.grid.invalidate();
 }
 
 }  // namespace

@@ -26,8 +26,8 @@ constexpr const char* kUsage =
 struct ShearScope {
   Simulation& sim;
   ~ShearScope() {
-    sim.walls.velocity.fill(0.0);
-    sim.lab.shearing = false;
+    sim.boundary().stop();
+    sim.lab().shearing = false;
   }
 };
 
@@ -50,7 +50,7 @@ ShearOptions parse_shear(Context& ctx, const Args& args) {
   ShearOptions options;
   options.rate = kw.number("rate", 0.0);
   options.strain = kw.number("strain", 0.0);
-  options.drainage = sim.lab.drainage;
+  options.drainage = sim.lab().drainage;
   options.max_speed = kw.number("vmax", -1.0);
   if (kw.has("vmax") && !(options.max_speed > 0.0)) throw Error("vmax must be positive");
   options.max_inertial = kw.number("inertial", 0.0);
@@ -58,7 +58,7 @@ ShearOptions parse_shear(Context& ctx, const Args& args) {
     throw Error("inertial I: the cap on the inertial number must be positive and finite (got " +
                 polydem::value_text(options.max_inertial) + ")");
   if (options.drainage == Drainage::Drained) {
-    options.sigma3 = kw.number("sigma3", sim.lab.consolidation_pressure);
+    options.sigma3 = kw.number("sigma3", sim.lab().consolidation_pressure);
     if (kw.has("sigma3") && !(options.sigma3 > 0.0))
       throw Error("sigma3 must be positive (got " + polydem::value_text(options.sigma3) + ")");
     if (!(options.sigma3 > 0.0))
@@ -82,7 +82,7 @@ ShearOptions parse_shear(Context& ctx, const Args& args) {
 
 // Each of the top and bottom walls moves at R H0 / 2; the lateral servo at most at vmax.
 void check_shear_speeds(const Simulation& sim, const ShearOptions& options, double dt) {
-  const double height0 = options.resume ? sim.lab.height0 : sim.walls.height();
+  const double height0 = options.resume ? sim.lab().height0 : sim.boundary().height();
   std::ostringstream rate;
   rate << "the rate " << options.rate << " /s";
   check_wall_step(sim, 0.5 * options.rate * height0, dt, rate.str(), "the rate");
@@ -97,8 +97,8 @@ void shear_command(Context& ctx, const Args& args) {
   require_args(args, 1, kUsage);
   Simulation& sim = ctx.sim;
   const ShearOptions options = parse_shear(ctx, args);
-  if (!sim.walls.active) throw Error("no walls: give `walls box ...` first");
-  if (sim.particles.empty()) throw Error("no particles to shear");
+  if (!sim.boundary().present()) throw Error("no walls: give `walls box ...` first");
+  if (sim.particles().empty()) throw Error("no particles to shear");
 
   ShearStage stage(options, particle_mean_stress);
   // The pore network of the cylinder method; the water may shorten the time step.

@@ -11,11 +11,7 @@ void register_command_thickness(Registry& registry) {
                 [](Context& ctx, const Args& args) {
                   require_args(args, 1, "thickness T");
                   if (args.size() > 1) throw Error("thickness takes one value");
-                  const double t = parse_number(args[0], "thickness");
-                  if (!(t > 0.0)) throw Error("thickness must be positive");
-                  if (!ctx.sim.particles.empty())
-                    throw Error("thickness must be set before particles are created");
-                  ctx.sim.thickness = t;
+                  ctx.sim.set_thickness(parse_number(args[0], "thickness"));
                 }});
 }
 

@@ -48,10 +48,10 @@ void undrained_command(Context& ctx, const Args& args) {
   require_args(args, 1, kUsage);
   if (args[0] == "constant_volume") {
     require_at_most_args(args, 1, kUsage);
-    ctx.sim.lab.drainage = Drainage::ConstantVolume;
+    ctx.sim.lab().drainage = Drainage::ConstantVolume;
   } else if (args[0] == "cylinder") {
-    ctx.sim.lab.cylinder = parse_cylinder(args);
-    ctx.sim.lab.drainage = Drainage::Cylinder;
+    ctx.sim.lab().cylinder = parse_cylinder(args);
+    ctx.sim.lab().drainage = Drainage::Cylinder;
   } else {
     throw Error("expected 'constant_volume' or 'cylinder', got '" + args[0] + "'");
   }

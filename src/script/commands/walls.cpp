@@ -34,12 +34,12 @@ void walls_command(Context& ctx, const Args& args) {
     throw Error("friction must be non-negative (got " + kw.word("friction", "") + ")");
   throw_if(check_wall_properties(walls));
   Simulation& sim = ctx.sim;
-  for (std::size_t i = 0; i < sim.particles.size(); ++i)
-    if (check_particle_placement(walls, sim.particles.position[i], 0.0, sim.particles.id[i]))
-      throw Error("particle " + std::to_string(sim.particles.id[i]) +
+  for (std::size_t i = 0; i < sim.particles().size(); ++i)
+    if (check_particle_placement(walls, sim.particles().position[i], 0.0, sim.particles().id[i]))
+      throw Error("particle " + std::to_string(sim.particles().id[i]) +
                   " lies outside the box: give `walls` before creating particles");
-  sim.walls = walls;
-  sim.lab = Laboratory{};  // a new box: no consolidation, no shear yet
+  sim.set_walls(walls);
+  sim.lab() = Laboratory{};  // a new box: no consolidation, no shear yet
 }
 
 }  // namespace

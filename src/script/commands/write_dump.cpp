@@ -42,13 +42,13 @@ void write_dump_command(Context& ctx, const Args& args) {
   const std::string path = single_snapshot_path(args[1]);
   refuse_deck_overwrite(ctx.interpreter, path, "the snapshot");
   // Forces, contacts and stresses of the current positions, as at the start of a run.
-  if (!sim.particles.empty()) sim.setup_forces();
+  if (!sim.particles().empty()) sim.setup_forces();
   ensure_parent_directory(path);
   vtkSmartPointer<vtkPolyData> data = kind->snapshot(sim);
-  add_time(data, sim.time, sim.step);
+  add_time(data, sim.time(), sim.step());
   write_vtp(data, path);
   ctx.log.line("Wrote " + kind->name() + " snapshot " + path + " at step " +
-               std::to_string(sim.step));
+               std::to_string(sim.step()));
 }
 
 }  // namespace

@@ -12,12 +12,12 @@ void register_command_write_restart(Registry& registry) {
                 [](Context& ctx, const Args& args) {
                   require_args(args, 1, "write_restart FILE");
                   require_at_most_args(args, 1, "write_restart FILE");
-                  const std::string path = restart_file_name(args[0], ctx.sim.step);
+                  const std::string path = restart_file_name(args[0], ctx.sim.step());
                   refuse_deck_overwrite(ctx.interpreter, path, "the restart file");
                   write_restart(ctx.sim, path);
                   ctx.log.line("Wrote restart file " + path + " at step " +
-                               std::to_string(ctx.sim.step) + " (" +
-                               std::to_string(ctx.sim.particles.size()) + " particles)");
+                               std::to_string(ctx.sim.step()) + " (" +
+                               std::to_string(ctx.sim.particles().size()) + " particles)");
                 }});
 }
 

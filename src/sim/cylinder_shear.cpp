@@ -1,0 +1,70 @@
+// What a shear needs before its steps (prepare_shear, sim/laboratory.hpp): for the cylinder
+// method the pore network, made along the walls at the current state, and the time step its
+// water allows.
+#include <memory>
+#include <sstream>
+#include <string>
+#include <utility>
+
+#include "sim/laboratory.hpp"
+#include "sim/pore_pressure.hpp"
+#include "sim/simulation.hpp"
+#include "util/error.hpp"
+#include "util/log.hpp"
+
+namespace polydem {
+
+std::string prepare_shear(Simulation& sim, const ShearOptions& options) {
+  // Before the run's first force evaluation, which reads the walls' velocities.
+  if (options.resume_ended) sim.boundary().set_face_velocities(sim.lab().shear_end_velocity);
+  if (options.drainage != Drainage::Cylinder) {
+    if (!options.resume) sim.remove_force(PorePressure::kKind);
+    return "";
+  }
+  if (options.resume && sim.find_force<PorePressure>()) return "";
+  if (options.resume)
+    throw Error("shear resume: the restart file has no pore network for this cylinder shear");
+  require_sample(sim, "shear");
+  const CylinderSettings& c = sim.lab().cylinder;
+  PoreNetworkSettings settings;
+  settings.kw = c.kw;
+  settings.viscosity = c.viscosity;
+  settings.diameter = c.diameter;
+  settings.u0 = c.u0;
+  settings.thickness = sim.thickness();
+  sim.update_outlines();
+  auto made = std::make_unique<PorePressure>(settings, c.remesh_every);
+  made->start(sim.particles(), sim.shapes(), sim.walls(), sim.lab().drains);
+  PorePressure& water = *made;
+  sim.add_force(std::move(made));
+  // The water's stiffness may need a shorter step than the contacts' (timestep auto only).
+  const double contacts = sim.timestep();
+  double bound_at_contacts = 0.0;  // the water's bound at the contacts' step, for the log
+  const double limited = water_limited_timestep(sim, water, contacts, &bound_at_contacts);
+  {
+    std::ostringstream os;
+    os << "pore network: " << water.network().pore_count() << " pores, Kw " << c.kw
+       << " Pa; the water allows a step of " << bound_at_contacts << " s, the contacts' step is "
+       << contacts << " s";
+    sim.log().line(os.str());
+  }
+  std::ostringstream os;
+  if (limited < contacts && !sim.timestep_is_auto()) {
+    os << "the fixed time step " << contacts << " s is longer than the " << limited
+       << " s the pore water's stiffness allows: the run may be unstable (timestep auto "
+          "shortens it)";
+  } else if (limited < contacts) {
+    water.set_step_limit(limited);
+    os << "the pore water's stiffness shortens the time step from " << contacts << " s to "
+       << limited << " s";
+  }
+  if (c.kw > kRealWaterBulkModulus && sim.particles().size() < kFewGrainsForStiffWater) {
+    if (os.tellp() > 0) os << "; and ";
+    os << "with water stiffer than real water (Kw " << c.kw << " Pa) on " << sim.particles().size()
+       << " grains the mean pore pressure moves with the time step (undrained manual): check u "
+          "against a shorter fixed step";
+  }
+  return os.str();
+}
+
+}  // namespace polydem
