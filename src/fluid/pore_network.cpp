@@ -2,15 +2,39 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
+#include <string>
+#include <utility>
 
 #include "fluid/pore_forces.hpp"
 #include "util/error.hpp"
 
 namespace polydem {
 
+std::string range_text(const SettingRange& range) {
+  std::ostringstream os;
+  os << range.name << " (" << range.what << ") must be in [" << range.lo << ", " << range.hi << "]";
+  return os.str();
+}
+
+const SettingRange* water_setting_out_of_range(const PoreNetworkSettings& s, double* value) {
+  const std::pair<const SettingRange*, double> settings[] = {{&kWaterBulkModulusRange, s.kw},
+                                                             {&kViscosityRange, s.viscosity},
+                                                             {&kPipeDiameterRange, s.diameter},
+                                                             {&kPorePressureRange, s.u0}};
+  for (const auto& [range, v] : settings) {
+    if (range->holds(v)) continue;
+    if (value) *value = v;
+    return range;
+  }
+  return nullptr;
+}
+
 PoreNetwork::PoreNetwork(const PoreNetworkSettings& settings)
     : settings_(settings),
       solver_(settings.solver, settings.tolerance, settings.refactor_iterations) {
+  // What the computation itself needs (the tests of the network go beyond the ranges a user's
+  // value is held to, which every place such a value enters checks: water_setting_out_of_range).
   if (!(settings.kw > 0.0) || !(settings.viscosity > 0.0) || !(settings.diameter > 0.0) ||
       !(settings.thickness > 0.0) || !std::isfinite(settings.u0))
     throw Error("pore network: kw, viscosity, diameter and thickness must be > 0");

@@ -40,6 +40,7 @@
 // kMinPipeLength * spacing. Nothing divides by a void volume that can vanish.
 #include <array>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "boundary/walls.hpp"
@@ -53,13 +54,33 @@
 
 namespace polydem {
 
+// The largest pore pressure a deck may set, in magnitude (Pa): `undrained cylinder ... u0` and a
+// drain's reservoir pressure. 1 GPa is beyond any laboratory test, and keeps W = V (1 + u/Kw)
+// far from overflow.
+constexpr double kMaxPorePressure = 1e9;
+// The stiffest water `undrained cylinder ... kw` takes (Pa), 100 times real water's 2.2e9. Well
+// below it the effective stress path no longer moves with Kw (the study's dense 200 kPa sample at
+// 0.2% strain: p' and q within 0.1% at Kw 2.2e9, 2.2e10 and 2.2e11), and beyond it the lateral
+// servo, which holds the total stress through the mean pore pressure, feeds the fastest
+// collective motion of grains and water: some shears at Kw 2.2e12 and 1e13 blew up at 0.4 and
+// 0.5 of its limit (kCoupledStepFraction, manual/validation.md). The constant-volume method is
+// the Kw -> infinity limit.
+constexpr double kMaxWaterBulkModulus = 2.2e11;
+
+// The water of the cylinder method: what `undrained cylinder kw KW viscosity MU diameter D u0 U0
+// [remesh N]` sets (the laboratory keeps it for the next shear), and what the network adds (the
+// slab's thickness, its wall spacing and the solver's settings).
 struct PoreNetworkSettings {
   double kw = 2.2e9;          // bulk modulus of water (Pa)
   double viscosity = 1.0e-3;  // Pa s
   double diameter = 450e-6;   // pipe diameter (m)
   double u0 = 10e3;           // initial absolute pore pressure (Pa)
-  double thickness = 1.0;     // slab thickness t (m)
-  double spacing = 0.0;       // wall-point spacing (m); <= 0: the mean particle size at start
+  // Steps between remeshes (and whenever a pore turns over or a grain reaches a wall). 1000:
+  // a remesh costs the contact loop of the next hundred steps more than its own time
+  // (manual/commands/undrained.md has the measurements and the effect on the results).
+  long remesh_every = 1000;
+  double thickness = 1.0;  // slab thickness t (m)
+  double spacing = 0.0;    // wall-point spacing (m); <= 0: the mean particle size at start
   SolverKind solver = SolverKind::kKeptFactor;
   // Kept factor (fluid/pressure_solver.hpp): bound on every pore's pressure error (Pa); 10 Pa
   // moves a grain by 10 Pa * (l t) ~ 1e-2 N next to contact forces of ~100 N at 200 kPa, and W
@@ -70,6 +91,27 @@ struct PoreNetworkSettings {
   double tolerance = 10.0;
   int refactor_iterations = 1;
 };
+
+// The ranges of the water's settings, one rule for every place a user's value enters (`undrained
+// cylinder`, `drain`, the restarts' laboratory and pore network sections): wide
+// enough for any water, air-water mixture or pipe a study would use, narrow enough that
+// W = V (1 + u/Kw) and C = pi d^4 / (128 mu L) stay far from overflow.
+struct SettingRange {
+  const char* name;  // the deck keyword
+  const char* what;  // its meaning and unit, for messages
+  double lo, hi;     // lo <= value <= hi (NaN is out)
+  bool holds(double value) const { return value >= lo && value <= hi; }
+};
+constexpr SettingRange kWaterBulkModulusRange{"kw", "the bulk modulus of the water, Pa", 1e3,
+                                              kMaxWaterBulkModulus};
+constexpr SettingRange kViscosityRange{"viscosity", "Pa s", 1e-7, 1e6};
+constexpr SettingRange kPipeDiameterRange{"diameter", "of the pipes, m", 1e-9, 1.0};
+constexpr SettingRange kPorePressureRange{"u0", "Pa", -kMaxPorePressure, kMaxPorePressure};
+// "kw (the bulk modulus of the water, Pa) must be in [1000, 2.2e+11]".
+std::string range_text(const SettingRange& range);
+// The first of kw, viscosity, diameter and u0 out of its range (null when none), and its value.
+const SettingRange* water_setting_out_of_range(const PoreNetworkSettings& settings,
+                                               double* value = nullptr);
 
 // A wall's reservoir: open (pores along the wall exchange water with it at `pressure`) or closed.
 struct Drain {

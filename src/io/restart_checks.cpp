@@ -25,12 +25,11 @@ bool read_flag(const RestartGroup& g, const std::string& name) {
   return flag == 1;
 }
 
-void check_water_bulk_modulus(const RestartGroup& g, const std::string& field, double kw) {
-  if (kw > kMaxWaterBulkModulus)
-    g.fail(field, "kw must be at most " + value_text(kMaxWaterBulkModulus) + " Pa (got " +
-                      value_text(kw) +
-                      "): stiffer water is not stable in the cylinder method; constant_volume "
-                      "is its limit");
+void check_water_settings(const RestartGroup& g, const std::string& field,
+                          const PoreNetworkSettings& settings) {
+  double value = 0.0;
+  if (const SettingRange* bad = water_setting_out_of_range(settings, &value))
+    g.fail(field, range_text(*bad) + " (got " + value_text(value) + ")");
 }
 
 void require_finite(const RestartGroup& g, const std::string& name,

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/shape.hpp"
+#include "fluid/pore_network.hpp"
 #include "io/restart_group.hpp"
 #include "sim/value_checks.hpp"
 
@@ -36,9 +37,10 @@ void check_skin(const RestartGroup& g, double skin);
 // Integer attribute `name` read as a flag: 0 or 1, anything else refused.
 bool read_flag(const RestartGroup& g, const std::string& name);
 
-// The water's bulk modulus of a cylinder shear, stored in dataset `field`: at most
-// kMaxWaterBulkModulus, as `undrained cylinder` takes it (sim/laboratory.hpp says why).
-void check_water_bulk_modulus(const RestartGroup& g, const std::string& field, double kw);
+// The water of a cylinder shear, stored in dataset `field`: kw, viscosity, diameter and u0 in
+// the ranges `undrained cylinder` takes (fluid/pore_network.hpp, one rule).
+void check_water_settings(const RestartGroup& g, const std::string& field,
+                          const PoreNetworkSettings& settings);
 
 // |value - expected| <= 1e-9 |expected|, expected finite.
 bool agrees(double value, double expected);

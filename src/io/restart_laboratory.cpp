@@ -52,7 +52,7 @@ void write_laboratory(const Simulation& sim, const RestartGroup& g) {
   g.set_double("shear_end_width", lab.shear_end_width);
   g.set_doubles("shear_end_velocity",
                 {lab.shear_end_velocity.begin(), lab.shear_end_velocity.end()});
-  const CylinderSettings& c = lab.cylinder;
+  const PoreNetworkSettings& c = lab.cylinder;
   g.set_doubles("cylinder",
                 {c.kw, c.viscosity, c.diameter, c.u0, static_cast<double>(c.remesh_every)});
   std::vector<double> drains;
@@ -63,23 +63,22 @@ void write_laboratory(const Simulation& sim, const RestartGroup& g) {
   g.set_doubles("drains", drains);
 }
 
-// The ranges of `undrained cylinder` (script/commands/undrained.cpp): kw, viscosity and
-// diameter positive and finite, kw at most kMaxWaterBulkModulus, u0 finite, remesh a whole
-// number of steps >= 1 (checked before it becomes an integer: a NaN or a huge double does not
-// convert).
-CylinderSettings read_cylinder(const RestartGroup& g) {
+// The ranges of `undrained cylinder` (fluid/pore_network.hpp: kw, viscosity, diameter and u0,
+// one rule), and remesh a whole number of steps >= 1 (checked before it becomes an integer: a
+// NaN or a huge double does not convert).
+PoreNetworkSettings read_cylinder(const RestartGroup& g) {
   const std::vector<double> c = g.get_doubles("cylinder", 5);
-  const char* positive[] = {"kw", "viscosity", "diameter"};
-  for (int k = 0; k < 3; ++k)
-    if (!(c[k] > 0.0) || !std::isfinite(c[k]))
-      g.fail("cylinder", std::string(positive[k]) + " must be positive and finite (got " +
-                             value_text(c[k]) + ")");
-  check_water_bulk_modulus(g, "cylinder", c[0]);
-  if (!std::isfinite(c[3])) g.fail("cylinder", "u0 must be finite (got " + value_text(c[3]) + ")");
+  PoreNetworkSettings settings;
+  settings.kw = c[0];
+  settings.viscosity = c[1];
+  settings.diameter = c[2];
+  settings.u0 = c[3];
+  check_water_settings(g, "cylinder", settings);
   if (!(c[4] >= 1.0 && c[4] <= kMaxRemeshEvery) || c[4] != std::floor(c[4]))
     g.fail("cylinder",
            "remesh must be a whole number of steps from 1 to 1e15 (got " + value_text(c[4]) + ")");
-  return {c[0], c[1], c[2], c[3], static_cast<long>(c[4])};
+  settings.remesh_every = static_cast<long>(c[4]);
+  return settings;
 }
 
 // Per wall (left, right, bottom, top): open 0 or 1, then a finite reservoir pressure, as `drain`
@@ -92,10 +91,11 @@ std::array<Drain, kWallCount> read_drains(const RestartGroup& g) {
     if (!(open == 0.0 || open == 1.0))
       g.fail("drains", std::string("the ") + wall_name(s) +
                            " wall's open flag must be 0 or 1 (got " + value_text(open) + ")");
-    if (!std::isfinite(pressure))
-      g.fail("drains", std::string("the ") + wall_name(s) +
-                           " wall's reservoir pressure must be finite (got " +
-                           value_text(pressure) + ")");
+    if (!kPorePressureRange.holds(pressure))
+      g.fail("drains",
+             std::string("the ") + wall_name(s) + " wall's reservoir pressure must be in [" +
+                 value_text(kPorePressureRange.lo) + ", " + value_text(kPorePressureRange.hi) +
+                 "] Pa, as u0 (got " + value_text(pressure) + ")");
     drains[s] = {open == 1.0, pressure};
   }
   return drains;

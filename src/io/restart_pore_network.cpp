@@ -212,10 +212,11 @@ RestartInstall read_pore_network(const RestartGroup& g) {
   s.settings.thickness = c[4];
   s.settings.spacing = c[5];
   s.settings.tolerance = c[6];
-  if (!(c[0] > 0.0) || !(c[1] > 0.0) || !(c[2] > 0.0) || !(c[4] > 0.0) || !(c[6] > 0.0) ||
-      !(c[7] >= 0.0) || c[7] > 1e6)
-    g.fail("settings", "kw, viscosity, diameter, thickness and tolerance must be positive");
-  check_water_bulk_modulus(g, "settings", c[0]);
+  check_water_settings(g, "settings", s.settings);
+  if (!(c[4] > 0.0) || !(c[6] > 0.0) || !(c[7] >= 0.0) || c[7] > 1e6)
+    g.fail("settings",
+           "thickness and tolerance must be positive and the refactor count from 0 "
+           "to 1e6");
   s.settings.refactor_iterations = static_cast<int>(c[7]);
   const std::string solver = g.get_string("solver");
   if (solver == "cholesky")

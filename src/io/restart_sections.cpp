@@ -16,19 +16,6 @@ namespace polydem {
 
 namespace {
 
-const char* normal_law_name(NormalLaw law) { return law == NormalLaw::Area ? "area" : "depth"; }
-
-const char* damping_name(Damping damping) {
-  switch (damping) {
-    case Damping::Local:
-      return "local";
-    case Damping::Viscous:
-      return "viscous";
-    default:
-      return "none";
-  }
-}
-
 // ---------------------------------------------------------------- /model
 
 void write_model(const Simulation& sim, const RestartGroup& g) {
@@ -39,8 +26,7 @@ void write_model(const Simulation& sim, const RestartGroup& g) {
   g.set_double("local_alpha", sim.contact().local_alpha);
   g.set_double("viscous_zeta", sim.contact().viscous_zeta);
   g.set_double("tangential_zeta", sim.contact().tangential_ratio());
-  g.set_string("damping_frame",
-               sim.contact().frame == DampingFrame::Relative ? "relative" : "absolute");
+  g.set_string("damping_frame", damping_frame_name(sim.contact().frame));
   g.set_double("friction_override", sim.contact().friction_override);
   g.set_double("neighbor_skin", sim.neighbor_skin());
   g.set_double("max_depth_ratio_allowed", sim.max_depth_ratio_allowed());
@@ -53,20 +39,10 @@ RestartInstall read_model(const RestartGroup& g) {
   refuse(g, check_gravity({gravity[0], gravity[1]}));
   ContactSettings contact;
   const std::string law = g.get_string("normal_law");
-  if (law == "depth")
-    contact.normal = NormalLaw::Depth;
-  else if (law == "area")
-    contact.normal = NormalLaw::Area;
-  else
+  if (!normal_law_from_name(law, contact.normal))
     g.fail("normal_law", "unknown normal law '" + law + "'");
   const std::string damping = g.get_string("damping");
-  if (damping == "none")
-    contact.damping = Damping::None;
-  else if (damping == "local")
-    contact.damping = Damping::Local;
-  else if (damping == "viscous")
-    contact.damping = Damping::Viscous;
-  else
+  if (!damping_from_name(damping, contact.damping))
     g.fail("damping", "unknown damping '" + damping + "'");
   contact.local_alpha = g.get_double("local_alpha");
   contact.viscous_zeta = g.get_double("viscous_zeta");
@@ -76,11 +52,7 @@ RestartInstall read_model(const RestartGroup& g) {
   // Files written before the frame existed damped absolute velocities.
   const std::string frame =
       g.has_attribute("damping_frame") ? g.get_string("damping_frame") : "absolute";
-  if (frame == "relative")
-    contact.frame = DampingFrame::Relative;
-  else if (frame == "absolute")
-    contact.frame = DampingFrame::Absolute;
-  else
+  if (!damping_frame_from_name(frame, contact.frame))
     g.fail("damping_frame", "unknown damping frame '" + frame + "'");
   contact.friction_override = g.get_double("friction_override");
   refuse(g, check_contact_settings(contact));

@@ -1,8 +1,51 @@
 #include "physics/contact_law.hpp"
 
 #include <cmath>
+#include <utility>
 
 namespace polydem {
+
+namespace {
+
+template <class Choice, std::size_t N>
+bool from_name(const std::string& name, const std::pair<Choice, const char*> (&table)[N],
+               Choice& choice) {
+  for (const auto& [value, text] : table)
+    if (name == text) {
+      choice = value;
+      return true;
+    }
+  return false;
+}
+
+template <class Choice, std::size_t N>
+const char* to_name(Choice choice, const std::pair<Choice, const char*> (&table)[N]) {
+  for (const auto& [value, text] : table)
+    if (value == choice) return text;
+  return "?";
+}
+
+const std::pair<NormalLaw, const char*> kNormalLaws[] = {{NormalLaw::Depth, "depth"},
+                                                         {NormalLaw::Area, "area"}};
+const std::pair<Damping, const char*> kDampings[] = {
+    {Damping::None, "none"}, {Damping::Local, "local"}, {Damping::Viscous, "viscous"}};
+const std::pair<DampingFrame, const char*> kFrames[] = {{DampingFrame::Relative, "relative"},
+                                                        {DampingFrame::Absolute, "absolute"}};
+
+}  // namespace
+
+const char* normal_law_name(NormalLaw law) { return to_name(law, kNormalLaws); }
+const char* damping_name(Damping damping) { return to_name(damping, kDampings); }
+const char* damping_frame_name(DampingFrame frame) { return to_name(frame, kFrames); }
+bool normal_law_from_name(const std::string& name, NormalLaw& law) {
+  return from_name(name, kNormalLaws, law);
+}
+bool damping_from_name(const std::string& name, Damping& damping) {
+  return from_name(name, kDampings, damping);
+}
+bool damping_frame_from_name(const std::string& name, DampingFrame& frame) {
+  return from_name(name, kFrames, frame);
+}
 
 double effective_normal_stiffness(const ContactSettings& settings, double kn, double chord) {
   return settings.normal == NormalLaw::Depth ? kn : kn * chord;

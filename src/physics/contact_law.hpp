@@ -6,6 +6,8 @@
 // (spring) force is capped at mu Fn and, while it slides, the dashpot is off (no viscous
 // shear force in slip); otherwise spring plus dashpot are capped at mu Fn. Pure function of the
 // overlap geometry, the relative motion and the stored tangential force.
+#include <string>
+
 #include "core/overlap.hpp"
 #include "core/vec2.hpp"
 #include "physics/damping.hpp"
@@ -36,6 +38,16 @@ struct ContactSettings {
     return tangential_zeta == kSameAsNormal ? viscous_zeta : tangential_zeta;
   }
 };
+
+// The names of the settings' choices, one table each, as decks (`contact`) and restarts write
+// them: "depth" / "area", "none" / "local" / "viscous", "relative" / "absolute". The _from_name
+// functions return false for a name that is none of them.
+const char* normal_law_name(NormalLaw law);
+const char* damping_name(Damping damping);
+const char* damping_frame_name(DampingFrame frame);
+bool normal_law_from_name(const std::string& name, NormalLaw& law);
+bool damping_from_name(const std::string& name, Damping& damping);
+bool damping_frame_from_name(const std::string& name, DampingFrame& frame);
 
 // Motion of one side of the contact, evaluated at its centroid.
 struct BodyMotion {

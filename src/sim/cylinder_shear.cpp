@@ -25,12 +25,8 @@ std::string prepare_shear(Simulation& sim, const ShearOptions& options) {
   if (options.resume)
     throw Error("shear resume: the restart file has no pore network for this cylinder shear");
   require_sample(sim, "shear");
-  const CylinderSettings& c = sim.lab().cylinder;
-  PoreNetworkSettings settings;
-  settings.kw = c.kw;
-  settings.viscosity = c.viscosity;
-  settings.diameter = c.diameter;
-  settings.u0 = c.u0;
+  const PoreNetworkSettings& c = sim.lab().cylinder;
+  PoreNetworkSettings settings = c;
   settings.thickness = sim.thickness();
   sim.update_outlines();
   auto made = std::make_unique<PorePressure>(settings, c.remesh_every);

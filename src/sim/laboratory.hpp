@@ -21,36 +21,12 @@ class Simulation;
 enum class Drainage { Drained, ConstantVolume, Cylinder };
 const char* drainage_name(Drainage d);
 
-// The largest pore pressure a deck may set, in magnitude (Pa): `undrained cylinder ... u0` and a
-// drain's reservoir pressure. 1 GPa is beyond any laboratory test, and keeps W = V (1 + u/Kw)
-// far from overflow.
-constexpr double kMaxPorePressure = 1e9;
-// The stiffest water `undrained cylinder ... kw` takes (Pa), 100 times real water's 2.2e9. Well
-// below it the effective stress path no longer moves with Kw (the study's dense 200 kPa sample at
-// 0.2% strain: p' and q within 0.1% at Kw 2.2e9, 2.2e10 and 2.2e11), and beyond it the lateral
-// servo, which holds the total stress through the mean pore pressure, feeds the fastest
-// collective motion of grains and water: some shears at Kw 2.2e12 and 1e13 blew up at 0.4 and
-// 0.5 of its limit (kCoupledStepFraction, manual/validation.md). The constant-volume method is
-// the Kw -> infinity limit.
-constexpr double kMaxWaterBulkModulus = 2.2e11;
 // Real water's bulk modulus (Pa), and the sample size below which a cylinder shear with stiffer
 // water warns: on 12 to 80 grains the mean pore pressure at the automatic step was 14% to 130%
 // (and on 12 grains orders of magnitude) away from its value at a step ten times shorter, on 300
 // and 1000 grains within 0.6% of p' (manual/validation.md, 2026-12-17).
 constexpr double kRealWaterBulkModulus = 2.2e9;
 constexpr std::size_t kFewGrainsForStiffWater = 300;
-
-// `undrained cylinder kw KW viscosity MU diameter D u0 U0 [remesh N]`.
-struct CylinderSettings {
-  double kw = 2.2e9;          // bulk modulus of the water (Pa)
-  double viscosity = 1.0e-3;  // Pa s
-  double diameter = 450e-6;   // pipe diameter (m)
-  double u0 = 10e3;           // initial pore pressure (Pa, absolute)
-  // Steps between remeshes (and whenever a pore turns over or a grain reaches a wall). 1000:
-  // a remesh costs the contact loop of the next hundred steps more than its own time
-  // (manual/commands/undrained.md has the measurements and the effect on the results).
-  long remesh_every = 1000;
-};
 
 // Lab state. Every field is state: a restart must save and restore all of them.
 struct Laboratory {
@@ -80,7 +56,9 @@ struct Laboratory {
   double shear_end_height = 0.0;
   double shear_end_width = 0.0;
   std::array<double, kWallCount> shear_end_velocity{};
-  CylinderSettings cylinder;  // of the last `undrained cylinder`
+  // Of the last `undrained cylinder` (fluid/pore_network.hpp): the water of the next cylinder
+  // shear (its kw, viscosity, diameter, u0 and remesh interval; the rest is the network's).
+  PoreNetworkSettings cylinder;
   // The walls' reservoirs (`drain WALL pressure P | none`), applied to the pore network.
   std::array<Drain, kWallCount> drains{};
 };

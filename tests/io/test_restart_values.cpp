@@ -239,13 +239,21 @@ TEST_F(RestartValuesTest, CylinderSettingsOutOfRangeAreRefused) {
   expect_refused(R"(/laboratory/cylinder: remesh must be a whole number .*\(got 1e\+300\))");
   write_attribute_values("/laboratory", "cylinder", {2.2e9, 1e-3, 450e-6, 10e3, 2.5});
   expect_refused(R"(/laboratory/cylinder: remesh must be a whole number .*\(got 2.5\))");
+  // kw, viscosity, diameter and u0 in the ranges `undrained cylinder` takes (one rule,
+  // fluid/pore_network.hpp): a pipe of 10 m or water of 1 Pa passed the restart's older "positive"
+  // rule.
   write_attribute_values("/laboratory", "cylinder", {2.2e9, 1e-3, inf, 10e3, 200});
-  expect_refused(R"(/laboratory/cylinder: diameter must be positive and finite \(got inf\))");
+  expect_refused(R"(/laboratory/cylinder: diameter \(of the pipes, m\) must be in \[1e-09, 1\] )"
+                 R"(\(got inf\))");
+  write_attribute_values("/laboratory", "cylinder", {2.2e9, 1e-3, 10.0, 10e3, 200});
+  expect_refused(R"(/laboratory/cylinder: diameter .* must be in \[1e-09, 1\] \(got 10\))");
   write_attribute_values("/laboratory", "cylinder", {2.2e9, 1e-3, 450e-6, -inf, 200});
-  expect_refused(R"(/laboratory/cylinder: u0 must be finite \(got -inf\))");
+  expect_refused(R"(/laboratory/cylinder: u0 \(Pa\) must be in \[-1e\+09, 1e\+09\] \(got -inf\))");
+  write_attribute_values("/laboratory", "cylinder", {1.0, 1e-3, 450e-6, 10e3, 200});
+  expect_refused(R"(/laboratory/cylinder: kw .* must be in \[1000, 2.2e\+11\] \(got 1\))");
   // Stiffer water than `undrained cylinder` takes (a restart of a version that took it).
   write_attribute_values("/laboratory", "cylinder", {1e13, 1e-3, 450e-6, 10e3, 200});
-  expect_refused(R"(/laboratory/cylinder: kw must be at most 2.2e\+11 Pa \(got 1e\+13\))");
+  expect_refused(R"(/laboratory/cylinder: kw .* must be in \[1000, 2.2e\+11\] \(got 1e\+13\))");
 }
 
 TEST_F(RestartValuesTest, DrainsOutOfRangeAreRefused) {
@@ -257,8 +265,12 @@ TEST_F(RestartValuesTest, DrainsOutOfRangeAreRefused) {
   drains[4] = 1.0;
   drains[7] = std::numeric_limits<double>::quiet_NaN();
   write_attribute_values("/laboratory", "drains", drains);
+  expect_refused(R"(/laboratory/drains: the top wall's reservoir pressure must be in )"
+                 R"(\[-1e\+09, 1e\+09\] Pa, as u0 \(got nan\))");
+  drains[7] = 5e9;  // finite, and beyond what `drain` takes
+  write_attribute_values("/laboratory", "drains", drains);
   expect_refused(
-      R"(/laboratory/drains: the top wall's reservoir pressure must be finite \(got nan\))");
+      R"(/laboratory/drains: the top wall's reservoir pressure must be in .*\(got 5e\+09\))");
 }
 
 TEST_F(RestartValuesTest, ServoIntegralMustBeFinite) {

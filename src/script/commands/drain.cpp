@@ -32,10 +32,10 @@ void drain_command(Context& ctx, const Args& args) {
     require_at_most_args(args, 3, kUsage);
     drain.open = true;
     drain.pressure = parse_number(args[2], "pressure");
-    if (!(std::fabs(drain.pressure) <= kMaxPorePressure)) {
+    if (!kPorePressureRange.holds(drain.pressure)) {  // u0's range
       std::ostringstream os;
-      os << "the reservoir pressure must be in [" << -kMaxPorePressure << ", " << kMaxPorePressure
-         << "] Pa, got " << args[2];
+      os << "the reservoir pressure must be in [" << kPorePressureRange.lo << ", "
+         << kPorePressureRange.hi << "] Pa, got " << args[2];
       throw Error(os.str());
     }
   } else {
