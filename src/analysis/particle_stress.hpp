@@ -1,11 +1,11 @@
 #pragma once
 // Per-particle stress: the Love-Weber average over one particle (Love 1927; Weber 1966; see
-// PHYSICS.md section 3),
+// manual/physics.md, Stresses and measurements),
 //     sigma = -(1 / (A_p t)) sum_c sym( f_c (x) (x_c - x_p) ),
 // with f_c the force that contact c exerts on the particle, x_c its force point, x_p the
 // centroid, A_p t the particle volume; sym(T) = (T + T^T) / 2. The minus sign makes compression
-// positive (geomechanics, PHYSICS.md section 1): two forces pushing into the particle give a
-// positive sigma along their line. The sum runs over particle-particle contacts and wall
+// positive (geomechanics, manual/physics.md, Conventions): two forces pushing into the particle
+// give a positive sigma along their line. The sum runs over particle-particle contacts and wall
 // contacts; body forces (gravity) are not contact forces and are left out. Read-only.
 #include <cstddef>
 #include <vector>
@@ -21,7 +21,7 @@ struct StressTensor {
   double xx = 0.0;
   double yy = 0.0;
   double xy = 0.0;
-  // p = (s1 + s3) / 2 = (xx + yy) / 2 and q = s1 - s3 (PHYSICS.md section 1).
+  // p = (s1 + s3) / 2 = (xx + yy) / 2 and q = s1 - s3 (manual/physics.md, Conventions).
   double mean() const;
   double deviator() const;
 };

@@ -1,8 +1,8 @@
 #pragma once
-// Soil-mechanics measurements of a biaxial sample (PHYSICS.md 1 and 3): Love-Weber stress,
-// principal stresses, strains, void ratio, contact fabric, inertial number, equivalent excess
-// pore pressure. Read-only functions of the Simulation, computed only when asked (thermo rows,
-// expressions), never on every step. Compression positive throughout.
+// Soil-mechanics measurements of a biaxial sample (manual/physics.md, Conventions and Stresses):
+// Love-Weber stress, principal stresses, strains, void ratio, contact fabric, inertial number,
+// equivalent excess pore pressure. Read-only functions of the Simulation, computed only when asked
+// (thermo rows, expressions), never on every step. Compression positive throughout.
 #include <vector>
 
 #include "core/vec2.hpp"
@@ -31,7 +31,8 @@ Stress2 love_weber_stress(const Simulation& sim);
 
 PrincipalStresses principal_stresses(const Stress2& s);
 
-// The dynamic stress (PHYSICS.md 3): what the walls carry beyond the Love-Weber stress,
+// The dynamic stress (manual/physics.md, Stresses and measurements): what the walls carry beyond
+// the Love-Weber stress,
 //   sigma_dyn = -(1 / (A t)) sum_p F_p (x) (x_p - x_c), symmetrised,
 // F_p the net contact and wall force on particle p of the last force evaluation (every force
 // term's force taken out: gravity, the pore water; Simulation::term_force_on), x_c the centre
@@ -49,7 +50,7 @@ double dynamic_stress_ratio(const Simulation& sim);
 // walls are straight and do not rotate; tangential wall forces are not part of it).
 Stress2 boundary_stress(const Simulation& sim);
 
-// p = (s1 + s3) / 2 and q = s1 - s3 of a stress (2D invariants, PHYSICS.md 1).
+// p = (s1 + s3) / 2 and q = s1 - s3 of a stress (2D invariants, manual/physics.md, Conventions).
 double mean_stress(const Stress2& s);
 double deviator_stress(const Stress2& s);
 // p' of the particles: mean_stress(love_weber_stress(sim)), what the thermo keyword `p` shows and

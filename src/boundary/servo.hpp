@@ -1,6 +1,6 @@
 #pragma once
-// Stress servo of a wall pair (PFC style, PHYSICS.md 3): the two walls of a pair (left/right
-// or bottom/top) move symmetrically, so the sample stays centred, at the outward speed
+// Stress servo of a wall pair (PFC style, manual/physics.md, Wall servo): the two walls of a pair
+// (left/right or bottom/top) move symmetrically, so the sample stays centred, at the outward speed
 //   v = G (sigma_measured - sigma_target),   G = alpha * L * t / (kn * Nc * dt),
 // where sigma_measured is the mean compressive stress of the two walls, L the wall length, t
 // the thickness, kn the contact normal stiffness (N/m), Nc the contacts on the pair (at least

@@ -3,8 +3,8 @@
 // pore volumes, dV_i/dt = sum_q G_iq qdot_q, and the pressure forces, Q_q = sum_i G_iq u_i (on a
 // particle: force and torque; on a wall: the force along its axis). The same G in both makes the
 // water's power sum_i u_i dV_i/dt equal to the work rate sum_q Q_q qdot_q of the forces on
-// grains and walls (PHYSICS.md writes dV/dt = -B v, forces B^T u with the sign that makes this
-// balance; B = -G).
+// grains and walls (manual/physics.md, Rate form and forces, writes dV/dt = -B v, forces B^T u with
+// the sign that makes this balance; B = -G).
 #include <array>
 #include <vector>
 

@@ -1,6 +1,6 @@
 #pragma once
-// Network geometry of the pores (PHYSICS.md section 4): exact void volumes, their gradient with
-// respect to the grains' and walls' coordinates, pore centres and pipe conductances.
+// Network geometry of the pores (manual/physics.md, Void volumes): exact void volumes, their
+// gradient with respect to the grains' and walls' coordinates, pore centres and pipe conductances.
 //
 // Void volume of pore i (triangle T_i, slab thickness t):
 //   V_i = t * (area(T_i) - sum over all polygons P of area(P clipped to T_i)),
@@ -23,13 +23,13 @@
 //      dV_i/dX_a += t N_e (1/2 - sum_P int_P (1 - s) ds),  dV_i/dX_b += t N_e (1/2 - sum_P int_P s
 //      ds)
 //    over the parameter intervals [s0, s1] of the edge inside each polygon P.
-// G = dV/dq is the exact derivative of the exact V above (no approximation); PHYSICS.md writes
-// dV/dt = -B v with B = -G. The pressure forces are G^T u (fluid/pore_forces.hpp): the water's
-// power u . dV/dt equals the work rate on grains and walls, and a uniform u gives no force on a
-// particle the pores surround (sum_i V_i is the void inside the walls, which moving a particle
-// inside does not change). The edge terms carry the pressure drop between neighbouring pores to
-// the grains at the throat: with them the grains feel the whole seepage force, -grad(u) times the
-// total (not only the solid) area.
+// G = dV/dq is the exact derivative of the exact V above (no approximation); manual/physics.md
+// (Rate form and forces) writes dV/dt = -B v with B = -G. The pressure forces are G^T u
+// (fluid/pore_forces.hpp): the water's power u . dV/dt equals the work rate on grains and walls,
+// and a uniform u gives no force on a particle the pores surround (sum_i V_i is the void inside the
+// walls, which moving a particle inside does not change). The edge terms carry the pressure drop
+// between neighbouring pores to the grains at the throat: with them the grains feel the whole
+// seepage force, -grad(u) times the total (not only the solid) area.
 #include <vector>
 
 #include "boundary/walls.hpp"

@@ -1,5 +1,5 @@
 #pragma once
-// The pores of the cylinder method (PHYSICS.md section 4): the triangles of a Delaunay
+// The pores of the cylinder method (manual/physics.md, Pores): the triangles of a Delaunay
 // triangulation of the particle centroids plus points along the four walls. The corners and
 // points about one mean particle size apart on each wall make the triangulation's hull the
 // inside of the walls, so that every bit of void inside the walls belongs to exactly one pore.

@@ -1,7 +1,7 @@
 #pragma once
-// The pore network of the undrained cylinder method (PHYSICS.md section 4), as one object a step
-// loop drives: mesh (fluid/pore_mesh.hpp), geometry and volume gradient (fluid/pore_geometry.hpp),
-// rate form and forces (fluid/pore_forces.hpp), implicit pressure solve
+// The pore network of the undrained cylinder method (manual/physics.md, Pore network), as one
+// object a step loop drives: mesh (fluid/pore_mesh.hpp), geometry and volume gradient
+// (fluid/pore_geometry.hpp), rate form and forces (fluid/pore_forces.hpp), implicit pressure solve
 // (fluid/pressure_solver.hpp), remap (fluid/pore_remap.hpp). It knows particles, shapes and walls
 // only, never a Simulation.
 //
@@ -174,8 +174,9 @@ public:
   // Added stiffness for the time step, per particle (translation N/m, rotation N m/rad): the
   // water's stiffness seen through one implicit step, each pore's share relaxed by its own pipes,
   //   k_p = sum_i |dV_i/dx_p|^2 / (S_i / Kw + dt sum_j C_ij + dt C_drain,i),
-  // which is Kw (l t)^2 / V per pore without flow (PHYSICS.md) and at most (l t)^2 / (dt C)
-  // with it. fluid/pore_stiffness.hpp has the exact value (G^T A^-1 G) to check it against.
+  // which is Kw (l t)^2 / V per pore without flow (manual/physics.md, Time step) and at most (l
+  // t)^2 / (dt C) with it. fluid/pore_stiffness.hpp has the exact value (G^T A^-1 G) to check it
+  // against.
   void added_stiffness(double dt, std::vector<double>& translation,
                        std::vector<double>& rotation) const;
 

@@ -1,8 +1,8 @@
 #pragma once
 // Remeshing: what the old pores held goes to the new ones (at the same positions), so that the
 // total water W = sum_i (V_i + S_i u_i / Kw) is conserved to round-off and the pressure field does
-// not jump (PHYSICS.md section 4: copying each new pore's pressure from the old pore holding its
-// barycentre, as YADE does, does not conserve water).
+// not jump (manual/physics.md, Remeshing: copying each new pore's pressure from the old pore
+// holding its barycentre, as YADE does, does not conserve water).
 //
 // remap_weights: a new pore with the same three vertices as an old one (the same particles, the
 // same wall points) is the same triangle: it takes all of that pore. The other old pores each

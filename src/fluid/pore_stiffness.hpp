@@ -5,12 +5,12 @@
 // the pressure forces change by G^T du, so
 //   K_p = G_p^T A^-1 G_p   (3 x 3 over x, y, theta).
 // Without flow (C = 0) A = diag(S / Kw) and K is sum_i Kw G_ip G_ip^T / S_i, the Kw (l t)^2 / V of
-// PHYSICS.md; the pipes spread the compression over neighbouring pores within the step and
-// make K smaller. PoreNetwork::added_stiffness is the cheap per-pore estimate of the same; this is
-// the reference to measure it against (one sparse factorisation and three solves per particle).
-// Both are a grain moving alone; largest_water_frequency_squared (below) takes every motion of
-// all the grains together, which with stiff water is much stiffer (Simulation::water_step_bound
-// takes both).
+// manual/physics.md, Time step; the pipes spread the compression over neighbouring pores within the
+// step and make K smaller. PoreNetwork::added_stiffness is the cheap per-pore estimate of the same;
+// this is the reference to measure it against (one sparse factorisation and three solves per
+// particle). Both are a grain moving alone; largest_water_frequency_squared (below) takes every
+// motion of all the grains together, which with stiff water is much stiffer
+// (Simulation::water_step_bound takes both).
 #include <vector>
 
 #include "fluid/pore_network.hpp"

@@ -1,5 +1,6 @@
 #pragma once
-// The implicit, water-conserving pressure update of the pore network (PHYSICS.md section 4).
+// The implicit, water-conserving pressure update of the pore network (manual/physics.md, Water and
+// the pressure solve).
 //
 // Water content of pore i: W_i = V_i (1 + u_i / Kw), u the absolute pore pressure. One step of
 // length dt, backward Euler in the flow, pipes (i, j) of conductance C_ij and drain pipes from

@@ -1,6 +1,6 @@
 #pragma once
 // Delaunay triangulation of points in the plane: the pores of the cylinder method are the
-// triangles of the particle centroids plus points along the walls (PHYSICS.md section 4). This
+// triangles of the particle centroids plus points along the walls (manual/physics.md, Pores). This
 // is the only file of polydem that includes CGAL (slow to compile).
 #include <array>
 #include <vector>

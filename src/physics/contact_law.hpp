@@ -1,6 +1,6 @@
 #pragma once
-// The contact force law of the overlap-area penalty model (PHYSICS.md section 2): a linear
-// normal spring on the mean penetration depth (or on the overlap area), an incremental
+// The contact force law of the overlap-area penalty model (manual/physics.md, Contact law): a
+// linear normal spring on the mean penetration depth (or on the overlap area), an incremental
 // Cundall-Strack tangential spring capped by Coulomb friction, optional viscous damping.
 // Under viscous damping a tangential dashpot acts beside the tangential spring: the stored
 // (spring) force is capped at mu Fn and, while it slides, the dashpot is off (no viscous

@@ -8,8 +8,8 @@
 // mean wherever the field dominates the sign of v (most of the sample), so the damping forces
 // carry part of the load, and the stress inside (Love-Weber) falls short of the stress on the
 // walls by their moment about the centre, which grows with the rate and the sample size
-// (PHYSICS.md 3). Measured against the field, the damping acts on the fluctuations only, as in
-// codes with a deforming periodic cell. The absolute form stays for dynamic problems
+// (manual/physics.md, Damping). Measured against the field, the damping acts on the fluctuations
+// only, as in codes with a deforming periodic cell. The absolute form stays for dynamic problems
 // (`contact ... velocity absolute`).
 #include <cmath>
 

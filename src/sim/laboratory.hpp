@@ -17,7 +17,7 @@ namespace polydem {
 class Simulation;
 
 // Drainage mode of a shear: drained, undrained by constant volume, or undrained by the
-// cylinder method (a pore network of compressible water, PHYSICS.md 4).
+// cylinder method (a pore network of compressible water, manual/physics.md, Pore network).
 enum class Drainage { Drained, ConstantVolume, Cylinder };
 const char* drainage_name(Drainage d);
 

@@ -1,6 +1,6 @@
-// The pore network as a whole: undrained compression (PHYSICS.md section 5, check 2), the
-// permeameter (Darcy), remeshing that conserves water, degenerate inputs, restarts and the
-// storage sort.
+// The pore network as a whole: undrained compression (manual/physics.md, Closed-form checks: a
+// closed network), the permeameter (Darcy), remeshing that conserves water, degenerate inputs,
+// restarts and the storage sort.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -103,8 +103,8 @@ TEST(PoreNetwork, ClosedNetworkUnderImposedVolumeChangeRisesByKwDvOverV) {
 }
 
 // Two pores and one pipe through the whole network (an empty box: two triangles), nothing moving:
-// the backward-Euler closed form of PHYSICS.md section 5 (check 1; the solver's own test covers
-// the time steps from tau/100 to 100 tau).
+// the backward-Euler closed form of manual/physics.md (Closed-form checks: two pores, one pipe; the
+// solver's own test covers the time steps from tau/100 to 100 tau).
 TEST(PoreNetwork, EmptyBoxIsTwoPoresWhosePressuresEvenOutAsTheClosedForm) {
   Scene s;
   s.shapes = test::study_shapes();

@@ -1,5 +1,5 @@
-// The implicit pressure update: closed forms of PHYSICS.md section 5 (two pores and one pipe),
-// exact water balance with drains, and agreement of the two solvers.
+// The implicit pressure update: closed forms of manual/physics.md (Closed-form checks) (two pores
+// and one pipe), exact water balance with drains, and agreement of the two solvers.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,5 +1,5 @@
-// Closed-form checks of the engine (PHYSICS.md section 5): elastic and viscous bounces,
-// Newton's third law, rotation covariance, a column's base reaction, Coulomb sliding.
+// Closed-form checks of the engine (manual/physics.md, Closed-form checks): elastic and viscous
+// bounces, Newton's third law, rotation covariance, a column's base reaction, Coulomb sliding.
 #include <gtest/gtest.h>
 
 #include <cmath>

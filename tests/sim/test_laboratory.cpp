@@ -23,12 +23,12 @@ double wall_stress(const Simulation& sim, int pair) {
 
 }  // namespace
 
-// PHYSICS.md 5.6 for the depth law: a column of n equal squares (side a, frictionless) pressed
-// face to face by the four walls at P. Vertically the n - 1 particle contacts and the 2 wall
-// contacts are springs in series, each carrying P a t, so H shrinks by (n + 1) P a t / kn;
-// laterally each square touches both walls with P a t: W shrinks by 2 P a t / kn. (A 2D
-// lattice of squares also overlaps at the diagonal corners, which under the depth law carry
-// kn delta / sqrt 2 and stiffen the interior: not the closed form's assumption.)
+// manual/physics.md (Closed-form checks, the column of squares) for the depth law: a column of n
+// equal squares (side a, frictionless) pressed face to face by the four walls at P. Vertically the
+// n - 1 particle contacts and the 2 wall contacts are springs in series, each carrying P a t, so H
+// shrinks by (n + 1) P a t / kn; laterally each square touches both walls with P a t: W shrinks by
+// 2 P a t / kn. (A 2D lattice of squares also overlaps at the diagonal corners, which under the
+// depth law carry kn delta / sqrt 2 and stiffen the interior: not the closed form's assumption.)
 TEST(LaboratoryConsolidation, SquareColumnShortensAsSeriesSpringsUnderDepthLaw) {
   LabSample lab;
   Simulation& sim = lab.sim;
@@ -59,7 +59,8 @@ TEST(LaboratoryConsolidation, SquareColumnShortensAsSeriesSpringsUnderDepthLaw) 
   const double delta_lateral = pressure * sim.walls().height() / n * sim.thickness() / kn;
   EXPECT_NEAR((n * a - sim.walls().height()) / ((n + 1) * delta_vertical), 1.0, 0.01);
   EXPECT_NEAR((a - sim.walls().width()) / (2 * delta_lateral), 1.0, 0.01);
-  // Against the nominal delta = P a t / kn of PHYSICS.md 5.6: within the 1-2% length change.
+  // Against the nominal delta = P a t / kn of manual/physics.md (Closed-form checks, the column of
+  // squares): within the 1-2% length change.
   const double delta = pressure * a * sim.thickness() / kn;
   EXPECT_NEAR((n * a - sim.walls().height()) / ((n + 1) * delta), 1.0, 0.03);
   // Love-Weber: equal to the walls up to the overlap depth / side (1% here).

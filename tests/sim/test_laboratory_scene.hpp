@@ -89,13 +89,13 @@ inline bool consolidate(Simulation& sim, double pressure, double consolidation_f
   return stage.converged();
 }
 
-// A loose sample (PHYSICS.md 6): consolidated at `pressure` with the interparticle friction
-// raised to `consolidation_friction` (high friction keeps the grains from sliding into a dense
-// packing), then consolidated again at the same pressure with the material friction, so that the
-// contacts whose tangential force exceeds the material limit slip and the sample settles in
-// equilibrium before the shear (without this second stage that collapse, of about 1.5% volumetric
-// strain, happens in the first steps of the shear and is mistaken for the shear's contraction).
-// Returns true when both stages converged.
+// A loose sample (manual/physics.md, Qualitative checks of the laboratory): consolidated at
+// `pressure` with the interparticle friction raised to `consolidation_friction` (high friction
+// keeps the grains from sliding into a dense packing), then consolidated again at the same pressure
+// with the material friction, so that the contacts whose tangential force exceeds the material
+// limit slip and the sample settles in equilibrium before the shear (without this second stage that
+// collapse, of about 1.5% volumetric strain, happens in the first steps of the shear and is
+// mistaken for the shear's contraction). Returns true when both stages converged.
 inline bool consolidate_loose(Simulation& sim, double pressure,
                               double consolidation_friction = 1.0) {
   if (!consolidate(sim, pressure, consolidation_friction)) return false;

@@ -1,6 +1,6 @@
-// Short physics checks of the biaxial laboratory (PHYSICS.md 6), 150 polygons, 10% axial strain.
-// Suite LabValidation: filter with `ctest -E LabValidation` (or --gtest_filter=-LabValidation.*)
-// to keep a quick run quick.
+// Short physics checks of the biaxial laboratory (manual/physics.md, Qualitative checks), 150
+// polygons, 10% axial strain. Suite LabValidation: filter with `ctest -E LabValidation` (or
+// --gtest_filter=-LabValidation.*) to keep a quick run quick.
 #include <gtest/gtest.h>
 
 #include <algorithm>

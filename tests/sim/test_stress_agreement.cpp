@@ -1,7 +1,8 @@
-// Stresses that do not depend on numerical choices (PHYSICS.md 3): the boundary stress is the
-// Love-Weber stress plus the dynamic stress; damping measured against the field the walls
-// impose carries no load, so inside and boundary agree; the drained lateral servo holds sigma3
-// under every damping mode; a consolidated sample stays at its pressure when the walls stop.
+// Stresses that do not depend on numerical choices (manual/physics.md, Stresses and measurements):
+// the boundary stress is the Love-Weber stress plus the dynamic stress; damping measured against
+// the field the walls impose carries no load, so inside and boundary agree; the drained lateral
+// servo holds sigma3 under every damping mode; a consolidated sample stays at its pressure when the
+// walls stop.
 #include <gtest/gtest.h>
 
 #include <algorithm>
