@@ -109,16 +109,6 @@ double Walls::extent_after(int axis, double dt) const {
   return (position[a + 1] + velocity[a + 1] * dt) - (position[a] + velocity[a] * dt);
 }
 
-void Walls::particle_contacts(const Particles& p, std::size_t i,
-                              const std::vector<Material>& materials,
-                              const ContactSettings& settings, const VelocityField& field,
-                              double dt, bool update_history, double* history, Vec2& force,
-                              double& torque, std::vector<WallContact>& out,
-                              WallForceStats& stats) const {
-  particle_wall_contacts(p, i, materials, settings, field, dt, update_history, *this, history,
-                         force, torque, out, stats);
-}
-
 void Walls::collect_contacts() { collect_wall_forces(*this); }
 
 // ---------------------------------------------------------------- contacts

@@ -107,4 +107,14 @@ void particle_wall_contacts(const Particles& p, std::size_t i,
 // Sets the wall forces and contact counts from walls.touching, summed in its order.
 void collect_wall_forces(Walls& walls);
 
+inline void Walls::particle_contacts(const Particles& p, std::size_t i,
+                                     const std::vector<Material>& materials,
+                                     const ContactSettings& settings, const VelocityField& field,
+                                     double dt, bool update_history, double* history, Vec2& force,
+                                     double& torque, std::vector<WallContact>& out,
+                                     WallForceStats& stats) const {
+  particle_wall_contacts(p, i, materials, settings, field, dt, update_history, *this, history,
+                         force, torque, out, stats);
+}
+
 }  // namespace polydem

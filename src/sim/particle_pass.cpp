@@ -1,7 +1,10 @@
 #include "sim/particle_pass.hpp"
 
+#include "boundary/walls.hpp"
+
 namespace polydem {
 
+template <class Box>
 void particle_pass(Particles& p, const ContactList& contacts, const ParticleTerms& terms,
                    double* wall_histories, double dt, ForceMode mode, long first, long last,
                    ParticlePassResult& result) {
@@ -9,7 +12,7 @@ void particle_pass(Particles& p, const ContactList& contacts, const ParticleTerm
   const bool local = terms.contact.damping == Damping::Local;
   const double alpha = terms.contact.local_alpha;
   const bool relative = terms.contact.frame == DampingFrame::Relative;
-  const Boundary& box = terms.box;
+  const Box& box = static_cast<const Box&>(terms.box);
   const bool boxed = box.present();
   std::vector<WallContact>& records = result.wall_contacts;
   records.clear();
@@ -52,5 +55,10 @@ void particle_pass(Particles& p, const ContactList& contacts, const ParticleTerm
   result.walls = deepest;
   result.too_fast = fast;
 }
+
+template void particle_pass<Walls>(Particles&, const ContactList&, const ParticleTerms&, double*,
+                                   double, ForceMode, long, long, ParticlePassResult&);
+template void particle_pass<Boundary>(Particles&, const ContactList&, const ParticleTerms&, double*,
+                                      double, ForceMode, long, long, ParticlePassResult&);
 
 }  // namespace polydem

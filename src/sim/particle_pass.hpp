@@ -54,7 +54,9 @@ struct ParticlePassResult {
 
 // The particle phase for particles first <= i < last. Writes p.force and p.torque (the net
 // force before damping), and in ForceMode::Step the motion of each particle and its four wall
-// histories. `result.wall_contacts` is cleared first.
+// histories. `result.wall_contacts` is cleared first. Box is the type of terms.box: Walls, whose
+// contact calls the compiler then inlines (the pass asks every particle), or any Boundary.
+template <class Box>
 void particle_pass(Particles& p, const ContactList& contacts, const ParticleTerms& terms,
                    double* wall_histories, double dt, ForceMode mode, long first, long last,
                    ParticlePassResult& result);

@@ -116,8 +116,13 @@ void Simulation::compute_forces(double dt, ForceMode mode) {
       const long first = split_.first_particle(t);
       const long last = split_.last_particle(t);
       if (!term_error) sum_term_forces(first, last);
-      particle_pass(p, contacts_, terms, box.tangential.data(), dt, mode, first, last,
-                    result.particles);
+      // Four walls (the laboratory's box) without a virtual call per particle.
+      if (walls_)
+        particle_pass<Walls>(p, contacts_, terms, box.tangential.data(), dt, mode, first, last,
+                             result.particles);
+      else
+        particle_pass<Boundary>(p, contacts_, terms, box.tangential.data(), dt, mode, first, last,
+                                result.particles);
       // The neighbour-list check, on the particles this thread has just moved (no serial loop
       // reads every particle: that would pull the other threads' data into this cache).
       result.moved_beyond_skin = step && grid_.moved_beyond_skin(p, first, last);
