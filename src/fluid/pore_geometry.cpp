@@ -87,6 +87,51 @@ void clip_particles(const Vec2 tri[3], const Particles& particles, const Particl
   });
 }
 
+// The outward direction of the strip's side at wall point v of wall `side` (see the header): the
+// wall's outward normal, and at a corner also the other wall's, so that the two corner strips
+// meet on the diagonal and the strips cover everything beyond the walls.
+Vec2 strip_direction(const MeshVertex& v, int side) {
+  Vec2 d = -Walls::inward_normal(side);
+  for (int s = 0; s < kWallCount; ++s)
+    if (s != side && (v.walls & (1u << s))) d -= Walls::inward_normal(s);
+  return d;
+}
+
+// Adds dV/dX of a wall point to the row through its wall coefficients.
+void add_wall_point_term(const MeshVertex& v, Vec2 d, RowBuilder& row) {
+  for (int s = 0; s < kWallCount; ++s) row.d_wall[s] += d.x * v.wx[s] + d.y * v.wy[s];
+}
+
+// The grains' parts beyond a pore's wall edge X_a -> X_b (counter-clockwise in the triangle):
+// the strip [X_b, X_a, X_a + depth d_a, X_b + depth d_b], split into two triangles. Adds their
+// area to the solid, the polygons' boundary beyond the wall to the particle terms, and the
+// sweep of the strip's two sides (each moves with its wall point) to the wall points' terms;
+// its base (the wall edge) and the diagonal are inside the pore's region and sweep nothing.
+void clip_beyond_wall(const PoreMesh& mesh, const WallFace& face, const Vec2& xa, const Vec2& xb,
+                      double depth, const Particles& particles, const ParticleBins& bins,
+                      double thickness, TriangleSolid& solid, RowBuilder& row) {
+  const MeshVertex& va = mesh.vertices[static_cast<std::size_t>(face.vertex[0])];
+  const MeshVertex& vb = mesh.vertices[static_cast<std::size_t>(face.vertex[1])];
+  const Vec2 xa_far = xa + depth * strip_direction(va, face.side);
+  const Vec2 xb_far = xb + depth * strip_direction(vb, face.side);
+  const Vec2 halves[2][3] = {{xb, xa, xa_far}, {xb, xa_far, xb_far}};
+  double side_a = 0.0, side_b = 0.0;  // fractions of the sides at X_a and X_b inside polygons
+  for (int h = 0; h < 2; ++h) {
+    const Vec2* tri = halves[h];
+    TriangleSolid part;
+    clip_particles(tri, particles, bins, thickness, part, row);
+    solid.area += part.area;
+    if (h == 0)
+      side_a = part.solid_a[1] + part.solid_b[1];  // X_a -> X_a_far
+    else
+      side_b = part.solid_a[2] + part.solid_b[2];  // X_b_far -> X_b
+  }
+  const Vec2 side_a_edge = xa_far - xa, side_b_edge = xb - xb_far;
+  const Vec2 normal_a{side_a_edge.y, -side_a_edge.x}, normal_b{side_b_edge.y, -side_b_edge.x};
+  add_wall_point_term(va, -thickness * side_a * normal_a, row);
+  add_wall_point_term(vb, -thickness * side_b * normal_b, row);
+}
+
 // The void part of the edges sweeping as the vertices move (see the header).
 void add_vertex_terms(const PoreMesh& mesh, const std::array<int, 3>& t, const Vec2 tri[3],
                       const TriangleSolid& solid, double thickness, RowBuilder& row) {
@@ -125,12 +170,20 @@ PoreGeometry compute_pore_geometry(const PoreMesh& mesh, const std::vector<Vec2>
   g.d_position.reserve(8 * pores);
   g.d_angle.reserve(8 * pores);
   RowBuilder row;
+  // Beyond the walls a grain reaches at most its bounding diameter; the strips go twice as far.
+  double largest_radius = 0.0;
+  for (double r : particles.radius) largest_radius = std::max(largest_radius, r);
+  const double depth = 4.0 * largest_radius;
+  std::size_t face = 0;  // mesh.wall_faces is sorted by pore
   for (std::size_t i = 0; i < pores; ++i) {
     const auto& t = mesh.triangles[i];
     const Vec2 tri[3] = {vertex_positions[t[0]], vertex_positions[t[1]], vertex_positions[t[2]]};
     const double area = 0.5 * cross(tri[1] - tri[0], tri[2] - tri[0]);
     out.triangle_area[i] = area;
     row.clear();
+    const std::size_t first_face = face;
+    while (face < mesh.wall_faces.size() && mesh.wall_faces[face].pore == static_cast<int>(i))
+      ++face;
     if (!(area > 0.0)) {  // turned over: no volume, no gradient (the caller remeshes)
       out.void_volume[i] = 0.0;
       row.flush(g);
@@ -138,6 +191,17 @@ PoreGeometry compute_pore_geometry(const PoreMesh& mesh, const std::vector<Vec2>
     }
     TriangleSolid solid;
     clip_particles(tri, particles, bins, thickness, solid, row);
+    // A wall edge: the grains beyond it are the pore's solid too, so that its wetted outlines
+    // close along the wall (see the header); the edge itself then sweeps no solid.
+    for (std::size_t f = first_face; f < face && depth > 0.0; ++f) {
+      const WallFace& wall_face = mesh.wall_faces[f];
+      for (int e = 0; e < 3; ++e) {
+        if (t[e] != wall_face.vertex[0] || t[(e + 1) % 3] != wall_face.vertex[1]) continue;
+        solid.solid_a[e] = solid.solid_b[e] = 0.0;
+        clip_beyond_wall(mesh, wall_face, tri[e], tri[(e + 1) % 3], depth, particles, bins,
+                         thickness, solid, row);
+      }
+    }
     out.void_volume[i] = thickness * (area - solid.area);
     add_vertex_terms(mesh, t, tri, solid, thickness, row);
     row.flush(g);

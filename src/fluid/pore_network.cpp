@@ -181,7 +181,7 @@ void PoreNetwork::remesh(const Particles& particles, const Walls& walls) {
   face_conductance_.resize(faces.size());
   for (std::size_t k = 0; k < faces.size(); ++k)
     face_conductance_[k] = pipe_conductance(settings_.diameter, settings_.viscosity, faces[k]);
-  wall_drift_.reset(mesh_, positions, gradient_, particles, walls, t);
+  wall_drift_.reset(mesh_, walls, t);
   set_links();
   steps_since_remesh_ = 0;
 }
@@ -197,7 +197,7 @@ bool PoreNetwork::advance(const Particles& particles, const Walls& walls,
   // V follows the geometry below the floor too; the storage stays at the floor meanwhile.
   advance_volumes(gradient_, particles, wall_velocity, dt, volume_, next_volume_);
   next_storage_.resize(n);
-  const bool reached = wall_drift_.correct(particles, walls, next_volume_);
+  wall_drift_.correct(walls, next_volume_);
   for (std::size_t i = 0; i < n; ++i) next_storage_[i] = std::max(next_volume_[i], floor_[i]);
   std::array<double, kWallCount> drain_pressure{};
   for (int s = 0; s < kWallCount; ++s) drain_pressure[s] = drains_[s].pressure;
@@ -209,12 +209,12 @@ bool PoreNetwork::advance(const Particles& particles, const Walls& walls,
   ++steps_since_remesh_;
   // A pore turned over makes the next step remesh; the exact test runs only when the guard
   // cannot exclude it, and a mesh that passes it gets a new guard at the current positions.
-  if (!may_have_turned_over(guard_, mesh_, particles, walls)) return reached;
+  if (!may_have_turned_over(guard_, mesh_, particles, walls)) return false;
   ++turnover_checks_;
   const std::vector<Vec2> x = vertex_positions(particles, walls);
   if (has_inverted_pore(mesh_, x)) return true;
   guard_ = turnover_guard(mesh_, x);
-  return reached;
+  return false;
 }
 
 void PoreNetwork::add_particle_forces(Vec2* force, double* torque) const {
@@ -236,7 +236,6 @@ void PoreNetwork::permute_particles(const std::vector<int>& order) {
   relabel_particles(mesh_, order);
   relabel_particles(guard_, order);
   relabel_particles(gradient_, order);
-  wall_drift_.relabel_particles(order);
 }
 
 std::vector<Vec2> PoreNetwork::vertex_positions(const Particles& particles,

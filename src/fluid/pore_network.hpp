@@ -139,8 +139,7 @@ public:
 
   // After the drift (positions x_{n+1} = x_n + dt v): volumes by the rate form with the same
   // velocities, then the implicit pressure solve for u_{n+1}. Returns true when a pore has turned
-  // over at the new positions, or a grain not followed by WallDrift has reached a wall: remesh
-  // before using the forces.
+  // over at the new positions: remesh before using the forces.
   bool advance(const Particles& particles, const Walls& walls, double dt);
   // The same with the walls' velocity over the drift given apart (the walls at their positions
   // after it): the step loop runs this in the next step, after the servo has set new velocities.
@@ -280,8 +279,6 @@ struct PoreNetwork::State {
   std::array<double, kWallCount> drain_flow{}, drained_volume{};
   long steps_since_remesh = 0;
   // WallDrift, grains by particle id.
-  std::vector<int> drift_particle_id;
-  std::vector<WallDrift::Grain> drift_grains;
   std::array<double, kWallCount> drift_walls{};
   std::array<int, 4> drift_corner_pore{{-1, -1, -1, -1}};
   std::array<double, 4> drift_corner_applied{};

@@ -40,10 +40,6 @@ PoreNetwork::State PoreNetwork::state(const Particles& particles) const {
   s.factor_kw = solver_.factor_kw();
   s.factor_dt = solver_.factor_dt();
   s.solver_increment = solver_.last_increment();
-  for (const WallDrift::Grain& g : wall_drift_.grains) {
-    s.drift_particle_id.push_back(particles.id[static_cast<std::size_t>(g.particle)]);
-    s.drift_grains.push_back(g);
-  }
   s.drift_walls = wall_drift_.walls_at_reset;
   s.drift_corner_pore = wall_drift_.corner_pore;
   s.drift_corner_applied = wall_drift_.corner_applied;
@@ -106,22 +102,11 @@ PoreNetwork PoreNetwork::from_state(const State& s, const Particles& particles,
   net.steps_since_remesh_ = s.steps_since_remesh;
   net.set_storage();
   net.set_links();
-  if (s.drift_grains.size() != s.drift_particle_id.size())
-    throw Error("pore network state: inconsistent wall drift grains");
   WallDrift& drift = net.wall_drift_;
   drift.thickness = s.settings.thickness;
   drift.walls_at_reset = s.drift_walls;
   drift.corner_pore = s.drift_corner_pore;
   drift.corner_applied = s.drift_corner_applied;
-  drift.followed.assign(particles.size(), 0);
-  for (std::size_t k = 0; k < s.drift_grains.size(); ++k) {
-    WallDrift::Grain g = s.drift_grains[k];
-    g.particle = index(s.drift_particle_id[k]);
-    if (g.pore < 0 || static_cast<std::size_t>(g.pore) >= pores)
-      throw Error("pore network state: wall drift pore out of range");
-    drift.followed[static_cast<std::size_t>(g.particle)] = 1;
-    drift.grains.push_back(g);
-  }
   if (!s.solver_increment.empty()) net.solver_.restore_increment(s.solver_increment);
   if (!s.factor_volumes.empty())
     net.solver_.restore_factor(s.factor_volumes, s.factor_kw, s.factor_dt);

@@ -19,8 +19,10 @@ namespace polydem {
 
 namespace {
 
-constexpr std::size_t kGrainColumns = 13;  // area inside d_position(2) d_angle d_wall(4)
-                                           // position(2) angle applied
+// The pores' geometry the file's volumes and gradient belong to: 2 since 2026-12-25, every
+// grain's part beyond a wall counted in its wall pores (fluid/pore_geometry.hpp). Files without
+// it counted only the part inside the walls: their volumes and gradient cannot be continued.
+constexpr std::int64_t kPoreGeometryVersion = 2;
 
 template <typename T>
 std::vector<std::int64_t> widen(const std::vector<T>& values) {
@@ -61,6 +63,7 @@ void write_pore_network(const Simulation& sim, const RestartGroup& g) {
   const PorePressure* water = sim.find_force<PorePressure>();
   g.set_integer("present", water ? 1 : 0);
   if (!water) return;
+  g.set_integer("geometry", kPoreGeometryVersion);
   const PoreNetwork::State s = water->network().state(sim.particles());
   const PoreNetworkSettings& c = s.settings;
   g.set_doubles("settings", {c.kw, c.viscosity, c.diameter, c.u0, c.thickness, c.spacing,
@@ -125,25 +128,6 @@ void write_pore_network(const Simulation& sim, const RestartGroup& g) {
   g.write_doubles("pressure", s.pressure, 1, "Pa");
   write_optional(g, "factor_volumes", s.factor_volumes, 1, "m^3");
   write_optional(g, "solver_increment", s.solver_increment, 1, "Pa");
-
-  // Grains cut by walls (WallDrift).
-  std::vector<double> grains;
-  std::vector<std::int64_t> grain_ids, grain_pores;
-  for (std::size_t k = 0; k < s.drift_grains.size(); ++k) {
-    const WallDrift::Grain& gr = s.drift_grains[k];
-    grain_ids.push_back(s.drift_particle_id[k]);
-    grain_pores.push_back(gr.pore);
-    const double row[kGrainColumns] = {
-        gr.area,       gr.inside,    gr.d_position.x, gr.d_position.y, gr.d_angle,
-        gr.d_wall[0],  gr.d_wall[1], gr.d_wall[2],    gr.d_wall[3],    gr.position.x,
-        gr.position.y, gr.angle,     gr.applied};
-    grains.insert(grains.end(), row, row + kGrainColumns);
-  }
-  write_optional(g, "drift_grains", grains, kGrainColumns, "");
-  if (!grain_ids.empty()) {
-    g.write_integers("drift_particle_id", grain_ids);
-    g.write_integers("drift_pore", grain_pores);
-  }
 }
 
 template <typename T>
@@ -198,6 +182,12 @@ RestartInstall read_pore_network(const RestartGroup& g) {
   const std::int64_t present = g.get_integer("present");
   if (present != 0 && present != 1) g.fail("present", "must be 0 or 1");
   if (present == 0) return [](Simulation& sim) { sim.remove_force(PorePressure::kKind); };
+  if (!g.has_attribute("geometry") || g.get_integer("geometry") != kPoreGeometryVersion)
+    g.fail("geometry",
+           "this pore network was saved by a polydem whose pores counted only the part of a grain "
+           "inside the walls (before 2026-12-25), so that a uniform pressure pushed wall-cut "
+           "grains into the walls; its volumes cannot be continued: start the cylinder shear "
+           "again from the consolidated sample (its restart reads as before)");
   const RestartGroup particles = g.root().group("particles");
   const std::int64_t n_particles = static_cast<std::int64_t>(particles.rows("position"));
   constexpr std::int64_t kMaxIndex = 1'000'000'000;
@@ -344,35 +334,6 @@ RestartInstall read_pore_network(const RestartGroup& g) {
   if (!s.solver_increment.empty() && s.solver_increment.size() != n_pores)
     g.fail("solver_increment", "one value per pore");
 
-  // Grains cut by walls.
-  const std::vector<double> grains = read_optional(g, "drift_grains", kGrainColumns);
-  require_finite(g, "drift_grains", grains);
-  const std::size_t n_grains = grains.size() / kGrainColumns;
-  if (n_grains > 0) {
-    s.drift_particle_id = to_int(g, "drift_particle_id",
-                                 g.read_integers("drift_particle_id", 1, n_grains), 1, n_particles);
-    const std::vector<int> pores =
-        to_int(g, "drift_pore", g.read_integers("drift_pore", 1, n_grains), 0,
-               static_cast<std::int64_t>(n_pores) - 1);
-    for (std::size_t k = 0; k < n_grains; ++k) {
-      const double* r = &grains[k * kGrainColumns];
-      WallDrift::Grain gr;
-      gr.pore = pores[k];
-      gr.area = r[0];
-      gr.inside = r[1];
-      gr.d_position = {r[2], r[3]};
-      gr.d_angle = r[4];
-      gr.d_wall = {r[5], r[6], r[7], r[8]};
-      gr.position = {r[9], r[10]};
-      gr.angle = r[11];
-      gr.applied = r[12];
-      if (!(gr.area > 0.0) || !(gr.inside >= 0.0 && gr.inside <= gr.area * (1.0 + 1e-9)))
-        g.fail("drift_grains", "row " + std::to_string(k + 1) +
-                                   ": the area must be positive and the part inside the walls "
-                                   "within it");
-      s.drift_grains.push_back(gr);
-    }
-  }
   // The pipes and wall faces follow from the triangles: their conductances must match them.
   {
     PoreMesh mesh;

@@ -43,6 +43,13 @@ std::vector<Vec2> box_polygon(const Walls& w) {
           {w.position[kLeft], w.position[kTop]}};
 }
 
+double solid_area(const Scene& s) {
+  double solid = 0.0;
+  for (std::size_t i = 0; i < s.particles.size(); ++i)
+    solid += s.shapes[static_cast<std::size_t>(s.particles.shape[i])].area;
+  return solid;
+}
+
 double solid_inside_box(const Scene& s) {
   const std::vector<Vec2> box = box_polygon(s.walls);
   double solid = 0.0;
@@ -76,30 +83,37 @@ bool inside_walls(const Scene& s, std::size_t i) {
 
 }  // namespace
 
-TEST(PoreGeometry, VoidVolumesOfADensePackingSumToTheBoxMinusTheSolidInside) {
+// Every grain's whole area is solid of the pores, its part beyond a wall in the wall pores
+// (fluid/pore_geometry.hpp): the void is the box minus the grains, as the void ratio counts it,
+// and it differs from the box minus the grains' parts inside the walls.
+TEST(PoreGeometry, VoidVolumesOfADensePackingSumToTheBoxMinusTheGrains) {
   const Scene s = test::dense_packing();
   const Network n = network_of(s, mean_particle_size(s.particles, s.shapes));
   double sum = 0.0;
   for (double v : n.geometry.void_volume) sum += v;
-  const double expected = s.thickness * (s.walls.area() - solid_inside_box(s));
+  const double expected = s.thickness * (s.walls.area() - solid_area(s));
   EXPECT_NEAR(sum, expected, 1e-12 * s.walls.area() * s.thickness);
+  const double inside_only = s.thickness * (s.walls.area() - solid_inside_box(s));
+  EXPECT_GT(std::fabs(sum - inside_only), 1e-9 * s.walls.area() * s.thickness)
+      << "the packing's grains press into the walls";
   // A consolidated sample: porosity in the range of dense 2D polygon packings.
   const double porosity = sum / (s.thickness * s.walls.area());
   EXPECT_GT(porosity, 0.08);
   EXPECT_LT(porosity, 0.25);
 }
 
-TEST(PoreGeometry, AParticleHalfOutsideTheWallsCountsOnlyItsPartInside) {
+TEST(PoreGeometry, AParticleHalfOutsideTheWallsCountsWholeInTheWallPores) {
   Scene s = test::random_fill(40, 0.015, 0.015, 3);
   s.add(0, {0.0151, 0.007}, 0.3);   // centroid beyond the right wall: no vertex, half its area in
   s.add(4, {-0.0002, 0.011}, 1.3);  // poking through the left wall
+  s.add(2, {0.0151, 0.0151}, 0.6);  // beyond both walls at a corner
   const Network n = network_of(s, 2e-3);
   double sum = 0.0;
   for (double v : n.geometry.void_volume) {
     EXPECT_TRUE(std::isfinite(v));
     sum += v;
   }
-  EXPECT_NEAR(sum, s.thickness * (s.walls.area() - solid_inside_box(s)), 1e-12 * s.walls.area());
+  EXPECT_NEAR(sum, s.thickness * (s.walls.area() - solid_area(s)), 1e-12 * s.walls.area());
 }
 
 TEST(PoreGeometry, GradientMatchesFiniteDifferencesOfExactClippedVolumes) {
@@ -140,7 +154,10 @@ TEST(PoreGeometry, GradientMatchesFiniteDifferencesOfExactClippedVolumes) {
   }
 }
 
-TEST(PoreGeometry, UniformPressureGivesNoForceOrTorqueOnSurroundedParticles) {
+// Terzaghi: a uniform pressure pushes no grain, the ones the walls cut included (their wetted
+// outline closes along the wall, fluid/pore_geometry.hpp), and it pushes each wall with u t
+// times its whole length; so the walls' contacts carry the effective stress alone.
+TEST(PoreGeometry, UniformPressureGivesNoForceOrTorqueOnAnyParticle) {
   const Scene s = test::dense_packing();
   const Network n = network_of(s, mean_particle_size(s.particles, s.shapes));
   const double u = 1.0e5;
@@ -148,29 +165,21 @@ TEST(PoreGeometry, UniformPressureGivesNoForceOrTorqueOnSurroundedParticles) {
   std::vector<Vec2> force(s.particles.size());
   std::vector<double> torque(s.particles.size(), 0.0);
   add_pressure_forces(n.geometry.gradient, pressure, force.data(), torque.data());
-  int surrounded = 0;
+  int surrounded = 0, cut = 0;
   for (std::size_t i = 0; i < s.particles.size(); ++i) {
-    if (!inside_walls(s, i)) continue;
-    ++surrounded;
+    ++(inside_walls(s, i) ? surrounded : cut);
     const double size = 2.0 * s.particles.radius[i];
     // Scale: the force of u on one side of the grain.
     EXPECT_LT(norm(force[i]), 1e-11 * u * s.thickness * size) << i;
     EXPECT_LT(std::fabs(torque[i]), 1e-11 * u * s.thickness * size * size) << i;
   }
   EXPECT_GT(surrounded, 150);
-  // The walls: u times the wet length (the wall line minus the solid on it) times t, outwards.
+  EXPECT_GT(cut, 20) << "grains the walls cut";
+  // The walls: u times the whole wall length times t, outwards.
   const std::array<double, kWallCount> walls = wall_pressure_forces(n.geometry.gradient, pressure);
   for (int side = 0; side < kWallCount; ++side) {
-    double solid_length = 0.0;
-    for (std::size_t i = 0; i < s.particles.size(); ++i) {
-      Overlap ov;
-      const Vec2 inward = Walls::inward_normal(side);
-      if (halfplane_overlap(s.particles.outline(i), s.particles.vertex_count(i),
-                            s.walls.point(side), inward, ov))
-        solid_length += ov.chord;
-    }
     const double outward = -(side == kLeft || side == kBottom ? 1.0 : -1.0);
-    const double expected = outward * u * s.thickness * (s.walls.length(side) - solid_length);
+    const double expected = outward * u * s.thickness * s.walls.length(side);
     EXPECT_NEAR(walls[side], expected, 1e-10 * u * s.walls.length(side)) << side;
   }
 }

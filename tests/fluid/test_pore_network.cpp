@@ -127,10 +127,10 @@ TEST(PoreNetwork, EmptyBoxIsTwoPoresWhosePressuresEvenOutAsTheClosedForm) {
               1e-9 * v1 * 2e5);
 }
 
-// The rate form's error in the total void is second order and has one sign while walls push
-// grains (fluid/wall_drift.hpp); with WallDrift the void inside the walls is exact at every step:
-// sum_i V_i = t (W H - sum_p area(P n box)), here with all four walls moving, grains pushed
-// through them and spinning.
+// The rate form's error in the total void is second order and has one sign while walls move
+// (fluid/wall_drift.hpp); with WallDrift the void is exact at every step:
+// sum_i V_i = t (W H - sum_p area(P)), every grain whole (its part beyond a wall in the wall
+// pores), here with all four walls moving, grains pushed through them and spinning.
 TEST(PoreNetwork, TotalVoidIsExactAtEveryStepWhileWallsPushGrains) {
   Scene s = test::dense_packing();
   PoreNetwork net(study_water());
@@ -143,17 +143,12 @@ TEST(PoreNetwork, TotalVoidIsExactAtEveryStepWhileWallsPushGrains) {
   s.walls.velocity = {0.02, -0.03, 0.05, -0.04};
   const double dt = 1e-6;
   double worst = 0.0;
+  double solid = 0.0;
+  for (std::size_t i = 0; i < s.particles.size(); ++i)
+    solid += s.shapes[static_cast<std::size_t>(s.particles.shape[i])].area;
   for (int step = 0; step < 100; ++step) {
     drift(s, dt);
     if (net.advance(s.particles, s.walls, dt)) break;
-    const std::vector<Vec2> box{{s.walls.position[kLeft], s.walls.position[kBottom]},
-                                {s.walls.position[kRight], s.walls.position[kBottom]},
-                                {s.walls.position[kRight], s.walls.position[kTop]},
-                                {s.walls.position[kLeft], s.walls.position[kTop]}};
-    double solid = 0.0;
-    for (std::size_t i = 0; i < s.particles.size(); ++i)
-      solid += convex_intersection_area(s.particles.outline(i), s.particles.vertex_count(i),
-                                        box.data(), 4);
     const double exact = s.thickness * (s.walls.area() - solid);
     worst = std::max(worst, std::fabs(net.void_volume() - exact) / exact);
   }

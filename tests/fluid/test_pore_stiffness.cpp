@@ -93,13 +93,15 @@ TEST(PoreStiffness, TheWaterFrequencyIsTheLargestEigenvalueOfTheCoupledGrains) {
 }
 
 // Stiffer water: a grain moving alone pushes its water into the neighbouring pores within the
-// step, so its stiffness grows slowly with Kw (x 1.4 per decade up to 2.2e11 here); when the grains
-// move together the water has nowhere to go, and the largest frequency of all the grains grows
-// faster and pulls away from the grain alone's: 1.5 times it at the study's Kw 2.2e9, 8 times at
-// 2.2e12. This is why the time step follows the coupled grains (Simulation::water_step_bound):
-// bounded by each grain's own stiffness (and a per-pore estimate of it, which saturated
-// altogether), a shear at Kw 2.2e11 and above blew up without any shortening of the step.
-TEST(PoreStiffness, CollectiveWaterStiffnessPullsAwayFromAGrainsOwnAsKwGrows) {
+// step, so its stiffness grows slowly with Kw; when the grains move together the water has less
+// room, and the largest frequency of all the grains is above the grain alone's at every Kw (1.5
+// times it at the study's Kw 2.2e9): this is why the time step follows the coupled grains
+// (water_step_bound, sim/pore_pressure.hpp). With every wetted outline closed (a grain the walls
+// cut no longer pumps water as it moves into a wall, fluid/pore_geometry.hpp) both saturate:
+// 1.75e12, 2.60e12, 3.04e12, 3.16e12 1/s^2 at Kw 2.2e9 to 2.2e12. With the open outlines of
+// before 2026-12-25 the coupled frequency kept growing, to 8 times the grain alone's at 2.2e12,
+// the pumping of the wall-cut grains.
+TEST(PoreStiffness, CollectiveWaterStiffnessExceedsAGrainsOwnAndSaturatesWithKw) {
   const test::Scene s = test::dense_packing();
   const double kw[] = {2.2e9, 2.2e10, 2.2e11, 2.2e12};
   double ratio[4], collective[4];
@@ -113,9 +115,9 @@ TEST(PoreStiffness, CollectiveWaterStiffnessPullsAwayFromAGrainsOwnAsKwGrows) {
     std::printf(
         "Kw %g: largest w^2 of a grain alone %.4g, of all grains %.4g (1/s^2), ratio %.3g\n", kw[k],
         own, collective[k], ratio[k]);
-    if (k > 0) EXPECT_GT(ratio[k], ratio[k - 1]) << "Kw " << kw[k];
+    EXPECT_GT(ratio[k], 1.2) << "Kw " << kw[k];
+    if (k > 0) EXPECT_GT(collective[k], collective[k - 1]) << "Kw " << kw[k];
   }
-  EXPECT_GT(ratio[0], 1.2);
-  EXPECT_GT(ratio[3], 5.0);
-  EXPECT_GT(collective[3] / collective[1], 15.0) << "Kw x 100";
+  EXPECT_LT(collective[3] / collective[2], 1.1) << "saturated: Kw x 10 adds less than 10%";
+  EXPECT_LT(collective[3] / collective[0], 3.0) << "Kw x 1000";
 }

@@ -6,7 +6,7 @@
 // finite state or to a clean polydem::Error. The table below lists every quantity of the files
 // (a new one fails the test until it is added) with what is legal for it. Two files: a jostled
 // pack, and one written during a cylinder shear (its /pore_network: mesh, gradient, pipes, wall
-// faces, grains cut by the walls).
+// faces, the corners' bookkeeping).
 #include <gtest/gtest.h>
 #include <hdf5.h>
 
@@ -118,7 +118,8 @@ const std::map<std::string, Legal>& legal_values() {
       // cannot tell from other legal ones without rebuilding the geometry (the gradient, the wall
       // drift's reference) are legal at 0 and -1; counts, indices, ids and positive quantities
       // are not.
-      {"/pore_network@present", {true, false}},  // 0: no network
+      {"/pore_network@present", {true, false}},    // 0: no network
+      {"/pore_network@geometry", {false, false}},  // only the current pores' geometry reads
       {"/pore_network@settings", {false, false}},
       {"/pore_network@remesh_every", {false, false}},
       {"/pore_network@step_limit", {true, false}},  // 0: no limit
@@ -157,10 +158,6 @@ const std::map<std::string, Legal>& legal_values() {
       {"/pore_network/factor_volumes", {false, false}},
       {"/pore_network@solver_increment_rows", {true, false}},  // 0: no first guess
       {"/pore_network/solver_increment", {true, true}},
-      {"/pore_network@drift_grains_rows", {true, false}},
-      {"/pore_network/drift_grains", {false, false}},
-      {"/pore_network/drift_particle_id", {false, false}},
-      {"/pore_network/drift_pore", {true, false}},
   };
   return table;
 }

@@ -35,6 +35,18 @@ const Simulation& consolidated_sample() {
   return lab->sim;
 }
 
+// A dense sample of 40 grains, where most grains touch a wall.
+const Simulation& small_sample() {
+  static LabSample* lab = [] {
+    auto* made = new LabSample;
+    make_study_sample(made->sim, 40, 11);
+    if (!consolidate(made->sim, kPressure, 0.0))
+      throw Error("the small sample did not consolidate");
+    return made;
+  }();
+  return lab->sim;
+}
+
 // One loose 300-grain sample (consolidated with friction 1, then settled with the material's).
 const Simulation& loose_sample() {
   static LabSample* lab = [] {
@@ -57,11 +69,12 @@ struct Row {
 // The recording writer reads the network after every step, so the step loop completes each
 // pore step before it (sim/pore_pressure.hpp); with watch false nothing reads it between steps.
 // What a test changes from the defaults: the sample (default the dense one), the remesh interval
-// and the pipes' diameter (each when > 0).
+// and the pipes' diameter (each when > 0), and the back pressure u0.
 struct Variation {
   const Simulation* sample = nullptr;
   long remesh_every = 0;
   double diameter = 0.0;
+  double u0 = kU0;
 };
 
 std::vector<Row> undrained_shear(LabSample& lab, Drainage drainage, double kw, double strain,
@@ -71,7 +84,7 @@ std::vector<Row> undrained_shear(LabSample& lab, Drainage drainage, double kw, d
   if (change.diameter > 0.0) sim.lab().cylinder.diameter = change.diameter;
   sim.lab().cylinder.kw = kw;
   if (change.remesh_every > 0) sim.lab().cylinder.remesh_every = change.remesh_every;
-  sim.lab().cylinder.u0 = kU0;
+  sim.lab().cylinder.u0 = change.u0;
   ShearOptions options;
   options.rate = 1.0;
   options.strain = strain;
@@ -136,35 +149,79 @@ TEST(Cylinder, SealedSampleConservesItsWaterAndHoldsTheTotalLateralStress) {
   EXPECT_LT(std::fabs(end.ev), 5e-4);
 }
 
+// Terzaghi: the back pressure u0 only shifts the pressures. A uniform pressure pushes no grain,
+// those the walls cut included, and pushes each wall with u0 t L, which the servo of the total
+// lateral stress holds; so the excess pore pressure, p' and q of a shear do not depend on u0.
+// Until the wall-cut grains' wetted outlines were closed (2026-12-25), u0 pushed those grains
+// into the walls and the walls' contacts booked it as effective stress: on 40 grains at 0.3% u
+// was +54.4, +52.0, -3.9 and -154.7 kPa for u0 = 0, 10 kPa, 300 kPa and 1 MPa; now it is 56.4
+// kPa for all four, to the printed digit.
+TEST(Cylinder, TheBackPressureOnlyShiftsThePressures) {
+  const double back[] = {0.0, 10e3, 300e3, 1e6};
+  for (const Simulation* sample : {&small_sample(), &consolidated_sample()}) {
+    double u[4], p[4], q[4], total[4];
+    for (int k = 0; k < 4; ++k) {
+      LabSample lab;
+      const Variation change{sample, 0, 1800e-6, back[k]};
+      undrained_shear(lab, Drainage::Cylinder, 2.2e9, 0.004, 1000000, false, change);
+      u[k] = excess_pore_pressure(lab.sim);
+      p[k] = particle_mean_stress(lab.sim);
+      q[k] = deviator_stress(love_weber_stress(lab.sim));
+      total[k] = total_mean_stress(lab.sim);
+    }
+    std::printf(
+        "%zu grains, u0 0 / 10 kPa / 300 kPa / 1 MPa: u %.6g %.6g %.6g %.6g Pa, p' %.6g "
+        "%.6g %.6g %.6g Pa\n",
+        sample->particles().size(), u[0], u[1], u[2], u[3], p[0], p[1], p[2], p[3]);
+    EXPECT_GT(std::fabs(u[0]), 0.05 * kPressure) << "the shear moves the pore pressure";
+    for (int k = 1; k < 4; ++k) {
+      EXPECT_NEAR(u[k], u[0], 0.005 * kPressure) << "u0 " << back[k];
+      EXPECT_NEAR(p[k], p[0], 0.005 * kPressure) << "u0 " << back[k];
+      EXPECT_NEAR(q[k], q[0], 0.005 * kPressure) << "u0 " << back[k];
+      // The total stress on the walls is the effective one plus the absolute pressure.
+      EXPECT_NEAR(total[k] - back[k], total[0] - back[0], 0.005 * kPressure) << "u0 " << back[k];
+    }
+  }
+}
+
 TEST(Cylinder, StiffWaterApproachesTheConstantVolumeMethodAndSoftWaterLetsTheVolumeChange) {
-  LabSample cv_lab, stiff_lab, soft_lab;
+  LabSample cv_lab, stiff_lab, soft_lab, even_stiff_lab, even_soft_lab;
   const double strain = 0.01;
   const auto cv = undrained_shear(cv_lab, Drainage::ConstantVolume, 0.0, strain, 1000000);
   const auto stiff = undrained_shear(stiff_lab, Drainage::Cylinder, 2.2e9, strain, 1000000);
   const auto soft = undrained_shear(soft_lab, Drainage::Cylinder, 2.2e7, strain, 1000000);
+  // Pipes of 1800 um (256 times the conductance) keep the pores' pressures even.
+  const Variation even{nullptr, 0, 1800e-6};
+  const auto even_stiff =
+      undrained_shear(even_stiff_lab, Drainage::Cylinder, 2.2e9, strain, 1000000, true, even);
+  const auto even_soft =
+      undrained_shear(even_soft_lab, Drainage::Cylinder, 2.2e7, strain, 1000000, true, even);
   const double u_cv = cv.back().u, u_stiff = stiff.back().u, u_soft = soft.back().u;
   ASSERT_GT(std::fabs(u_cv), 20e3);
-  // Measured (300 grains, 1% strain), with the water's forces on the grains: u 47.2 kPa constant
-  // volume, 38.4 kPa at Kw 2.2e9, 36.1 kPa at Kw 2.2e7; ev 7.7e-5 and 3.5e-4; p 379 and 382 kPa
-  // (+0.7%), q 452 and 463 kPa (+2.4%). (Before the grains felt the water, the cylinder gave 46.3
-  // kPa.) The gap in u, 2.3% of p', is a rate effect of the pipes' finite conductance: at 1/s
-  // neighbouring pores differ by about 50 kPa (standard deviation, 1000 grains at 1%), and at a
-  // quarter of the rate the pressure range narrows by about 2.5 times and the gap in u falls to
-  // 1.4% of p'. So u is compared on the scale of the effective stress. The softer water is
-  // further away, its area changing more.
+  // Measured (300 grains, 1% strain; kPa): u 47.2 constant volume; with the study's 450 um pipes
+  // 50.1 at Kw 2.2e9 and 45.8 at 2.2e7, with pipes of 1800 um 46.7 and 42.6. Until the wall-cut
+  // grains' wetted outlines were closed (2026-12-25) the cylinder gave 38.4 and 36.1 with the
+  // study's pipes: the uniform pressure pushed those grains into the walls, which the servo counted
+  // as effective stress (2.3% of p' apart then, 0.8% now). What is left with the study's pipes is a
+  // rate effect of their finite conductance: at 1/s neighbouring pores differ by tens of kPa, and
+  // there the softer water happens to be closer; with pressures kept even by larger pipes the
+  // stiffer water is the closer, as the reference study found. So u is compared on the scale of the
+  // effective stress.
   const double p_cv = mean_stress(love_weber_stress(cv_lab.sim));
   const double p_stiff = mean_stress(love_weber_stress(stiff_lab.sim));
-  EXPECT_NEAR(u_stiff, u_cv, 0.04 * p_cv);
-  EXPECT_LT(std::fabs(u_stiff - u_cv), std::fabs(u_soft - u_cv));
+  EXPECT_NEAR(u_stiff, u_cv, 0.01 * p_cv);
+  EXPECT_NEAR(u_soft, u_cv, 0.01 * p_cv);
+  EXPECT_LT(std::fabs(even_stiff.back().u - u_cv), std::fabs(even_soft.back().u - u_cv));
   EXPECT_GT(std::fabs(soft.back().ev), std::fabs(stiff.back().ev));
   const double q_cv = deviator_stress(love_weber_stress(cv_lab.sim));
   const double q_stiff = deviator_stress(love_weber_stress(stiff_lab.sim));
   EXPECT_NEAR(q_stiff, q_cv, 0.05 * q_cv);
   EXPECT_NEAR(p_stiff, p_cv, 0.03 * p_cv);
   std::printf(
-      "u: constant volume %.0f, Kw 2.2e9 %.0f, Kw 2.2e7 %.0f Pa; ev %.2e / %.2e; q %.0f / "
-      "%.0f Pa; p %.0f / %.0f Pa\n",
-      u_cv, u_stiff, u_soft, stiff.back().ev, soft.back().ev, q_cv, q_stiff, p_cv, p_stiff);
+      "u: constant volume %.0f, Kw 2.2e9 %.0f, Kw 2.2e7 %.0f Pa (1800 um: %.0f, %.0f); ev %.2e / "
+      "%.2e; q %.0f / %.0f Pa; p %.0f / %.0f Pa\n",
+      u_cv, u_stiff, u_soft, even_stiff.back().u, even_soft.back().u, stiff.back().ev,
+      soft.back().ev, q_cv, q_stiff, p_cv, p_stiff);
 }
 
 // The same comparison on a loose sample, which contracts: the pore pressure rises towards the
