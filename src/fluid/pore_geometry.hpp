@@ -3,14 +3,22 @@
 // gradient with respect to the grains' and walls' coordinates, pore centres and pipe conductances.
 //
 // Void volume of pore i (triangle T_i, slab thickness t):
-//   V_i = t * (area(T_i) - sum over all polygons P of area(P clipped to T_i)),
-// every polygon that reaches into the triangle, not only its three particles. Overlapping
-// particles (the contacts of the penalty model) have their common area subtracted twice, as the
-// solid area of the void ratio counts it twice, and as the pressure forces need: the pressure acts
-// on each grain's whole outline, so that a uniform pressure pushes no grain (not even into its
-// neighbours along the overlap), and as the power balance then needs. V_i can be zero or negative
-// where overlapping grains fill a triangle (fluid/pore_network.hpp says how the water is kept
-// there).
+//   V_i = t * (area(T_i) - sum over all polygons P of area(P clipped to T_i)
+//                        - sum over the wall edges e of T_i of area(P clipped to S_e)),
+// every polygon that reaches into the triangle, not only its three particles, and for a pore on
+// a wall the grains' parts beyond its wall edge: S_e is the strip beyond edge e between the
+// outward perpendiculars at its two wall points (at a corner the diagonal, where the strips of
+// the two walls meet), so that the strips cover everything beyond the walls once. Every grain's
+// whole area is then solid of the pores, and sum_i V_i = t (W H - sum_P area(P)), the void of
+// the void ratio. Overlapping particles (the contacts of the penalty model) have their common
+// area subtracted twice, as the solid area of the void ratio counts it twice. Both are what the
+// pressure forces need: the pressure acts on each grain's whole outline, closed also where the
+// grain presses into a wall or a neighbour, so that a uniform pressure pushes no grain (not
+// into its neighbours along the overlap, nor into a wall: with only its part inside the walls
+// wetted it would be pushed into the wall with u t times its chord on the wall line, which the
+// wall's contacts would carry as effective stress), and pushes each wall with u t times its
+// whole length. V_i can be zero or negative where overlapping grains fill a triangle
+// (fluid/pore_network.hpp says how the water is kept there).
 //
 // Volume gradient (the rate form): the coordinates are q = (x_p, y_p, theta_p) of every particle
 // and the four wall positions. The triangle's vertices move with their particle's centroid or
@@ -22,7 +30,12 @@
 //    e = (X_a -> X_b), outward normal integral N_e = rot_-90(X_b - X_a), velocity linear along it,
 //      dV_i/dX_a += t N_e (1/2 - sum_P int_P (1 - s) ds),  dV_i/dX_b += t N_e (1/2 - sum_P int_P s
 //      ds)
-//    over the parameter intervals [s0, s1] of the edge inside each polygon P.
+//    over the parameter intervals [s0, s1] of the edge inside each polygon P. A wall edge sweeps
+//    no solid (what it moves across is in T_i on one side and in S_e on the other): only its
+//    1/2 terms;
+//  - the particle boundary beyond a wall edge, inside S_e, as inside T_i above;
+//  - the strip's two sides, which move with their wall points: for the side from X_a outwards,
+//    dV_i/dX_a -= t N_side (the fraction of the side inside polygons), likewise at X_b.
 // G = dV/dq is the exact derivative of the exact V above (no approximation); manual/physics.md
 // (Rate form and forces) writes dV/dt = -B v with B = -G. The pressure forces are G^T u
 // (fluid/pore_forces.hpp): the water's power u . dV/dt equals the work rate on grains and walls,

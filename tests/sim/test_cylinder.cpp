@@ -47,6 +47,18 @@ const Simulation& small_sample() {
   return lab->sim;
 }
 
+// A loose 300-grain sample at 100 kPa, which liquefies within 0.5% of undrained shear.
+const Simulation& liquefying_sample() {
+  static LabSample* lab = [] {
+    auto* made = new LabSample;
+    make_study_sample(made->sim, 300, 21);
+    if (!consolidate_loose(made->sim, 100e3))
+      throw Error("the liquefying test sample did not consolidate");
+    return made;
+  }();
+  return lab->sim;
+}
+
 // One loose 300-grain sample (consolidated with friction 1, then settled with the material's).
 const Simulation& loose_sample() {
   static LabSample* lab = [] {
@@ -230,8 +242,8 @@ TEST(Cylinder, StiffWaterApproachesTheConstantVolumeMethodAndSoftWaterLetsTheVol
 // local excess pressures hold the grains apart: q 17% above the constant volume's. With pipes that
 // keep the pressures even, the two methods agree, and the stiffer water is the closer.
 // Measured at 1% strain (300 grains; kPa): constant volume p' 110.6, q 50.5; D 1800 um (256x
-// the conductance): Kw 2.2e9 p' 106.8, q 48.2 (pores 107.1 to 109.9), Kw 2.2e7 p' 133.1, q 56.0;
-// D 450 um, Kw 2.2e9: p' 113.6, q 59.2. (At 0.5%, D 1800 um: 171.0 / 69.3 against 171.7 / 70.5.)
+// the conductance): Kw 2.2e9 p' 108.8, q 50.2 (pores 124.8 to 128.6 absolute), Kw 2.2e7 p' 137.6,
+// q 58.9 (2026-12-25; with the open wetted outlines of before, Kw 2.2e9 gave p' 106.8, q 48.2).
 TEST(Cylinder, OnALooseSampleEvenPressuresApproachTheConstantVolumeMethod) {
   const double strain = 0.01;
   Variation loose, wide_pipes;
@@ -258,6 +270,55 @@ TEST(Cylinder, OnALooseSampleEvenPressuresApproachTheConstantVolumeMethod) {
   EXPECT_NEAR(q_stiff, q_cv, 0.06 * q_cv);
   EXPECT_LT(std::fabs(p_stiff - p_cv), std::fabs(p_soft - p_cv)) << "stiffer water is closer";
   EXPECT_LT(std::fabs(q_stiff - q_cv), std::fabs(q_soft - q_cv)) << "stiffer water is closer";
+}
+
+// Through liquefaction: with pipes that keep the pores even, the cylinder method reads the same
+// excess pore pressure as the constant-volume method, u / s3'(start) near 1, and on every row the
+// lateral walls' contact stress is the grains' own effective stress plus the dynamic stress
+// (boundary = Love-Weber + dynamic). Until the wall-cut grains' wetted outlines were closed
+// (2026-12-25) a liquefied cylinder sample kept its lateral walls' contact stress at 14-19 kPa
+// against the grains' 1-2 kPa (the water's push on the grains along the walls) and read u/s3'
+// 0.84 against 1.0 (500 grains at 100 kPa); now wxx and sxx agree to tens of Pa after
+// liquefaction.
+TEST(Cylinder, ALiquefiedSampleReadsTheSamePorePressureByBothMethods) {
+  const double confining = 100e3;
+  double ratio[2], worst_identity[2] = {0.0, 0.0}, lowest_p[2];
+  const Drainage modes[2] = {Drainage::ConstantVolume, Drainage::Cylinder};
+  for (int m = 0; m < 2; ++m) {
+    LabSample lab;
+    Simulation& sim = lab.sim;
+    copy_state(liquefying_sample(), sim);
+    sim.lab().cylinder.kw = 2.2e9;
+    sim.lab().cylinder.diameter = 1800e-6;
+    sim.lab().cylinder.u0 = kU0;
+    ShearOptions options;
+    options.rate = 1.0;
+    options.strain = 0.02;
+    options.drainage = modes[m];
+    prepare_shear(sim, options);
+    lowest_p[m] = confining;
+    long steps = 0;
+    sim.add_writer(std::make_unique<StepWatcher>([&](const Simulation& s) {
+      if (++steps % 500) return;
+      const Stress2 walls = boundary_stress(s), inside = love_weber_stress(s);
+      const Stress2 dynamic = dynamic_stress(s);
+      worst_identity[m] = std::max({worst_identity[m], std::fabs(walls.xx - inside.xx - dynamic.xx),
+                                    std::fabs(walls.yy - inside.yy - dynamic.yy)});
+      lowest_p[m] = std::min(lowest_p[m], mean_stress(inside));
+    }));
+    shear(sim, options);
+    ratio[m] = excess_pore_pressure(sim) / sim.lab().lateral_stress0;
+  }
+  std::printf(
+      "liquefied at 2%%: u / s3'(start) %.4f constant volume, %.4f cylinder; lowest p' "
+      "%.3g / %.3g Pa; boundary - (Love-Weber + dynamic) at most %.3g / %.3g Pa\n",
+      ratio[0], ratio[1], lowest_p[0], lowest_p[1], worst_identity[0], worst_identity[1]);
+  for (int m = 0; m < 2; ++m) {
+    EXPECT_GT(ratio[m], 0.95) << "liquefied, method " << m;
+    EXPECT_LT(lowest_p[m], 0.05 * confining) << "method " << m;
+    EXPECT_LT(worst_identity[m], 0.005 * confining) << "method " << m;
+  }
+  EXPECT_NEAR(ratio[1], ratio[0], 0.05 * ratio[0]);
 }
 
 // With two threads the first one completes the pore step of the last drift while the other
