@@ -54,12 +54,6 @@ std::string prepare_shear(Simulation& sim, const ShearOptions& options) {
     os << "the pore water's stiffness shortens the time step from " << contacts << " s to "
        << limited << " s";
   }
-  if (c.kw > kRealWaterBulkModulus && sim.particles().size() < kFewGrainsForStiffWater) {
-    if (os.tellp() > 0) os << "; and ";
-    os << "with water stiffer than real water (Kw " << c.kw << " Pa) on " << sim.particles().size()
-       << " grains the mean pore pressure moves with the time step (undrained manual): check u "
-          "against a shorter fixed step";
-  }
   return os.str();
 }
 

@@ -21,12 +21,6 @@ class Simulation;
 enum class Drainage { Drained, ConstantVolume, Cylinder };
 const char* drainage_name(Drainage d);
 
-// Real water's bulk modulus (Pa), and the sample size below which a cylinder shear with stiffer
-// water warns: on 12 to 80 grains the mean pore pressure at the automatic step was 14% to 130%
-// (and on 12 grains orders of magnitude) away from its value at a step ten times shorter, on 300
-// and 1000 grains within 0.6% of p' (manual/validation.md, 2026-12-17).
-constexpr double kRealWaterBulkModulus = 2.2e9;
-constexpr std::size_t kFewGrainsForStiffWater = 300;
 
 // Lab state. Every field is state: a restart must save and restore all of them.
 struct Laboratory {
@@ -191,9 +185,8 @@ ShearOptions resume_options(const Simulation& sim, double strain = 0.0);
 // (started at the current state, every pore at u0, when there is none yet or the shear is not
 // resumed; the water then changes the time step). Removes a network left by an earlier cylinder
 // shear when this one is drained or at constant volume. Returns a warning (empty if none) when
-// the water shortens the time step, when a fixed step is longer than the water allows, or when
-// the water is stiffer than real water on fewer than kFewGrainsForStiffWater grains; the caller
-// shows it.
+// the water shortens the time step, or when a fixed step is longer than the water allows; the
+// caller shows it.
 std::string prepare_shear(Simulation& sim, const ShearOptions& options);
 
 // The inertial cap reads the particles' mean effective stress p' (Love-Weber, Pa), a measurement

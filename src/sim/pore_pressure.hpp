@@ -124,7 +124,7 @@ constexpr double kWaterStepFraction = 0.3;
 // with stiff water belongs to a collective motion that a grain's own stiffness misses. Measured
 // on consolidated samples of 12 to 1000 grains at Kw 2.2e10 and 2.2e11 (2026-12-17): no shear
 // blew up at 0.5 of it, and on 300 and 1000 grains the pore pressures are those of a step five to
-// ten times shorter within 0.6% of p' (on tens of grains they are not: kFewGrainsForStiffWater);
+// ten times shorter within 0.6% of p' (on tens of grains too since the wetted outlines closed);
 // at Kw 2.2e12 and 1e13 the lateral servo of the cylinder method feeds that motion and some
 // shears blew up at 0.4 and 0.5, which is why `undrained` takes Kw up to kMaxWaterBulkModulus
 // only (manual/validation.md).

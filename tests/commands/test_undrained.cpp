@@ -58,9 +58,11 @@ TEST_F(DeckTest, CylinderShearNeedsASampleThatPressesOnItsLateralWalls) {
   EXPECT_FALSE(sim().lab().shearing);
 }
 
-// Water stiffer than real water on a small sample: the mean pore pressure moves with the time
-// step there (manual/validation.md), and the shear says so; with real water it does not warn.
-TEST_F(DeckTest, CylinderShearWarnsOfStiffWaterOnASmallSample) {
+// Water stiffer than real water on a small sample: the shear runs without a warning (until the
+// wall-cut grains' wetted outlines were closed on 2026-12-25 the mean pore pressure moved with
+// the time step on tens of grains, and the shear warned; Cylinder.StiffWaterOnASmallSample...
+// checks that it no longer does).
+TEST_F(DeckTest, CylinderShearOfStiffWaterOnASmallSampleRunsWithoutWarning) {
   const std::string restart = write_file("sample.h5", "");
   run("shape sq vertices -0.0005 -0.0005 0.0005 -0.0005 0.0005 0.0005 -0.0005 0.0005\n"
       "material sand density 2650 kn 2e8 ks 1e8 friction 0.5\n"
@@ -73,13 +75,9 @@ TEST_F(DeckTest, CylinderShearWarnsOfStiffWaterOnASmallSample) {
   const std::string shear =
       " viscosity 1e-3 diameter 450e-6 u0 10e3\n"
       "shear axial rate 10 strain 0.0001\n";
-  clear_output();
-  run("clear\nread_restart " + restart + "\nundrained cylinder kw 2.2e9" + shear);
-  EXPECT_EQ(output().find("stiffer than real water"), std::string::npos) << output();
-  clear_output();
-  run("clear\nread_restart " + restart + "\nundrained cylinder kw 2.2e10" + shear);
-  EXPECT_NE(output().find("with water stiffer than real water (Kw 2.2e+10 Pa) on 12 grains the "
-                          "mean pore pressure moves with the time step"),
-            std::string::npos)
-      << output();
+  for (const char* kw : {"2.2e9", "2.2e10", "2.2e11"}) {
+    clear_output();
+    run("clear\nread_restart " + restart + "\nundrained cylinder kw " + kw + shear);
+    EXPECT_EQ(output().find("WARNING"), std::string::npos) << kw << ": " << output();
+  }
 }

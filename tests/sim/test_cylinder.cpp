@@ -414,6 +414,37 @@ TEST(Cylinder, APendingPoreStepIsNeitherReadNorRunTwice) {
   EXPECT_THROW(pores.pair_phase(sim), Error);
 }
 
+// The same water on 40 grains, most of them along a wall: the pore pressures do not move with the
+// step either. With the open wetted outlines of before 2026-12-25 they did on tens of grains
+// (80 grains at Kw 2.2e11, 0.1% at 10/s: u 84.1 kPa at the automatic step against 37.0 at a
+// tenth; 12 squares at 2.2e10: 7.3 MPa against 55 kPa): the wall-cut grains pumped water as they
+// moved into the walls. Now 30 and 80 grains at 2.2e11 agree within 0.3% of p' (27.2 / 26.7 and
+// 39.4 / 39.5 kPa), 12 squares within 0.1 kPa.
+TEST(Cylinder, StiffWaterOnASmallSampleGivesPressuresThatDoNotMoveWithTheStep) {
+  double u[2], p[2];
+  for (int k = 0; k < 2; ++k) {
+    LabSample lab;
+    Simulation& sim = lab.sim;
+    copy_state(small_sample(), sim);
+    sim.lab().cylinder.kw = 2.2e11;
+    sim.lab().cylinder.u0 = kU0;
+    ShearOptions options;
+    options.rate = 1.0;
+    options.strain = 0.003;
+    options.drainage = Drainage::Cylinder;
+    prepare_shear(sim, options);
+    if (k == 1) sim.set_timestep(0.2 * sim.timestep());
+    shear(sim, options);
+    u[k] = excess_pore_pressure(sim);
+    p[k] = particle_mean_stress(sim);
+  }
+  std::printf("40 grains, Kw 2.2e11: u %.5g / %.5g Pa, p' %.6g / %.6g Pa\n", u[0], u[1], p[0],
+              p[1]);
+  EXPECT_GT(std::fabs(u[1]), 0.05 * p[1]);
+  EXPECT_NEAR(u[0], u[1], 0.005 * p[1]);
+  EXPECT_NEAR(p[0], p[1], 0.005 * p[1]);
+}
+
 // Water 100 times stiffer than real water (the largest Kw `undrained` takes) on the dense
 // sample: the automatic step follows the fastest collective motion of grains and water
 // (Simulation::water_step_bound), and the shear neither blows up nor rings. Bounded by each
