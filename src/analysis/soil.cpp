@@ -1,5 +1,6 @@
 #include "analysis/soil.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "boundary/servo.hpp"
@@ -161,7 +162,17 @@ double excess_pore_pressure(const Simulation& sim) {
 PoreWaterReading pore_water(const Simulation& sim) {
   PoreWaterReading r;
   const PorePressure* water = sim.find_force<PorePressure>();
-  if (!water) return r;
+  if (!water) {
+    // Constant volume with cavitation: the volume beyond A0 is vapour.
+    const Laboratory& lab = sim.lab();
+    if (lab.sheared && lab.shear_drainage == Drainage::ConstantVolume && lab.cylinder.cavitates() &&
+        sim.boundary().present()) {
+      // Round-off of the held area (1e-16 of it) is no vapour.
+      const double beyond = sim.boundary().area() - lab.area0;
+      if (beyond > 1e-12 * lab.area0) r.vapour = sim.thickness() * beyond;
+    }
+    return r;
+  }
   const PoreNetwork& net = water->network();
   const double u0 = net.settings().u0;
   r.umin = net.min_pressure() - u0;
@@ -169,6 +180,9 @@ PoreWaterReading pore_water(const Simulation& sim) {
   r.pores = static_cast<double>(net.pore_count());
   r.water = net.water();
   for (double q : net.drain_flow()) r.drain_flow += q;
+  r.vapour = net.vapour_volume();
+  if (net.pore_count() > 0)
+    r.cavitated_fraction = static_cast<double>(net.cavitated_pores()) / net.pore_count();
   return r;
 }
 

@@ -91,6 +91,9 @@ struct PoreWaterReading {
   double pores = 0.0;             // number of pores
   double water = 0.0;             // W = sum_i V_i (1 + u_i / Kw) (m^3)
   double drain_flow = 0.0;        // net flow into the open reservoirs (m^3/s)
+  // The cavitated volume (m^3): sum_i Phi_i, or by constant volume t (A - A0) beyond A0.
+  double vapour = 0.0;
+  double cavitated_fraction = 0.0;  // of the pores, holding vapour (0 by constant volume)
 };
 PoreWaterReading pore_water(const Simulation& sim);
 

@@ -64,6 +64,8 @@ const std::map<std::string, Getter>& getters() {
       {"npores", [](const Simulation& s) { return pore_water(s).pores; }},
       {"water", [](const Simulation& s) { return pore_water(s).water; }},
       {"qdrain", [](const Simulation& s) { return pore_water(s).drain_flow; }},
+      {"vapour", [](const Simulation& s) { return pore_water(s).vapour; }},
+      {"cavfrac", [](const Simulation& s) { return pore_water(s).cavitated_fraction; }},
       {"ptot", [](const Simulation& s) { return total_mean_stress(s); }},
       {"wxx",
        [](const Simulation& s) { return pair_stress(active_walls(s), kPairX, s.thickness()); }},

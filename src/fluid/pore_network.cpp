@@ -30,6 +30,22 @@ const SettingRange* water_setting_out_of_range(const PoreNetworkSettings& s, dou
   return nullptr;
 }
 
+std::string cavitation_problem(const PoreNetworkSettings& s) {
+  if (!s.cavitates() && s.vapour_pressure == -std::numeric_limits<double>::infinity()) return "";
+  std::ostringstream os;
+  if (!kPorePressureRange.holds(s.vapour_pressure)) {
+    os << "cavitation PV (the vapour pressure, Pa) must be in [" << kPorePressureRange.lo << ", "
+       << kPorePressureRange.hi << "]";
+    return os.str();
+  }
+  if (!(s.vapour_pressure < s.u0)) {
+    os << "cavitation PV (the vapour pressure, " << s.vapour_pressure << " Pa) must be below u0 ("
+       << s.u0 << " Pa): the water starts liquid";
+    return os.str();
+  }
+  return "";
+}
+
 PoreNetwork::PoreNetwork(const PoreNetworkSettings& settings)
     : settings_(settings),
       solver_(settings.solver, settings.tolerance, settings.refactor_iterations) {
@@ -128,6 +144,13 @@ double weighted_sum(const std::vector<double>& a, const std::vector<double>& b) 
 void PoreNetwork::remesh(const Particles& particles, const Walls& walls) {
   const double t = settings_.thickness, kw = settings_.kw;
   const bool first = mesh_.pore_count() == 0;
+  // Vapour, if any, travels as the pressure its pore's water would have if it were stretched to
+  // fill the void, u* = PV - Kw Phi / S (the same water, W = V + S u* / Kw): remapped and shifted
+  // as any pressure, and turned back into vapour below PV at the end.
+  if (settings_.cavitates() && !first)
+    for (std::size_t k = 0; k < vapour_.size(); ++k)
+      if (vapour_[k] > 0.0)
+        pressure_[k] = settings_.vapour_pressure - kw * vapour_[k] / storage_[k];
   PoreMesh mesh = build_pore_mesh(particles, walls, settings_.spacing, first ? nullptr : &mesh_);
   std::vector<Vec2> positions;
   polydem::vertex_positions(mesh, particles, walls, positions);
@@ -172,6 +195,14 @@ void PoreNetwork::remesh(const Particles& particles, const Walls& walls) {
   floor_ = std::move(floor);
   pressure_ = std::move(pressure);
   set_storage();
+  if (settings_.cavitates()) {
+    vapour_.assign(n, 0.0);
+    for (std::size_t k = 0; k < n; ++k)
+      if (pressure_[k] < settings_.vapour_pressure) {
+        vapour_[k] = storage_[k] * (settings_.vapour_pressure - pressure_[k]) / kw;
+        pressure_[k] = settings_.vapour_pressure;
+      }
+  }
 
   const std::vector<double> lengths = pipe_lengths(mesh_, positions);
   pipe_conductance_.resize(lengths.size());
@@ -201,8 +232,11 @@ bool PoreNetwork::advance(const Particles& particles, const Walls& walls,
   for (std::size_t i = 0; i < n; ++i) next_storage_[i] = std::max(next_volume_[i], floor_[i]);
   std::array<double, kWallCount> drain_pressure{};
   for (int s = 0; s < kWallCount; ++s) drain_pressure[s] = drains_[s].pressure;
-  last_solve_ = solver_.step(volume_, next_volume_, storage_, next_storage_, pressure_,
-                             settings_.kw, dt, drain_pressure, drain_flow_);
+  Cavitation cavitation{settings_.vapour_pressure, &vapour_, &next_vapour_};
+  last_solve_ =
+      solver_.step(volume_, next_volume_, storage_, next_storage_, pressure_, settings_.kw, dt,
+                   drain_pressure, drain_flow_, settings_.cavitates() ? &cavitation : nullptr);
+  if (settings_.cavitates()) vapour_.swap(next_vapour_);
   for (int s = 0; s < kWallCount; ++s) drained_volume_[s] += dt * drain_flow_[s];
   volume_.swap(next_volume_);
   storage_.swap(next_storage_);  // max(V, F) of the new volumes, as set_storage would make it
@@ -311,7 +345,14 @@ PoreNetwork::Loads PoreNetwork::add_loads(Vec2* force, double* torque) const {
 }
 
 double PoreNetwork::water() const {
-  return sum_of(volume_) + weighted_sum(storage_, pressure_) / settings_.kw;
+  return sum_of(volume_) + weighted_sum(storage_, pressure_) / settings_.kw - vapour_volume();
+}
+
+double PoreNetwork::vapour_volume() const { return sum_of(vapour_); }
+
+std::size_t PoreNetwork::cavitated_pores() const {
+  return static_cast<std::size_t>(
+      std::count_if(vapour_.begin(), vapour_.end(), [](double phi) { return phi > 0.0; }));
 }
 
 double PoreNetwork::void_volume() const { return sum_of(volume_); }

@@ -39,7 +39,9 @@
 // (l t)^2 / (dt C) (added_stiffness), whatever its volume. Pipe lengths are floored at
 // kMinPipeLength * spacing. Nothing divides by a void volume that can vanish.
 #include <array>
+#include <cmath>
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -79,6 +81,10 @@ struct PoreNetworkSettings {
   // a remesh costs the contact loop of the next hundred steps more than its own time
   // (manual/commands/undrained.md has the measurements and the effect on the results).
   long remesh_every = 1000;
+  // `cavitation PV`: the absolute pressure at which a pore's water turns to vapour
+  // (fluid/pressure_solver.hpp, Cavitation); -infinity: none (the water takes any tension).
+  double vapour_pressure = -std::numeric_limits<double>::infinity();
+  bool cavitates() const { return std::isfinite(vapour_pressure); }
   double thickness = 1.0;  // slab thickness t (m)
   double spacing = 0.0;    // wall-point spacing (m); <= 0: the mean particle size at start
   SolverKind solver = SolverKind::kKeptFactor;
@@ -112,6 +118,10 @@ std::string range_text(const SettingRange& range);
 // The first of kw, viscosity, diameter and u0 out of its range (null when none), and its value.
 const SettingRange* water_setting_out_of_range(const PoreNetworkSettings& settings,
                                                double* value = nullptr);
+
+// The vapour pressure of `cavitation PV`, when set: within u0's range and below u0 (the water
+// starts liquid). Empty when it holds (or without cavitation), else what is wrong.
+std::string cavitation_problem(const PoreNetworkSettings& settings);
 
 // A wall's reservoir: open (pores along the wall exchange water with it at `pressure`) or closed.
 struct Drain {
@@ -188,12 +198,14 @@ public:
   // Cheap readings.
   const PoreNetworkSettings& settings() const { return settings_; }
   std::size_t pore_count() const { return mesh_.pore_count(); }
-  double water() const;           // W = sum_i (V_i + S_i u_i / Kw), m^3
-  double void_volume() const;     // sum_i V_i, m^3 (the void inside the walls)
-  double storage_volume() const;  // sum_i S_i, m^3
-  double mean_pressure() const;   // storage-weighted mean of u, Pa (absolute)
-  double min_pressure() const;    // Pa
-  double max_pressure() const;    // Pa
+  double water() const;                 // W = sum_i (V_i - Phi_i + S_i u_i / Kw), m^3
+  double vapour_volume() const;         // sum_i Phi_i, m^3 (0 without cavitation)
+  std::size_t cavitated_pores() const;  // pores holding vapour
+  double void_volume() const;           // sum_i V_i, m^3 (the void inside the walls)
+  double storage_volume() const;        // sum_i S_i, m^3
+  double mean_pressure() const;         // storage-weighted mean of u, Pa (absolute)
+  double min_pressure() const;          // Pa
+  double max_pressure() const;          // Pa
   const std::array<double, kWallCount>& drain_flow() const { return drain_flow_; }          // m^3/s
   const std::array<double, kWallCount>& drained_volume() const { return drained_volume_; }  // m^3
   long steps_since_remesh() const { return steps_since_remesh_; }
@@ -212,6 +224,8 @@ public:
   const std::vector<double>& pressure() const { return pressure_; }
   const std::vector<double>& volume() const { return volume_; }    // rate-form V_i (m^3)
   const std::vector<double>& storage() const { return storage_; }  // S_i (m^3)
+  // Phi_i (m^3): each pore's vapour; empty without cavitation.
+  const std::vector<double>& vapour() const { return vapour_; }
   const FlowLinks& links() const { return solver_.links(); }
   const PressureSolver& solver() const { return solver_; }
 
@@ -246,6 +260,7 @@ private:
   std::vector<double> volume_;                               // V_i, rate form
   std::vector<double> storage_;                              // S_i = max(V_i, F_i)
   std::vector<double> pressure_;                             // u_i, absolute (Pa)
+  std::vector<double> vapour_;                               // Phi_i (cavitation only)
   std::vector<double> pipe_conductance_, face_conductance_;  // per pipe, per wall face
   std::array<Drain, kWallCount> drains_{};
   bool drains_changed_ = false;
@@ -257,7 +272,7 @@ private:
   RemeshReport last_remesh_;
   long steps_since_remesh_ = 0;
   // Work vectors.
-  std::vector<double> next_volume_, next_storage_;
+  std::vector<double> next_volume_, next_storage_, next_vapour_;
 };
 
 struct PoreNetwork::State {
@@ -275,6 +290,7 @@ struct PoreNetwork::State {
   std::vector<double> floor, pipe_conductance, face_conductance;
   // Pore state.
   std::vector<double> volume, pressure;
+  std::vector<double> vapour;  // empty without cavitation
   std::array<Drain, kWallCount> drains{};
   std::array<double, kWallCount> drain_flow{}, drained_volume{};
   long steps_since_remesh = 0;
@@ -286,6 +302,7 @@ struct PoreNetwork::State {
   // increment (the next step's first guess).
   std::vector<double> factor_volumes, solver_increment;
   double factor_kw = 0.0, factor_dt = 0.0;
+  std::vector<char> factor_held;  // with cavitation: the pores the factor holds at PV
 };
 
 }  // namespace polydem

@@ -30,13 +30,17 @@ PoreNetwork::State PoreNetwork::state(const Particles& particles) const {
   s.face_conductance = face_conductance_;
   s.volume = volume_;
   s.pressure = pressure_;
+  s.vapour = vapour_;
   s.drains = drains_;
   s.drain_flow = drain_flow_;
   s.drained_volume = drained_volume_;
   s.steps_since_remesh = steps_since_remesh_;
   // A factor that the next step renews anyway (after a remesh) is not saved: the continued run
   // must renew it at the same step.
-  if (solver_.has_factor()) s.factor_volumes = solver_.factor_volumes();
+  if (solver_.has_factor()) {
+    s.factor_volumes = solver_.factor_volumes();
+    s.factor_held = solver_.factor_held();
+  }
   s.factor_kw = solver_.factor_kw();
   s.factor_dt = solver_.factor_dt();
   s.solver_increment = solver_.last_increment();
@@ -96,6 +100,9 @@ PoreNetwork PoreNetwork::from_state(const State& s, const Particles& particles,
   net.face_conductance_ = s.face_conductance;
   net.volume_ = s.volume;
   net.pressure_ = s.pressure;
+  if (s.settings.cavitates() != (s.vapour.size() == pores))
+    throw Error("pore network state: one vapour volume per pore with cavitation, none without");
+  net.vapour_ = s.vapour;
   net.drains_ = s.drains;
   net.drain_flow_ = s.drain_flow;
   net.drained_volume_ = s.drained_volume;
@@ -108,8 +115,12 @@ PoreNetwork PoreNetwork::from_state(const State& s, const Particles& particles,
   drift.corner_pore = s.drift_corner_pore;
   drift.corner_applied = s.drift_corner_applied;
   if (!s.solver_increment.empty()) net.solver_.restore_increment(s.solver_increment);
-  if (!s.factor_volumes.empty())
+  if (!s.factor_volumes.empty()) {
     net.solver_.restore_factor(s.factor_volumes, s.factor_kw, s.factor_dt);
+    if (!s.factor_held.empty() && s.factor_held.size() != pores)
+      throw Error("pore network state: one held flag per pore for the factor");
+    net.solver_.restore_factor_held(s.factor_held);
+  }
   return net;
 }
 

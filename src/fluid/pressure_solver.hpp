@@ -51,9 +51,27 @@ struct FlowLinks {
 };
 
 struct SolveReport {
-  int iterations = 0;       // corrections after the first solve (0 for Cholesky)
-  double error = 0.0;       // bound on every pore's error of u' (Pa), kKeptFactor only
-  bool factorised = false;  // a factorisation was done in this step
+  int iterations = 0;         // corrections after the first solve (0 for Cholesky)
+  double error = 0.0;         // bound on every pore's error of u' (Pa), kKeptFactor only
+  bool factorised = false;    // a factorisation was done in this step
+  int cavitation_rounds = 0;  // solves of the cavitation's active set (0 without cavitation)
+  int cavitated = 0;          // pores holding vapour after the step
+};
+
+// Cavitation (`undrained cylinder ... cavitation PV`): no pore's pressure falls below the vapour
+// pressure PV; the volume its water no longer fills is vapour, Phi_i >= 0, and the water content
+// of pore i is W_i = V_i - Phi_i + S_i u_i / Kw. A pore holding vapour stays at PV while its
+// vapour condenses; its pressure rises only once Phi_i is 0 (u_i >= PV, Phi_i >= 0,
+// (u_i - PV) Phi_i = 0). The step solves this as an active set: the pores at PV are held there
+// (a penalty on the diagonal of 1e8 times its own, then set exactly), the others solved as
+// without cavitation; a pore that falls below PV joins the set, one whose vapour would turn
+// negative leaves it, and the step is solved again until the set stays the same. The water
+// balance is exact: the free pores' pressures get the uniform shift, the held pores' vapour is
+// what their own balance leaves.
+struct Cavitation {
+  double pressure = 0.0;                            // PV (Pa, absolute)
+  const std::vector<double>* vapour_old = nullptr;  // Phi_i at the start of the step (m^3)
+  std::vector<double>* vapour_new = nullptr;        // Phi_i after it
 };
 
 class PressureSolver {
@@ -76,7 +94,8 @@ public:
                    const std::vector<double>& storage_old, const std::vector<double>& storage_new,
                    std::vector<double>& u, double kw, double dt,
                    const std::array<double, kWallCount>& drain_pressure,
-                   std::array<double, kWallCount>& drain_flow);
+                   std::array<double, kWallCount>& drain_flow,
+                   const Cavitation* cavitation = nullptr);
 
   // Kept factor (kKeptFactor): the storage volumes, Kw and dt of the last factorisation. A
   // restart stores them and calls restore_factor with the same values, so that the continued run
@@ -86,6 +105,10 @@ public:
   double factor_dt() const { return factor_dt_; }
   double factor_kw() const { return factor_kw_; }
   void restore_factor(const std::vector<double>& volumes, double kw, double dt);
+  // With cavitation: the pores the kept factor holds at PV (1) or not (0), saved and restored
+  // with it (empty: none held, or no cavitation).
+  const std::vector<char>& factor_held() const { return factor_held_; }
+  void restore_factor_held(const std::vector<char>& held) { factor_held_ = held; }
   // The last step's pressure increment, the next step's first guess (also saved in restarts).
   const std::vector<double>& last_increment() const { return increment_; }
   void restore_increment(const std::vector<double>& increment);
@@ -100,6 +123,14 @@ private:
   // The residual that the last correction z_ left, -diag((S' - S0)/Kw) z_, into r_: made only
   // when a further correction follows (most steps need none).
   void residual_of_correction(const std::vector<double>& storage, double kw);
+  // The step with cavitation (see Cavitation).
+  SolveReport step_cavitating(const std::vector<double>& volume_old,
+                              const std::vector<double>& volume_new,
+                              const std::vector<double>& storage_old,
+                              const std::vector<double>& storage_new, std::vector<double>& u,
+                              double kw, double dt,
+                              const std::array<double, kWallCount>& drain_pressure,
+                              std::array<double, kWallCount>& drain_flow, const Cavitation& cav);
 
   struct Factor;  // Eigen's matrix and SimplicialLDLT, out of the header
   SolverKind kind_;
@@ -115,6 +146,11 @@ private:
   std::vector<double> flow_diagonal_;  // dt sum_j C_ij + dt C_drain,i
   // Work vectors, kept to avoid allocation per step.
   std::vector<double> rhs_, increment_, r_, z_, u_kw_, storage_kw_;
+  // Cavitation: the storage volumes of the matrix (S' plus the held pores' penalty; null: S'),
+  // the held pores, and those of the kept factor.
+  const std::vector<double>* matrix_storage_ = nullptr;
+  std::vector<double> held_storage_, outflow_;
+  std::vector<char> held_, factor_held_;
 };
 
 }  // namespace polydem

@@ -55,6 +55,7 @@ void write_laboratory(const Simulation& sim, const RestartGroup& g) {
   const PoreNetworkSettings& c = lab.cylinder;
   g.set_doubles("cylinder",
                 {c.kw, c.viscosity, c.diameter, c.u0, static_cast<double>(c.remesh_every)});
+  if (c.cavitates()) g.set_double("cylinder_cavitation", c.vapour_pressure);
   std::vector<double> drains;
   for (const Drain& d : lab.drains) {
     drains.push_back(d.open ? 1.0 : 0.0);
@@ -198,6 +199,14 @@ RestartInstall read_laboratory(const RestartGroup& g) {
   }
   // Added with the cylinder method: absent means the defaults and closed walls.
   if (g.has_attribute("cylinder")) lab.cylinder = read_cylinder(g);
+  // Added with cavitation: absent means none.
+  if (g.has_attribute("cylinder_cavitation")) {
+    lab.cylinder.vapour_pressure = g.get_double("cylinder_cavitation");
+    const std::string problem = cavitation_problem(lab.cylinder);
+    if (!problem.empty())
+      g.fail("cylinder_cavitation",
+             problem + " (got " + value_text(lab.cylinder.vapour_pressure) + ")");
+  }
   if (g.has_attribute("drains")) lab.drains = read_drains(g);
   check_laboratory(g, lab);
   return [lab](Simulation& sim) { sim.lab() = lab; };

@@ -126,7 +126,16 @@ void write_pore_network(const Simulation& sim, const RestartGroup& g) {
   write_optional(g, "face_conductance", s.face_conductance, 1, "m^3/(Pa s)");
   g.write_doubles("volume", s.volume, 1, "m^3");
   g.write_doubles("pressure", s.pressure, 1, "Pa");
+  if (c.cavitates()) {
+    g.set_double("vapour_pressure", c.vapour_pressure);
+    g.write_doubles("vapour", s.vapour, 1, "m^3");
+  }
   write_optional(g, "factor_volumes", s.factor_volumes, 1, "m^3");
+  if (c.cavitates()) {
+    // The pores the factor holds at PV: part of the factor, for a bit-identical continuation.
+    std::vector<std::int64_t> held(s.factor_held.begin(), s.factor_held.end());
+    if (!held.empty()) g.write_integers("factor_held", held);
+  }
   write_optional(g, "solver_increment", s.solver_increment, 1, "Pa");
 }
 
@@ -315,12 +324,29 @@ RestartInstall read_pore_network(const RestartGroup& g) {
     if (!(f > 0.0)) g.fail("floor", "storage floors must be positive");
   s.volume = pore_values("volume");
   s.pressure = pore_values("pressure");
+  // Cavitation (absent: none): the vapour pressure, and each pore's vapour, none negative.
+  if (g.has_attribute("vapour_pressure")) {
+    s.settings.vapour_pressure = g.get_double("vapour_pressure");
+    const std::string problem = cavitation_problem(s.settings);
+    if (!problem.empty())
+      g.fail("vapour_pressure", problem + " (got " + value_text(s.settings.vapour_pressure) + ")");
+    s.vapour = pore_values("vapour");
+    for (double phi : s.vapour)
+      if (!(phi >= 0.0)) g.fail("vapour", "a pore's vapour volume must be 0 or positive");
+  }
   s.pipe_conductance = read_optional(g, "pipe_conductance", 1);
   s.face_conductance = read_optional(g, "face_conductance", 1);
   for (const char* name : {"pipe_conductance", "face_conductance"})
     for (double x : name[0] == 'p' ? s.pipe_conductance : s.face_conductance)
       if (!(x > 0.0) || !std::isfinite(x)) g.fail(name, "conductances must be positive");
   s.factor_volumes = read_optional(g, "factor_volumes", 1);
+  if (g.has("factor_held")) {
+    const std::vector<std::int64_t> held = g.read_integers("factor_held", 1, n_pores);
+    for (std::int64_t h : held) {
+      if (h != 0 && h != 1) g.fail("factor_held", "must be 0 or 1");
+      s.factor_held.push_back(static_cast<char>(h));
+    }
+  }
   require_finite(g, "factor_volumes", s.factor_volumes);
   if (!s.factor_volumes.empty() && s.factor_volumes.size() != n_pores)
     g.fail("factor_volumes", "one value per pore");

@@ -154,7 +154,22 @@ void ShearStage::set_wall_velocities(Simulation& sim) {
   switch (options_.drainage) {
     case Drainage::ConstantVolume: {
       const double next_width = sim.lab().area0 / next_height;
-      set_pair_outward_speed(w, kPairX, 0.5 * (next_width - w.width()) / dt);
+      const double keep_area = 0.5 * (next_width - w.width()) / dt;
+      const PoreNetworkSettings& water = sim.lab().cylinder;
+      if (!water.cavitates()) {
+        set_pair_outward_speed(w, kPairX, keep_area);
+        return;
+      }
+      // Cavitation: the water cannot pull below its vapour pressure PV, so the lateral walls'
+      // effective stress cannot exceed s3'(start) + u0 - PV (u = s3'(start) - s3' stops at
+      // PV - u0). Past it the sample dilates at that stress, the volume beyond A0 being vapour,
+      // and it contracts back at that stress, until the vapour is gone and the area is A0 again.
+      const double cap = sim.lab().lateral_stress0 + water.u0 - water.vapour_pressure;
+      const double outward = servo_pair(w, kPairX, cap, servo_, &sim.lab().servo_integral);
+      if (outward <= keep_area) {
+        set_pair_outward_speed(w, kPairX, keep_area);
+        sim.lab().servo_integral = 0.0;
+      }
       return;
     }
     case Drainage::Cylinder: {

@@ -70,8 +70,10 @@ std::vector<double> kinematics(const polydem::Simulation& s) {
     out.push_back(s.particles().omega[i]);
   }
   for (double w : s.walls().position) out.push_back(w);
-  if (s.find_force<polydem::PorePressure>())
-    for (double u : s.find_force<polydem::PorePressure>()->network().pressure()) out.push_back(u);
+  if (const auto* water = s.find_force<polydem::PorePressure>()) {
+    for (double u : water->network().pressure()) out.push_back(u);
+    for (double phi : water->network().vapour()) out.push_back(phi);
+  }
   return out;
 }
 }  // namespace
@@ -84,7 +86,12 @@ const char* const kCaps[] = {"", " inertial 1e-3"};
 TEST_F(DeckTest, ShearResumedFromACheckpointEndsBitIdenticalToTheUninterruptedShear) {
   for (const char* mode :
        {"drained", "undrained constant_volume",
-        "undrained cylinder kw 2.2e8 viscosity 1e-3 diameter 450e-6 u0 10e3 remesh 50"})
+        "undrained cylinder kw 2.2e8 viscosity 1e-3 diameter 450e-6 u0 10e3 remesh 50",
+        // With cavitation set (these six squares contract: no pore reaches PV, but the active
+        // set's solve runs; PoreNetwork.WaterCavitates... continues a network holding vapour).
+        "undrained constant_volume u0 3e3 cavitation 2.999e3",
+        "undrained cylinder kw 2.2e8 viscosity 1e-3 diameter 450e-6 u0 3e3 remesh 50 cavitation "
+        "2.999e3"})
     for (const std::string cap : kCaps) {
       const std::string what = mode + cap;
       const std::string checkpoint = write_file("placeholder", "") + ".h5";
@@ -113,7 +120,12 @@ TEST_F(DeckTest, ShearResumedFromACheckpointEndsBitIdenticalToTheUninterruptedSh
 TEST_F(DeckTest, ShearResumedToALargerStrainEndsBitIdenticalToOneShearToThatStrain) {
   for (const char* mode :
        {"drained", "undrained constant_volume",
-        "undrained cylinder kw 2.2e8 viscosity 1e-3 diameter 450e-6 u0 10e3 remesh 50"})
+        "undrained cylinder kw 2.2e8 viscosity 1e-3 diameter 450e-6 u0 10e3 remesh 50",
+        // With cavitation set (these six squares contract: no pore reaches PV, but the active
+        // set's solve runs; PoreNetwork.WaterCavitates... continues a network holding vapour).
+        "undrained constant_volume u0 3e3 cavitation 2.999e3",
+        "undrained cylinder kw 2.2e8 viscosity 1e-3 diameter 450e-6 u0 3e3 remesh 50 cavitation "
+        "2.999e3"})
     for (const std::string cap : kCaps) {
       const std::string what = mode + cap;
       const std::string start =

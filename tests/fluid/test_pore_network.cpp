@@ -44,8 +44,9 @@ void expect_finite(const PoreNetwork& net) {
 // Closed network, grains frozen, the top wall moving down: the water W = V + S u / Kw is
 // conserved, so the storage-weighted mean pressure is (S u0 + Kw (V - V')) / S' exactly (sums
 // over pores; S = V but in the pores at their floor), u' - u = -Kw dV / V_void to first order,
-// whatever the conductances; the wall sweeps its wet length (the wall line minus the grains cut
-// by it); once the wall stops, the pipes even the pressure out.
+// whatever the conductances; the wall sweeps its whole length (the grains it cuts are solid of
+// the wall pores on either side of the wall line); once the wall stops, the pipes even the
+// pressure out.
 TEST(PoreNetwork, ClosedNetworkUnderImposedVolumeChangeRisesByKwDvOverV) {
   std::vector<double> means;
   for (double diameter : {450e-6, 45e-6, 4.5e-6}) {
@@ -56,8 +57,7 @@ TEST(PoreNetwork, ClosedNetworkUnderImposedVolumeChangeRisesByKwDvOverV) {
     net.start(s.particles, s.shapes, s.walls);
     const double v0 = net.void_volume(), s0 = net.storage_volume(), w0 = net.water();
     const double wet_length = net.wall_forces()[kTop] / (settings.u0 * s.thickness);
-    EXPECT_GT(wet_length, 0.5 * s.walls.width());
-    EXPECT_LT(wet_length, s.walls.width());
+    EXPECT_NEAR(wet_length, s.walls.width(), 1e-12 * s.walls.width());
     s.walls.velocity[kTop] = -1e-3;  // m/s
     const double dt = 1e-7;
     for (int step = 0; step < 100; ++step) {
@@ -66,7 +66,7 @@ TEST(PoreNetwork, ClosedNetworkUnderImposedVolumeChangeRisesByKwDvOverV) {
     }
     const double v1 = net.void_volume();
     const double dv = v1 - v0;
-    // To first order the wall sweeps its wet length; the grains it cuts add a second-order term.
+    // To first order the wall sweeps its length (the box's corners add a second-order term).
     EXPECT_NEAR(dv, -1e-3 * 100 * dt * wet_length * s.thickness, 1e-3 * std::fabs(dv));
     EXPECT_NEAR(net.water(), w0, 1e-14 * w0);
     const double exact = (s0 * settings.u0 + settings.kw * (v0 - v1)) / net.storage_volume();
@@ -125,6 +125,92 @@ TEST(PoreNetwork, EmptyBoxIsTwoPoresWhosePressuresEvenOutAsTheClosedForm) {
   EXPECT_NEAR(net.water(), w, 1e-15 * w);
   EXPECT_NEAR(v1 * net.pressure()[0] + v2 * net.pressure()[1], v1 * 2e5 + v2 * 1e4,
               1e-9 * v1 * 2e5);
+}
+
+// Cavitation: a closed network (grains frozen, pipes wide enough for one pressure) whose top
+// wall moves out. The pressure falls as -Kw dV / V until it reaches the vapour pressure PV; from
+// there it holds PV, no pore goes below it, and the volume the water can no longer fill is
+// vapour: sum Phi = sum V + sum S PV / Kw - W0 once the pressures have evened, the water
+// conserved to 1e-12 at every step. Moving the wall
+// back, the vapour condenses while the pressure stays at PV, and only then does it rise: back at
+// the start, the pressure is u0 again and no vapour is left.
+TEST(PoreNetwork, WaterCavitatesAtItsVapourPressureAndCondensesBeforeItsPressureRises) {
+  Scene s = test::dense_packing();
+  PoreNetworkSettings settings = study_water();
+  settings.diameter = 4.5e-3;  // 1e4 times the study's conductance: the pores stay even
+  settings.u0 = 100e3;
+  settings.vapour_pressure = 2.3e3;
+  PoreNetwork net(settings);
+  net.start(s.particles, s.shapes, s.walls);
+  const double w0 = net.water(), v0 = net.void_volume();
+  const double pv = settings.vapour_pressure;
+  // The volume change that takes the water from u0 to PV, and a wall speed that gets there in
+  // 60 steps; then as far again.
+  const double dt = 1e-7;
+  const double to_pv = (settings.u0 - pv) * net.storage_volume() / settings.kw;
+  const double speed = to_pv / (60 * dt * s.walls.width() * s.thickness);
+  s.walls.velocity[kTop] = speed;
+  bool cavitated = false;
+  double first_vapour_strain = -1.0, largest_vapour = 0.0;
+  for (int step = 0; step < 120; ++step) {
+    drift(s, dt);
+    ASSERT_FALSE(net.advance(s.particles, s.walls, dt));
+    EXPECT_NEAR(net.water(), w0, 1e-12 * w0) << step;
+    EXPECT_GE(net.min_pressure(), pv - 1e-6 * settings.u0) << step;
+    if (net.vapour_volume() > 0.0 && !cavitated) {
+      cavitated = true;
+      first_vapour_strain = step;
+    }
+    if (cavitated && step >= first_vapour_strain + 20) {
+      // Every pore at PV once the pipes have evened the pressures (a few steps): the vapour is
+      // the volume beyond what the water fills at PV.
+      const double expected = net.void_volume() + net.storage_volume() * pv / settings.kw - w0;
+      EXPECT_NEAR(net.vapour_volume(), expected, 1e-3 * to_pv) << step;
+      EXPECT_NEAR(net.max_pressure(), pv, 1e-3 * (settings.u0 - pv)) << step;
+    }
+    largest_vapour = std::max(largest_vapour, net.vapour_volume());
+  }
+  EXPECT_TRUE(cavitated);
+  EXPECT_NEAR(first_vapour_strain, 60, 3) << "cavitation starts where -Kw dV / V reaches PV";
+  EXPECT_GT(largest_vapour, 0.9 * to_pv);
+  EXPECT_GT(net.cavitated_pores(), 0u);  // a bubble: the other pores are liquid at PV
+  {  // A network holding vapour continues from its state (a restart) bit for bit.
+    PoreNetwork copy = PoreNetwork::from_state(net.state(s.particles), s.particles, s.walls);
+    EXPECT_GT(copy.vapour_volume(), 0.0);
+    Scene b = s;
+    for (int step = 0; step < 20; ++step) {
+      drift(s, dt);
+      drift(b, dt);
+      ASSERT_FALSE(net.advance(s.particles, s.walls, dt));
+      ASSERT_FALSE(copy.advance(b.particles, b.walls, dt));
+    }
+    EXPECT_EQ(copy.pressure(), net.pressure());
+    EXPECT_EQ(copy.vapour(), net.vapour());
+  }
+  // Back: the vapour condenses first, at PV; then the pressure rises to u0 at the start.
+  s.walls.velocity[kTop] = -speed;
+  double last_vapour = net.vapour_volume();
+  bool pressure_rose = false;
+  for (int step = 0; step < 140; ++step) {
+    drift(s, dt);
+    ASSERT_FALSE(net.advance(s.particles, s.walls, dt));
+    EXPECT_NEAR(net.water(), w0, 1e-12 * w0) << step;
+    EXPECT_LE(net.vapour_volume(), last_vapour + 1e-9 * to_pv) << step;
+    for (std::size_t i = 0; i < net.pore_count(); ++i)
+      if (net.vapour()[i] > 0.0) EXPECT_EQ(net.pressure()[i], pv) << "pore " << i;
+    if (net.vapour_volume() > 0.0) {
+      EXPECT_FALSE(pressure_rose) << "vapour left after the pressure rose, step " << step;
+      // The liquid pores push water into the bubble: a little above PV, not more.
+      EXPECT_LT(net.mean_pressure(), pv + 5e-3 * (settings.u0 - pv)) << step;
+    } else if (net.mean_pressure() > pv + 1e-2 * (settings.u0 - pv)) {
+      pressure_rose = true;
+    }
+    last_vapour = net.vapour_volume();
+  }
+  EXPECT_TRUE(pressure_rose);
+  EXPECT_EQ(net.vapour_volume(), 0.0);
+  EXPECT_NEAR(net.void_volume(), v0, 1e-6 * v0);
+  EXPECT_NEAR(net.mean_pressure(), settings.u0, 1e-3 * settings.u0);
 }
 
 // The rate form's error in the total void is second order and has one sign while walls move

@@ -112,14 +112,18 @@ const std::map<std::string, Legal>& legal_values() {
       {"/laboratory@shear_end_height", {true, false}},  // 0: no ended shear
       {"/laboratory@shear_end_width", {true, false}},
       {"/laboratory@shear_end_velocity", {true, true}},
-      {"/laboratory@cylinder", {false, false}},  // kw, viscosity, diameter, u0, remesh
-      {"/laboratory@drains", {true, false}},     // per wall: open 0 or 1, reservoir pressure
+      {"/laboratory@cylinder", {false, false}},           // kw, viscosity, diameter, u0, remesh
+      {"/laboratory@cylinder_cavitation", {true, true}},  // any vapour pressure below u0
+      {"/laboratory@drains", {true, false}},  // per wall: open 0 or 1, reservoir pressure
       // The pore network of a cylinder shear (restart_pore_network.cpp). Values that the reader
       // cannot tell from other legal ones without rebuilding the geometry (the gradient, the wall
       // drift's reference) are legal at 0 and -1; counts, indices, ids and positive quantities
       // are not.
-      {"/pore_network@present", {true, false}},    // 0: no network
-      {"/pore_network@geometry", {false, false}},  // only the current pores' geometry reads
+      {"/pore_network@present", {true, false}},         // 0: no network
+      {"/pore_network@geometry", {false, false}},       // only the current pores' geometry reads
+      {"/pore_network@vapour_pressure", {true, true}},  // any vapour pressure below u0
+      {"/pore_network/vapour", {true, false}},          // 0: no vapour in the pore
+      {"/pore_network/factor_held", {true, false}},     // 0: a pore the factor does not hold
       {"/pore_network@settings", {false, false}},
       {"/pore_network@remesh_every", {false, false}},
       {"/pore_network@step_limit", {true, false}},  // 0: no limit
@@ -383,8 +387,8 @@ std::string jostled_restart(const ScratchFolder& folder, Log& log) {
   return file;
 }
 
-// The jostled pack, still, then 20 steps of a cylinder shear with the top wall drained: the
-// network has pores along every wall and grains that the walls cut.
+// The jostled pack, still, then 20 steps of a cylinder shear with the top wall drained and
+// cavitation on: the network has pores along every wall and grains that the walls cut.
 std::string cylinder_restart(const ScratchFolder& folder, Log& log) {
   Simulation sim(log);
   jostled_pack(sim, 5, 4);
@@ -396,6 +400,7 @@ std::string cylinder_restart(const ScratchFolder& folder, Log& log) {
   options.drainage = Drainage::Cylinder;
   sim.lab().drainage = Drainage::Cylinder;
   sim.lab().drains[kTop] = {true, 5e3};
+  sim.lab().cylinder.vapour_pressure = 2.3e3;  // so that the file has the cavitation's data too
   prepare_shear(sim, options);
   ShearStage stage(options);
   sim.run(20, &stage);

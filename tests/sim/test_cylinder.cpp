@@ -321,6 +321,63 @@ TEST(Cylinder, ALiquefiedSampleReadsTheSamePorePressureByBothMethods) {
   EXPECT_NEAR(ratio[1], ratio[0], 0.05 * ratio[0]);
 }
 
+// Cavitation, by both methods, on the dense sample (which dilates: its pore pressure falls)
+// with a back pressure of 50 kPa and water that cavitates at 2.3 kPa: no pore's pressure falls
+// below PV, the water holds vapour instead (conserved: W constant to 1e-12 in the cylinder
+// method), and by constant volume the lateral walls' effective stress stops at
+// s3'(start) + u0 - PV (to the servo's accuracy, 1 kPa here). Measured at 2.2% (2026-12-25):
+// cylinder, 35% of the pores holding 4.6e-6 m^3 of vapour, p' 588 kPa; constant volume u down to
+// -48.7 kPa (PV - u0 = -47.7), 4.9e-6 m^3 beyond the constant volume, p' 583 kPa; at 2% water
+// that takes tension gives p' 625 and 630 kPa.
+TEST(Cylinder, WaterCavitatesAtItsVapourPressureByBothMethods) {
+  const double u0 = 50e3, pv = 2.3e3;
+  const Drainage modes[2] = {Drainage::ConstantVolume, Drainage::Cylinder};
+  for (const Drainage mode : modes) {
+    LabSample lab;
+    Simulation& sim = lab.sim;
+    copy_state(consolidated_sample(), sim);
+    sim.lab().cylinder.u0 = u0;
+    sim.lab().cylinder.vapour_pressure = pv;
+    ShearOptions options;
+    options.rate = 1.0;
+    options.strain = 0.022;
+    options.drainage = mode;
+    prepare_shear(sim, options);
+    double water0 = 0.0, worst_water = 0.0, lowest_u = 0.0, largest_lateral = 0.0;
+    if (mode == Drainage::Cylinder) water0 = sim.find_force<PorePressure>()->network().water();
+    long steps = 0;
+    sim.add_writer(std::make_unique<StepWatcher>([&](const Simulation& s) {
+      if (++steps % 200) return;
+      if (const PorePressure* water = s.find_force<PorePressure>()) {
+        const PoreNetwork& net = water->network();
+        worst_water = std::max(worst_water, std::fabs(net.water() / water0 - 1.0));
+        lowest_u = std::min(lowest_u, net.min_pressure() - u0);
+      } else {
+        lowest_u = std::min(lowest_u, excess_pore_pressure(s));
+        largest_lateral =
+            std::max(largest_lateral, pair_stress(s.boundary(), kPairX, s.thickness()));
+      }
+    }));
+    shear(sim, options);
+    const PoreWaterReading water = pore_water(sim);
+    std::printf("%s: lowest u %.6g Pa, vapour %.3g m^3 (%.3g of the pores), p' %.6g Pa\n",
+                drainage_name(mode), lowest_u, water.vapour, water.cavitated_fraction,
+                particle_mean_stress(sim));
+    EXPECT_GT(water.vapour, 0.0) << drainage_name(mode);
+    if (mode == Drainage::Cylinder) {
+      EXPECT_GE(lowest_u, pv - u0 - 1e-6) << "no pore below PV";
+      EXPECT_EQ(lowest_u, pv - u0) << "pores held at PV";
+      EXPECT_LT(worst_water, 1e-12);
+      EXPECT_GT(water.cavitated_fraction, 0.05);
+    } else {
+      // The cap, to the servo's overshoot (its integral removes it within a thousand steps).
+      const double cap = sim.lab().lateral_stress0 + u0 - pv;
+      EXPECT_LT(largest_lateral, cap + 0.01 * cap);
+      EXPECT_GT(lowest_u, pv - u0 - 0.01 * cap);
+    }
+  }
+}
+
 // With two threads the first one completes the pore step of the last drift while the other
 // evaluates contacts; a writer reading the network after every step makes the loop complete it
 // at once instead. Neither the thread count nor when the step is completed changes a bit.

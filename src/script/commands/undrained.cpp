@@ -1,5 +1,7 @@
 // undrained constant_volume | undrained cylinder kw KW viscosity MU diameter D u0 U0 [remesh N]
+//                                               [cavitation PV]
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "script/args.hpp"
@@ -11,12 +13,13 @@ namespace polydem::script {
 namespace {
 
 constexpr const char* kUsage =
-    "undrained constant_volume | undrained cylinder kw KW viscosity MU diameter D u0 U0 "
-    "[remesh N]";
+    "undrained constant_volume [u0 U0 cavitation PV] | undrained cylinder kw KW viscosity MU "
+    "diameter D u0 U0 [remesh N] [cavitation PV]";
 
 PoreNetworkSettings parse_cylinder(const Args& args) {
-  const Keywords kw(args, 1,
-                    {{"kw", 1}, {"viscosity", 1}, {"diameter", 1}, {"u0", 1}, {"remesh", 1}});
+  const Keywords kw(
+      args, 1,
+      {{"kw", 1}, {"viscosity", 1}, {"diameter", 1}, {"u0", 1}, {"remesh", 1}, {"cavitation", 1}});
   for (const char* required : {"kw", "viscosity", "diameter", "u0"})
     if (!kw.has(required)) throw Error(std::string("'") + required + "' is required: " + kUsage);
   PoreNetworkSettings c;
@@ -25,19 +28,39 @@ PoreNetworkSettings parse_cylinder(const Args& args) {
   c.diameter = kw.number("diameter", 0.0);
   c.u0 = kw.number("u0", 0.0);
   c.remesh_every = kw.integer("remesh", c.remesh_every);
+  if (kw.has("cavitation")) c.vapour_pressure = kw.number("cavitation", 0.0);
   // The water's ranges (fluid/pore_network.hpp), as restarts and the network check them; Kw up
   // to 100 times real water's (kMaxWaterBulkModulus says why; constant_volume is the stiff
   // limit).
   if (const SettingRange* bad = water_setting_out_of_range(c))
     throw Error(range_text(*bad) + ", got " + kw.word(bad->name, ""));
   if (c.remesh_every < 1) throw Error("remesh must be at least 1 step");
+  const std::string cavitation = cavitation_problem(c);
+  if (!cavitation.empty()) throw Error(cavitation + ", got " + kw.word("cavitation", ""));
   return c;
 }
 
 void undrained_command(Context& ctx, const Args& args) {
   require_args(args, 1, kUsage);
   if (args[0] == "constant_volume") {
-    require_at_most_args(args, 1, kUsage);
+    // The water's back pressure and vapour pressure, which the constant-volume method needs only
+    // for cavitation (sim/laboratory.hpp, ShearStage), kept with the water's other settings.
+    const Keywords kw(args, 1, {{"u0", 1}, {"cavitation", 1}});
+    if (kw.has("cavitation") != kw.has("u0"))
+      throw Error(
+          "cavitation PV and u0 U0 go together: the water cavitates at the absolute "
+          "pressure PV, which u0 (the back pressure) puts on the scale of u");
+    PoreNetworkSettings water = ctx.sim.lab().cylinder;
+    water.vapour_pressure = -std::numeric_limits<double>::infinity();
+    if (kw.has("u0")) {
+      water.u0 = kw.number("u0", 0.0);
+      water.vapour_pressure = kw.number("cavitation", 0.0);
+      if (!kPorePressureRange.holds(water.u0))
+        throw Error(range_text(kPorePressureRange) + ", got " + kw.word("u0", ""));
+      const std::string cavitation = cavitation_problem(water);
+      if (!cavitation.empty()) throw Error(cavitation + ", got " + kw.word("cavitation", ""));
+    }
+    ctx.sim.lab().cylinder = water;
     ctx.sim.lab().drainage = Drainage::ConstantVolume;
   } else if (args[0] == "cylinder") {
     ctx.sim.lab().cylinder = parse_cylinder(args);
