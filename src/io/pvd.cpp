@@ -5,11 +5,9 @@
 #include <vtkXMLDataElement.h>
 #include <vtkXMLUtilities.h>
 
-#include <cerrno>
 #include <cstdio>
-#include <cstring>
 #include <filesystem>
-#include <fstream>
+#include <sstream>
 
 #include "io/atomic_file.hpp"
 #include "io/files.hpp"
@@ -63,30 +61,17 @@ void PvdCollection::write() const {
   }
   root->AddNestedElement(collection);
 
+  std::ostringstream text;
+  text << "<?xml version=\"1.0\"?>\n";
+  vtkIndent indent;
+  vtkXMLUtilities::FlattenElement(root, text, &indent, 0);
+  text << '\n';
   ensure_parent_directory(path_);
-  const std::string temporary = temporary_path(path_);
-  // Written to PATH.tmp, then renamed: a failed write leaves the previous collection intact.
-  const auto failure = [&](const std::string& reason) {
-    return Error("cannot write ParaView collection '" + path_ + "' (through " + temporary +
-                 "): " + reason);
-  };
-  {
-    errno = 0;
-    std::ofstream out(temporary, std::ios::trunc);
-    if (!out) throw failure(errno != 0 ? std::strerror(errno) : "cannot open it");
-    out << "<?xml version=\"1.0\"?>\n";
-    vtkIndent indent;
-    vtkXMLUtilities::FlattenElement(root, out, &indent, 0);
-    out << '\n';
-    out.flush();
-    if (!out) {
-      const int error = errno;
-      out.close();
-      discard_temporary(temporary);
-      throw failure(error != 0 ? std::strerror(error) : "the write failed (disk full?)");
-    }
-  }
-  commit_temporary(temporary, path_);
+  // Through a new temporary file and a rename: a failed write leaves the previous collection
+  // intact (io/atomic_file.hpp).
+  TemporaryFile file(path_, "ParaView collection");
+  file.write(text.str());
+  file.commit();
 }
 
 }  // namespace polydem

@@ -68,11 +68,12 @@ void write_vtp(vtkPolyData* data, const std::string& path) {
   writer->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, silence);
   writer->GetExecutive()->AddObserver(vtkCommand::WarningEvent, silence);
 
-  // Through a temporary file and a rename (io/atomic_file.hpp): a killed run or a full disk
-  // leaves no truncated snapshot under the final name. No fsync: the collection (.pvd) that
-  // lists the snapshot is synced, and one fsync per snapshot is the cost it had before.
-  const std::string temporary = temporary_path(path);
-  writer->SetFileName(temporary.c_str());
+  // Made in memory, then written through a temporary file and a rename (io/atomic_file.hpp): a
+  // killed run or a full disk leaves no truncated snapshot under the final name, and the file
+  // polydem writes is always the new one it created (VTK would open any name it is given,
+  // following links). No fsync: one per snapshot is the cost it had before, and the snapshots
+  // are files that a crash of the machine may lose as it may lose the run itself.
+  writer->WriteToOutputStringOn();
   writer->SetInputData(data);
   // Binary appended, zlib-compressed, 64-bit headers: compact files of any size, read by
   // every ParaView since 5.0.
@@ -80,16 +81,12 @@ void write_vtp(vtkPolyData* data, const std::string& path) {
   writer->EncodeAppendedDataOff();
   writer->SetCompressorTypeToZLib();
   writer->SetHeaderTypeToUInt64();
-  if (writer->Write() != 1 || writer->GetErrorCode() != 0) {
-    discard_temporary(temporary);
+  if (writer->Write() != 1 || writer->GetErrorCode() != 0)
     throw Error("cannot write VTK file '" + path +
                 "': " + failure_reason(messages, writer->GetErrorCode()));
-  }
-  try {
-    commit_temporary(temporary, path, /*sync=*/false);
-  } catch (const Error& error) {
-    throw Error("cannot write VTK file '" + path + "': " + error.what());
-  }
+  TemporaryFile file(path, "VTK file");
+  file.write(writer->GetOutputString());
+  file.commit(/*sync=*/false);
 }
 
 namespace {

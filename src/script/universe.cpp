@@ -68,6 +68,11 @@ HandoutStep take_from_handout(const std::string& text, const std::string& run_id
   std::istringstream lines(text);
   std::string line, current_run;
   std::getline(lines, line);  // the header
+  // A file of that name that polydem did not write: its text is not lost to the handout.
+  if (!text.empty() && line != kHandoutHeader)
+    throw Error(std::string("'") + kHandoutFile +
+                "' is not a polydem handout file (its first line is not '" + kHandoutHeader +
+                "'): polydem does not write into it; move it away or run in another folder");
   while (std::getline(lines, line)) {
     std::istringstream words(line);
     std::vector<std::string> w;

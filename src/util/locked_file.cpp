@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <sys/file.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -73,8 +74,22 @@ void write_all(int fd, const std::string& text, const std::string& path) {
 
 void update_locked_file(const std::string& path,
                         const std::function<std::string(const std::string&)>& update) {
-  FileDescriptor file(::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644));
+  // O_NOFOLLOW: a link under the file's name (planted in a shared folder, the name being known)
+  // must not make polydem write into the file it points to; a hard link is refused too.
+  FileDescriptor file(::open(path.c_str(), O_RDWR | O_CREAT | O_NOFOLLOW | O_CLOEXEC, 0644));
+  if (file.get() < 0 && errno == ELOOP)
+    throw Error("'" + path +
+                "' is a link: polydem does not follow it (it would write into the "
+                "file it points to); remove it");
   if (file.get() < 0) throw Error("cannot open '" + path + "': " + system_message());
+  struct stat status;
+  if (::fstat(file.get(), &status) != 0)
+    throw Error("cannot open '" + path + "': " + system_message());
+  if (!S_ISREG(status.st_mode) || status.st_nlink != 1)
+    throw Error("'" + path + "' is " +
+                (S_ISREG(status.st_mode) ? std::string("a file with another name (a hard link)")
+                                         : std::string("not a regular file")) +
+                ": polydem does not write into it; remove it");
   lock_exclusive(file.get(), path);
   std::string old_text = read_all(file.get(), path);
   std::string new_text = update(old_text);

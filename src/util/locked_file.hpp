@@ -18,7 +18,8 @@ namespace polydem {
 // besides (append a line to a log) is therefore serialised with every other update of the file.
 // If `update` throws, the file is unchanged and the exception passes on. Throws polydem::Error
 // naming the file when it cannot be opened, locked (a file system without locks), read or
-// written.
+// written, and when `path` is a link (symbolic or hard) or not a regular file (a pipe would
+// block): the file is only ever one that has no other name.
 void update_locked_file(const std::string& path,
                         const std::function<std::string(const std::string&)>& update);
 

@@ -27,7 +27,8 @@ TEST_F(DeckTest, RestartToOneFileKeepsOnlyTheLastCheckpoint) {
   const std::string dir = std::filesystem::path(write_file("x", "")).parent_path().string();
   run(std::string(kOne) + "restart 10 " + dir + "/ck.h5\nrun 25\n");
   EXPECT_TRUE(std::filesystem::exists(dir + "/ck.h5"));
-  EXPECT_FALSE(std::filesystem::exists(dir + "/ck.h5.tmp"));
+  for (const auto& entry : std::filesystem::directory_iterator(dir))
+    EXPECT_EQ(entry.path().string().find("ck.h5.tmp"), std::string::npos) << entry.path();
   run("clear\nread_restart " + dir + "/ck.h5\n");
   EXPECT_EQ(sim().step(), 20);
 }

@@ -43,7 +43,8 @@ TEST_F(DeckTest, WriteDumpOfADumpIdUsesItsKindAndLeavesItsSeriesAlone) {
   run(std::string(kPair) + "dump chains contacts 100 " + dir + "/series\nrun 0\n" +
       "write_dump chains " + dir + "/extra\n");
   EXPECT_EQ(cells_in(dir + "/extra.vtp"), 1);
-  EXPECT_FALSE(std::filesystem::exists(dir + "/extra.vtp.tmp"));
+  for (const auto& entry : std::filesystem::directory_iterator(dir))
+    EXPECT_EQ(entry.path().string().find("extra.vtp.tmp"), std::string::npos) << entry.path();
 }
 
 TEST_F(DeckTest, WriteDumpRejectsBadArgumentsAndTheDeckBeingRead) {

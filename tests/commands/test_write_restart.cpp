@@ -29,11 +29,11 @@ TEST_F(DeckTest, WriteRestartSavesTheStateAndReplacesStarByStep) {
 TEST_F(DeckTest, WriteRestartErrors) {
   expect_error("write_restart\n", R"(test\.in:1: write_restart: expected 1 argument)");
   expect_error("write_restart a.h5 b.h5\n", "unexpected argument 'b.h5'");
-  // A folder in the way of the file: the error names the file.
+  // No temporary can be made (its name is too long for the file system): the error names the
+  // file.
   const std::string dir = std::filesystem::path(write_file("x", "")).parent_path().string();
-  std::filesystem::create_directories(dir + "/taken.h5.tmp");
-  expect_error("write_restart " + dir + "/taken.h5\n",
-               "cannot create restart file '.*taken\\.h5\\.tmp'");
+  expect_error("write_restart " + dir + "/" + std::string(250, 't') + "\n",
+               "cannot create restart file '.*ttt'");
 }
 
 // A device or a pipe in the place of the file is refused before anything is written: the
@@ -46,7 +46,8 @@ TEST_F(DeckTest, WriteRestartRefusesToReplaceAFileThatIsNotARegularOne) {
                "write_restart: '.*pipe\\.h5' is not a regular file \\(a device, a pipe or a "
                "socket\\)");
   EXPECT_TRUE(std::filesystem::is_fifo(fifo));
-  EXPECT_FALSE(std::filesystem::exists(fifo + ".tmp"));
+  for (const auto& entry : std::filesystem::directory_iterator(dir))
+    EXPECT_EQ(entry.path().string().find("pipe.h5.tmp"), std::string::npos) << entry.path();
   std::filesystem::create_directories(dir + "/folder.h5");
   expect_error("write_restart " + dir + "/folder.h5\n", "'.*folder\\.h5' is a folder");
 }

@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -122,5 +123,54 @@ inline ProcessResult run_polydem(const std::vector<std::string>& args,
   result.err = read_text(err);
   return result;
 }
+
+#if POLYDEM_HAVE_MPI
+// Runs `mpirun -np PROCESSES --oversubscribe polydem ARGS...` in `dir` (at most two minutes),
+// allowed as root as OpenMPI requires in containers.
+inline ProcessResult run_mpirun(int processes, const std::vector<std::string>& args,
+                                const std::filesystem::path& dir) {
+  if (std::string(POLYDEM_MPIEXEC).empty()) {
+    ADD_FAILURE() << "MPI is built in but CMake found no mpiexec";
+    return {};
+  }
+  ::setenv("OMPI_ALLOW_RUN_AS_ROOT", "1", 1);
+  ::setenv("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1", 1);
+  std::vector<std::string> words = {"timeout",
+                                    "120",
+                                    POLYDEM_MPIEXEC,
+                                    "-np",
+                                    std::to_string(processes),
+                                    "--oversubscribe",
+                                    POLYDEM_EXECUTABLE};
+  words.insert(words.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (std::string& word : words) argv.push_back(word.data());
+  argv.push_back(nullptr);
+  std::filesystem::path out = dir / ".stdout", err = dir / ".stderr";
+  pid_t pid = ::fork();
+  if (pid == 0) {
+    if (::chdir(dir.c_str()) != 0) ::_exit(126);
+    int out_fd = ::open(out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    int err_fd = ::open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    if (out_fd < 0 || err_fd < 0) ::_exit(126);
+    ::dup2(out_fd, 1);
+    ::dup2(err_fd, 2);
+    ::execvp(argv[0], argv.data());
+    ::_exit(127);
+  }
+  ProcessResult result;
+  int status = 0;
+  if (pid < 0 || ::waitpid(pid, &status, 0) != pid) {
+    ADD_FAILURE() << "could not run " << POLYDEM_MPIEXEC;
+    return result;
+  }
+  result.signaled = WIFSIGNALED(status);
+  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  result.out = read_text(out);
+  result.err = read_text(err);
+  return result;
+}
+
+#endif
 
 }  // namespace polydem_test

@@ -46,7 +46,8 @@ void expect_error_exit(const ProcessResult& r, const std::string& message) {
 
 void expect_no_temporaries(const fs::path& dir) {
   for (const auto& entry : fs::recursive_directory_iterator(dir))
-    EXPECT_NE(entry.path().extension(), ".tmp") << "temporary left: " << entry.path();
+    EXPECT_EQ(entry.path().filename().string().find(".tmp."), std::string::npos)
+        << "temporary left: " << entry.path();
 }
 
 std::vector<std::vector<std::string>> rows_of(const fs::path& path) {
@@ -255,12 +256,12 @@ TEST(FullDisk, WriteRestartFailsCleanlyAndKeepsTheOldFile) {
       << kRestartSample << "run 10\nwrite_restart state.h5\nprint never\n";
   const ProcessResult result =
       run_polydem_with_file_limit({"-in", "in.second", "-log", "none"}, dir, kLimit);
-  expect_clean_failure(
-      result, R"(in\.second:7: write_restart: cannot write restart file 'state\.h5\.tmp': )"
-              R"(File too large \(the old 'state\.h5' is kept\))");
+  expect_clean_failure(result,
+                       R"(in\.second:7: write_restart: cannot write restart file 'state\.h5': )"
+                       R"(File too large \(the old 'state\.h5' is kept\))");
   EXPECT_EQ(result.out.find("never"), std::string::npos);
   EXPECT_EQ(read_text(dir / "state.h5"), old_file) << "the old restart is intact";
-  EXPECT_FALSE(std::filesystem::exists(dir / "state.h5.tmp")) << "no temporary is left";
+  expect_no_temporaries(dir);
 }
 
 TEST(FullDisk, CheckpointFailsCleanlyAndKeepsThePreviousCheckpoint) {
@@ -274,10 +275,10 @@ TEST(FullDisk, CheckpointFailsCleanlyAndKeepsThePreviousCheckpoint) {
   const ProcessResult result =
       run_polydem_with_file_limit({"-in", "in.second", "-log", "none"}, dir, kLimit);
   expect_clean_failure(result,
-                       R"(in\.second:7: run: cannot write restart file 'ckpt\.h5\.tmp': File too )"
+                       R"(in\.second:7: run: cannot write restart file 'ckpt\.h5': File too )"
                        R"(large \(the old 'ckpt\.h5' is kept\))");
   EXPECT_EQ(read_text(dir / "ckpt.h5"), previous);
-  EXPECT_FALSE(std::filesystem::exists(dir / "ckpt.h5.tmp"));
+  expect_no_temporaries(dir);
 }
 
 TEST(FullDisk, ARestartThatFitsIsWrittenUnderTheSameLimit) {

@@ -18,6 +18,9 @@ using polydem_test::lines_of;
 using polydem_test::ProcessResult;
 using polydem_test::read_text;
 using polydem_test::run_polydem;
+#if POLYDEM_HAVE_MPI
+using polydem_test::run_mpirun;
+#endif
 using polydem_test::ScratchDirectory;
 
 namespace {
@@ -52,51 +55,6 @@ void expect_finished_members_untouched(const fs::path& dir) {
 }
 
 #if POLYDEM_HAVE_MPI
-// Runs `mpirun -np PROCESSES --oversubscribe polydem ARGS...` in `dir` (at most two minutes),
-// allowed as root as OpenMPI requires in containers.
-ProcessResult run_mpirun(int processes, const std::vector<std::string>& args, const fs::path& dir) {
-  if (std::string(POLYDEM_MPIEXEC).empty()) {
-    ADD_FAILURE() << "MPI is built in but CMake found no mpiexec";
-    return {};
-  }
-  ::setenv("OMPI_ALLOW_RUN_AS_ROOT", "1", 1);
-  ::setenv("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1", 1);
-  std::vector<std::string> words = {"timeout",
-                                    "120",
-                                    POLYDEM_MPIEXEC,
-                                    "-np",
-                                    std::to_string(processes),
-                                    "--oversubscribe",
-                                    POLYDEM_EXECUTABLE};
-  words.insert(words.end(), args.begin(), args.end());
-  std::vector<char*> argv;
-  for (std::string& word : words) argv.push_back(word.data());
-  argv.push_back(nullptr);
-  fs::path out = dir / ".stdout", err = dir / ".stderr";
-  pid_t pid = ::fork();
-  if (pid == 0) {
-    if (::chdir(dir.c_str()) != 0) ::_exit(126);
-    int out_fd = ::open(out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    int err_fd = ::open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    if (out_fd < 0 || err_fd < 0) ::_exit(126);
-    ::dup2(out_fd, 1);
-    ::dup2(err_fd, 2);
-    ::execvp(argv[0], argv.data());
-    ::_exit(127);
-  }
-  ProcessResult result;
-  int status = 0;
-  if (pid < 0 || ::waitpid(pid, &status, 0) != pid) {
-    ADD_FAILURE() << "could not run " << POLYDEM_MPIEXEC;
-    return result;
-  }
-  result.signaled = WIFSIGNALED(status);
-  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  result.out = read_text(out);
-  result.err = read_text(err);
-  return result;
-}
-
 // How often the universe log gives each value of the sweep to a partition.
 std::map<int, int> handed_out_values(const std::string& universe_log) {
   std::map<int, int> count;

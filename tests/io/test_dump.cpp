@@ -238,7 +238,8 @@ TEST_F(DumpTest, CollectionListsEverySnapshotWithItsTime) {
     previous = time;
   }
   EXPECT_EQ(previous, sim_.time());
-  EXPECT_FALSE(std::filesystem::exists(folder_ / "series/p.pvd.tmp"));
+  for (const auto& entry : std::filesystem::directory_iterator(folder_ / "series"))
+    EXPECT_EQ(entry.path().string().find(".tmp"), std::string::npos) << entry.path();
   root->Delete();
 }
 
@@ -269,13 +270,13 @@ TEST_F(DumpTest, UnwritableFileIsAnErrorNamingIt) {
         << e.what();
   }
   EXPECT_TRUE(std::filesystem::is_directory(folder_ / "taken.vtp"));
-  // A folder where the temporary file should be: VTK cannot open it for writing.
-  std::filesystem::create_directories(folder_ / "other.vtp.tmp");
+  // A name whose temporary is too long for the file system: no temporary can be made.
+  const std::string other = folder_ / std::string(250, 'x');
   try {
-    write_vtp(empty_polydata(), folder_ / "other.vtp");
+    write_vtp(empty_polydata(), other);
     FAIL() << "expected an error";
   } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("cannot write VTK file '" + (folder_ / "other.vtp")),
+    EXPECT_NE(std::string(e.what()).find("cannot create VTK file '" + other + "'"),
               std::string::npos)
         << e.what();
   }

@@ -191,17 +191,19 @@ TEST_F(RestartDamageTest, WrongShapeOfADatasetIsNamed) {
 }
 
 TEST_F(RestartDamageTest, CrashedWriteLeavesThePreviousCheckpoint) {
-  // A writer killed half-way leaves a partial FILE.tmp; FILE is still the complete old one.
+  // A writer killed half-way leaves a partial temporary; FILE is still the complete old one.
   std::vector<char> partial = read_bytes(file_);
   partial.resize(partial.size() / 3);
-  write_bytes(file_ + ".tmp", partial);
+  const std::string stale = file_ + ".tmp.1.0badf00d";
+  write_bytes(stale, partial);
   Simulation back(log_);
   read_restart(back, file_);
   EXPECT_EQ(back.particles().position, sim_.particles().position);
-  // The next checkpoint replaces the stale temporary and then the file.
+  // The next checkpoint goes through a temporary of its own and then replaces the file; the
+  // stale temporary (perhaps another writer's) is left alone.
   sim_.run(5);
   write_restart(sim_, file_);
-  EXPECT_FALSE(std::filesystem::exists(file_ + ".tmp"));
+  EXPECT_EQ(read_bytes(stale), partial);
   read_restart(back, file_);
   EXPECT_EQ(back.step(), 5);
   EXPECT_EQ(back.particles().position, sim_.particles().position);
@@ -247,9 +249,8 @@ TEST_F(RestartDamageTest, NoHdf5ObjectStaysOpenAfterReadsWritesAndErrors) {
   bytes.resize(bytes.size() / 2);
   write_bytes(folder_ / "cut.h5", bytes);
   EXPECT_THROW(read_restart(back, folder_ / "cut.h5"), Error);
-  // A write that fails on disk (here: the temporary's name is taken by a folder).
-  std::filesystem::create_directories(folder_ / "taken.h5.tmp");
-  EXPECT_THROW(write_restart(back, folder_ / "taken.h5"), Error);
+  // A write that fails on disk (here: the temporary's name is too long for the file system).
+  EXPECT_THROW(write_restart(back, folder_ / std::string(250, 'x')), Error);
   EXPECT_EQ(H5Fget_obj_count(H5F_OBJ_ALL, H5F_OBJ_ALL), open_before_);
 }
 

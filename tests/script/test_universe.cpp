@@ -114,7 +114,7 @@ TEST(HandoutText, TwoRunsInOneDirectoryKeepTheirOwnCounters) {
   EXPECT_EQ(take("run-b"), 4);
   EXPECT_EQ(take("run-a"), 4);
   // A file of the older form (a run line, then its sweeps) is read as that run's.
-  text = "header\nrun run-c\nsweep 1 next 7\nsweep 2 next 3\n";
+  text = text.substr(0, text.find('\n') + 1) + "run run-c\nsweep 1 next 7\nsweep 2 next 3\n";
   EXPECT_EQ(take("run-c"), 7);
   EXPECT_NE(text.find("run run-c sweep 2 next 3"), std::string::npos) << text;
   // Only the newest runs are kept.
@@ -128,7 +128,18 @@ TEST(HandoutText, TwoRunsInOneDirectoryKeepTheirOwnCounters) {
 TEST(HandoutText, AFileLeftByAnotherRunIsIgnored) {
   auto old_run = take_from_handout(take_from_handout("", "run-1", 1, 2).text, "run-1", 1, 2);
   EXPECT_EQ(take_from_handout(old_run.text, "run-2", 1, 2).index, 2);
-  EXPECT_EQ(take_from_handout("any old text\n", "run-2", 1, 2).index, 2);
+}
+
+// A file of the handout's name that polydem did not write is somebody's text: it is refused,
+// never replaced by the handout.
+TEST(HandoutText, AFileThatIsNotAHandoutIsRefusedNotOverwritten) {
+  try {
+    take_from_handout("my notes\nrun 3 of the experiment\n", "run-2", 1, 2);
+    ADD_FAILURE() << "no error";
+  } catch (const polydem::Error& error) {
+    EXPECT_NE(std::string(error.what()).find("is not a polydem handout file"), std::string::npos)
+        << error.what();
+  }
 }
 
 namespace {
