@@ -140,11 +140,12 @@ double contact_fabric_anisotropy(const Simulation& sim) {
 }
 
 double inertial_number(const Simulation& sim) {
-  if (!sim.lab().shearing || !sim.boundary().present() || sim.particles().empty()) return 0.0;
+  // The rate in force: R, or less under the shear's inertial cap; 0 when no shear runs.
+  const double rate = axial_rate_in_force(sim);
+  if (rate == 0.0 || !sim.boundary().present() || sim.particles().empty()) return 0.0;
   const double p = particle_mean_stress(sim);
   if (!(p > 0.0)) return 0.0;
-  // The rate in force: R, or less under the shear's inertial cap.
-  return sim.lab().axial_rate * mean_particle_size(sim) * std::sqrt(grain_density(sim) / p);
+  return rate * mean_particle_size(sim) * std::sqrt(grain_density(sim) / p);
 }
 
 double excess_pore_pressure(const Simulation& sim) {

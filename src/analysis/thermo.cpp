@@ -71,7 +71,7 @@ const std::map<std::string, Getter>& getters() {
        [](const Simulation& s) { return pair_stress(active_walls(s), kPairY, s.thickness()); }},
       {"inertial", [](const Simulation& s) { return inertial_number(s); }},
       // The axial strain rate in force (1/s; 0 when no shear runs).
-      {"erate", [](const Simulation& s) { return s.lab().shearing ? s.lab().axial_rate : 0.0; }},
+      {"erate", [](const Simulation& s) { return axial_rate_in_force(s); }},
       {"ac", [](const Simulation& s) { return contact_fabric_anisotropy(s); }},
       {"width", [](const Simulation& s) { return active_walls(s).width(); }},
       {"height", [](const Simulation& s) { return active_walls(s).height(); }},

@@ -1,6 +1,7 @@
 #include "io/restart.hpp"
 
 #include <hdf5.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <filesystem>
@@ -24,11 +25,15 @@ constexpr std::size_t kImageIncrement = std::size_t{1} << 20;  // growth of the 
 const bool kNoShutdownAtExit = H5dont_atexit() >= 0;
 
 // An open HDF5 file, closed on scope exit. H5F_CLOSE_STRONG closes every object still open in
-// the file with it. A new file is made in memory (hdf5_image.hpp) and written to disk once
-// complete, by write_restart.
+// the file with it. Three ways to open one: a file on disk, to read it; a new file made in memory
+// (hdf5_image.hpp) and written to disk once complete, by write_restart; and that finished image,
+// read back in memory before it is written.
 class Hdf5File {
 public:
-  Hdf5File(const std::string& path, hdf5::MemoryImage* image) {
+  enum class Open { read_disk, create_image, read_image };
+
+  // `image` is null for read_disk.
+  Hdf5File(const std::string& path, Open open, hdf5::MemoryImage* image) {
     const hid_t access = H5Pcreate(H5P_FILE_ACCESS);
     // Format of HDF5 1.10 and later: all metadata (superblock, object headers and the chunk
     // indices) carry checksums, so a damaged file is detected instead of being read as garbage.
@@ -36,9 +41,16 @@ public:
     // in such a tree made a dataset read back as its fill value, a friction of 0, unnoticed.)
     H5Pset_libver_bounds(access, H5F_LIBVER_V110, H5F_LIBVER_LATEST);
     H5Pset_fclose_degree(access, H5F_CLOSE_STRONG);
-    if (image == nullptr)
+    if (open == Open::read_disk) {
       id_ = H5Fopen(path.c_str(), H5F_ACC_RDONLY, access);
-    else if (image->configure(access, kImageIncrement)) {
+    } else if (open == Open::read_image) {
+      // The core driver on a copy of the image (H5Pset_file_image copies). The name only names
+      // it, but HDF5 refuses one that exists on disk: under `path`, which is a file or nothing.
+      const std::string name = path + "/polydem-image-in-memory-" + std::to_string(::getpid());
+      if (image->size() > 0 && H5Pset_fapl_core(access, kImageIncrement, 0) >= 0 &&
+          H5Pset_file_image(access, const_cast<char*>(image->data()), image->size()) >= 0)
+        id_ = H5Fopen(name.c_str(), H5F_ACC_RDONLY, access);
+    } else if (image->configure(access, kImageIncrement)) {
       // The root group without times, as every group and dataset below it (restart_group.cpp):
       // the same state makes the same file, byte for byte.
       const hid_t creation = H5Pcreate(H5P_FILE_CREATE);
@@ -95,6 +107,55 @@ void check_version(const RestartGroup& root) {
                 "; this polydem reads version " + std::to_string(kRestartFormatVersion));
 }
 
+// Reads and checks every section of an open file, as read_restart does: returns what would
+// install them, and the names of the groups no section knows in `unknown`.
+std::vector<RestartInstall> read_sections(const Hdf5File& file, const std::string& path,
+                                          const std::vector<RestartSection>& sections,
+                                          std::vector<std::string>& unknown) {
+  const RestartGroup root = open_root(file, path);
+  check_version(root);
+  std::vector<RestartInstall> installs;
+  for (const RestartSection& section : sections) {
+    if (root.has(section.name))
+      installs.push_back(section.read(root.group(section.name)));
+    else if (section.required)
+      root.fail(section.name, "missing group (required)");
+    else if (section.absent)
+      installs.push_back(section.absent);
+  }
+  for (const std::string& child : root.children()) {
+    const bool known = std::any_of(sections.begin(), sections.end(),
+                                   [&](const RestartSection& s) { return s.name == child; });
+    if (!known) unknown.push_back(child);
+  }
+  return installs;
+}
+
+// The finished image read back by the reader's own checks, before it goes to disk: a file that
+// read_restart would refuse never replaces a good one. The state of every command that succeeds
+// holds the reader's rules by construction (tests/commands/test_restart_round_trip.cpp); this
+// catches a state broken by an error (a run that blew up leaves non-finite positions) and any
+// rule a future change breaks, as an error that keeps the old file, not as a file that the
+// next read_restart refuses.
+void check_image_reads_back(hdf5::MemoryImage& image, const std::string& path,
+                            const std::vector<RestartSection>& sections) {
+  std::vector<RestartSection> readers;
+  for (const RestartSection& section : sections)
+    if (section.read) readers.push_back(section);
+  std::vector<std::string> unknown;
+  try {
+    Hdf5File file(path, Hdf5File::Open::read_image, &image);
+    if (!file.is_open()) throw Error(with_detail("cannot open the image in memory"));
+    read_sections(file, path, readers, unknown);
+  } catch (const Error& error) {
+    throw Error("restart file '" + path +
+                "' is not written: polydem's reader would refuse the state it holds (" +
+                error.what() +
+                "): a state left by an error (a run that blew up) cannot be saved, any other is "
+                "a bug of polydem (please report it)" +
+                (std::filesystem::exists(path) ? " (the old '" + path + "' is kept)" : ""));
+  }
+}
 }  // namespace
 
 void write_restart(const Simulation& sim, const std::string& path) {
@@ -102,18 +163,21 @@ void write_restart(const Simulation& sim, const std::string& path) {
 }
 
 void write_restart(const Simulation& sim, const std::string& path,
-                   const std::vector<RestartSection>& sections) {
+                   const std::vector<RestartSection>& sections, bool read_back) {
   const QuietHdf5Errors quiet;
+  refuse_replacing_a_special_file(path);  // before any work
   ensure_parent_directory(path);
   hdf5::MemoryImage image;
   {
-    Hdf5File file(path, &image);
+    Hdf5File file(path, Hdf5File::Open::create_image, &image);
     if (!file.is_open()) throw Error(with_detail("cannot create restart file '" + path + "'"));
     write_sections(sim, file, path, sections);  // on an error, ~Hdf5File closes the file
     if (!file.close() || image.size() == 0)
       throw Error(with_detail("cannot make restart file '" + path + "' in memory"));
   }
-  // To FILE.tmp, then renamed over FILE: a failed write leaves the old file and no temporary.
+  if (read_back) check_image_reads_back(image, path, sections);
+  // Through a new temporary, then renamed over FILE: a failed write leaves the old file and no
+  // temporary (io/atomic_file.hpp).
   write_file_atomically(path, image.data(), image.size(), "restart file");
 }
 
@@ -135,25 +199,11 @@ std::vector<std::string> read_restart(Simulation& sim, const std::string& path,
   std::vector<RestartInstall> installs;
   std::vector<std::string> unknown;
   {
-    Hdf5File file(path, nullptr);
+    Hdf5File file(path, Hdf5File::Open::read_disk, nullptr);
     if (!file.is_open())
       throw Error(
           with_detail("cannot open restart file '" + path + "': it is truncated or damaged"));
-    const RestartGroup root = open_root(file, path);
-    check_version(root);
-    for (const RestartSection& section : sections) {
-      if (root.has(section.name))
-        installs.push_back(section.read(root.group(section.name)));
-      else if (section.required)
-        root.fail(section.name, "missing group (required)");
-      else if (section.absent)
-        installs.push_back(section.absent);
-    }
-    for (const std::string& child : root.children()) {
-      const bool known = std::any_of(sections.begin(), sections.end(),
-                                     [&](const RestartSection& s) { return s.name == child; });
-      if (!known) unknown.push_back(child);
-    }
+    installs = read_sections(file, path, sections, unknown);
   }
   // Everything was read and checked: install it.
   for (const RestartInstall& install : installs)

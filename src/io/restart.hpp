@@ -43,11 +43,16 @@ struct RestartSection {
 // section may rely on the ones before it having been installed (particles after shapes).
 std::vector<RestartSection> restart_sections();
 
-// Writes the restart file atomically: to FILE.tmp, closed, then renamed over FILE. Creates a
-// missing folder. Throws polydem::Error naming the file.
+// Writes the restart file atomically: made in memory, read back by the readers' checks (a state
+// they refuse is an error, and nothing is written), then to a new temporary file, closed and
+// renamed over FILE (io/atomic_file.hpp). Creates a missing folder. Throws polydem::Error naming
+// the file.
+// With a list of sections, the image is read back by those of them that have a reader (a section
+// without one stands for a newer file's, which a reader ignores); `read_back` false writes a file
+// without that check, for tests that make a file the reader must refuse.
 void write_restart(const Simulation& sim, const std::string& path);
 void write_restart(const Simulation& sim, const std::string& path,
-                   const std::vector<RestartSection>& sections);
+                   const std::vector<RestartSection>& sections, bool read_back = true);
 
 // Replaces the model and state of `sim` by the file's (writers such as thermo and dumps are
 // kept). A missing, truncated, damaged or wrong-version file throws polydem::Error naming the

@@ -35,6 +35,11 @@ const char* drainage_name(Drainage d) {
   return "?";
 }
 
+double axial_rate_in_force(const Simulation& sim) {
+  const bool stage_shears = dynamic_cast<const ShearStage*>(sim.stage()) != nullptr;
+  return sim.lab().shearing || stage_shears ? sim.lab().axial_rate : 0.0;
+}
+
 double mean_particle_size(const Simulation& sim) {
   return mean_particle_size(sim.particles(), sim.shapes());
 }

@@ -34,8 +34,11 @@ struct Laboratory {
   double consolidation_pressure = -1.0;   // Pa, of the last `consolidate`; < 0: none yet
 
   // The current or last shear. Strains are measured from height0/width0/area0.
-  bool sheared = false;   // a shear has started since the walls were made
-  bool shearing = false;  // true only while a shear stage runs
+  bool sheared = false;  // a shear has started since the walls were made
+  // A shear has started and not ended: set by the shear stage's setup, cleared when its last
+  // step reaches the target strain (with the end record below) and when its run ends. So the
+  // state after any step is one a restart reads back: a shear is running or it has ended.
+  bool shearing = false;
   Drainage shear_drainage = Drainage::Drained;
   double shear_rate = 0.0;  // axial strain rate R (1/s)
   // `inertial I` of the shear: the axial rate is capped so that the inertial number stays at
@@ -175,6 +178,11 @@ struct ShearOptions {
 
 // Axial strain of the walls since the start of the last shear, (H0 - H) / H0; 0 before any.
 double shear_axial_strain(const Simulation& sim);
+
+// The axial strain rate in force (1/s): that of the shear stage that runs (also on the step
+// that ends it, whose thermo row and dumps show the rate the step was sheared at) or of a shear
+// saved while it ran; 0 otherwise.
+double axial_rate_in_force(const Simulation& sim);
 
 // The options of the shear recorded in sim.lab(), for `shear resume`: to its target, or with
 // strain > 0 to that axial strain (also for a shear that has ended, as long as the walls have

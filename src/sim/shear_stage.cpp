@@ -187,8 +187,11 @@ void ShearStage::end_of_step(Simulation& sim) {
     sim.lab().axial_rate = capped_rate(sim);
   set_wall_velocities(sim);
   if (finished(sim)) {
-    // The walls stop; where and how they would have gone on is kept for `shear resume strain`.
+    // The shear has ended: the walls stop, and where and how they would have gone on is kept
+    // for `shear resume strain`. The record is that of an ended shear from this step on, so a
+    // checkpoint of this step is the state the run leaves, which read_restart accepts.
     Laboratory& lab = sim.lab();
+    lab.shearing = false;
     lab.shear_end_height = sim.boundary().height();
     lab.shear_end_width = sim.boundary().width();
     lab.shear_end_velocity = sim.boundary().face_velocities();

@@ -120,8 +120,14 @@ std::size_t Simulation::add_particle(int shape, int material, Vec2 position, dou
   throw_if(
       check_particle_inertia(rho_t * shapes_[shape].area, rho_t * shapes_[shape].polar_moment, id));
   grid_.invalidate();
-  return particles_.add(shapes_[shape], shape, material, materials_[material].density, thickness_,
-                        position, angle);
+  const std::size_t index = particles_.add(
+      shapes_[shape], shape, material, materials_[material].density, thickness_, position, angle);
+  // The box's tangential histories are one row per particle once a step has made them: the new
+  // particle touches no face yet. So the state is complete (a restart of it reads back) at once,
+  // not only after the next step.
+  std::vector<double>& history = boundary_->tangential;
+  if (!history.empty()) history.resize(kWallCount * particles_.size(), 0.0);
+  return index;
 }
 
 void Simulation::place_particle(std::size_t i, Vec2 position, double angle) {

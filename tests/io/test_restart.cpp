@@ -256,7 +256,7 @@ TEST_F(RestartTest, MissingRequiredGroupIsAnErrorAndChangesNothing) {
   for (RestartSection& s : restart_sections())
     if (s.name != "walls") without_walls.push_back(std::move(s));
   const std::string file = folder_ / "no_walls.h5";
-  write_restart(sim, file, without_walls);
+  write_restart(sim, file, without_walls, /*read_back=*/false);  // a file the reader refuses
 
   Simulation back(log_);
   back.restore_clock(5, back.time());
