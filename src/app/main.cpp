@@ -71,14 +71,15 @@ int run(const std::vector<std::string>& args, polydem::Log& log,
     return 0;
   }
   auto start = std::chrono::steady_clock::now();
-  // Opening the log and screen files truncates them: none may be the deck about to be read.
+  partitions.launch(options);  // the process count first: before any file work
+  // Every file the command line writes, none twice; opening them truncates them: none may be
+  // the deck about to be read.
   const std::vector<polydem::script::OutputFile> outputs =
-      polydem::app::start_output_files(options);
+      polydem::script::command_line_outputs(options);
   for (const auto& file : outputs)
     if (!options.input.empty() && polydem::same_file(file.path, options.input))  // not stdin
-      throw polydem::Error(file.what + " '" + file.path + "' is the input deck (" +
-                           options.input + "): opening it would empty the deck; give " +
-                           "another file name");
+      throw polydem::Error(file.what + " '" + file.path + "' is the input deck (" + options.input +
+                           "): opening it would empty the deck; give " + "another file name");
   partitions.start(options, log);  // the screen and log files, one per partition
   log.line(polydem::script::banner());
   partitions.describe(log);

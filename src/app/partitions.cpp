@@ -25,15 +25,6 @@ int launcher_process_count() {
   return 0;
 }
 
-// The file of partition K: FILE.K from -pscreen/-plog FILE, else from -screen/-log FILE, else
-// from the default; "none" when the chosen one is none.
-std::string partition_file(const std::string& partition_flag, const std::string& flag,
-                           const std::string& fallback, int partition) {
-  const std::string& base =
-      !partition_flag.empty() ? partition_flag : (!flag.empty() ? flag : fallback);
-  return base == "none" ? base : base + "." + std::to_string(partition);
-}
-
 void write_text(int fd, const std::string& text) {
   std::size_t written = 0;
   while (written < text.size()) {
@@ -87,30 +78,7 @@ Partitions::~Partitions() {
   if (mpi_started_) mpi::finish();
 }
 
-std::vector<script::OutputFile> start_output_files(const script::CommandLine& options) {
-  std::vector<script::OutputFile> files;
-  if (options.partitions.empty()) {
-    if (options.log_file != "none") files.push_back({"the log file", options.log_file});
-    if (!options.screen_file.empty()) files.push_back({"the screen file", options.screen_file});
-    return files;
-  }
-  if (options.log_file != "none") files.push_back({"the universe log", options.log_file});
-  if (options.screen && !options.screen_file.empty())
-    files.push_back({"the universe screen file", options.screen_file});
-  for (int k = 0; k < static_cast<int>(options.partitions.size()); ++k) {
-    const std::string part = " of partition " + std::to_string(k);
-    const std::string screen = partition_file(
-        options.partition_screen, options.screen ? options.screen_file : "none", "screen", k);
-    if (screen != "none") files.push_back({"the screen file" + part, screen});
-    const std::string log =
-        partition_file(options.partition_log, options.log_file, "log.polydem", k);
-    if (log != "none") files.push_back({"the log file" + part, log});
-  }
-  files.push_back({"the partitions' handout of sweep values", script::kHandoutFile});
-  return files;
-}
-
-void Partitions::start(const script::CommandLine& options, Log& log) {
+void Partitions::launch(const script::CommandLine& options) {
   if (options.partitions.empty()) {
     int launched = launcher_process_count();
     if (launched > 1) {
@@ -119,13 +87,19 @@ void Partitions::start(const script::CommandLine& options, Log& log) {
                   " same files; use -partition " +
                   std::to_string(launched) + "x1");
     }
+    return;
+  }
+  start_mpi(static_cast<int>(options.partitions.size()));
+  if (std::getenv("OMP_NUM_THREADS") == nullptr) set_max_threads(1);
+}
+
+void Partitions::start(const script::CommandLine& options, Log& log) {
+  if (options.partitions.empty()) {
     if (!options.screen_file.empty()) redirect_standard_output(options.screen_file);
     log.set_screen(options.screen);
     log.open_file(options.log_file);  // "none" opens nothing
     return;
   }
-  start_mpi(static_cast<int>(options.partitions.size()));
-  if (std::getenv("OMP_NUM_THREADS") == nullptr) set_max_threads(1);
   std::string run_id = start_universe(options);
   open_partition_output(options, log);
   universe_ = std::make_shared<script::Universe>(
@@ -167,15 +141,13 @@ std::string Partitions::start_universe(const script::CommandLine& options) {
 }
 
 void Partitions::open_partition_output(const script::CommandLine& options, Log& log) {
-  std::string screen =
-      partition_file(options.partition_screen, options.screen ? options.screen_file : "none",
-                     "screen", partition_);
+  const std::string screen = script::partition_screen_file(options, partition_);
   if (screen == "none") {
     log.set_screen(false);
   } else {
     redirect_standard_output(screen);
   }
-  log.open_file(partition_file(options.partition_log, options.log_file, "log.polydem", partition_));
+  log.open_file(script::partition_log_file(options, partition_));
 }
 
 void Partitions::write_universe_line(const std::string& line) {

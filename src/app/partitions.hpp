@@ -24,12 +24,6 @@
 
 namespace polydem::app {
 
-// Every file the command line makes polydem write before the deck runs: the log and the screen
-// file, and with -partition those of the universe and of every partition, and the handout of
-// sweep values. main() refuses a deck that is one of them (opening it would empty it), and the
-// interpreter refuses to read one as a deck (script/interpreter.hpp).
-std::vector<script::OutputFile> start_output_files(const script::CommandLine& options);
-
 class Partitions {
 public:
   Partitions() = default;
@@ -37,9 +31,14 @@ public:
   Partitions(const Partitions&) = delete;
   Partitions& operator=(const Partitions&) = delete;
 
-  // Opens the log and the screen of this process, starting MPI first with -partition. Throws
-  // polydem::Error when MPI is not built in, when the process count does not match -partition,
-  // or when polydem runs as several MPI processes without -partition.
+  // Before any file work: with -partition starts MPI and checks the process count against it
+  // (a count of 999999 on 2 processes is reported at once, not after the files of 999999
+  // partitions were listed). Throws polydem::Error when MPI is not built in, when the count does
+  // not match -partition, or when polydem runs as several MPI processes without -partition.
+  void launch(const script::CommandLine& options);
+  // After launch and the check of the command line's outputs (script/command_line.hpp): opens
+  // the log and the screen of this process (with -partition those of the universe and of this
+  // partition).
   void start(const script::CommandLine& options, Log& log);
   // After the banner: "Partition K of M, T threads" in the partition's log (nothing without
   // -partition).

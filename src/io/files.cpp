@@ -1,5 +1,7 @@
 #include "io/files.hpp"
 
+#include <sys/stat.h>
+
 #include <cctype>
 #include <filesystem>
 #include <system_error>
@@ -34,6 +36,18 @@ bool same_file(const std::string& a, const std::string& b) {
   if (ec) return false;
   const fs::path pb = resolved(b);
   return !ec && pa == pb;
+}
+
+std::string file_identity(const std::string& path) {
+  namespace fs = std::filesystem;
+  struct stat status;
+  if (::stat(path.c_str(), &status) == 0)
+    return "inode " + std::to_string(status.st_dev) + ":" + std::to_string(status.st_ino);
+  std::error_code ec;
+  const fs::path absolute = fs::absolute(path, ec);
+  if (ec) return "path " + path;
+  const fs::path normal = fs::weakly_canonical(absolute, ec).lexically_normal();
+  return "path " + (ec ? absolute.lexically_normal() : normal).string();
 }
 
 bool is_numbered_file(const std::string& path, const std::string& before,

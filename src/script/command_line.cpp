@@ -1,8 +1,10 @@
 #include "script/command_line.hpp"
 
 #include <cstdio>
+#include <map>
 #include <set>
 
+#include "io/files.hpp"
 #include "script/universe.hpp"
 #include "util/error.hpp"
 
@@ -91,6 +93,7 @@ void read_flag(const std::string& flag, FlagReader& reader, CommandLine& line) {
     read_variable(reader, line);
   } else if (flag == "-log") {
     line.log_file = reader.value(flag);
+    line.log_given = true;
   } else if (flag == "-echo") {
     const std::string& word = reader.value(flag);
     std::optional<Echo> echo = echo_from_word(word);
@@ -127,6 +130,86 @@ CommandLine parse_command_line(const std::vector<std::string>& args) {
   }
   check_partition_flags(line);
   return line;
+}
+
+namespace {
+
+// FILE.K from the first of `partition_flag` (-plog, -pscreen) and `flag` (-log, -screen) that is
+// given, else `fallback`.K; "none" when the one that decides is none. `origin` says which.
+std::string partition_file(const std::string& partition_flag, const char* partition_flag_name,
+                           const std::string& flag, const char* flag_name,
+                           const std::string& fallback, int partition, std::string* origin) {
+  std::string base = fallback;
+  std::string from = "the default " + fallback + ".K";
+  if (!partition_flag.empty()) {
+    base = partition_flag;
+    from = std::string(partition_flag_name) + " " + partition_flag;
+  } else if (!flag.empty()) {
+    base = flag;
+    from = std::string(flag_name) + " " + flag;
+  }
+  if (origin) *origin = from;
+  return base == "none" ? base : base + "." + std::to_string(partition);
+}
+
+std::string screen_flag(const CommandLine& line) {
+  return line.screen ? line.screen_file : std::string("none");
+}
+
+std::string log_flag(const CommandLine& line) { return line.log_given ? line.log_file : ""; }
+
+// `file` (its what and path) with its origin, for messages: "the universe log 'lg.0' (-log lg.0)".
+std::string described(const OutputFile& file) {
+  return file.what + " '" + file.path + "' (" + file.origin + ")";
+}
+
+}  // namespace
+
+std::string partition_log_file(const CommandLine& line, int partition) {
+  return partition_file(line.partition_log, "-plog", log_flag(line), "-log", "log.polydem",
+                        partition, nullptr);
+}
+
+std::string partition_screen_file(const CommandLine& line, int partition) {
+  return partition_file(line.partition_screen, "-pscreen", screen_flag(line), "-screen", "screen",
+                        partition, nullptr);
+}
+
+std::vector<OutputFile> command_line_outputs(const CommandLine& line) {
+  std::vector<OutputFile> files;
+  const std::string log_origin =
+      line.log_given ? "-log " + line.log_file : std::string("the default log.polydem");
+  const std::string screen_origin = "-screen " + line.screen_file;
+  if (line.partitions.empty()) {
+    if (line.log_file != "none") files.push_back({"the log file", line.log_file, log_origin});
+    if (!line.screen_file.empty())
+      files.push_back({"the screen file", line.screen_file, screen_origin});
+  } else {
+    if (line.log_file != "none") files.push_back({"the universe log", line.log_file, log_origin});
+    if (line.screen && !line.screen_file.empty())
+      files.push_back({"the universe screen file", line.screen_file, screen_origin});
+    for (int k = 0; k < static_cast<int>(line.partitions.size()); ++k) {
+      const std::string part = " of partition " + std::to_string(k);
+      std::string origin;
+      const std::string screen = partition_file(line.partition_screen, "-pscreen",
+                                                screen_flag(line), "-screen", "screen", k, &origin);
+      if (screen != "none") files.push_back({"the screen file" + part, screen, origin});
+      const std::string log = partition_file(line.partition_log, "-plog", log_flag(line), "-log",
+                                             "log.polydem", k, &origin);
+      if (log != "none") files.push_back({"the log file" + part, log, origin});
+    }
+    files.push_back(
+        {"the partitions' handout of sweep values", kHandoutFile, std::string("its fixed name")});
+  }
+  // One file-system look-up per file, then a map: two outputs that are one file.
+  std::map<std::string, std::size_t> seen;
+  for (std::size_t k = 0; k < files.size(); ++k) {
+    const auto [at, fresh] = seen.emplace(file_identity(files[k].path), k);
+    if (!fresh)
+      throw Error(described(files[at->second]) + " and " + described(files[k]) +
+                  " are one file: polydem would write both into it; give them different names");
+  }
+  return files;
 }
 
 std::string banner() { return std::string("polydem (version ") + POLYDEM_VERSION + ")"; }

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "script/interpreter.hpp"
+#include "script/output_files.hpp"
 
 namespace polydem::script {
 
@@ -19,7 +20,8 @@ struct CommandLine {
   std::string input;                                                        // empty: standard input
   std::vector<std::pair<std::string, std::vector<std::string>>> variables;  // in order given
   std::string log_file = "log.polydem";                                     // "none": no log file
-  Echo echo = Echo::log;  // commands are echoed to the log file only
+  bool log_given = false;  // -log was given (else log_file is the default)
+  Echo echo = Echo::log;   // commands are echoed to the log file only
   bool screen = true;
   std::string screen_file;  // -screen FILE: the screen output goes to FILE
   // -partition: the processes of each partition (all 1); empty without -partition. -plog and
@@ -33,6 +35,20 @@ struct CommandLine {
 
 // Throws polydem::Error for an unknown flag, a missing value or a bad value.
 CommandLine parse_command_line(const std::vector<std::string>& args);
+
+// The log and the screen file of partition K with -partition, as LAMMPS names them: FILE.K from
+// -plog / -pscreen FILE, else from -log / -screen FILE, else log.polydem.K and screen.K; "none"
+// when the flag that decides is none (for the screen also -screen none).
+std::string partition_log_file(const CommandLine& line, int partition);
+std::string partition_screen_file(const CommandLine& line, int partition);
+
+// Every file the command line makes polydem write: the log and the screen file, and with
+// -partition those of the universe and of every partition, and the handout of sweep values,
+// each with the flag that names it (OutputFile::origin). Throws polydem::Error, before anything
+// is opened, when two of them are one file (`-log F -screen F`, `-plog X -pscreen X`, `-log lg.0
+// -plog lg`): the message names both and their flags. Linear in the number of files (one
+// file-system look-up each), so a large partition count costs little.
+std::vector<OutputFile> command_line_outputs(const CommandLine& line);
 
 // "polydem (version 0.1.0)".
 std::string banner();

@@ -19,6 +19,7 @@ class Interpreter;
 struct OutputFile {
   std::string what;
   std::string path;
+  std::string origin;  // for the command line's: the flag that names it ("-plog lg")
 };
 
 // Throws polydem::Error when `path` is a deck being read:

@@ -30,11 +30,11 @@ std::string partition_text(const Universe& universe) {
   return "partition " + std::to_string(universe.partition());
 }
 
-// Where a new universe/uloop variable with `count` values starts: at the partition's first
-// value when it begins a sweep (`begins` is then set), else at the current value of the sweep
-// it joins.
+// Where a new universe/uloop variable with `count` values (`key`: sweep_key of them) starts: at
+// the partition's first value when it begins a sweep (`begins` is then set; the universe checks
+// that every partition defines it alike), else at the current value of the sweep it joins.
 long first_index(const Variables& variables, Universe& universe, const std::string& name,
-                 long count, const char* style, bool& begins) {
+                 long count, const std::string& key, const char* style, bool& begins) {
   if (count < universe.partitions()) {
     throw Error(std::string(style) + " variable '" + name + "' has " + std::to_string(count) +
                 " values for " + std::to_string(universe.partitions()) +
@@ -42,7 +42,8 @@ long first_index(const Variables& variables, Universe& universe, const std::stri
   }
   std::vector<std::string> sweep = sweep_variable_names(variables);
   begins = sweep.empty();
-  if (begins) return universe.start_sweep();
+  if (begins)
+    return universe.start_sweep({count, key, std::string(style) + " variable '" + name + "'"});
   const Variable& other = *variables.find(sweep.front());
   if (value_count(other) != count) {
     throw Error(std::string(style) + " variable '" + name + "' has " + std::to_string(count) +
@@ -98,8 +99,8 @@ void define_universe(Variables& variables, Universe& universe, const std::string
   if (variables.find(name) != nullptr) return;
   if (values.empty()) throw Error("universe variable '" + name + "' needs at least one value");
   bool begins = false;
-  long first =
-      first_index(variables, universe, name, static_cast<long>(values.size()), "universe", begins);
+  long first = first_index(variables, universe, name, static_cast<long>(values.size()),
+                           sweep_key(values), "universe", begins);
   variables.add_list(name, VariableStyle::universe, values, static_cast<std::size_t>(first));
   if (begins) report_first_value(universe, name, *variables.find(name));
 }
@@ -108,8 +109,10 @@ void define_uloop(Variables& variables, Universe& universe, const std::string& n
                   bool pad) {
   if (variables.find(name) != nullptr) return;
   if (count < 1) throw Error("uloop variable '" + name + "' needs N >= 1");
+  // Its values are 1..N: the key is of N (padding changes only how they are written).
   bool begins = false;
-  long first = first_index(variables, universe, name, count, "uloop", begins);
+  long first = first_index(variables, universe, name, count,
+                           sweep_key({"uloop", std::to_string(count)}), "uloop", begins);
   variables.add_uloop(name, count, first, pad);
   if (begins) report_first_value(universe, name, *variables.find(name));
 }

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cstdint>
+#include <cstdio>
 #include <map>
 #include <sstream>
 #include <utility>
@@ -52,19 +54,47 @@ std::vector<int> parse_partition_sizes(const std::vector<std::string>& words) {
   return sizes;
 }
 
-HandoutStep take_from_handout(const std::string& text, const std::string& run_id, long sweep,
-                              long partitions) {
-  // Every run's sweeps, in the order the runs first appear (the oldest first).
+namespace {
+
+// One sweep of one run in the handout: the lowest free value index and, once a partition has
+// defined it, its values (their count and a key of them) and that partition.
+struct HandoutSweep {
+  long next = -1;    // < 0: none taken yet (the first free index is the partition count)
+  long values = -1;  // < 0: not recorded (a file of an older polydem)
+  std::string key;
+  long partition = -1;
+};
+
+// Every run's sweeps, in the order the runs first appear (the oldest first).
+struct Handout {
   std::vector<std::string> runs;
-  std::map<std::string, std::map<long, long>> next_free;  // run -> sweep -> lowest free index
-  auto add = [&](const std::string& run, long number, long index) {
-    if (next_free.find(run) == next_free.end()) runs.push_back(run);
-    next_free[run][number] = index;
-  };
-  auto damaged = [](const std::string& line) {
-    return Error(std::string("the handout file ") + kHandoutFile + " is damaged (line '" + line +
-                 "'): stop every partition, delete it and start again");
-  };
+  std::map<std::string, std::map<long, HandoutSweep>> sweeps;  // run -> sweep number -> sweep
+
+  HandoutSweep& sweep(const std::string& run, long number) {
+    if (sweeps.find(run) == sweeps.end()) runs.push_back(run);
+    return sweeps[run][number];
+  }
+};
+
+Error damaged(const std::string& line) {
+  return Error(std::string("the handout file ") + kHandoutFile + " is damaged (line '" + line +
+               "'): stop every partition, delete it and start again");
+}
+
+// "sweep S next I [values N key K partition P]" from word `at` of `w`.
+bool parse_sweep(const std::vector<std::string>& w, std::size_t at, long& number,
+                 HandoutSweep& sweep) {
+  if (!(w.size() == at + 4 || w.size() == at + 10) || w[at] != "sweep" || w[at + 2] != "next" ||
+      !parse_long(w[at + 1], number) || !parse_long(w[at + 3], sweep.next))
+    return false;
+  if (w.size() == at + 4) return true;
+  sweep.key = w[at + 7];
+  return w[at + 4] == "values" && parse_long(w[at + 5], sweep.values) && w[at + 6] == "key" &&
+         w[at + 8] == "partition" && parse_long(w[at + 9], sweep.partition);
+}
+
+Handout parse_handout(const std::string& text) {
+  Handout handout;
   std::istringstream lines(text);
   std::string line, current_run;
   std::getline(lines, line);  // the header
@@ -88,19 +118,17 @@ HandoutStep take_from_handout(const std::string& text, const std::string& run_id
         continue;
       }
     }
-    long number = 0, index = 0;
-    const bool parsed = w.size() == at + 4 && w[at] == "sweep" && w[at + 2] == "next" &&
-                        parse_long(w[at + 1], number) && parse_long(w[at + 3], index);
-    if (!parsed || run.empty()) throw damaged(line);
-    add(run, number, index);
+    long number = 0;
+    HandoutSweep sweep;
+    if (!parse_sweep(w, at, number, sweep) || run.empty()) throw damaged(line);
+    handout.sweep(run, number) = sweep;
   }
-  if (next_free.find(run_id) == next_free.end()) runs.push_back(run_id);
-  std::map<long, long>& mine = next_free[run_id];
-  auto found = mine.find(sweep);
-  HandoutStep step;
-  step.index = found == mine.end() ? partitions : found->second;
-  mine[sweep] = step.index + 1;
-  // This run last (the most recent), after the newest kHandoutRunsKept - 1 others.
+  return handout;
+}
+
+// The text, with `run_id` last (the most recent) after the newest kHandoutRunsKept - 1 others.
+std::string handout_text(Handout& handout, const std::string& run_id, long partitions) {
+  std::vector<std::string>& runs = handout.runs;
   runs.erase(std::find(runs.begin(), runs.end(), run_id));
   if (runs.size() >= kHandoutRunsKept)
     runs.erase(runs.begin(), runs.end() - static_cast<long>(kHandoutRunsKept - 1));
@@ -108,10 +136,63 @@ HandoutStep take_from_handout(const std::string& text, const std::string& run_id
   std::ostringstream out;
   out << kHandoutHeader << '\n';
   for (const std::string& run : runs)
-    for (const auto& [number, index] : next_free[run])
-      out << "run " << run << " sweep " << number << " next " << index << '\n';
-  step.text = out.str();
+    for (const auto& [number, sweep] : handout.sweeps[run]) {
+      out << "run " << run << " sweep " << number << " next "
+          << (sweep.next >= 0 ? sweep.next : partitions);
+      if (sweep.values >= 0)
+        out << " values " << sweep.values << " key " << sweep.key << " partition "
+            << sweep.partition;
+      out << '\n';
+    }
+  return out.str();
+}
+
+}  // namespace
+
+std::string sweep_key(const std::vector<std::string>& values) {
+  // FNV-1a (64 bits) of the values, each ended by a NUL.
+  std::uint64_t hash = 14695981039346656037ULL;
+  for (const std::string& value : values) {
+    for (char c : value) hash = (hash ^ static_cast<unsigned char>(c)) * 1099511628211ULL;
+    hash = hash * 1099511628211ULL;
+  }
+  char text[17];
+  std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(hash));
+  return text;
+}
+
+HandoutStep take_from_handout(const std::string& text, const std::string& run_id, long sweep,
+                              long partitions) {
+  Handout handout = parse_handout(text);
+  HandoutSweep& mine = handout.sweep(run_id, sweep);
+  HandoutStep step;
+  step.index = mine.next >= 0 ? mine.next : partitions;
+  mine.next = step.index + 1;
+  step.text = handout_text(handout, run_id, partitions);
   return step;
+}
+
+std::string record_sweep_in_handout(const std::string& text, const std::string& run_id, long sweep,
+                                    long partitions, const SweepValues& values, long partition) {
+  Handout handout = parse_handout(text);
+  HandoutSweep& recorded = handout.sweep(run_id, sweep);
+  if (recorded.values >= 0 && (recorded.values != values.count || recorded.key != values.key)) {
+    const std::string theirs = recorded.values != values.count
+                                   ? "with " + std::to_string(recorded.values) + " values"
+                                   : "with other values";
+    throw Error(values.what + " has " + std::to_string(values.count) + " values on partition " +
+                std::to_string(partition) + ", but partition " +
+                std::to_string(recorded.partition) + " defined the same sweep (the deck's sweep " +
+                std::to_string(sweep) + ") " + theirs +
+                ": every partition must give a sweep the same values (does a -var or an if "
+                "differ between partitions?), or members would be lost or run twice");
+  }
+  if (recorded.values < 0) {
+    recorded.values = values.count;
+    recorded.key = values.key;
+    recorded.partition = partition;
+  }
+  return handout_text(handout, run_id, partitions);
 }
 
 Universe::Universe(int partitions, int partition, std::string handout_path, std::string run_id,
@@ -130,9 +211,14 @@ Universe::Universe(int partitions, int partition, std::string handout_path, std:
   }
 }
 
-long Universe::start_sweep() {
+long Universe::start_sweep(const SweepValues& values) {
   ++sweep_;
   local_next_ = partitions_;
+  if (partitioned()) {
+    update_locked_file(handout_path_, [&](const std::string& text) {
+      return record_sweep_in_handout(text, run_id_, sweep_, partitions_, values, partition_);
+    });
+  }
   return partition_;
 }
 

@@ -12,7 +12,10 @@
 // under an exclusive lock (util/locked_file.hpp); it works under mpirun on one machine and under
 // srun on the nodes of a cluster that share the directory. Its text, one line per run and sweep:
 //   polydem handout of universe/uloop values (safe to delete when no run uses it)
-//   run RUN_ID sweep 1 next 5
+//   run RUN_ID sweep 1 next 5 values 8 key 3f1c0a9e5b7d2468 partition 0
+// (the sweep's values as the first partition to define it gave them: their count and a key of
+// them, which every other partition's definition must match; a line of an older polydem has
+// none)
 // RUN_ID is the same in all partitions of one run and new in every run, so a file left by an
 // interrupted run does not count for the next. Two runs in the same directory at once (two
 // mpirun of different decks) each keep their own lines and leave the other's alone; the lines of
@@ -37,6 +40,18 @@ std::vector<int> parse_partition_sizes(const std::vector<std::string>& words);
 constexpr const char* kHandoutFile = "tmp.polydem.variable";
 constexpr std::size_t kHandoutRunsKept = 32;
 
+// The values of a sweep as its first variable defines them, for the check that every partition
+// defines it alike: their count, a key of the values themselves (sweep_key), and what defines
+// them, for messages ("uloop variable 'm'").
+struct SweepValues {
+  long count = 0;
+  std::string key;
+  std::string what;
+};
+
+// A 16-hex-digit key of `values` (FNV-1a, 64 bits): equal lists give equal keys.
+std::string sweep_key(const std::vector<std::string>& values);
+
 class Universe {
 public:
   // A line for the universe screen and log (main() decides where they are).
@@ -54,8 +69,13 @@ public:
   // True with -partition (even -partition 1): values go through the handout file.
   bool partitioned() const { return !handout_path_.empty(); }
 
-  // A new sweep begins; returns this partition's first value index (its partition index).
-  long start_sweep();
+  // A new sweep of `values` begins; returns this partition's first value index (its partition
+  // index). With -partition the values are recorded in the handout, under the lock, by the first
+  // partition to define the sweep; the others must define it with the same values: throws
+  // polydem::Error naming both partitions when the count or the values differ (a `variable m
+  // uloop 4` in one partition and `uloop 6` in another would lose members 5 and 6, or run
+  // them twice).
+  long start_sweep(const SweepValues& values);
   // The index of the next value of the current sweep for this partition (0-based; each index
   // is given to one partition only). Past the last value the sweep is exhausted: the index is
   // then at least the number of values. `describe(index)` returns the line written to the
@@ -85,5 +105,11 @@ struct HandoutStep {
 };
 HandoutStep take_from_handout(const std::string& text, const std::string& run_id, long sweep,
                               long partitions);
+
+// The handout's `text` with the values of `sweep` of run `run_id` recorded as `partition`
+// defines them; throws polydem::Error when another partition recorded other values (see
+// Universe::start_sweep), or for a damaged text of this run.
+std::string record_sweep_in_handout(const std::string& text, const std::string& run_id, long sweep,
+                                    long partitions, const SweepValues& values, long partition);
 
 }  // namespace polydem::script

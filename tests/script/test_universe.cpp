@@ -61,9 +61,15 @@ private:
 };
 
 // What one partition does with a uloop of `count` members: its first, then `next` until none.
+// The values of `variable m uloop COUNT`, as the sweep's definition gives them.
+polydem::script::SweepValues uloop_values(long count) {
+  return {count, polydem::script::sweep_key({"uloop", std::to_string(count)}),
+          "uloop variable 'm'"};
+}
+
 std::vector<long> members_taken(Universe& universe, long count) {
   std::vector<long> members;
-  for (long index = universe.start_sweep(); index < count;) {
+  for (long index = universe.start_sweep(uloop_values(count)); index < count;) {
     members.push_back(index);
     index = universe.take_next([&](long taken) { return "take " + std::to_string(taken); });
   }
@@ -195,7 +201,7 @@ TEST_F(Handout, TwoPartitionsInThreadsTakeEachMemberExactlyOnce) {
 TEST_F(Handout, EachSweepHasItsOwnValuesAndAnOldRunsFileDoesNotCount) {
   {
     Universe old_run = partition(2, 0, "run-0");
-    old_run.start_sweep();
+    old_run.start_sweep(uloop_values(3));
     old_run.take_next([](long) { return ""; });
     old_run.take_next([](long) { return ""; });  // the file says value 4 is next
   }
@@ -203,15 +209,50 @@ TEST_F(Handout, EachSweepHasItsOwnValuesAndAnOldRunsFileDoesNotCount) {
   EXPECT_EQ(members_taken(first, 3), (std::vector<long>{0, 2}));  // 3 is past the end
   EXPECT_EQ(members_taken(second, 3), (std::vector<long>{1}));
   // The second sweep starts afresh in both partitions.
-  EXPECT_EQ(second.start_sweep(), 1);
+  EXPECT_EQ(second.start_sweep(uloop_values(4)), 1);
   EXPECT_EQ(second.take_next([](long) { return ""; }), 2);
-  EXPECT_EQ(first.start_sweep(), 0);
+  EXPECT_EQ(first.start_sweep(uloop_values(4)), 0);
   EXPECT_EQ(first.take_next([](long) { return ""; }), 3);
+}
+
+// `variable m uloop 4` in one partition and `uloop 6` in another (through a -var or an if)
+// would lose members 5 and 6: the partition that defines the sweep second is refused, naming
+// both partitions and their counts; the same count of other values is refused too.
+TEST_F(Handout, ASweepDefinedWithOtherValuesInAnotherPartitionIsRefused) {
+  Universe first = partition(2, 0), second = partition(2, 1);
+  EXPECT_EQ(first.start_sweep(uloop_values(4)), 0);
+  try {
+    second.start_sweep(uloop_values(6));
+    ADD_FAILURE() << "no error";
+  } catch (const polydem::Error& error) {
+    EXPECT_NE(std::string(error.what())
+                  .find("uloop variable 'm' has 6 values on partition 1, but partition 0 "
+                        "defined the same sweep (the deck's sweep 1) with 4 values"),
+              std::string::npos)
+        << error.what();
+  }
+  const polydem::script::SweepValues words{4, polydem::script::sweep_key({"a", "b", "c", "d"}),
+                                           "universe variable 'w'"};
+  const polydem::script::SweepValues other{4, polydem::script::sweep_key({"a", "b", "c", "e"}),
+                                           "universe variable 'w'"};
+  EXPECT_EQ(first.start_sweep(words), 0);  // the second sweep
+  Universe third = partition(2, 1);
+  third.start_sweep(uloop_values(4));  // its first sweep matches
+  try {
+    third.start_sweep(other);
+    ADD_FAILURE() << "no error";
+  } catch (const polydem::Error& error) {
+    EXPECT_NE(std::string(error.what()).find("with other values"), std::string::npos)
+        << error.what();
+  }
+  Universe fourth = partition(2, 1);
+  fourth.start_sweep(uloop_values(4));
+  EXPECT_EQ(fourth.start_sweep(words), 1);  // the same values: accepted
 }
 
 TEST_F(Handout, ReportsGoToTheReporterInOrder) {
   Universe universe = partition(2, 1);
-  universe.start_sweep();
+  universe.start_sweep(uloop_values(4));
   universe.report("starting");
   universe.take_next([](long taken) { return "took " + std::to_string(taken); });
   EXPECT_EQ(lines(), (std::vector<std::string>{"starting", "took 2"}));
