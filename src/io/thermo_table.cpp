@@ -7,6 +7,7 @@
 #include "io/files.hpp"
 #include "io/thermo_format.hpp"
 #include "util/error.hpp"
+#include "util/special_files.hpp"
 
 namespace polydem {
 
@@ -30,6 +31,7 @@ void append_cell(std::string& line, const std::string& text, int width) {
 }  // namespace
 
 ThermoTable::ThermoTable(std::string path) : path_(std::move(path)) {
+  refuse_blocking_output(path_, "thermo table");
   ensure_parent_directory(path_);
   errno = 0;
   out_.open(path_, std::ios::trunc);

@@ -7,6 +7,7 @@
 #include "io/files.hpp"
 #include "script/universe.hpp"
 #include "util/error.hpp"
+#include "util/special_files.hpp"
 
 #ifndef POLYDEM_VERSION
 #define POLYDEM_VERSION "unknown"
@@ -204,6 +205,8 @@ std::vector<OutputFile> command_line_outputs(const CommandLine& line) {
   // One file-system look-up per file, then a map: two outputs that are one file.
   std::map<std::string, std::size_t> seen;
   for (std::size_t k = 0; k < files.size(); ++k) {
+    refuse_blocking_output(files[k].path, files[k].what + " (" + files[k].origin + ")");
+    if (is_character_device(files[k].path)) continue;  // -log /dev/null -screen /dev/null
     const auto [at, fresh] = seen.emplace(file_identity(files[k].path), k);
     if (!fresh)
       throw Error(described(files[at->second]) + " and " + described(files[k]) +

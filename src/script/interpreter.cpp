@@ -11,6 +11,7 @@
 #include "sim/simulation.hpp"
 #include "util/error.hpp"
 #include "util/log.hpp"
+#include "util/special_files.hpp"
 #include "util/suggest.hpp"
 
 namespace polydem::script {
@@ -87,7 +88,9 @@ Interpreter::Interpreter(const Registry& registry, Simulation& sim, Log& log,
     : registry_(registry), sim_(sim), log_(log), options_(options) {}
 
 void Interpreter::run_file(const std::string& path) {
-  run_text(read_file(path, "deck file"), path);
+  // The deck of -in may be a pipe the shell made with its writer (`-in <(sed ... in.drained)`),
+  // as standard input may.
+  run_text(read_file(path, "deck file", /*regular_only=*/false), path);
 }
 
 void Interpreter::run_text(const std::string& text, const std::string& name) {
@@ -95,8 +98,10 @@ void Interpreter::run_text(const std::string& text, const std::string& name) {
   run_frame(frame);
 }
 
-std::string Interpreter::read_file(const std::string& path, const std::string& what) const {
+std::string Interpreter::read_file(const std::string& path, const std::string& what,
+                                   bool regular_only) const {
   refuse_reading_an_output(*this, path, what);
+  if (regular_only) refuse_special_input(path, what);
   return read_deck_file(path, what, text_limits());
 }
 
@@ -193,7 +198,7 @@ std::string Interpreter::substitute(const std::string& text) {
 
 void Interpreter::include(const std::string& path) {
   require_file_access("include");
-  Frame frame{path, split_lines(read_file(path, "include file"))};
+  Frame frame{path, split_lines(read_file(path, "include file", /*regular_only=*/true))};
   run_frame(frame);
 }
 
@@ -208,7 +213,7 @@ void Interpreter::jump(const std::string& file, const std::string& label) {
     return;
   }
   require_file_access("jump to a file");
-  std::vector<DeckLine> lines = split_lines(read_file(file, "jump file"));
+  std::vector<DeckLine> lines = split_lines(read_file(file, "jump file", /*regular_only=*/true));
   std::size_t next = label.empty() ? 0 : find_label(lines, label, file) + 1;
   frame.name = file;
   frame.lines = std::move(lines);

@@ -115,7 +115,8 @@ private:
 
   void run_frame(Frame& frame);
   // A deck file's text, read within the line limit (script/deck_text.hpp).
-  std::string read_file(const std::string& path, const std::string& what) const;
+  // `regular_only`: refuse a pipe or a device (include, jump FILE) before opening it.
+  std::string read_file(const std::string& path, const std::string& what, bool regular_only) const;
   DeckTextLimits text_limits() const;
   void execute(const std::string& raw_line);
   void dispatch(const std::string& line);

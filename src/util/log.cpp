@@ -8,6 +8,7 @@
 #include <iostream>
 
 #include "util/error.hpp"
+#include "util/special_files.hpp"
 
 namespace polydem {
 
@@ -21,6 +22,7 @@ Log::~Log() {
 void Log::open_file(const std::string& path, bool append) {
   close_file();
   if (path == "none") return;
+  refuse_blocking_output(path, "log file");
   // A missing folder is created, as every other writer does (dump, restart, thermo table).
   const std::filesystem::path parent = std::filesystem::path(path).parent_path();
   std::error_code ignored;  // a failure shows as the open's error below

@@ -102,10 +102,11 @@ TEST(HostileDecks, HugeTimeStepIsNamedInTheBlowUpMessage) {
 }
 
 TEST(HostileDecks, IncludeOfDevZeroStopsAtOnce) {
-  // Before: the include grew to 3 GB (the line limit applied only after reading).
+  // Before: the include grew to 3 GB (the line limit applied only after reading); then it
+  // stopped at the first NUL byte; now a device is refused before it is opened.
   expect_error(run_deck_text("print start\ninclude /dev/zero\n"),
-               R"(in\.deck:2: include: /dev/zero:1: a NUL byte at column 1: a deck is text )"
-               R"(\(binary file\?\))");
+               R"(in\.deck:2: include: include file '/dev/zero' is a character device: polydem )"
+               R"(reads decks from regular files only .*)");
 }
 
 TEST(HostileDecks, LineOverTheLimitStopsWhileReading) {

@@ -114,9 +114,12 @@ TEST_F(AtomicFileTest, AFailedCreationNamesTheTargetAndLeavesTheOldFile) {
     polydem::write_file_atomically(path(name), "new", 3, "restart file");
     FAIL() << "expected an error";
   } catch (const polydem::Error& error) {
-    EXPECT_NE(std::string(error.what()).find("cannot create restart file '" + path(name) + "'"),
+    // The path is cut in the message (util/error.hpp) but keeps its start and its file name.
+    const std::string message = error.what();
+    EXPECT_EQ(message.rfind("cannot create restart file '" + folder_.string(), 0), 0u) << message;
+    EXPECT_NE(message.find("xxx' (" + std::to_string(path(name).size()) + " characters)"),
               std::string::npos)
-        << error.what();
+        << message;
   }
   EXPECT_EQ(read_text(path(name)), "old");
   EXPECT_EQ(names(), std::vector<std::string>{name});

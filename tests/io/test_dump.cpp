@@ -276,7 +276,7 @@ TEST_F(DumpTest, UnwritableFileIsAnErrorNamingIt) {
     write_vtp(empty_polydata(), other);
     FAIL() << "expected an error";
   } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("cannot create VTK file '" + other + "'"),
+    EXPECT_NE(std::string(e.what()).find("cannot create VTK file '" + folder_.path().string()),
               std::string::npos)
         << e.what();
   }

@@ -7,6 +7,7 @@
 #include "script/output_files.hpp"
 #include "util/error.hpp"
 #include "util/log.hpp"
+#include "util/special_files.hpp"
 
 namespace polydem::script {
 
@@ -15,6 +16,7 @@ namespace {
 const char* const kUsage = "print TEXT [screen yes|no] [file FILE] [append FILE]";
 
 void write_to_file(const std::string& path, bool append, const std::string& text) {
+  refuse_blocking_output(path, "the print file");
   ensure_parent_directory(path);  // as every other writer
   std::ofstream file(path, append ? std::ios::app : std::ios::trunc);
   if (!file) throw Error("cannot open '" + path + "' for writing");
