@@ -3,6 +3,7 @@
 #include <vtkPolyData.h>
 
 #include <cstdio>
+#include <filesystem>
 
 #include "io/files.hpp"
 #include "io/vtk_polydata.hpp"
@@ -55,6 +56,26 @@ std::string DumpWriter::snapshot_path(long step) const {
 bool DumpWriter::owns_path(const std::string& path) const {
   return same_file(path, collection_.path()) || is_numbered_file(path, base_ + "_", kVtp);
 }
+
+void DumpWriter::note_written_snapshot(const Simulation& sim) {
+  const std::vector<PvdCollection::Entry>& entries = collection_.entries();
+  const std::string own = std::filesystem::path(snapshot_path(sim.step())).filename().string();
+  const bool has_this_step = !entries.empty() && entries.back().time == sim.time() &&
+                             std::filesystem::path(entries.back().file).filename() == own;
+  last_written_step_ = has_this_step ? sim.step() : -1;
+}
+
+void DumpWriter::continue_series(const Simulation& sim) {
+  collection_.continue_file(sim.time());
+  note_written_snapshot(sim);
+}
+
+void DumpWriter::state_read(const Simulation& sim) {
+  collection_.drop_after(sim.time());
+  note_written_snapshot(sim);
+}
+
+void DumpWriter::end_of_run(const Simulation&) { collection_.sync(); }
 
 void DumpWriter::start_of_run(const Simulation& sim) {
   if (interval_.by_strain() || interval_.due(sim)) write_snapshot(sim);

@@ -6,7 +6,9 @@
 // ends in (a converged consolidation, a shear at its target strain) is always in the series --
 // at the last step of every run. A step is never written twice. Snapshot k goes to
 // FILE_STEP.vtp (the step zero-padded to kStepDigits so the files sort), and the collection
-// FILE.pvd lists every snapshot of this dump with its time.
+// FILE.pvd lists every snapshot of this dump with its time. A series continues across
+// read_restart: the snapshots after the state read are dropped from the collection (in the same
+// deck, or in a resume deck that declares the dump again), so its times never go back.
 #include <memory>
 #include <string>
 
@@ -41,14 +43,24 @@ public:
   bool owns_path(const std::string& path) const;
   const PvdCollection& collection() const { return collection_; }
 
+  // Continues the series of an existing FILE.pvd (`dump ... append yes`, the default after
+  // read_restart): its snapshots up to the current time are kept, later ones dropped, and the
+  // snapshot of the current step is not written again when the series has it. Throws
+  // polydem::Error when FILE.pvd is not a collection.
+  void continue_series(const Simulation& sim);
+
   void start_of_run(const Simulation& sim) override;
   void after_step(const Simulation& sim, bool last) override;
   bool due(const Simulation& sim, bool last) const override;
+  void end_of_run(const Simulation& sim) override;
+  void state_read(const Simulation& sim) override;
 
   // Writes the snapshot of the current step now (if not written yet) and updates the .pvd.
   void write_snapshot(const Simulation& sim);
 
 private:
+  // After the collection was cut back to the current time: is its last entry this step's?
+  void note_written_snapshot(const Simulation& sim);
   std::string dump_id_;
   std::unique_ptr<DumpKind> kind_;
   OutputInterval interval_;

@@ -1,11 +1,14 @@
 #include "io/pvd.hpp"
 
+#include <unistd.h>
 #include <vtkIndent.h>
 #include <vtkNew.h>
 #include <vtkXMLDataElement.h>
 #include <vtkXMLUtilities.h>
 
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <sstream>
 
@@ -17,6 +20,13 @@ namespace polydem {
 
 namespace {
 
+const char* const kHead =
+    "<?xml version=\"1.0\"?>\n"
+    "<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
+    "  <Collection>\n";
+// With the blank line the collection always had (files byte-identical to those of before).
+const char* const kTail = "  </Collection>\n</VTKFile>\n\n";
+
 // 17 significant digits: the time read back by ParaView is the double that was written.
 std::string exact_number(double value) {
   char text[32];
@@ -24,7 +34,90 @@ std::string exact_number(double value) {
   return text;
 }
 
+// The element of one snapshot, as VTK's XML classes write it inside the collection (they
+// escape file names containing '&', '<' or quotes).
+std::string entry_text(const PvdCollection::Entry& e) {
+  vtkNew<vtkXMLDataElement> dataset;
+  dataset->SetName("DataSet");
+  dataset->SetAttribute("timestep", exact_number(e.time).c_str());
+  dataset->SetAttribute("part", "0");
+  dataset->SetAttribute("file", e.file.c_str());
+  vtkIndent indent = vtkIndent().GetNextIndent().GetNextIndent();
+  std::ostringstream text;
+  vtkXMLUtilities::FlattenElement(dataset, text, &indent, 1);
+  return text.str();
+}
+
+// Writes all of `text` at `offset`; false with errno set when a write fails.
+bool write_at(int fd, const std::string& text, long offset) {
+  std::size_t done = 0;
+  while (done < text.size()) {
+    const ssize_t written = ::pwrite(fd, text.data() + done, text.size() - done,
+                                     static_cast<off_t>(offset + static_cast<long>(done)));
+    if (written < 0 && errno == EINTR) continue;
+    if (written <= 0) {
+      if (written == 0) errno = ENOSPC;
+      return false;
+    }
+    done += static_cast<std::size_t>(written);
+  }
+  return true;
+}
+
 }  // namespace
+
+PvdCollection::~PvdCollection() {
+  if (fd_ >= 0) {
+    ::fsync(fd_);  // never throws: a failure of the last sync was reported by end of run
+    ::close(fd_);
+  }
+}
+
+void PvdCollection::close() {
+  if (fd_ >= 0) ::close(fd_);
+  fd_ = -1;
+}
+
+void PvdCollection::continue_file(double time) {
+  std::error_code ec;
+  if (!std::filesystem::exists(path_, ec)) return;
+  vtkXMLDataElement* root = vtkXMLUtilities::ReadElementFromFile(path_.c_str());
+  const auto not_a_collection = [&](const std::string& why) {
+    if (root) root->Delete();
+    return Error("cannot continue the ParaView collection '" + path_ + "': " + why +
+                 " (give `append no` to start a new one)");
+  };
+  if (!root) throw not_a_collection("it is not an XML file");
+  vtkXMLDataElement* collection = root->FindNestedElementWithName("Collection");
+  const char* type = root->GetAttribute("type");
+  if (std::string(root->GetName()) != "VTKFile" || !type || std::string(type) != "Collection" ||
+      !collection)
+    throw not_a_collection("it is not a VTK collection");
+  std::vector<Entry> kept;
+  for (int k = 0; k < collection->GetNumberOfNestedElements(); ++k) {
+    vtkXMLDataElement* dataset = collection->GetNestedElement(k);
+    const char* step_time = dataset->GetAttribute("timestep");
+    const char* file = dataset->GetAttribute("file");
+    if (std::string(dataset->GetName()) != "DataSet" || !step_time || !file)
+      throw not_a_collection("element " + std::to_string(k + 1) + " is not a DataSet");
+    char* end = nullptr;
+    const double t = std::strtod(step_time, &end);
+    if (end == step_time || *end != '\0')
+      throw not_a_collection("element " + std::to_string(k + 1) + " has no number as timestep");
+    if (t <= time) kept.push_back({t, file});
+  }
+  root->Delete();
+  entries_ = std::move(kept);
+  rewrite();
+}
+
+void PvdCollection::drop_after(double time) {
+  std::size_t keep = entries_.size();
+  while (keep > 0 && entries_[keep - 1].time > time) --keep;
+  if (keep == entries_.size()) return;
+  entries_.resize(keep);
+  rewrite();
+}
 
 void PvdCollection::add(double time, const std::string& dataset_path) {
   namespace fs = std::filesystem;
@@ -36,42 +129,42 @@ void PvdCollection::add(double time, const std::string& dataset_path) {
                                                       : file.lexically_relative(folder).string();
   if (relative.empty()) relative = file.string();
   entries_.push_back({time, relative});
-  write();
+  if (fd_ < 0) {
+    rewrite();
+    return;
+  }
+  // The new element and the tail over the old tail, in one write.
+  const std::string element = entry_text(entries_.back());
+  if (!write_at(fd_, element + kTail, tail_at_)) {
+    const std::string reason = std::strerror(errno);
+    entries_.pop_back();
+    // The old tail back in place (those bytes were the file's already) and the file cut to it.
+    const bool restored = write_at(fd_, kTail, tail_at_) &&
+                          ::ftruncate(fd_, static_cast<off_t>(tail_at_ + std::strlen(kTail))) == 0;
+    throw Error("cannot write ParaView collection '" + path_ + "': " + reason +
+                (restored ? " (the collection is kept as it was)" : ""));
+  }
+  tail_at_ += static_cast<long>(element.size());
 }
 
-// The collection through VTK's XML element classes (they escape file names containing '&',
-// '<' or quotes):
-//   <VTKFile type="Collection" version="0.1"><Collection>
-//     <DataSet timestep="T" part="0" file="NAME_STEP.vtp"></DataSet> ...
-void PvdCollection::write() const {
-  vtkNew<vtkXMLDataElement> root;
-  root->SetName("VTKFile");
-  root->SetAttribute("type", "Collection");
-  root->SetAttribute("version", "0.1");
-  root->SetAttribute("byte_order", "LittleEndian");
-  vtkNew<vtkXMLDataElement> collection;
-  collection->SetName("Collection");
-  for (const Entry& e : entries_) {
-    vtkNew<vtkXMLDataElement> dataset;
-    dataset->SetName("DataSet");
-    dataset->SetAttribute("timestep", exact_number(e.time).c_str());
-    dataset->SetAttribute("part", "0");
-    dataset->SetAttribute("file", e.file.c_str());
-    collection->AddNestedElement(dataset);
-  }
-  root->AddNestedElement(collection);
-
-  std::ostringstream text;
-  text << "<?xml version=\"1.0\"?>\n";
-  vtkIndent indent;
-  vtkXMLUtilities::FlattenElement(root, text, &indent, 0);
-  text << '\n';
+void PvdCollection::rewrite() {
+  close();
+  std::string text = kHead;
+  for (const Entry& e : entries_) text += entry_text(e);
+  const long tail_at = static_cast<long>(text.size());
+  text += kTail;
   ensure_parent_directory(path_);
   // Through a new temporary file and a rename: a failed write leaves the previous collection
-  // intact (io/atomic_file.hpp).
+  // intact (io/atomic_file.hpp); the renamed file stays open for the snapshots to come.
   TemporaryFile file(path_, "ParaView collection");
-  file.write(text.str());
-  file.commit();
+  file.write(text);
+  fd_ = file.commit_keeping_open();
+  tail_at_ = tail_at;
+}
+
+void PvdCollection::sync() {
+  if (fd_ >= 0 && ::fsync(fd_) != 0)
+    throw Error("cannot write ParaView collection '" + path_ + "': " + std::strerror(errno));
 }
 
 }  // namespace polydem

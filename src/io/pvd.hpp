@@ -1,8 +1,23 @@
 #pragma once
 // A ParaView collection file (.pvd): the list of a dump's snapshot files with the simulation
-// time of each, so that ParaView opens the whole series as one time-dependent dataset. The
-// collection is rewritten (atomically) after every snapshot, so ParaView can open the series
+// time of each, so that ParaView opens the whole series as one time-dependent dataset, also
 // while a run is still going.
+//
+// The file is the head, one DataSet element per snapshot, and a fixed tail:
+//   <?xml version="1.0"?>
+//   <VTKFile type="Collection" version="0.1" byte_order="LittleEndian">
+//     <Collection>
+//       <DataSet timestep="T" part="0" file="NAME_STEP.vtp"></DataSet>   (VTK's layout)
+//     </Collection>
+//   </VTKFile>
+// It is written whole once (a new temporary file, synced and renamed: io/atomic_file.hpp) and
+// kept open; each later snapshot writes its element and the tail over the old tail, in place, in
+// one write: the cost of a snapshot does not grow with the series (before, every snapshot
+// rewrote and synced the whole file: 4000 snapshots of 3 grains' walls took 50 s, 19.5 s now,
+// nearly all of it VTK writing the snapshots themselves), and a killed run
+// leaves a complete file. A write that fails puts the old tail back. The file is synced at the
+// end of every run (sync()), not after every snapshot: a crash of the machine may lose the
+// entries of the run in progress, as it may lose the snapshots themselves (never synced).
 #include <string>
 #include <vector>
 
@@ -16,17 +31,35 @@ public:
   };
 
   explicit PvdCollection(std::string path) : path_(std::move(path)) {}
+  ~PvdCollection();
+  PvdCollection(const PvdCollection&) = delete;
+  PvdCollection& operator=(const PvdCollection&) = delete;
+
   const std::string& path() const { return path_; }
   const std::vector<Entry>& entries() const { return entries_; }
 
+  // Continues the collection in the file, if there is one: reads its entries and keeps those up
+  // to `time` (the later ones belong to a run that the state being continued did not see), then
+  // rewrites the file with them. Throws polydem::Error naming the file when it is not a
+  // collection. Without a file, nothing happens (the first snapshot makes one).
+  void continue_file(double time);
+  // Drops the entries after `time` (the state went back: read_restart of an earlier state) and
+  // rewrites the file; nothing when none is later.
+  void drop_after(double time);
+
   // Appends a snapshot (`dataset_path` as written, i.e. relative to the working folder or
-  // absolute) and rewrites the collection file. Throws polydem::Error.
+  // absolute) and writes it to the file. Throws polydem::Error.
   void add(double time, const std::string& dataset_path);
+  // Flushes the file to disk (fsync); throws polydem::Error naming it when that fails.
+  void sync();
 
 private:
-  void write() const;
+  void rewrite();
+  void close();
   std::string path_;
   std::vector<Entry> entries_;
+  int fd_ = -1;       // the file, open once written
+  long tail_at_ = 0;  // where its tail begins
 };
 
 }  // namespace polydem

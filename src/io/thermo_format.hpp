@@ -15,7 +15,7 @@ public:
   // Throws polydem::Error naming `format`.
   static CellFormat parse(const std::string& format);
   bool integer() const { return integer_; }
-  int width() const { return width_; }  // 0 when the format gives none
+  int width() const { return width_; }               // 0 when the format gives none
   const std::string& text() const { return text_; }  // as the user wrote it
   // The value printed; -0 prints as 0 and NaN without a sign. An integer format rounds the
   // value; a non-finite value is printed as a real whatever the format.

@@ -22,6 +22,14 @@ class ThermoTable {
 public:
   // Creates (truncates) the file, and its folder if missing. Throws polydem::Error.
   explicit ThermoTable(std::string path);
+  // Continues the table in `path`, a file this class wrote (its first line the column names,
+  // `step` among them, and `stage`): keeps its columns and its rows except the trailing ones of
+  // steps after `step` (rows of a run that the state being continued did not see), cuts the file
+  // after the last row kept and appends to it; the row of `step` itself, when it is the last
+  // kept, is not written again. Throws polydem::Error naming the file when it is not such a
+  // table.
+  struct Continued {};
+  ThermoTable(std::string path, long step, Continued);
   ~ThermoTable();
   ThermoTable(const ThermoTable&) = delete;
   ThermoTable& operator=(const ThermoTable&) = delete;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <filesystem>
 
 #include "analysis/thermo.hpp"
 #include "sim/simulation.hpp"
@@ -54,6 +55,23 @@ void ThermoWriter::set_table(const std::string& path) {
   table_.reset();
   if (path == "none") return;
   table_ = std::make_unique<ThermoTable>(path);
+}
+
+void ThermoWriter::continue_table(const std::string& path, const Simulation& sim) {
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) {
+    set_table(path);
+    return;
+  }
+  auto table = std::make_unique<ThermoTable>(path, sim.step(), ThermoTable::Continued{});
+  for (const std::string& column : table->columns()) {
+    try {
+      check_keyword(column);
+    } catch (const Error& error) {
+      throw Error("cannot continue thermo table '" + path + "': its column " + error.what());
+    }
+  }
+  table_ = std::move(table);
 }
 
 bool ThermoWriter::table_keeps_other_columns() const {

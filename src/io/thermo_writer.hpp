@@ -47,6 +47,10 @@ public:
 
   // Plain-table copy of the rows; "none" stops it. The file is created (truncated) here.
   void set_table(const std::string& path);
+  // The same, continuing the table in `path` from the current step (ThermoTable's continuing
+  // constructor; a missing file is created). Throws polydem::Error when the file is not a
+  // table that can be continued, or one of its columns is no thermo keyword.
+  void continue_table(const std::string& path, const Simulation& sim);
   const ThermoTable* table() const { return table_.get(); }
   // True when the table has its columns and they are not the keywords now chosen.
   bool table_keeps_other_columns() const;

@@ -88,8 +88,13 @@ public:
   void require_file_access(const std::string& what) const;
   // The names of the deck files being read now, outermost first (the main deck, includes).
   std::vector<std::string> decks_being_read() const;
-  // The files the command line made polydem write (app/partitions.hpp: start_output_files),
-  // set by main().
+  // Whether the simulation's state was read from a restart file (read_restart, since the last
+  // clear): a dump or a thermo table declared then continues its file by default, as a resume
+  // deck means it to.
+  void set_state_from_restart(bool from_restart) { state_from_restart_ = from_restart; }
+  bool state_from_restart() const { return state_from_restart_; }
+  // The files the command line made polydem write (script/command_line.hpp:
+  // command_line_outputs), set by main().
   void set_command_line_outputs(std::vector<OutputFile> files) {
     command_line_outputs_ = std::move(files);
   }
@@ -136,6 +141,7 @@ private:
   std::string command_;         // the command running now (for warnings)
   Echo echo_ = Echo::log;
   bool skip_next_jump_ = false;
+  bool state_from_restart_ = false;
   bool quit_requested_ = false;
   int exit_status_ = 0;
   long commands_executed_ = 0;

@@ -36,6 +36,10 @@ public:
   // writer that reads anything; writers that write every N steps say when.
   virtual bool due(const Simulation&, bool /*last*/) const { return true; }
   virtual void end_of_run(const Simulation&) {}
+  // Called when read_restart has replaced the state while this writer was declared: a writer
+  // whose output is a series in time (a dump's collection) drops what came after the state
+  // read, so that the series continues from it instead of going back in time.
+  virtual void state_read(const Simulation&) {}
 
 private:
   std::string id_;

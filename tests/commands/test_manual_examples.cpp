@@ -72,6 +72,8 @@ const std::map<std::string, std::string>& page_set_ups() {
                     "shear axial rate 1.0 strain 0.004\nrestart 0\n" +
                     "write_restart out/dense_sheared.h5\n"},
       {"undump", std::string(kSetUp) + "dump snap particles 1000 out/snap\n"},
+      // The checkpoint a resume deck reads.
+      {"dump", std::string(kSetUp) + "write_restart out/ck.h5\n"},
       {"write_dump", std::string(kSetUp) + "dump snap particles 1000 out/snap\n"},
   };
   return set_ups;

@@ -70,7 +70,7 @@ TEST_F(DeckTest, ThermoModifyTableWritesHeaderAndRows) {
   EXPECT_EQ(table[0], (std::vector<std::string>{"step", "time", "stage"}));
   EXPECT_EQ(table[3][0], "10");
   expect_error("thermo_modify colour red\n",
-               R"(unknown keyword 'colour' \(available: table, flush, format\))");
+               R"(unknown keyword 'colour' \(available: table, append, flush, format\))");
   expect_error("thermo_modify tabel x\n", "did you mean 'table'");
 }
 

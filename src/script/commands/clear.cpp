@@ -12,6 +12,7 @@ namespace {
 void execute_clear(Context& context, const Args& args) {
   require_at_most_args(args, 0, "clear");
   context.sim.clear();
+  context.interpreter.set_state_from_restart(false);
 }
 
 }  // namespace

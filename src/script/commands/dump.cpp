@@ -18,7 +18,7 @@ namespace {
 std::string usage() {
   std::string kinds;
   for (const std::string& k : dump_kind_names()) kinds += (kinds.empty() ? "" : "|") + k;
-  return "dump ID " + kinds + " N|strain DE FILE";
+  return "dump ID " + kinds + " N|strain DE FILE [append yes|no]";
 }
 
 // IDs name files and appear in messages: letters, digits and underscores, as in LAMMPS.
@@ -43,7 +43,14 @@ void dump_command(Context& ctx, const Args& args) {
   const bool by_strain = args.size() > 2 && args[2] == "strain";
   const std::size_t count = by_strain ? 5 : 4;
   require_args(args, count, usage());
-  require_at_most_args(args, count, usage());
+  require_at_most_args(args, count + 2, usage());
+  // append yes|no: continue an existing FILE.pvd; by default after read_restart only.
+  bool append = ctx.interpreter.state_from_restart();
+  if (args.size() > count && args[count] != "append") require_at_most_args(args, count, usage());
+  if (args.size() > count) {
+    const Keywords kw(args, count, {{"append", 1}});
+    append = parse_yes_no(kw.word("append", "no"), "append");
+  }
   const std::string& id = args[0];
   check_id(id);
   if (ctx.sim.find_writer(DumpWriter::writer_id(id)))
@@ -62,6 +69,7 @@ void dump_command(Context& ctx, const Args& args) {
   refuse_deck_overwrite_if(
       ctx.interpreter, [&](const std::string& deck) { return dump->owns_path(deck); },
       "a file of dump " + id + " (" + dump->base() + ".pvd, " + dump->base() + "_*.vtp)");
+  if (append) dump->continue_series(ctx.sim);
   ctx.sim.add_writer(std::move(dump));
 }
 

@@ -17,6 +17,9 @@ void read_restart_command(Context& ctx, const Args& args) {
   for (const std::string& group : read_restart(sim, path))
     ctx.interpreter.warning("restart file " + path + ": ignored group /" + group +
                             " (not known to this version of polydem)");
+  ctx.interpreter.set_state_from_restart(true);
+  // The dumps declared before go on from the state read (their series never go back in time).
+  for (const auto& writer : sim.writers()) writer->state_read(sim);
   // A restart holds positions, velocities and springs, not forces: evaluate them now (without
   // changing the state, as a run's setup does), so that contact counts, wall stresses and
   // every keyword are current at once, not only after a `run 0`.

@@ -15,16 +15,37 @@ namespace polydem::script {
 namespace {
 
 constexpr const char* kUsage =
-    "thermo_modify [table FILE|none] [flush yes|no] [format line|int|float|M|KEYWORD FORMAT] "
-    "[format none]";
+    "thermo_modify [table FILE|none [append yes|no]] [flush yes|no] "
+    "[format line|int|float|M|KEYWORD FORMAT] [format none]";
 
-void set_table(Context& ctx, ThermoWriter& thermo, const std::string& path) {
+// `append`: continue the table in FILE (yes, no, or "" for the default: yes after read_restart,
+// when FILE is a table that can be continued; else a new table, with a warning saying why).
+void set_table(Context& ctx, ThermoWriter& thermo, const std::string& path,
+               const std::string& append) {
   if (path != "none") {
     refuse_deck_overwrite(ctx.interpreter, path, "the thermo table");
     if (ctx.log.has_file() && same_file(path, ctx.log.file_path()))
       throw Error("the thermo table '" + path + "' is the log file: choose another file name");
   }
-  thermo.set_table(path);
+  if (path == "none") {
+    if (!append.empty()) throw Error("append needs a table FILE, not none");
+    thermo.set_table(path);
+    return;
+  }
+  if (append.empty() ? !ctx.interpreter.state_from_restart() : !parse_yes_no(append, "append")) {
+    thermo.set_table(path);
+    return;
+  }
+  if (!append.empty()) {
+    thermo.continue_table(path, ctx.sim);
+    return;
+  }
+  try {
+    thermo.continue_table(path, ctx.sim);
+  } catch (const Error& error) {
+    ctx.interpreter.warning(std::string(error.what()) + ": a new table is started");
+    thermo.set_table(path);
+  }
 }
 
 // format line "F1 F2 ..." | int F | float F | M F (column M, from 1) | KEYWORD F | none
@@ -62,27 +83,34 @@ std::size_t set_format(ThermoWriter& thermo, const Args& args, std::size_t pos) 
 void thermo_modify_command(Context& ctx, const Args& args) {
   require_args(args, 2, kUsage);
   ThermoWriter& thermo = thermo_writer(ctx.sim);
-  bool table_given = false, flush_given = false;
+  bool table_given = false, flush_given = false, append_given = false;
+  std::string table, append;
   for (std::size_t pos = 0; pos < args.size();) {
     const std::string& keyword = args[pos];
     if (keyword == "format") {
       pos = set_format(thermo, args, pos + 1);
       continue;
     }
-    if (keyword != "table" && keyword != "flush")
+    if (keyword != "table" && keyword != "flush" && keyword != "append")
       throw Error("unknown keyword '" + keyword + "'" +
-                  available_words(keyword, {"table", "flush", "format"}));
-    bool& given = keyword == "table" ? table_given : flush_given;
+                  available_words(keyword, {"table", "append", "flush", "format"}));
+    bool& given = keyword == "table"   ? table_given
+                  : keyword == "flush" ? flush_given
+                                       : append_given;
     if (given) throw Error("keyword '" + keyword + "' given twice");
     given = true;
     if (pos + 1 >= args.size()) throw Error("keyword '" + keyword + "' needs 1 value");
     const std::string& value = args[pos + 1];
     if (keyword == "table")
-      set_table(ctx, thermo, value);
+      table = value;
+    else if (keyword == "append")
+      append = value;
     else
       thermo.set_flush(parse_yes_no(value, "flush"));
     pos += 2;
   }
+  if (append_given && !table_given) throw Error("append needs table FILE in the same command");
+  if (table_given) set_table(ctx, thermo, table, append);
 }
 
 }  // namespace
