@@ -1,11 +1,10 @@
 #include "io/pvd.hpp"
 
 #include <unistd.h>
-#include <vtkIndent.h>
-#include <vtkNew.h>
 #include <vtkXMLDataElement.h>
 #include <vtkXMLUtilities.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -24,7 +23,7 @@ const char* const kHead =
     "<?xml version=\"1.0\"?>\n"
     "<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
     "  <Collection>\n";
-// With the blank line the collection always had (files byte-identical to those of before).
+// With the blank line the collection always had.
 const char* const kTail = "  </Collection>\n</VTKFile>\n\n";
 
 // 17 significant digits: the time read back by ParaView is the double that was written.
@@ -34,18 +33,38 @@ std::string exact_number(double value) {
   return text;
 }
 
-// The element of one snapshot, as VTK's XML classes write it inside the collection (they
-// escape file names containing '&', '<' or quotes).
+// XML's five escapes, for an attribute value in double quotes.
+std::string escaped(const std::string& text) {
+  std::string out;
+  for (char c : text) {
+    switch (c) {
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      case '\'':
+        out += "&apos;";
+        break;
+      default:
+        out += c;
+    }
+  }
+  return out;
+}
+
+// The element of one snapshot, empty-element form: its only '<' is its first (add() relies on
+// it).
 std::string entry_text(const PvdCollection::Entry& e) {
-  vtkNew<vtkXMLDataElement> dataset;
-  dataset->SetName("DataSet");
-  dataset->SetAttribute("timestep", exact_number(e.time).c_str());
-  dataset->SetAttribute("part", "0");
-  dataset->SetAttribute("file", e.file.c_str());
-  vtkIndent indent = vtkIndent().GetNextIndent().GetNextIndent();
-  std::ostringstream text;
-  vtkXMLUtilities::FlattenElement(dataset, text, &indent, 1);
-  return text.str();
+  return "    <DataSet timestep=\"" + exact_number(e.time) + "\" part=\"0\" file=\"" +
+         escaped(e.file) + "\"/>\n";
 }
 
 // Writes all of `text` at `offset`; false with errno set when a write fails.
@@ -60,6 +79,34 @@ bool write_at(int fd, const std::string& text, long offset) {
       return false;
     }
     done += static_cast<std::size_t>(written);
+  }
+  return true;
+}
+
+// write_at in pieces that each lie within one page of the file, written where they go in an
+// order that leaves well-formed character data after any of them (the region holds spaces
+// before): page by page, except that an entity ('&...;') cut by a page's end has its part in the
+// next page written first (plain text there) and completed by its '&' part after. A process
+// killed between two pieces leaves no broken character.
+bool write_in_pages(int fd, const std::string& text, long offset) {
+  constexpr long kPage = 4096;
+  std::size_t done = 0;
+  while (done < text.size()) {
+    const long at = offset + static_cast<long>(done);
+    const std::size_t end =
+        std::min(text.size(), done + static_cast<std::size_t>(kPage - at % kPage));
+    std::size_t next = end;
+    if (end < text.size()) {
+      const std::size_t amp = text.rfind('&', end - 1);
+      const std::size_t semi = amp == std::string::npos ? amp : text.find(';', amp);
+      if (amp != std::string::npos && amp >= done && semi != std::string::npos && semi >= end) {
+        next = semi + 1;
+        if (!write_at(fd, text.substr(end, next - end), offset + static_cast<long>(end)))
+          return false;
+      }
+    }
+    if (!write_at(fd, text.substr(done, end - done), at)) return false;
+    done = next;
   }
   return true;
 }
@@ -129,29 +176,33 @@ void PvdCollection::add(double time, const std::string& dataset_path) {
                                                       : file.lexically_relative(folder).string();
   if (relative.empty()) relative = file.string();
   entries_.push_back({time, relative});
-  if (fd_ < 0) {
+  const std::string element = entry_text(entries_.back());
+  if (fd_ < 0 || static_cast<long>(element.size()) > reserve_end_ - cursor_) {
     rewrite();
     return;
   }
-  // The new element and the tail over the old tail, in one write.
-  const std::string element = entry_text(entries_.back());
-  if (!write_at(fd_, element + kTail, tail_at_)) {
+  // Into the reserve: the element with a space for its '<' (character data), then the '<'.
+  std::string hidden = element;
+  const std::size_t opening = element.find('<');
+  hidden[opening] = ' ';
+  if (!write_in_pages(fd_, hidden, cursor_) ||
+      !write_at(fd_, "<", cursor_ + static_cast<long>(opening))) {
     const std::string reason = std::strerror(errno);
     entries_.pop_back();
-    // The old tail back in place (those bytes were the file's already) and the file cut to it.
-    const bool restored = write_at(fd_, kTail, tail_at_) &&
-                          ::ftruncate(fd_, static_cast<off_t>(tail_at_ + std::strlen(kTail))) == 0;
+    const bool restored = write_at(fd_, std::string(element.size(), ' '), cursor_);
     throw Error("cannot write ParaView collection '" + path_ + "': " + reason +
                 (restored ? " (the collection is kept as it was)" : ""));
   }
-  tail_at_ += static_cast<long>(element.size());
+  cursor_ += static_cast<long>(element.size());
 }
 
 void PvdCollection::rewrite() {
   close();
   std::string text = kHead;
   for (const Entry& e : entries_) text += entry_text(e);
-  const long tail_at = static_cast<long>(text.size());
+  const long cursor = static_cast<long>(text.size());
+  const long reserve = std::max(kPvdMinReserve, cursor);
+  text.append(static_cast<std::size_t>(reserve), ' ');
   text += kTail;
   ensure_parent_directory(path_);
   // Through a new temporary file and a rename: a failed write leaves the previous collection
@@ -159,7 +210,8 @@ void PvdCollection::rewrite() {
   TemporaryFile file(path_, "ParaView collection");
   file.write(text);
   fd_ = file.commit_keeping_open();
-  tail_at_ = tail_at;
+  cursor_ = cursor;
+  reserve_end_ = cursor + reserve;
 }
 
 void PvdCollection::sync() {

@@ -10,18 +10,27 @@
 //       <DataSet timestep="T" part="0" file="NAME_STEP.vtp"></DataSet>   (VTK's layout)
 //     </Collection>
 //   </VTKFile>
-// It is written whole once (a new temporary file, synced and renamed: io/atomic_file.hpp) and
-// kept open; each later snapshot writes its element and the tail over the old tail, in place, in
-// one write: the cost of a snapshot does not grow with the series (before, every snapshot
-// rewrote and synced the whole file: 4000 snapshots of 3 grains' walls took 50 s, 19.5 s now,
-// nearly all of it VTK writing the snapshots themselves), and a killed run
-// leaves a complete file. A write that fails puts the old tail back. The file is synced at the
-// end of every run (sync()), not after every snapshot: a crash of the machine may lose the
-// entries of the run in progress, as it may lose the snapshots themselves (never synced).
+// Between the last element and the tail the file keeps a reserve of spaces (whitespace inside
+// the collection, which XML and ParaView ignore). It is written whole (a new temporary file,
+// synced and renamed: io/atomic_file.hpp), with a reserve as large as the rest of the file (at
+// least kPvdMinReserve), and kept open; each later snapshot writes its element into the reserve,
+// in place: first with a space for its opening '<' (character data until then), in pieces that
+// each stay within one 4 KiB page and never cut an entity, then the '<' alone. A process killed
+// at any moment (the kernel completes or drops a write page by page) therefore leaves a
+// well-formed collection: every element complete, at most one snapshot's text as character
+// data. When the reserve is used up the file is written whole again with a reserve twice as
+// large, so a snapshot's cost does not grow with the series (linear in the number of snapshots;
+// before 2026-12-14 every snapshot rewrote and synced the whole file: 4000 snapshots of 3
+// grains' walls took 50 s, 19.5 s now, nearly all of it VTK writing the snapshots themselves).
+// A write that fails puts the reserve's spaces back. The file is synced at the end of every run
+// (sync()), not after every snapshot: a crash of the machine may lose the entries of the run in
+// progress, as it may lose the snapshots themselves (never synced).
 #include <string>
 #include <vector>
 
 namespace polydem {
+
+constexpr long kPvdMinReserve = 4096;  // bytes
 
 class PvdCollection {
 public:
@@ -58,8 +67,9 @@ private:
   void close();
   std::string path_;
   std::vector<Entry> entries_;
-  int fd_ = -1;       // the file, open once written
-  long tail_at_ = 0;  // where its tail begins
+  int fd_ = -1;           // the file, open once written
+  long cursor_ = 0;       // where the next element goes: the reserve's start
+  long reserve_end_ = 0;  // where the reserve ends and the tail begins
 };
 
 }  // namespace polydem

@@ -10,6 +10,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <sstream>
 
 #include "fixture.hpp"
@@ -83,8 +84,13 @@ TEST_F(ContinuedOutputs, AResumedDumpAndThermoTableAreTheFilesOfTheUninterrupted
   run("clear\nread_restart " + f("ck.h5") + "\ndump d walls 5 " + f("cut/d") +
       "\nthermo 10\nthermo_modify table " + f("cut/t.txt") + "\nrun 30\n");
   EXPECT_EQ(snapshot_steps(f("cut/d.pvd")), every_five(70));
-  // The collections differ only by their folder in nothing: the same snapshot names and times.
-  EXPECT_EQ(read_text(f("cut/d.pvd")), read_text(f("whole/d.pvd")));
+  // The collections differ in nothing but the size of the spaces kept for later snapshots
+  // (io/pvd.hpp): the same snapshot names and times, byte for byte.
+  const auto without_reserve = [](const std::string& text) {
+    return std::regex_replace(text, std::regex(" {5,}"), "");
+  };
+  EXPECT_EQ(without_reserve(read_text(f("cut/d.pvd"))),
+            without_reserve(read_text(f("whole/d.pvd"))));
   EXPECT_EQ(read_text(f("cut/t.txt")), read_text(f("whole/t.txt")));
   EXPECT_EQ(read_text(f("cut/d_0000000070.vtp")), read_text(f("whole/d_0000000070.vtp")));
 }
