@@ -5,6 +5,7 @@
 
 #include "boundary/servo.hpp"
 #include "core/overlap.hpp"
+#include "fluid/drainage.hpp"
 #include "sim/pore_pressure.hpp"
 #include "sim/simulation.hpp"
 #include "util/error.hpp"
@@ -185,6 +186,29 @@ PoreWaterReading pore_water(const Simulation& sim) {
   if (net.pore_count() > 0)
     r.cavitated_fraction = static_cast<double>(net.cavitated_pores()) / net.pore_count();
   return r;
+}
+
+double equalisation_time(const Simulation& sim) {
+  const PorePressure* water = sim.find_force<PorePressure>();
+  if (!water) return 0.0;
+  const double t = slowest_equalisation(water->network(), sim.particles(), sim.walls()).time();
+  return std::isfinite(t) ? t : 0.0;
+}
+
+double drainage_number(const Simulation& sim) {
+  return polydem::drainage_number(equalisation_time(sim), axial_rate_in_force(sim));
+}
+
+double flow_pressure(const Simulation& sim) {
+  const PorePressure* water = sim.find_force<PorePressure>();
+  if (!water) return 0.0;
+  return polydem::flow_pressure(equalisation_time(sim), water->network().settings().kw,
+                                axial_rate_in_force(sim));
+}
+
+double pore_pressure_spread(const Simulation& sim) {
+  const PorePressure* water = sim.find_force<PorePressure>();
+  return water ? pressure_spread(water->network()) : 0.0;
 }
 
 double total_mean_stress(const Simulation& sim) {

@@ -97,6 +97,15 @@ struct PoreWaterReading {
 };
 PoreWaterReading pore_water(const Simulation& sim);
 
+// The cylinder method's network (fluid/drainage.hpp): the time its pressures take to even out
+// (s), the drainage number and the flow pressure at the axial rate in force, the storage-weighted
+// standard deviation of its pore pressures (Pa); 0 without a network (and the number and the
+// flow pressure 0 when not shearing).
+double equalisation_time(const Simulation& sim);
+double drainage_number(const Simulation& sim);
+double flow_pressure(const Simulation& sim);
+double pore_pressure_spread(const Simulation& sim);
+
 // Mean total stress on the walls, (wall stress of contacts and water, averaged over the four
 // walls by pairs) = (sxx_total + syy_total) / 2 (Pa).
 double total_mean_stress(const Simulation& sim);

@@ -6,6 +6,7 @@
 #include <string>
 #include <utility>
 
+#include "fluid/drainage.hpp"
 #include "sim/laboratory.hpp"
 #include "sim/pore_pressure.hpp"
 #include "sim/simulation.hpp"
@@ -13,6 +14,13 @@
 #include "util/log.hpp"
 
 namespace polydem {
+
+namespace {
+// The flow pressure, as a fraction of the mean effective stress, beyond which the log warns
+// (manual/commands/undrained.md, The drainage number: at 0.16 the cylinder method's u was 3 kPa
+// from constant volume's at 1% on the 1000-grain dense sample at 200 kPa, at 0.63 12 kPa).
+constexpr double kEvenPoresFlowPressure = 0.2;
+}  // namespace
 
 std::string prepare_shear(Simulation& sim, const ShearOptions& options) {
   // Before the run's first force evaluation, which reads the walls' velocities.
@@ -42,6 +50,25 @@ std::string prepare_shear(Simulation& sim, const ShearOptions& options) {
     os << "pore network: " << water.network().pore_count() << " pores, Kw " << c.kw
        << " Pa; the water allows a step of " << bound_at_contacts << " s, the contacts' step is "
        << contacts << " s";
+    sim.log().line(os.str());
+  }
+  {
+    // How even the pores stay (manual/commands/undrained.md, The drainage number).
+    const double teq = slowest_equalisation(water.network(), sim.particles(), sim.walls()).time();
+    std::ostringstream os;
+    const double uflow = flow_pressure(teq, c.kw, options.rate);
+    // The walls' effective mean stress (their contacts') at the start.
+    const double p0 = 0.5 * (sim.boundary().axis_stress(0, sim.thickness()) +
+                             sim.boundary().axis_stress(1, sim.thickness()));
+    os << "pore network: its pressures even out in " << teq << " s (the slowest pattern), the "
+       << "shear reaches 1% in " << 0.01 / options.rate << " s: drainage number "
+       << drainage_number(teq, options.rate) << "; flow pressure " << uflow << " Pa";
+    if (p0 > 0.0) {
+      os << ", " << uflow / p0 << " of the mean stress";
+      if (uflow > kEvenPoresFlowPressure * p0)
+        os << " (above " << kEvenPoresFlowPressure
+           << ": the pores will not stay even; see the drainage number in undrained's page)";
+    }
     sim.log().line(os.str());
   }
   std::ostringstream os;

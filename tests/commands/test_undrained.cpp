@@ -1,4 +1,6 @@
+#include <array>
 #include <cmath>
+#include <sstream>
 #include <string>
 
 #include "analysis/thermo.hpp"
@@ -80,4 +82,57 @@ TEST_F(DeckTest, CylinderShearOfStiffWaterOnASmallSampleRunsWithoutWarning) {
     run("clear\nread_restart " + restart + "\nundrained cylinder kw " + kw + shear);
     EXPECT_EQ(output().find("WARNING"), std::string::npos) << kw << ": " << output();
   }
+}
+
+// The drainage number (manual/commands/undrained.md): the cylinder shear's log gives the time
+// the pores' pressures take to even out, the number and the flow pressure, and the keywords on
+// every thermo row of the shear are drainage = teq R / 1% and uflow = Kw R teq (the same for Kw
+// 2.2e9 and 2.2e10: it is the pipes' and the rate's), uspread between 0 and half the pores'
+// range; all 0 without a network.
+TEST_F(DeckTest, CylinderShearReportsItsDrainageNumberAndFlowPressure) {
+  const std::string restart = write_file("sample.h5", "");
+  run("shape sq vertices -0.0005 -0.0005 0.0005 -0.0005 0.0005 0.0005 -0.0005 0.0005\n"
+      "material sand density 2650 kn 2e8 ks 1e8 friction 0.5\n"
+      "walls box 0 0.01 0 0.01\n"
+      "create_particles random 30 shapes sq material sand seed 3\n"
+      "contact linear damping local 0.7\n"
+      "consolidate 100e3\n"
+      "write_restart " +
+      restart + "\n");
+  double value = 0.0;
+  for (const char* name : {"teq", "drainage", "uflow", "uspread"}) {
+    ASSERT_TRUE(polydem::thermo_value(sim(), name, value));
+    EXPECT_EQ(value, 0.0) << name;
+  }
+  std::array<double, 2> first_uflow{};
+  for (int k = 0; k < 2; ++k) {
+    const double kw = k == 0 ? 2.2e9 : 2.2e10;
+    clear_output();
+    run("clear\nread_restart " + restart + "\nundrained cylinder kw " + std::to_string(kw) +
+        " viscosity 1e-3 diameter 450e-6 u0 10e3\n"
+        "thermo 40\nthermo_style custom step erate teq drainage uflow uspread umin umax\n"
+        "thermo_modify format float %.15g\nshear axial rate 2 strain 0.0005\n");
+    const std::string out = output();
+    EXPECT_NE(out.find("pore network: its pressures even out in "), std::string::npos) << out;
+    EXPECT_NE(out.find("drainage number"), std::string::npos);
+    std::istringstream lines(out);
+    std::string line;
+    int rows = 0;
+    while (std::getline(lines, line)) {
+      std::istringstream words(line);
+      long step = 0;
+      double erate, teq, drainage, uflow, spread, umin, umax;
+      if (!(words >> step >> erate >> teq >> drainage >> uflow >> spread >> umin >> umax)) continue;
+      if (erate <= 0.0) continue;
+      ++rows;
+      EXPECT_GT(teq, 0.0) << line;
+      EXPECT_NEAR(drainage, teq * erate / 0.01, 1e-12 * drainage) << line;
+      EXPECT_NEAR(uflow, kw * erate * teq, 1e-12 * uflow) << line;
+      EXPECT_GE(spread, 0.0) << line;
+      EXPECT_LE(spread, 0.5 * (umax - umin) * (1.0 + 1e-12) + 1e-9) << line;
+      if (rows == 1) first_uflow[static_cast<std::size_t>(k)] = uflow;
+    }
+    EXPECT_GT(rows, 2) << out;
+  }
+  EXPECT_NEAR(first_uflow[1], first_uflow[0], 1e-6 * first_uflow[0]);
 }
