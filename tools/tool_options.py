@@ -199,6 +199,13 @@ def word(text):
     return text
 
 
+def label(text):
+    """A legend label: any non-blank text on one line."""
+    if not text.strip() or "\n" in text:
+        raise argparse.ArgumentTypeError(f"{text!r} is not a label (non-blank, one line)")
+    return text
+
+
 def same_file(a, b):
     """True when the paths a and b name the same file: the same normalised absolute path (also
     when neither exists yet), through symbolic links, or the same file by hard link."""

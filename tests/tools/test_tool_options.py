@@ -11,6 +11,7 @@ import pytest
 import critical_state
 import csl
 import fluctuations
+import plot_thermo
 import render_snapshot
 import study_figures
 import thermo_table
@@ -18,7 +19,7 @@ import tool_options
 from run_tool import run_tool
 
 TOOLS = {"critical_state": critical_state, "csl": csl, "fluctuations": fluctuations,
-         "render_snapshot": render_snapshot, "study_figures": study_figures,
+         "plot_thermo": plot_thermo, "render_snapshot": render_snapshot, "study_figures": study_figures,
          "thermo_table": thermo_table}
 
 # Bad values by the range of an option.
@@ -34,6 +35,7 @@ BAD = {
     "colour_map": ["nope", "", "Viridis"],
     "column": ["1x", "a b", "nan", "inf", ""],
     "word": ["a b", ""],
+    "label": ["", "  ", "a\nb"],
 }
 DETECTION = [("--window", "fraction_open"), ("--min-strain", "fraction_from_zero"),
              ("--tol-q", "positive"), ("--tol-p", "positive"), ("--tol-e", "positive"),
@@ -47,6 +49,9 @@ OPTIONS = {
     "fluctuations": (["{table}"], [("--from", "fraction_from_zero"), ("--windows", "fraction_open"),
                                    ("--block", "fraction_open")]),
     "thermo_table": (["{table}"], [("--stage", "word"), ("--print", "column")]),
+    "plot_thermo": (["{table}", "--out", "{tmp}/p.png", "--y", "q"],
+                    [("--x", "column"), ("--y", "column"), ("--width", "width"),
+                     ("--label", "label")]),
     "render_snapshot": (["{pvd}", "{tmp}/out.png"],
                         [("--frame", "frame"), ("--array", "word"), ("--component", "component"),
                          ("--min", "finite"), ("--max", "finite"), ("--colour-map", "colour_map"),
@@ -79,6 +84,14 @@ OTHER_CASES = [
     ("study_figures", ["{manifest}", "--out", MISSING + "/figures"], "does not exist"),
     ("study_figures", ["{manifest}", "--out", "{table}"], "is not a folder"),
     ("render_snapshot", ["{pvd}", MISSING + "/x.png"], "does not exist"),
+    ("plot_thermo", [MISSING + ".txt", "--y", "q", "--out", "{tmp}/p.png"], "no such file"),
+    ("plot_thermo", ["{table}", "--y", "q", "--out", MISSING + "/p.png"], "does not exist"),
+    ("plot_thermo", ["{table}", "--y", "q", "--out", "{tmp}/p.txt"],
+     "matplotlib writes no .txt images"),
+    ("plot_thermo", ["{tmp}/q_ea.png", "--y", "q", "--out", "{tmp}/./q_ea.png"], "is the input table"),
+    ("plot_thermo", ["{table}", "--y", "q", "--out", "{tmp}/p.png", "--label", "a", "b"],
+     "2 labels for 1 tables"),
+    ("plot_thermo", ["{table}", "--out", "{tmp}/p.png"], "--y"),
     ("render_snapshot", ["{pvd}", "{tmp}"], "is a folder"),
     ("render_snapshot", ["{pvd}", "{tmp}/x.txt"], "matplotlib writes no .txt images"),
     ("render_snapshot", ["{pvd}", "{tmp}/x.png", "--chains", MISSING + ".pvd"], "no such file"),
