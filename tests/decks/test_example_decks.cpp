@@ -94,6 +94,22 @@ TEST(ExampleDecks, BadKeywordStopsWithFileLineCommandAndWord) {
   EXPECT_EQ(r.out.find("never reached"), std::string::npos);
 }
 
+// The restart the undrained decks read, out/dense_200e3.h5: a small dense sample (120 grains),
+// consolidated as in.drained does.
+static void make_small_dense_sample(const fs::path& run_dir) {
+  std::ofstream(run_dir / "in.small")
+      << "include shapes.in\n"
+         "material sand density 2650 kn 2.0e8 ks 1.0e8 friction 0.5\n"
+         "contact linear damping local 0.7\n"
+         "walls box 0 0.025 0 0.05 friction 0.0\n"
+         "create_particles random 120 shapes A10 A08 A06 B10 B08 B06 C10 C08 C06 "
+         "material sand seed 7\n"
+         "timestep auto 0.1\n"
+         "consolidate 200e3 friction 0.0 hold 1000\n"
+         "write_restart out/dense_200e3.h5\n";
+  expect_clean_exit(run_polydem({"-in", "in.small", "-log", "none"}, run_dir));
+}
+
 TEST(ExampleDecks, QuickstartRunsABiaxialTestAndWritesItsFiles) {
   const ScratchDirectory scratch;
   const fs::path& dir = scratch;
@@ -122,18 +138,7 @@ TEST(ExampleDecks, CylinderDeckRunsAsWrittenOnASmallSample) {
   const fs::path& dir = scratch;
   copy_example("biaxial", dir);
   const fs::path run_dir = dir / "biaxial";
-  // The restart it reads: a small dense sample, consolidated as in.drained does.
-  std::ofstream(run_dir / "in.small")
-      << "include shapes.in\n"
-         "material sand density 2650 kn 2.0e8 ks 1.0e8 friction 0.5\n"
-         "contact linear damping local 0.7\n"
-         "walls box 0 0.025 0 0.05 friction 0.0\n"
-         "create_particles random 120 shapes A10 A08 A06 B10 B08 B06 C10 C08 C06 "
-         "material sand seed 7\n"
-         "timestep auto 0.1\n"
-         "consolidate 200e3 friction 0.0 hold 1000\n"
-         "write_restart out/dense_200e3.h5\n";
-  expect_clean_exit(run_polydem({"-in", "in.small", "-log", "none"}, run_dir));
+  make_small_dense_sample(run_dir);
   // The deck itself, but to 1% axial strain (the deck shears to 40%).
   std::string deck = read_text(run_dir / "in.cylinder");
   const auto at = deck.find("strain 0.40");
@@ -166,4 +171,32 @@ TEST(ExampleDecks, CylinderDeckRunsAsWrittenOnASmallSample) {
   for (const auto& entry : fs::directory_iterator(run_dir / "out"))
     if (entry.path().filename().string().rfind("cylinder_200e3_pores_", 0) == 0) ++snapshots;
   EXPECT_GE(snapshots, 2u);
+}
+
+// examples/biaxial/in.cavitation as written, but to 0.2% strain, on a small dense sample: both
+// methods run in turn (the deck loops over them), each writes its table with the cavitation
+// columns, and the back pressure leaves u, the excess pressure, near zero at the start.
+TEST(ExampleDecks, CavitationDeckRunsBothMethodsAsWrittenOnASmallSample) {
+  const ScratchDirectory scratch;
+  const fs::path& dir = scratch;
+  copy_example("biaxial", dir);
+  const fs::path run_dir = dir / "biaxial";
+  make_small_dense_sample(run_dir);
+  std::string deck = read_text(run_dir / "in.cavitation");
+  const auto at = deck.find("strain 0.10");
+  ASSERT_NE(at, std::string::npos);
+  deck.replace(at, 11, "strain 0.002");
+  std::ofstream(run_dir / "in.cavitation_short") << deck;
+  const auto r = run_polydem({"-in", "in.cavitation_short", "-log", "none"}, run_dir);
+  expect_clean_exit(r);
+  EXPECT_NE(r.out.find("sheared (undrained constant_volume) to axial strain"), std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("sheared (undrained cylinder) to axial strain"), std::string::npos);
+  for (const char* method : {"cv", "cyl"}) {
+    const auto table =
+        lines_of(read_text(run_dir / ("out/cavitation_" + std::string(method) + "_200e3.txt")));
+    ASSERT_GT(table.size(), 2u) << method;
+    EXPECT_NE(table.front().find("cavfrac"), std::string::npos) << method;
+    EXPECT_NE(table.front().find("vapour"), std::string::npos) << method;
+  }
 }
