@@ -239,9 +239,9 @@ Vec2 pore_centre(const PoreMesh& mesh, const std::vector<Vec2>& vertex_positions
   return (vertex_positions[t[0]] + vertex_positions[t[1]] + vertex_positions[t[2]]) / 3.0;
 }
 
-double pipe_conductance(double diameter, double viscosity, double length) {
+double pipe_conductance(double diameter, double viscosity, double length, double thickness) {
   const double d2 = diameter * diameter;
-  return kPi * d2 * d2 / (128.0 * viscosity * length);
+  return kPi * d2 * d2 / (128.0 * viscosity * length) * (thickness / kPipeSpacingAlongThickness);
 }
 
 std::vector<double> pipe_lengths(const PoreMesh& mesh, const std::vector<Vec2>& vertex_positions) {

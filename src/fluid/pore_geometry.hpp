@@ -109,9 +109,16 @@ void relabel_particles(VolumeGradient& g, const std::vector<int>& order);
 // Pore centre: the mean of the triangle's three vertices (always inside the triangle).
 Vec2 pore_centre(const PoreMesh& mesh, const std::vector<Vec2>& vertex_positions, std::size_t pore);
 
-// Poiseuille conductance of a pipe of diameter d and length L: C = pi d^4 / (128 mu L) (m^3/(Pa
-// s)).
-double pipe_conductance(double diameter, double viscosity, double length);
+// The pipes between two pores are one per kPipeSpacingAlongThickness of slab (1 m: the reference
+// study's one pipe in its slab of 1 m), so a slab of thickness t has t / (1 m) of them in
+// parallel: conductance and pore volumes both scale with t, and the drainage of a sample does not
+// depend on its thickness (before 2026-12-25 one pipe whatever t: at t = 0.1 the pores drained ten
+// times faster). At t = 1 m the conductance is the same number as before, to the bit.
+constexpr double kPipeSpacingAlongThickness = 1.0;  // m
+
+// Poiseuille conductance of the pipes between two pores at distance L in a slab of thickness t:
+// C = (t / 1 m) pi d^4 / (128 mu L) (m^3/(Pa s)).
+double pipe_conductance(double diameter, double viscosity, double length, double thickness);
 
 // Pipe lengths: distance between the two pore centres; for a wall face, from the pore centre to
 // the wall line. Both floored at kMinPipeLength * spacing, so that a sliver pore (centres nearly

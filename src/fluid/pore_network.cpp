@@ -207,11 +207,13 @@ void PoreNetwork::remesh(const Particles& particles, const Walls& walls) {
   const std::vector<double> lengths = pipe_lengths(mesh_, positions);
   pipe_conductance_.resize(lengths.size());
   for (std::size_t k = 0; k < lengths.size(); ++k)
-    pipe_conductance_[k] = pipe_conductance(settings_.diameter, settings_.viscosity, lengths[k]);
+    pipe_conductance_[k] =
+        pipe_conductance(settings_.diameter, settings_.viscosity, lengths[k], settings_.thickness);
   const std::vector<double> faces = wall_face_lengths(mesh_, positions, walls);
   face_conductance_.resize(faces.size());
   for (std::size_t k = 0; k < faces.size(); ++k)
-    face_conductance_[k] = pipe_conductance(settings_.diameter, settings_.viscosity, faces[k]);
+    face_conductance_[k] =
+        pipe_conductance(settings_.diameter, settings_.viscosity, faces[k], settings_.thickness);
   wall_drift_.reset(mesh_, walls, t);
   set_links();
   steps_since_remesh_ = 0;

@@ -136,3 +136,41 @@ TEST_F(DeckTest, CylinderShearReportsItsDrainageNumberAndFlowPressure) {
   }
   EXPECT_NEAR(first_uflow[1], first_uflow[0], 1e-6 * first_uflow[0]);
 }
+
+// The slab's thickness t scales every mass, contact stiffness (kn, ks given per slab), pore
+// volume and pipe conductance alike, so a cylinder shear of the same sample at t = 1 m and at
+// t = 0.25 m (a power of two: every scaled number is exact in binary, so the samples are the
+// same grain for grain) gives the same u, q and spread of the pores' pressures, to 1e-6 of the
+// consolidation pressure. Before the pipes scaled with t the thin slab's pores drained four times
+// faster: u 63.4 against 60.1 kPa, spread 0.79 against 3.11 kPa. (A factor like 0.1, inexact in
+// binary, makes a different packing of 40 grains during the consolidation: e 0.324 against 0.309,
+// drained too, so it tests the chaos of a small packing, not the scaling.)
+TEST_F(DeckTest, CylinderShearDoesNotDependOnTheSlabThickness) {
+  std::array<std::array<double, 3>, 2> result{};
+  for (int k = 0; k < 2; ++k) {
+    const double t = k == 0 ? 1.0 : 0.25;
+    clear_output();
+    run("clear\nthickness " + std::to_string(t) +
+        "\nshape sq vertices -0.0005 -0.0005 0.0005 -0.0005 0.0005 0.0005 -0.0005 0.0005\n"
+        "material sand density 2650 kn " +
+        std::to_string(2e8 * t) + " ks " + std::to_string(1e8 * t) +
+        " friction 0.5\n"
+        "walls box 0 0.01 0 0.01\n"
+        "create_particles random 40 shapes sq material sand seed 3\n"
+        "contact linear damping local 0.7\n"
+        "consolidate 100e3\n"
+        "contact linear damping viscous 0.3\n"
+        "undrained cylinder kw 2.2e9 viscosity 1e-3 diameter 450e-6 u0 10e3\n"
+        "shear axial rate 2 strain 0.003\n");
+    for (int j = 0; j < 3; ++j)
+      ASSERT_TRUE(polydem::thermo_value(sim(),
+                                        j == 0   ? "u"
+                                        : j == 1 ? "q"
+                                                 : "uspread",
+                                        result[static_cast<std::size_t>(k)][j]));
+  }
+  EXPECT_GT(std::fabs(result[0][0]), 1e3) << "the shear builds a pore pressure";
+  EXPECT_GT(result[0][2], 10.0) << "and the pores are not even";
+  for (int j = 0; j < 3; ++j)
+    EXPECT_NEAR(result[1][j], result[0][j], 0.1) << (j == 0 ? "u" : j == 1 ? "q" : "uspread");
+}
