@@ -46,6 +46,15 @@ std::string cavitation_problem(const PoreNetworkSettings& s) {
   return "";
 }
 
+std::string water_amount_problem(double kw, double pressure, const char* what) {
+  if (1.0 + pressure / kw > 0.0) return "";
+  std::ostringstream os;
+  os << "the water would have no amount: W = V (1 + " << what << "/Kw) needs " << what << " > -Kw, "
+     << "and " << what << " " << pressure << " Pa with kw " << kw << " Pa gives 1 + " << what
+     << "/Kw = " << 1.0 + pressure / kw;
+  return os.str();
+}
+
 PoreNetwork::PoreNetwork(const PoreNetworkSettings& settings)
     : settings_(settings),
       solver_(settings.solver, settings.tolerance, settings.refactor_iterations) {

@@ -123,6 +123,11 @@ const SettingRange* water_setting_out_of_range(const PoreNetworkSettings& settin
 // starts liquid). Empty when it holds (or without cavitation), else what is wrong.
 std::string cavitation_problem(const PoreNetworkSettings& settings);
 
+// The water must exist: its amount W = V (1 + u/Kw) is positive only where 1 + u/Kw > 0, for the
+// back pressure u0 and every open reservoir's pressure (water of Kw 1e3 Pa at u0 = -5e3 Pa would
+// be -4 V). Empty when it holds, else what is wrong (`what` names the pressure: "u0").
+std::string water_amount_problem(double kw, double pressure, const char* what);
+
 // A wall's reservoir: open (pores along the wall exchange water with it at `pressure`) or closed.
 struct Drain {
   bool open = false;

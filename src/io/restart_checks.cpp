@@ -30,6 +30,8 @@ void check_water_settings(const RestartGroup& g, const std::string& field,
   double value = 0.0;
   if (const SettingRange* bad = water_setting_out_of_range(settings, &value))
     g.fail(field, range_text(*bad) + " (got " + value_text(value) + ")");
+  const std::string amount = water_amount_problem(settings.kw, settings.u0, "u0");
+  if (!amount.empty()) g.fail(field, amount);
 }
 
 void require_finite(const RestartGroup& g, const std::string& name,

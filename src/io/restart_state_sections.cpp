@@ -249,7 +249,7 @@ RestartInstall read_walls(const RestartGroup& g) {
   if (rows != 0 && rows != particle_count(g))
     g.fail("tangential", "expected one row per particle, found " + std::to_string(rows));
   check_walls_record(g, w);
-  return [w = std::move(w)](Simulation& sim) { sim.set_walls(w); };
+  return [w = std::move(w)](Simulation& sim) { sim.restore_walls(w); };
 }
 
 // ---------------------------------------------------------------- /clock

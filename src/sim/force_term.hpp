@@ -76,6 +76,11 @@ public:
   virtual double timestep_bound() const { return std::numeric_limits<double>::infinity(); }
   // After Particles::permute(order) (the storage sort); no work is pending.
   virtual void permute(const std::vector<int>& /*order*/) {}
+  // Whether the term is made for the grains and the box as they were when it started (the pore
+  // network's mesh of them): a command that replaces the box, adds a grain or moves one outside
+  // the step then discards it (Simulation::discard_geometry_terms), since nothing would keep it
+  // true to the new geometry. Gravity is not: it acts on any grains in any box.
+  virtual bool made_for_the_geometry() const { return false; }
 
 private:
   std::string kind_;

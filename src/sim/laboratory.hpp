@@ -21,7 +21,6 @@ class Simulation;
 enum class Drainage { Drained, ConstantVolume, Cylinder };
 const char* drainage_name(Drainage d);
 
-
 // Lab state. Every field is state: a restart must save and restore all of them.
 struct Laboratory {
   Drainage drainage = Drainage::Drained;  // mode for the next shear (`drained`, `undrained`)
@@ -196,6 +195,17 @@ ShearOptions resume_options(const Simulation& sim, double strain = 0.0);
 // the water shortens the time step, or when a fixed step is longer than the water allows; the
 // caller shows it.
 std::string prepare_shear(Simulation& sim, const ShearOptions& options);
+
+// A cylinder shear refuses a sample whose void is less than this fraction of its box
+// (prepare_shear): there is no water to speak of, and its time step would vanish.
+constexpr double kMinCylinderPorosity = 1e-3;
+
+// The drainage of the next shear (`drained`, `undrained`) and its water, in sim.lab(). A pore
+// network left by a cylinder shear stays only when it is the water now asked for (a deck that
+// repeats its `undrained cylinder` line before `shear resume`); otherwise it is discarded, so that
+// what exists agrees with what the laboratory records, and a running cylinder shear so recorded is
+// over (Simulation::discard_geometry_terms says the same of new walls or particles).
+void set_drainage(Simulation& sim, Drainage drainage, const PoreNetworkSettings& water);
 
 // The inertial cap reads the particles' mean effective stress p' (Love-Weber, Pa), a measurement
 // of the analysis layer: it is passed in, and needed only with max_inertial > 0.

@@ -62,6 +62,8 @@ public:
   double timestep_bound() const override { return step_limit_; }
   // After Particles::permute(order); no step may be pending.
   void permute(const std::vector<int>& order) override;
+  // The mesh is of the grains and walls it started with (or remeshed since, through the steps).
+  bool made_for_the_geometry() const override { return true; }
 
   // What the cylinder method's lateral servo reads from the network: the storage-weighted mean
   // pressure (Pa, absolute) and the sealed water's stiffness against each wall (N/m) of the

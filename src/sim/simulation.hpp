@@ -79,7 +79,9 @@ public:
 
   // ---- state ----
   const Particles& particles() const { return particles_; }
-  // Adds one particle at rest; throws if shape or material index is invalid.
+  // Adds one particle at rest; throws if shape or material index is invalid. Discards the force
+  // terms made for the old geometry (discard_geometry_terms), as place_particle does when it
+  // moves or turns a particle.
   std::size_t add_particle(int shape, int material, Vec2 position, double angle);
   // Moves particle i (storage index) to `position` and `angle`, or sets its motion; its
   // outline and the neighbour grid follow. Checked as a new particle would be.
@@ -93,8 +95,12 @@ public:
   // `walls` command clears it).
   const Boundary& boundary() const { return *boundary_; }
   Boundary& boundary() { return *boundary_; }
+  // Both discard the force terms made for the old geometry (discard_geometry_terms).
   void set_boundary(std::unique_ptr<Boundary> boundary);
   void set_walls(const Walls& walls);
+  // The walls as a restart saved them (checked by its reader), keeping the force terms: the
+  // restart's own pore network section follows.
+  void restore_walls(const Walls& walls);
   // Changes the walls (their contacts and histories kept): modify_walls([](Walls& w) {...}).
   template <class Change>
   void modify_walls(Change change) {
@@ -161,6 +167,12 @@ public:
     return dynamic_cast<Term*>(find_force(Term::kKind));
   }
   const std::vector<std::unique_ptr<ForceTerm>>& forces() const { return forces_; }
+  // Removes every force term made for the grains and box as they were (the pore network of a
+  // cylinder shear, ForceTerm::made_for_the_geometry) and says so in the log, naming `cause`
+  // ("the box was replaced"). A cylinder shear recorded as running (lab().shearing) is then
+  // over, since its water is gone: `shear resume` refuses it, and a new cylinder shear makes a
+  // new network at the new geometry. Returns whether a term was removed.
+  bool discard_geometry_terms(const std::string& cause);
   // Runs the force terms' deferred work (the pore network's pending step) and sets the walls'
   // forces from them: what every reader of the state between steps calls first. The run loop
   // calls it before due output, the storage sort and at the end of a run.

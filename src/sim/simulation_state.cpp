@@ -8,6 +8,7 @@
 #include "sim/simulation.hpp"
 #include "sim/value_checks.hpp"
 #include "util/error.hpp"
+#include "util/log.hpp"
 
 namespace polydem {
 
@@ -21,11 +22,11 @@ void Simulation::clear() {
   shapes_.clear();
   materials_.clear();
   particles_.clear();
+  forces_.clear();
   set_walls(Walls{});
   lab_ = Laboratory{};
   contacts_.clear();
   grid_ = NeighborGrid{};
-  forces_.clear();
   for (int k = 0; k < 2; ++k) {
     term_force_[k].clear();
     term_torque_[k].clear();
@@ -119,6 +120,7 @@ std::size_t Simulation::add_particle(int shape, int material, Vec2 position, dou
   const double rho_t = materials_[material].density * thickness_;
   throw_if(
       check_particle_inertia(rho_t * shapes_[shape].area, rho_t * shapes_[shape].polar_moment, id));
+  discard_geometry_terms("a particle was added");
   grid_.invalidate();
   const std::size_t index = particles_.add(
       shapes_[shape], shape, material, materials_[material].density, thickness_, position, angle);
@@ -133,6 +135,8 @@ std::size_t Simulation::add_particle(int shape, int material, Vec2 position, dou
 void Simulation::place_particle(std::size_t i, Vec2 position, double angle) {
   if (i >= particles_.size()) throw Error("no such particle");
   throw_if(check_particle_placement(*boundary_, position, angle, particles_.id[i]));
+  if (!(position == particles_.position[i]) || angle != particles_.angle[i])
+    discard_geometry_terms("a particle was moved or turned outside the step");
   // A turn keeps the bounding circle, and with it the neighbour list.
   if (!(position == particles_.position[i])) grid_.invalidate();
   particles_.position[i] = position;
@@ -155,11 +159,17 @@ void Simulation::restore_particles(Particles particles) {
 
 void Simulation::set_boundary(std::unique_ptr<Boundary> boundary) {
   if (!boundary) throw Error("internal: no boundary");
+  discard_geometry_terms("the box was replaced");
   boundary_ = std::move(boundary);
   walls_ = dynamic_cast<Walls*>(boundary_.get());
 }
 
 void Simulation::set_walls(const Walls& walls) { set_boundary(std::make_unique<Walls>(walls)); }
+
+void Simulation::restore_walls(const Walls& walls) {
+  boundary_ = std::make_unique<Walls>(walls);
+  walls_ = static_cast<Walls*>(boundary_.get());
+}
 
 const Walls& Simulation::walls() const {
   if (!walls_)
@@ -218,6 +228,24 @@ bool Simulation::remove_force(const std::string& kind) {
   if (it == forces_.end()) return false;
   forces_.erase(it);
   return true;
+}
+
+bool Simulation::discard_geometry_terms(const std::string& cause) {
+  bool removed = false;
+  for (auto it = forces_.begin(); it != forces_.end();) {
+    if (!(*it)->made_for_the_geometry()) {
+      ++it;
+      continue;
+    }
+    log_->line("the " + (*it)->kind() + " force term is discarded: " + cause +
+               ", and it was made for the old grains and box");
+    it = forces_.erase(it);
+    removed = true;
+  }
+  if (removed && lab_.shearing && lab_.shear_drainage == Drainage::Cylinder) {
+    lab_.shearing = false;  // its water is gone: the shear cannot go on
+  }
+  return removed;
 }
 
 ForceTerm* Simulation::find_force(const std::string& kind) const {

@@ -203,12 +203,17 @@ TEST_F(DeckTest, ARefusedCylinderShearLeavesNoPoreNetwork) {
   EXPECT_EQ(sim().find_force<polydem::PorePressure>(), nullptr);
 }
 
-TEST_F(DeckTest, ParticlesAddedAfterACylinderShearNeedANewPoreNetwork) {
+TEST_F(DeckTest, ParticlesAddedAfterACylinderShearDiscardItsPoreNetwork) {
   run(std::string(kSample) + "consolidate 100e3\n" +
       "undrained cylinder kw 2.2e9 viscosity 1e-3 diameter 450e-6 u0 10e3\n" +
       "shear axial rate 5.0 strain 0.002\n");
   ASSERT_NE(sim().find_force<polydem::PorePressure>(), nullptr);
-  // The network persists after the shear; a grain it does not know must not run without water.
-  expect_error("create_particles single sq 0.004 0.004\nrun 10\n",
-               "the pore network was made for 6 particles, not 7");
+  // The network persists after the shear, made for these grains: a new one discards it (until
+  // 2026-12-25 it stayed, and the next run stopped at 'made for 6 particles, not 7').
+  clear_output();
+  run("create_particles single sq 0.004 0.004\n");
+  EXPECT_EQ(sim().find_force<polydem::PorePressure>(), nullptr);
+  EXPECT_NE(output().find("the pore_water force term is discarded: a particle was added"),
+            std::string::npos)
+      << output();
 }

@@ -42,9 +42,14 @@ void drain_command(Context& ctx, const Args& args) {
     throw Error("expected 'pressure P' or 'none', got '" + args[1] + "': " + kUsage);
   }
   Simulation& sim = ctx.sim;
+  PorePressure* water = sim.find_force<PorePressure>();
+  if (water && drain.open) {  // the next shear's water is checked when it starts
+    const std::string amount = water_amount_problem(water->network().settings().kw, drain.pressure,
+                                                    "the reservoir pressure");
+    if (!amount.empty()) throw Error(amount);
+  }
   sim.lab().drains[side] = drain;
-  if (PorePressure* water = sim.find_force<PorePressure>())
-    water->set_drain(side, drain);  // at once in a running pore network
+  if (water) water->set_drain(side, drain);  // at once in a running pore network
 }
 
 }  // namespace

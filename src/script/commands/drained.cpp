@@ -8,7 +8,7 @@ namespace polydem::script {
 void register_command_drained(Registry& registry) {
   registry.add({"drained", "the next shear is drained", [](Context& ctx, const Args& args) {
                   require_at_most_args(args, 0, "drained");
-                  ctx.sim.lab().drainage = Drainage::Drained;
+                  set_drainage(ctx.sim, Drainage::Drained, ctx.sim.lab().cylinder);
                 }});
 }
 

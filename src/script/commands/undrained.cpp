@@ -35,6 +35,8 @@ PoreNetworkSettings parse_cylinder(const Args& args) {
   if (const SettingRange* bad = water_setting_out_of_range(c))
     throw Error(range_text(*bad) + ", got " + kw.word(bad->name, ""));
   if (c.remesh_every < 1) throw Error("remesh must be at least 1 step");
+  const std::string amount = water_amount_problem(c.kw, c.u0, "u0");
+  if (!amount.empty()) throw Error(amount);
   const std::string cavitation = cavitation_problem(c);
   if (!cavitation.empty()) throw Error(cavitation + ", got " + kw.word("cavitation", ""));
   return c;
@@ -60,11 +62,9 @@ void undrained_command(Context& ctx, const Args& args) {
       const std::string cavitation = cavitation_problem(water);
       if (!cavitation.empty()) throw Error(cavitation + ", got " + kw.word("cavitation", ""));
     }
-    ctx.sim.lab().cylinder = water;
-    ctx.sim.lab().drainage = Drainage::ConstantVolume;
+    set_drainage(ctx.sim, Drainage::ConstantVolume, water);
   } else if (args[0] == "cylinder") {
-    ctx.sim.lab().cylinder = parse_cylinder(args);
-    ctx.sim.lab().drainage = Drainage::Cylinder;
+    set_drainage(ctx.sim, Drainage::Cylinder, parse_cylinder(args));
   } else {
     throw Error("expected 'constant_volume' or 'cylinder', got '" + args[0] + "'");
   }
