@@ -20,6 +20,9 @@ public:
   virtual bool finished(const Simulation&) const { return false; }
   // Fraction of the stage done, in [0, 1], for progress lines; negative when unknown.
   virtual double progress(const Simulation&) const { return -1.0; }
+  // Steps still to go at the pace the stage has now (a shear's rate in force), for the progress
+  // line's time left; negative when unknown (the time left then follows the fraction done).
+  virtual double steps_left(const Simulation&) const { return -1.0; }
 };
 
 class Writer {

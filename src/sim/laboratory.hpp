@@ -219,6 +219,8 @@ public:
   void end_of_step(Simulation& sim) override;
   bool finished(const Simulation& sim) const override;
   double progress(const Simulation& sim) const override;
+  // The strain still to go at the axial rate in force (the cap's last check) over the time step.
+  double steps_left(const Simulation& sim) const override;
 
   // The inertial cap over this run of the stage: the lowest axial rate it set (1/s; R when it
   // never bound), and at how many of its checks it held the rate below R, or at the floor.
@@ -231,6 +233,8 @@ private:
   void set_wall_velocities(Simulation& sim);
   // The axial rate the cap allows in the current state (R without a cap).
   double capped_rate(const Simulation& sim);
+  // The warning of the first check of the run at which the cap holds the rate at its floor.
+  void warn_floor(const Simulation& sim, double mean_stress) const;
   ShearOptions options_;
   Measure mean_stress_;
   ServoSettings servo_;

@@ -23,16 +23,29 @@ std::string format_duration(double seconds) {
 }  // namespace
 
 // "shear: step 120000, 35% done, about 0:02:10 left": the stage's own progress where it knows
-// it (a shear's strain), else the fraction of the steps.
+// it (a shear's strain), else the fraction of the steps. The time left is the steps the stage
+// still needs at its present pace (a shear's rate in force, which the inertial cap may have cut
+// to a hundredth) times the wall time per step so far, where the stage knows them; else the
+// time so far scaled by the fraction done.
 void Simulation::report_progress(const Stage* stage, long done, long steps, double elapsed) const {
-  double fraction = static_cast<double>(done) / static_cast<double>(steps);
-  if (stage && stage->progress(*this) >= 0.0) fraction = stage->progress(*this);
   std::ostringstream os;
   os << (stage ? stage->name() : std::string("run")) << ": step " << step_ << ", "
-     << static_cast<int>(100.0 * fraction) << "% done";
-  if (fraction > 0.0)
-    os << ", about " << format_duration(elapsed * (1.0 - fraction) / fraction) << " left";
+     << static_cast<int>(100.0 * progress_fraction(stage, done, steps)) << "% done";
+  const double left = time_left(stage, done, steps, elapsed);
+  if (left >= 0.0) os << ", about " << format_duration(left) << " left";
   log_->progress(os.str());
+}
+
+double Simulation::progress_fraction(const Stage* stage, long done, long steps) const {
+  if (stage && stage->progress(*this) >= 0.0) return stage->progress(*this);
+  return static_cast<double>(done) / static_cast<double>(steps);
+}
+
+double Simulation::time_left(const Stage* stage, long done, long steps, double elapsed) const {
+  const double steps_left = stage ? stage->steps_left(*this) : -1.0;
+  if (steps_left >= 0.0 && done > 0) return steps_left * elapsed / static_cast<double>(done);
+  const double fraction = progress_fraction(stage, done, steps);
+  return fraction > 0.0 ? elapsed * (1.0 - fraction) / fraction : -1.0;
 }
 
 void Simulation::log_run_summary(const RunSummary& summary) const {

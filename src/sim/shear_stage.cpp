@@ -10,6 +10,7 @@
 #include "sim/simulation.hpp"
 #include "sim/value_checks.hpp"
 #include "util/error.hpp"
+#include "util/log.hpp"
 
 namespace polydem {
 
@@ -36,9 +37,25 @@ double ShearStage::capped_rate(const Simulation& sim) {
   const double rate = std::clamp(allowed, floor, options_.rate);  // NaN p: the floor
   ++cap_checks_;
   if (rate < options_.rate) ++capped_checks_;
-  if (!(allowed > floor)) ++floor_checks_;
+  if (!(allowed > floor)) {
+    if (floor_checks_ == 0) warn_floor(sim, p);
+    ++floor_checks_;
+  }
   lowest_rate_ = std::min(lowest_rate_, rate);
   return rate;
+}
+
+// Said when it happens, not only at the end of the shear: a liquefying sample may sit at the
+// floor for most of the run (manual/tutorial.md, Loose undrained samples, has the recipe).
+void ShearStage::warn_floor(const Simulation& sim, double mean_stress) const {
+  std::ostringstream os;
+  os << "shear: the inertial cap " << options_.max_inertial << " holds the axial rate at its floor "
+     << kInertialRateFloor * options_.rate << " /s (" << kInertialRateFloor
+     << " of the rate) from step " << sim.step() << ", axial strain " << shear_axial_strain(sim)
+     << ": the particles' mean stress " << (mean_stress > 0.0 ? mean_stress : 0.0)
+     << " Pa is too low for the cap (a liquefying sample); the shear goes on at the floor, "
+        "and the progress estimate follows (manual/tutorial.md, Loose undrained samples)";
+  sim.log().warning(os.str());
 }
 
 double shear_axial_strain(const Simulation& sim) {
@@ -220,6 +237,13 @@ bool ShearStage::finished(const Simulation& sim) const {
 
 double ShearStage::progress(const Simulation& sim) const {
   return std::clamp(shear_axial_strain(sim) / options_.strain, 0.0, 1.0);
+}
+
+double ShearStage::steps_left(const Simulation& sim) const {
+  const double rate = sim.lab().axial_rate;  // in force: R, or less under the inertial cap
+  const double dt = sim.timestep();
+  if (!(rate > 0.0) || !(dt > 0.0)) return -1.0;
+  return std::max(0.0, options_.strain - shear_axial_strain(sim)) / (rate * dt);
 }
 
 }  // namespace polydem

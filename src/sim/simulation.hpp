@@ -220,6 +220,11 @@ public:
   // Seconds between progress lines on the screen during long runs.
   double progress_interval() const { return progress_interval_; }
   void set_progress_interval(double seconds) { progress_interval_ = seconds; }
+  // What a progress line says is left of a run of `steps` that has done `done` in `elapsed` s
+  // (s; negative: unknown): the steps the stage still needs at its present pace
+  // (Stage::steps_left) at the wall time per step so far, else the time so far scaled by the
+  // fraction done.
+  double time_left(const Stage* stage, long done, long steps, double elapsed) const;
 
 private:
   void step_once();
@@ -239,6 +244,8 @@ private:
   // What the log says of a run (run_report.cpp): the progress line of a long one, and the
   // LAMMPS-style loop time, performance and time per section at its end.
   void report_progress(const Stage* stage, long done, long steps, double elapsed) const;
+  // The fraction of a run done, `done` of `steps` (the stage's own progress where it knows it).
+  double progress_fraction(const Stage* stage, long done, long steps) const;
   void log_run_summary(const RunSummary& summary) const;
 
   Log* log_;
