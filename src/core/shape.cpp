@@ -237,7 +237,7 @@ Shape make_shape(const std::string& name, std::vector<Vec2> vertices, double sca
 
 double equivalent_diameter(const Shape& s) { return 2.0 * std::sqrt(s.area / kPi); }
 
-Shape make_regular_shape(const std::string& name, int n, double radius) {
+Shape make_regular_shape(const std::string& name, int n, double radius, double aspect) {
   if (n < kMinVertices || n > kMaxVertices) {
     fail(name, "a regular polygon needs " + std::to_string(kMinVertices) + " to " +
                    std::to_string(kMaxVertices) + " vertices (got " + std::to_string(n) + ")");
@@ -245,14 +245,19 @@ Shape make_regular_shape(const std::string& name, int n, double radius) {
   if (!std::isfinite(radius) || radius <= 0.0) {
     fail(name, "radius must be positive and finite (got " + format_number(radius) + ")");
   }
+  if (!(aspect >= 1.0 && aspect <= kMaxAspect)) {
+    fail(name, "aspect must be in [1, " + format_number(kMaxAspect) + "] (got " +
+                   format_number(aspect) + "; a shape elongated along y is one along x turned)");
+  }
   std::vector<Vec2> vertices(n);
   for (int k = 0; k < n; ++k) {
     const double angle = 2.0 * kPi * k / n;
-    vertices[k] = {radius * std::cos(angle), radius * std::sin(angle)};
+    vertices[k] = {aspect * radius * std::cos(angle), radius * std::sin(angle)};
   }
   Shape shape = make_shape(name, vertices);
-  // The centroid of a regular polygon is its centre exactly; keep the exact vertices (first on
-  // the +x axis) instead of shifting them by the round-off of the computed centroid.
+  // The centroid of a regular polygon, stretched or not, is its centre exactly; keep the exact
+  // vertices (first on the +x axis) instead of shifting them by the round-off of the computed
+  // centroid. aspect * (radius cos) is radius cos itself for aspect 1: bit-identical.
   shape.vertices = vertices;
   compute_extents(shape);
   return shape;
