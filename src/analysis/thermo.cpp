@@ -4,10 +4,12 @@
 #include <functional>
 #include <map>
 
+#include "analysis/fabric.hpp"
 #include "analysis/measure.hpp"
 #include "analysis/soil.hpp"
 #include "boundary/servo.hpp"
 #include "sim/simulation.hpp"
+#include "util/constants.hpp"
 #include "util/error.hpp"
 
 namespace polydem {
@@ -75,6 +77,12 @@ const std::map<std::string, Getter>& getters() {
       // The axial strain rate in force (1/s; 0 when no shear runs).
       {"erate", [](const Simulation& s) { return axial_rate_in_force(s); }},
       {"ac", [](const Simulation& s) { return contact_fabric_anisotropy(s); }},
+      // Rothenburg-Bathurst (analysis/fabric.hpp): force anisotropies and directions (degrees).
+      {"an", [](const Simulation& s) { return contact_fabric(s).an; }},
+      {"at", [](const Simulation& s) { return contact_fabric(s).at; }},
+      {"thetac", [](const Simulation& s) { return contact_fabric(s).theta_c / kDegree; }},
+      {"thetan", [](const Simulation& s) { return contact_fabric(s).theta_n / kDegree; }},
+      {"thetat", [](const Simulation& s) { return contact_fabric(s).theta_t / kDegree; }},
       {"width", [](const Simulation& s) { return active_walls(s).width(); }},
       {"height", [](const Simulation& s) { return active_walls(s).height(); }},
       {"area", [](const Simulation& s) { return active_walls(s).area(); }},
