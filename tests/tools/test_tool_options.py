@@ -12,13 +12,15 @@ import critical_state
 import csl
 import fluctuations
 import render_snapshot
+import rose_diagram
 import study_figures
 import thermo_table
 import tool_options
 from run_tool import run_tool
 
 TOOLS = {"critical_state": critical_state, "csl": csl, "fluctuations": fluctuations,
-         "render_snapshot": render_snapshot, "study_figures": study_figures,
+         "render_snapshot": render_snapshot, "rose_diagram": rose_diagram,
+         "study_figures": study_figures,
          "thermo_table": thermo_table}
 
 # Bad values by the range of an option.
@@ -34,6 +36,8 @@ BAD = {
     "colour_map": ["nope", "", "Viridis"],
     "column": ["1x", "a b", "nan", "inf", ""],
     "word": ["a b", ""],
+    "bins": ["3", "361", "0", "-1", "1.5", "abc"],  # sectors, 4 to 360
+    "weight": ["force", "", "Count"],  # count or normal_force
 }
 DETECTION = [("--window", "fraction_open"), ("--min-strain", "fraction_from_zero"),
              ("--tol-q", "positive"), ("--tol-p", "positive"), ("--tol-e", "positive"),
@@ -51,6 +55,8 @@ OPTIONS = {
                         [("--frame", "frame"), ("--array", "word"), ("--component", "component"),
                          ("--min", "finite"), ("--max", "finite"), ("--colour-map", "colour_map"),
                          ("--chain-width", "positive"), ("--width", "width")]),
+    "rose_diagram": (["{pvd}", "{tmp}/out.png"],
+                     [("--frame", "frame"), ("--bins", "bins"), ("--weight", "weight")]),
 }
 RANGE_CASES = [pytest.param(tool, head + [option, value], f"argument {option}",
                             id=f"{tool} {option} {value!r}")
@@ -89,6 +95,12 @@ OTHER_CASES = [
      "must be below --max"),
     ("render_snapshot", ["{pvd}", "{tmp}/x.png", "--min", "1", "--max", "1"],
      "must be below --max"),
+    ("rose_diagram", [MISSING + ".pvd", "{tmp}/x.png"], "no such file"),
+    ("rose_diagram", ["{pvd}", MISSING + "/x.png"], "does not exist"),
+    ("rose_diagram", ["{pvd}", "{tmp}/x.png", "--csv", MISSING + "/r.csv"], "does not exist"),
+    ("rose_diagram", ["{vtp}", "{tmp}/x.png", "--frame", "0"], "--frame needs a .pvd"),
+    ("rose_diagram", ["{png_vtp}", "{png_vtp}"], "is the input INPUT"),
+    ("rose_diagram", ["{pvd}", "{tmp}/o.png", "--csv", "{tmp}/o.png"], "is also the output"),
     # outputs that are inputs (also by another spelling of the path), or each other
     ("csl", ["{manifest}", "--csv", "{manifest}"], "is the input manifest"),
     ("csl", ["{manifest}", "--json", "{tmp}/./sub/../s.json"], "is the input manifest"),
