@@ -148,6 +148,12 @@ TEST_F(DeckTest, WaterOfNoAmountIsRefused) {
                R"(1000 Pa gives 1 \+ u0/Kw = -4)");
   expect_error("undrained cylinder kw 1e3 viscosity 1e-3 diameter 450e-6 u0 -1e3\n",
                "1 \\+ u0/Kw = 0");
+  // The settings are one record, which restarts check: constant volume's u0 against its kw.
+  expect_error(
+      "undrained cylinder kw 1e3 viscosity 1e-3 diameter 450e-6 u0 0\n"
+      "undrained constant_volume u0 -5e3 cavitation -6e3\n",
+      R"(test\.in:2: undrained: the water would have no amount: .*\(the kw of the last )"
+      R"(undrained cylinder\))");
   // A reservoir's water is checked when the shear starts (the water's Kw is known then), or at
   // once in a running network; neither leaves a network behind.
   expect_error(std::string(kSample) +

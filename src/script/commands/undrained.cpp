@@ -61,6 +61,9 @@ void undrained_command(Context& ctx, const Args& args) {
         throw Error(range_text(kPorePressureRange) + ", got " + kw.word("u0", ""));
       const std::string cavitation = cavitation_problem(water);
       if (!cavitation.empty()) throw Error(cavitation + ", got " + kw.word("cavitation", ""));
+      // The water's settings are one record (a restart keeps them with the last cylinder's kw).
+      const std::string amount = water_amount_problem(water.kw, water.u0, "u0");
+      if (!amount.empty()) throw Error(amount + " (the kw of the last undrained cylinder)");
     }
     set_drainage(ctx.sim, Drainage::ConstantVolume, water);
   } else if (args[0] == "cylinder") {
