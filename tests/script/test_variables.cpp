@@ -92,7 +92,8 @@ TEST_F(EvaluatorTest, UnknownBareNameIsAnErrorListingTheThermoKeywords) {
     FAIL() << "no error";
   } catch (const Error& error) {
     const std::string message = error.what();
-    EXPECT_EQ(message.rfind("unknown name 'xyz_not_a_keyword' (available: ac, an, area, at, ", 0), 0u)
+    EXPECT_EQ(message.rfind("unknown name 'xyz_not_a_keyword' (available: ac, an, area, at, ", 0),
+              0u)
         << message;
     EXPECT_NE(message.find("wyy) in expression 'xyz_not_a_keyword + 1'"), std::string::npos)
         << message;
