@@ -21,7 +21,6 @@ class Simulation;
 enum class Drainage { Drained, ConstantVolume, Cylinder };
 const char* drainage_name(Drainage d);
 
-
 // Lab state. Every field is state: a restart must save and restore all of them.
 struct Laboratory {
   Drainage drainage = Drainage::Drained;  // mode for the next shear (`drained`, `undrained`)
@@ -197,6 +196,17 @@ ShearOptions resume_options(const Simulation& sim, double strain = 0.0);
 // caller shows it.
 std::string prepare_shear(Simulation& sim, const ShearOptions& options);
 
+// A cylinder shear refuses a sample whose void is less than this fraction of its box
+// (prepare_shear): there is no water to speak of, and its time step would vanish.
+constexpr double kMinCylinderPorosity = 1e-3;
+
+// The drainage of the next shear (`drained`, `undrained`) and its water, in sim.lab(). A pore
+// network left by a cylinder shear stays only when it is the water now asked for (a deck that
+// repeats its `undrained cylinder` line before `shear resume`); otherwise it is discarded, so that
+// what exists agrees with what the laboratory records, and a running cylinder shear so recorded is
+// over (Simulation::discard_geometry_terms says the same of new walls or particles).
+void set_drainage(Simulation& sim, Drainage drainage, const PoreNetworkSettings& water);
+
 // The inertial cap reads the particles' mean effective stress p' (Love-Weber, Pa), a measurement
 // of the analysis layer: it is passed in, and needed only with max_inertial > 0.
 class ShearStage : public Stage {
@@ -209,6 +219,8 @@ public:
   void end_of_step(Simulation& sim) override;
   bool finished(const Simulation& sim) const override;
   double progress(const Simulation& sim) const override;
+  // The strain still to go at the axial rate in force (the cap's last check) over the time step.
+  double steps_left(const Simulation& sim) const override;
 
   // The inertial cap over this run of the stage: the lowest axial rate it set (1/s; R when it
   // never bound), and at how many of its checks it held the rate below R, or at the floor.
@@ -221,6 +233,8 @@ private:
   void set_wall_velocities(Simulation& sim);
   // The axial rate the cap allows in the current state (R without a cap).
   double capped_rate(const Simulation& sim);
+  // The warning of the first check of the run at which the cap holds the rate at its floor.
+  void warn_floor(const Simulation& sim, double mean_stress) const;
   ShearOptions options_;
   Measure mean_stress_;
   ServoSettings servo_;
