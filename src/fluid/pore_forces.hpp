@@ -18,7 +18,7 @@ namespace polydem {
 void volume_rates(const VolumeGradient& g, const Particles& particles, const Walls& walls,
                   std::vector<double>& rate);
 // next[i] = volume[i] + dt dV_i/dt, the same bits as from volume_rates with walls moving at
-// wall_velocity (one array fewer to pass over in every step).
+// wall_velocity (one array fewer to pass over in every step). next and volume are two vectors.
 void advance_volumes(const VolumeGradient& g, const Particles& particles,
                      const std::array<double, kWallCount>& wall_velocity, double dt,
                      const std::vector<double>& volume, std::vector<double>& next);

@@ -43,6 +43,7 @@ struct RowBuilder {
       if (d_wall[s] != 0.0) {
         g.wall_side.push_back(s);
         g.d_wall.push_back(d_wall[s]);
+        g.wall_pore.push_back(static_cast<int>(g.wall_begin.size()) - 1);
       }
     g.wall_begin.push_back(static_cast<int>(g.wall_side.size()));
   }
@@ -224,6 +225,13 @@ GradientColumns gradient_columns(const VolumeGradient& g, std::size_t particles)
       c.entry[slot] = k;
     }
   return c;
+}
+
+void index_wall_entries(VolumeGradient& g) {
+  g.wall_pore.assign(g.wall_side.size(), 0);
+  for (std::size_t i = 0; i + 1 < g.wall_begin.size(); ++i)
+    for (int k = g.wall_begin[i]; k < g.wall_begin[i + 1]; ++k)
+      g.wall_pore[static_cast<std::size_t>(k)] = static_cast<int>(i);
 }
 
 void relabel_particles(VolumeGradient& g, const std::vector<int>& order) {

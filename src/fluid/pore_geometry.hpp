@@ -72,6 +72,10 @@ struct VolumeGradient {
   std::vector<int> wall_begin{0};  // pore i: wall entries wall_begin[i] .. wall_begin[i + 1]
   std::vector<int> wall_side;
   std::vector<double> d_wall;  // dV_i/d(wall position), m^3 / m
+  // The pore of each wall entry (wall_pore[k] = i for wall_begin[i] <= k < wall_begin[i + 1]),
+  // so that the step's loops take the walls (297 of 2,142 rows on 1,000 grains) in a loop of
+  // their own rather than test every row for them (index_wall_entries).
+  std::vector<int> wall_pore;
 
   std::size_t pore_count() const { return row_begin.size() - 1; }
 };
@@ -98,6 +102,9 @@ struct PoreGeometry {
 PoreGeometry compute_pore_geometry(const PoreMesh& mesh, const std::vector<Vec2>& vertex_positions,
                                    const Particles& particles, const Walls& walls,
                                    double thickness);
+
+// Sets g.wall_pore from g.wall_begin.
+void index_wall_entries(VolumeGradient& g);
 
 // The columns of g, for `particles` particles.
 GradientColumns gradient_columns(const VolumeGradient& g, std::size_t particles);

@@ -94,6 +94,7 @@ PoreNetwork PoreNetwork::from_state(const State& s, const Particles& particles,
   g.wall_begin = s.wall_begin;
   g.wall_side = s.wall_side;
   g.d_wall = s.d_wall;
+  index_wall_entries(g);
   net.set_gradient(std::move(g), particles.size());
   net.floor_ = s.floor;
   net.pipe_conductance_ = s.pipe_conductance;

@@ -2,6 +2,9 @@
 
 #include <Eigen/SparseCholesky>
 #include <algorithm>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 #include <cmath>
 #include <numeric>
 
@@ -27,6 +30,32 @@ inline double gather_dot(const double* value, const int* index, const double* y,
   return (s0 + s1) + (s2 + s3);
 }
 
+// gather_dot of a column of exactly L entries, the same sums in the same order (four partial
+// sums from 0.0, the last L % 4 terms into the first, then (s0 + s1) + (s2 + s3)): the same bits,
+// fully unrolled, without the loops' counters and the branches that end them.
+template <int L>
+inline double gather_fixed(const double* value, const int* index, const double* y) {
+  double s[4] = {0.0, 0.0, 0.0, 0.0};
+  constexpr int whole = L / 4 * 4;
+  for (int k = 0; k < whole; ++k) s[k % 4] += value[k] * y[index[k]];
+  for (int k = whole; k < L; ++k) s[0] += value[k] * y[index[k]];
+  return (s[0] + s[1]) + (s[2] + s[3]);
+}
+
+// The backward solve's columns from back[first] to back[last), all of L entries.
+template <int L>
+inline void backward_run(const int* back, int first, int last, const int* begin,
+                         const double* value, const int* row, const double* inverse_d, double* y) {
+  for (int c = first; c < last; ++c) {
+    const int j = back[c];
+    const int b = begin[j];
+    y[j] = y[j] * inverse_d[j] - gather_fixed<L>(value + b, row + b, y);
+  }
+}
+
+// Columns longer than this take gather_dot's loops.
+constexpr int kFixedColumnLength = 8;
+
 }  // namespace
 
 struct PressureSolver::Factor {
@@ -42,8 +71,10 @@ struct PressureSolver::Factor {
   // 2-3% faster (README).
   std::vector<int> l_begin, l_row, l_column, permutation;
   std::vector<double> l_value, inverse_d, work;
-  // The order in which the backward solve takes the columns (order_backward).
-  std::vector<int> back_column;
+  // The order in which the backward solve takes the columns (order_backward), and its runs of
+  // columns of one length: run r is back_column[run_start[r]] .. back_column[run_start[r + 1]],
+  // of run_length[r] entries each.
+  std::vector<int> back_column, run_start, run_length;
 
   void keep_factor() {
     const auto& l = ldlt.matrixL().nestedExpression();
@@ -90,6 +121,17 @@ struct PressureSolver::Factor {
       const int la = l_begin[a + 1] - l_begin[a], lb = l_begin[b + 1] - l_begin[b];
       return la != lb ? la < lb : a > b;
     });
+    run_start.clear();
+    run_length.clear();
+    for (int c = 0; c < n; ++c) {
+      const int j = back_column[c];
+      const int length = l_begin[j + 1] - l_begin[j];
+      if (run_length.empty() || length != run_length.back()) {
+        run_start.push_back(c);
+        run_length.push_back(length);
+      }
+    }
+    run_start.push_back(n);
   }
 
   // x = A^-1 b with the kept factor: y = P b; L y = y by columns (once y_j is final, column j is
@@ -110,9 +152,60 @@ struct PressureSolver::Factor {
     const int* column = l_column.data();
     const int entries = l_begin[n];
     for (std::size_t i = 0; i < n; ++i) y[permutation[i]] = b[i];
-    for (int k = 0; k < entries; ++k) y[row[k]] -= value[k] * y[column[k]];
-    for (const int j : back_column)
-      y[j] = y[j] * inverse_d[j] - gather_dot(value, row, y, l_begin[j], l_begin[j + 1]);
+    // Four entries a turn (the same subtractions in the same order: a store to y is read by any
+    // later entry that reads it); the turn's counter and branch were a quarter of the solve.
+    int k = 0;
+    for (; k + 4 <= entries; k += 4) {
+      y[row[k]] -= value[k] * y[column[k]];
+      y[row[k + 1]] -= value[k + 1] * y[column[k + 1]];
+      y[row[k + 2]] -= value[k + 2] * y[column[k + 2]];
+      y[row[k + 3]] -= value[k + 3] * y[column[k + 3]];
+    }
+    for (; k < entries; ++k) y[row[k]] -= value[k] * y[column[k]];
+    // By runs of one length (the order of order_backward): a column of at most
+    // kFixedColumnLength entries, most of them (1,600 of the 2,142 of the 1,000-grain
+    // benchmark), is one unrolled gather_fixed; the others take gather_dot.
+    const int* back = back_column.data();
+    const int* begin = l_begin.data();
+    const double* inv = inverse_d.data();
+    static_assert(kFixedColumnLength == 8, "a case for every length up to kFixedColumnLength");
+    for (std::size_t r = 0; r + 1 < run_start.size(); ++r) {
+      const int first = run_start[r], last = run_start[r + 1];
+      switch (run_length[r]) {
+        case 0:
+          backward_run<0>(back, first, last, begin, value, row, inv, y);
+          break;
+        case 1:
+          backward_run<1>(back, first, last, begin, value, row, inv, y);
+          break;
+        case 2:
+          backward_run<2>(back, first, last, begin, value, row, inv, y);
+          break;
+        case 3:
+          backward_run<3>(back, first, last, begin, value, row, inv, y);
+          break;
+        case 4:
+          backward_run<4>(back, first, last, begin, value, row, inv, y);
+          break;
+        case 5:
+          backward_run<5>(back, first, last, begin, value, row, inv, y);
+          break;
+        case 6:
+          backward_run<6>(back, first, last, begin, value, row, inv, y);
+          break;
+        case 7:
+          backward_run<7>(back, first, last, begin, value, row, inv, y);
+          break;
+        case 8:
+          backward_run<8>(back, first, last, begin, value, row, inv, y);
+          break;
+        default:
+          for (int c = first; c < last; ++c) {
+            const int j = back[c];
+            y[j] = y[j] * inv[j] - gather_dot(value, row, y, begin[j], begin[j + 1]);
+          }
+      }
+    }
     for (std::size_t i = 0; i < n; ++i) x[i] = y[permutation[i]];
   }
 };
@@ -162,7 +255,8 @@ void PressureSolver::set_links(FlowLinks links) {
   f.ldlt.analyzePattern(f.matrix);
   have_factor_ = false;
   matrix_dt_ = NAN;
-  for (auto* v : {&rhs_, &increment_, &r_, &z_, &u_kw_, &storage_kw_}) v->assign(links_.pores, 0.0);
+  for (auto* v : {&rhs_, &increment_, &r_, &z_, &u_kw_, &storage_kw_, &error_, &stored_})
+    v->assign(links_.pores, 0.0);
 }
 
 // The pipes' part (off-diagonals, and dt sum C on the diagonal) depends on dt only: written when
@@ -240,18 +334,67 @@ struct PressureSolver::WaterBalance {
 // max_i |r_i| / (S'_i/Kw) = max_i |S'_i - S0_i| / S'_i |z_i|. Returns that bound (Pa).
 // Also sums, after the addition, the water balance's defect of the new increment (the pass over
 // the pores is made anyway; the last correction's sum is the step's).
+// The pass is two loops: the first has the two divisions of a pore and no sum across pores, so
+// that the compiler makes it a vector loop (two quotients an instruction, each exactly rounded
+// as alone: the same bits); the second takes the maximum and the sum, in pore order.
 double PressureSolver::correct(const WaterBalance& balance, double& defect) {
   factor_->solve(r_, z_);
-  const std::vector<double>& storage = matrix_storage_ ? *matrix_storage_ : balance.storage_new;
-  double bound = 0.0;
-  defect = 0.0;
-  for (std::size_t i = 0; i < links_.pores; ++i) {
-    increment_[i] += z_[i];
-    const double change = storage[i] - factor_volumes_[i];
-    bound = std::max(bound, std::fabs(change / storage[i] * z_[i]));
-    defect += balance.term(i, increment_[i]);
+  const std::size_t n = links_.pores;
+  const double* __restrict storage =
+      (matrix_storage_ ? *matrix_storage_ : balance.storage_new).data();
+  const double* __restrict storage_new = balance.storage_new.data();
+  const double* __restrict factor_volume = factor_volumes_.data();
+  const double* __restrict z = z_.data();
+  double* __restrict increment = increment_.data();
+  double* __restrict error = error_.data();
+  double* __restrict stored = stored_.data();
+  const double kw = balance.kw;
+  std::size_t i = 0;
+#if defined(__SSE2__)
+  // GCC 12 leaves this loop scalar ("no vectype"): two pores an instruction by hand, the same
+  // exactly rounded operations of each pore.
+  const __m128d kw2 = _mm_set1_pd(kw);
+  for (; i + 2 <= n; i += 2) {
+    const __m128d zi = _mm_loadu_pd(z + i);
+    const __m128d x = _mm_add_pd(_mm_loadu_pd(increment + i), zi);
+    _mm_storeu_pd(increment + i, x);
+    const __m128d s = _mm_loadu_pd(storage + i);
+    _mm_storeu_pd(error + i,
+                  _mm_mul_pd(_mm_div_pd(_mm_sub_pd(s, _mm_loadu_pd(factor_volume + i)), s), zi));
+    _mm_storeu_pd(stored + i, _mm_div_pd(_mm_mul_pd(_mm_loadu_pd(storage_new + i), x), kw2));
   }
+#endif
+  for (; i < n; ++i) {
+    const double x = increment[i] + z[i];
+    increment[i] = x;
+    error[i] = (storage[i] - factor_volume[i]) / storage[i] * z[i];
+    stored[i] = storage_new[i] * x / kw;
+  }
+  const double* __restrict volume_old = balance.volume_old.data();
+  const double* __restrict volume_new = balance.volume_new.data();
+  const double* __restrict storage_old = balance.storage_old.data();
+  const double* __restrict u_kw = balance.u_kw.data();
+  double bound = 0.0;
+  double sum = 0.0;
+  for (i = 0; i < n; ++i) {
+    bound = std::max(bound, std::fabs(error[i]));
+    // balance.term(i, increment[i]), the same operations.
+    sum +=
+        (volume_new[i] - volume_old[i]) + (storage_new[i] - storage_old[i]) * u_kw[i] + stored[i];
+  }
+  defect = sum;
   return bound;
+}
+
+// b's pipe terms, -dt sum_j C_ij (u_i - u_j), added to rhs_ in the order of the pipes.
+void PressureSolver::add_pipe_flows(const std::vector<double>& u, double dt) {
+  for (std::size_t k = 0; k < links_.pipe_pores.size(); ++k) {
+    const int a = links_.pipe_pores[k][0], b = links_.pipe_pores[k][1];
+    const double c = dt * links_.pipe_conductance[k];
+    const double flow = c * (u[a] - u[b]);
+    rhs_[a] -= flow;
+    rhs_[b] += flow;
+  }
 }
 
 void PressureSolver::residual_of_correction(const std::vector<double>& storage, double kw) {
@@ -287,11 +430,21 @@ SolveReport PressureSolver::step(const std::vector<double>& volume_old,
   // slowest operations of these passes); the residual of a drained pore is made again once its
   // drains are in b.
   // The sum of S'/Kw (the water balance's below) is taken in this pass, in the same order.
+  // The quotients first, in a loop of their own that the compiler vectorises (two divisions an
+  // instruction, the same bits); the sum of S'/Kw is then taken in the pass below.
+  {
+    const double* __restrict u_in = u.data();
+    const double* __restrict s_in = storage_new.data();
+    double* __restrict u_out = u_kw_.data();
+    double* __restrict s_out = storage_kw_.data();
+    for (std::size_t i = 0; i < n; ++i) {
+      u_out[i] = u_in[i] / kw;
+      s_out[i] = s_in[i] / kw;
+    }
+  }
   const std::vector<double>& x = increment_;
   double storage = 0.0;
   for (std::size_t i = 0; i < n; ++i) {
-    u_kw_[i] = u[i] / kw;
-    storage_kw_[i] = storage_new[i] / kw;
     storage += storage_kw_[i];
     rhs_[i] = (volume_old[i] - volume_new[i]) + (storage_old[i] - storage_new[i]) * u_kw_[i];
     if (kept) r_[i] = rhs_[i] - (storage_kw_[i] + flow_diagonal_[i]) * x[i];
@@ -303,16 +456,23 @@ SolveReport PressureSolver::step(const std::vector<double>& volume_old,
   if (kept)
     for (const int i : links_.drain_pore)
       r_[i] = rhs_[i] - (storage_kw_[i] + flow_diagonal_[i]) * x[i];
-  for (std::size_t k = 0; k < links_.pipe_pores.size(); ++k) {
-    const int a = links_.pipe_pores[k][0], b = links_.pipe_pores[k][1];
-    const double c = dt * links_.pipe_conductance[k];
-    const double flow = c * (u[a] - u[b]);
-    rhs_[a] -= flow;
-    rhs_[b] += flow;
-    if (kept) {
-      r_[a] += c * x[b] - flow;
-      r_[b] += c * x[a] + flow;
+  // The pipes' part of r; that of b only when b itself is solved (Cholesky, or the kept factor
+  // renewed below): the residual does not read it, and most steps need no more than r.
+  if (kept) {
+    const std::array<int, 2>* pipe = links_.pipe_pores.data();
+    const double* conductance = links_.pipe_conductance.data();
+    double* __restrict r = r_.data();
+    const double* __restrict xv = x.data();
+    const double* __restrict uv = u.data();
+    for (std::size_t k = 0; k < links_.pipe_pores.size(); ++k) {
+      const int a = pipe[k][0], b = pipe[k][1];
+      const double c = dt * conductance[k];
+      const double flow = c * (uv[a] - uv[b]);
+      r[a] += c * xv[b] - flow;
+      r[b] += c * xv[a] + flow;
     }
+  } else {
+    add_pipe_flows(u, dt);
   }
 
   // The water balance's defect sum_i (W_i' - W_i) of the increment (the shift below).
@@ -336,6 +496,7 @@ SolveReport PressureSolver::step(const std::vector<double>& volume_old,
       ++report.iterations;
     }
     if (bound > tolerance_) {
+      add_pipe_flows(u, dt);
       factorise(storage_new, kw, dt);
       report.factorised = true;
       factor_->solve(rhs_, increment_);

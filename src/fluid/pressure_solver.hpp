@@ -123,6 +123,8 @@ private:
   // The residual that the last correction z_ left, -diag((S' - S0)/Kw) z_, into r_: made only
   // when a further correction follows (most steps need none).
   void residual_of_correction(const std::vector<double>& storage, double kw);
+  // b's pipe terms into rhs_ (step(): only when b itself is solved).
+  void add_pipe_flows(const std::vector<double>& u, double dt);
   // The step with cavitation (see Cavitation).
   SolveReport step_cavitating(const std::vector<double>& volume_old,
                               const std::vector<double>& volume_new,
@@ -146,6 +148,8 @@ private:
   std::vector<double> flow_diagonal_;  // dt sum_j C_ij + dt C_drain,i
   // Work vectors, kept to avoid allocation per step.
   std::vector<double> rhs_, increment_, r_, z_, u_kw_, storage_kw_;
+  // correct()'s quotients of a pore: its error bound and its stored water S' d / Kw.
+  std::vector<double> error_, stored_;
   // Cavitation: the storage volumes of the matrix (S' plus the held pores' penalty; null: S'),
   // the held pores, and those of the kept factor.
   const std::vector<double>* matrix_storage_ = nullptr;
