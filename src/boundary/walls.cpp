@@ -146,6 +146,8 @@ void particle_wall_contacts(const Particles& p, std::size_t i,
     props.kn = walls.kn >= 0.0 ? walls.kn : m.kn;
     props.ks = walls.ks >= 0.0 ? walls.ks : m.ks;
     props.friction = walls.friction >= 0.0 ? walls.friction : m.friction;
+    if (settings.normal == NormalLaw::Energy)
+      props.reference_length = mean_edge_length(p.outline(i), p.vertex_count(i));
     ContactSettings wall_settings = settings;
     wall_settings.friction_override = -1.0;  // the wall keeps its own friction
     const Vec2 wall_velocity =
@@ -158,8 +160,8 @@ void particle_wall_contacts(const Particles& p, std::size_t i,
         contact_force(ov, a, b, props, wall_settings, p.mass[i], ft, dt, field_relative);
     if (update_history) ft = res.tangential_force;
     force += res.force_on_a;
-    torque += cross(ov.centroid - x, res.force_on_a);
-    out.push_back({static_cast<int>(i), s, res.force_on_a, ov.centroid, res.dashpot_force});
+    torque += cross(res.point - x, res.force_on_a);
+    out.push_back({static_cast<int>(i), s, res.force_on_a, res.point, res.dashpot_force});
     const double ratio = (ov.chord > 0.0 ? ov.area / ov.chord : 0.0) / r;
     if (ratio > stats.max_depth_ratio) {
       stats.max_depth_ratio = ratio;

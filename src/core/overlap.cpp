@@ -157,8 +157,12 @@ bool overlap_in_order(const Vec2* p, int np, const Vec2* q, int nq, Overlap& out
   if (!area_and_centroid(*current, shape)) return false;
 
   // Chord vector D = sum over P-arcs of (end - start); see step 6 above.
+  // Beside it, the crossing points' mean E and the moment sum q = sum over arcs of
+  // (|end|^2 - |start|^2) / 2 of the force line (see chord_midpoint below).
   const ClipPolygon& poly = *current;
   double chord_x = 0.0, chord_y = 0.0;
+  double ends_x = 0.0, ends_y = 0.0, moment = 0.0;
+  int ends = 0;
   int clipper_edges = 0;
   unsigned char before = poly.on_clipper[poly.count - 1];
   for (int i = 0; i < poly.count; ++i) {
@@ -168,21 +172,33 @@ bool overlap_in_order(const Vec2* p, int np, const Vec2* q, int nq, Overlap& out
       const double sign = here ? 1.0 : -1.0;  // P-arc ends here / starts here
       chord_x += sign * poly.x[i];
       chord_y += sign * poly.y[i];
+      ends_x += poly.x[i];
+      ends_y += poly.y[i];
+      moment += sign * 0.5 * (poly.x[i] * poly.x[i] + poly.y[i] * poly.y[i]);
+      ++ends;
     }
     before = here;
   }
   const double chord2 = chord_x * chord_x + chord_y * chord_y;
   const bool has_arcs = clipper_edges > 0 && clipper_edges < poly.count;
+  out.centroid = origin + shape.centroid;
   if (has_arcs && chord2 > kChordNoise * kChordNoise * shape.extent2) {
     const double chord = std::sqrt(chord2);
     out.normal = {chord_y / chord, -chord_x / chord};
     out.chord = chord;
+    // The line x . D = q, along the normal: through (S1 + S2) / 2 for one arc. Deep overlaps
+    // can have several (convex outlines may cross 2k times): the point of that line nearest the
+    // crossing points' mean, so that the energy law's torque is exact for any count.
+    const Vec2 mean = Vec2{ends_x, ends_y} / static_cast<double>(ends);
+    const double along = (moment - (mean.x * chord_x + mean.y * chord_y)) / chord2;
+    out.chord_midpoint = origin + mean + Vec2{chord_x, chord_y} * along;
   } else {
     out.normal = unit_or_x(centre_line);
     out.chord = extent_across(poly, out.normal);
+    out.chord_midpoint = out.centroid;
   }
+  out.normal_extent = extent_across(poly, perp(out.normal));  // along perp(perp(n)) = -n
   out.area = shape.area;
-  out.centroid = origin + shape.centroid;
   return true;
 }
 
@@ -237,17 +253,20 @@ bool halfplane_overlap(const Vec2* a, int na, Vec2 point, Vec2 inward, Overlap& 
   if (!area_and_centroid(poly, shape)) return false;
   out.normal = -inward;
   out.chord = -1.0;
+  out.area = shape.area;
+  out.centroid = origin + shape.centroid;
+  out.chord_midpoint = out.centroid;
   for (int i = 0; i < poly.count; ++i) {
     if (poly.on_clipper[i]) {
       const int j = i + 1 == poly.count ? 0 : i + 1;
       const double dx = poly.x[j] - poly.x[i], dy = poly.y[j] - poly.y[i];
       out.chord = std::sqrt(dx * dx + dy * dy);
+      out.chord_midpoint = origin + Vec2{poly.x[i] + poly.x[j], poly.y[i] + poly.y[j]} * 0.5;
       break;
     }
   }
   if (out.chord < 0.0) out.chord = extent_across(poly, out.normal);
-  out.area = shape.area;
-  out.centroid = origin + shape.centroid;
+  out.normal_extent = deepest;
   return true;
 }
 

@@ -11,6 +11,12 @@ struct Overlap {
   Vec2 centroid;       // centroid of the overlap polygon: the force point
   Vec2 normal;         // unit contact normal, pointing from polygon a towards polygon b
   double chord = 0.0;  // distance between the two boundary crossing points S1, S2 (m)
+  // (S1 + S2) / 2: the line of the energy law's force (manual/physics.md, Contact law). The
+  // centroid when there are no crossing points.
+  Vec2 chord_midpoint;
+  // The overlap's extent along the normal (m): the penetration depth of its deepest point, delta
+  // for a face contact and for a vertex pushed delta into an edge alike.
+  double normal_extent = 0.0;
 };
 
 // Overlap of two convex counter-clockwise polygons a (na vertices) and b (nb vertices).
@@ -18,7 +24,8 @@ struct Overlap {
 // The normal is perpendicular to the chord S1S2 and oriented from a to b. When one polygon lies
 // wholly inside the other (no crossing points) the normal is taken along the line between the
 // two polygons' vertex means, and the chord is the overlap's extent perpendicular to it.
-// Swapping a and b gives the same area, centroid and chord, and the opposite normal.
+// Swapping a and b gives the same area, centroid, chord, chord midpoint and normal extent, and
+// the opposite normal.
 bool polygon_overlap(const Vec2* a, int na, const Vec2* b, int nb, Overlap& out);
 
 // Overlap of a convex counter-clockwise polygon with the solid half-plane behind a wall line:

@@ -27,6 +27,8 @@ void write_model(const Simulation& sim, const RestartGroup& g) {
   g.set_double("viscous_zeta", sim.contact().viscous_zeta);
   g.set_double("tangential_zeta", sim.contact().tangential_ratio());
   g.set_string("damping_frame", damping_frame_name(sim.contact().frame));
+  g.set_string("dashpot_stiffness", dashpot_stiffness_name(sim.contact().dashpot));
+  g.set_string("coulomb_cap", coulomb_cap_name(sim.contact().coulomb));
   g.set_double("friction_override", sim.contact().friction_override);
   g.set_double("neighbor_skin", sim.neighbor_skin());
   g.set_double("max_depth_ratio_allowed", sim.max_depth_ratio_allowed());
@@ -54,6 +56,15 @@ RestartInstall read_model(const RestartGroup& g) {
       g.has_attribute("damping_frame") ? g.get_string("damping_frame") : "absolute";
   if (!damping_frame_from_name(frame, contact.frame))
     g.fail("damping_frame", "unknown damping frame '" + frame + "'");
+  // Files written before these choices existed had the nominal dashpot and the total cap.
+  const std::string dashpot =
+      g.has_attribute("dashpot_stiffness") ? g.get_string("dashpot_stiffness") : "nominal";
+  if (!dashpot_stiffness_from_name(dashpot, contact.dashpot))
+    g.fail("dashpot_stiffness", "unknown dashpot stiffness '" + dashpot + "'");
+  const std::string coulomb =
+      g.has_attribute("coulomb_cap") ? g.get_string("coulomb_cap") : "total";
+  if (!coulomb_cap_from_name(coulomb, contact.coulomb))
+    g.fail("coulomb_cap", "unknown Coulomb cap '" + coulomb + "'");
   contact.friction_override = g.get_double("friction_override");
   refuse(g, check_contact_settings(contact));
   const double skin = g.get_double("neighbor_skin");

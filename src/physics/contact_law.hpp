@@ -1,11 +1,14 @@
 #pragma once
 // The contact force law of the overlap-area penalty model (manual/physics.md, Contact law): a
-// linear normal spring on the mean penetration depth (or on the overlap area), an incremental
-// Cundall-Strack tangential spring capped by Coulomb friction, optional viscous damping.
-// Under viscous damping a tangential dashpot acts beside the tangential spring: the stored
-// (spring) force is capped at mu Fn and, while it slides, the dashpot is off (no viscous
-// shear force in slip); otherwise spring plus dashpot are capped at mu Fn. Pure function of the
-// overlap geometry, the relative motion and the stored tangential force.
+// linear normal spring on the mean penetration depth (or on the overlap area), or the force of
+// the energy W(A) = kn A^2 / (2 L^2) of the overlap area A; an incremental Cundall-Strack
+// tangential spring capped by Coulomb friction; optional viscous damping.
+// Under viscous damping a tangential dashpot acts beside the tangential spring. With the cap on
+// the total (the default): the stored (spring) force is capped at mu Fn (Fn with the normal
+// dashpot) and, while it slides, the dashpot is off; otherwise spring plus dashpot are capped at
+// mu Fn. With the cap on the elastic part: the spring is capped at mu times the normal spring's
+// force, and the dashpot is added after the cap while it sticks (off while it slides). Pure
+// function of the overlap geometry, the relative motion and the stored tangential force.
 #include <string>
 
 #include "core/overlap.hpp"
@@ -15,8 +18,16 @@
 
 namespace polydem {
 
-enum class NormalLaw { Depth, Area };
+enum class NormalLaw { Depth, Area, Energy };
 enum class Damping { None, Local, Viscous };
+// The stiffness a dashpot's c = 2 zeta sqrt(m_eff k) takes: the law's nominal one (kn, kn chord
+// or kn chord^2 / L^2: the normal force's rate with the chord held) or the contact's own secant
+// stiffness Fn / (overlap extent along the normal), kn / 2 for a vertex in an edge under the
+// depth law.
+enum class DashpotStiffness { Nominal, Contact };
+// What the Coulomb cap bounds: spring plus tangential dashpot at mu Fn (Fn with the normal
+// dashpot), or the spring alone at mu Fn_spring, the dashpot added after.
+enum class CoulombCap { Total, Elastic };
 
 struct ContactSettings {
   NormalLaw normal = NormalLaw::Depth;
@@ -30,6 +41,8 @@ struct ContactSettings {
   double tangential_zeta = kSameAsNormal;
   // What local damping and the dashpot measure velocities against (physics/damping.hpp).
   DampingFrame frame = DampingFrame::Relative;
+  DashpotStiffness dashpot = DashpotStiffness::Nominal;
+  CoulombCap coulomb = CoulombCap::Total;
   // Friction override for every contact while >= 0 (consolidation `friction MU`).
   double friction_override = -1.0;
 
@@ -40,14 +53,24 @@ struct ContactSettings {
 };
 
 // The names of the settings' choices, one table each, as decks (`contact`) and restarts write
-// them: "depth" / "area", "none" / "local" / "viscous", "relative" / "absolute". The _from_name
-// functions return false for a name that is none of them.
+// them: "depth" / "area" / "energy", "none" / "local" / "viscous", "relative" / "absolute",
+// "nominal" / "contact", "total" / "elastic". The _from_name functions return false for a name
+// that is none of them.
 const char* normal_law_name(NormalLaw law);
 const char* damping_name(Damping damping);
 const char* damping_frame_name(DampingFrame frame);
+const char* dashpot_stiffness_name(DashpotStiffness stiffness);
+const char* coulomb_cap_name(CoulombCap cap);
 bool normal_law_from_name(const std::string& name, NormalLaw& law);
 bool damping_from_name(const std::string& name, Damping& damping);
 bool damping_frame_from_name(const std::string& name, DampingFrame& frame);
+bool dashpot_stiffness_from_name(const std::string& name, DashpotStiffness& stiffness);
+bool coulomb_cap_from_name(const std::string& name, CoulombCap& cap);
+
+// The energy law's reference length L of a contact (m): the smaller of the two outlines' mean
+// edge lengths (perimeter / vertex count; a wall contact: the particle's own). A face contact of
+// width L has the depth law's force kn delta; one of width w has kn delta (w / L)^2.
+double mean_edge_length(const Vec2* outline, int count);
 
 // Motion of one side of the contact, evaluated at its centroid.
 struct BodyMotion {
@@ -58,6 +81,8 @@ struct BodyMotion {
 
 struct ContactResult {
   Vec2 force_on_a;                // force on body a (the force on b is its opposite), N
+  Vec2 point;                     // where it acts: the overlap centroid, the chord midpoint
+                                  // under the energy law
   double normal_force = 0;        // normal force, N (compressive > 0; the dashpot may pull)
   double dashpot_force = 0;       // the dashpot's part of normal_force, N (0 without one)
   double tangential_force = 0;    // new stored (spring) tangential force along perp(normal), on a
@@ -70,7 +95,8 @@ struct ContactResult {
 // viscous damping; dt: time step. field_relative: the velocity of a relative to b that the
 // imposed deformation accounts for (VelocityField::difference of the centroids; zero in the
 // absolute frame): the dashpots act on the rest of the relative velocity, the tangential spring
-// on all of it.
+// on all of it. Under the energy law props.reference_length is the contact's L (a chord of the
+// contact when it is not positive).
 ContactResult contact_force(const Overlap& ov, const BodyMotion& a, const BodyMotion& b,
                             const PairProperties& props, const ContactSettings& settings,
                             double m_eff, double ft, double dt, Vec2 field_relative = Vec2{});
@@ -82,7 +108,8 @@ double dashpot_coefficient(const ContactSettings& settings, double m_eff, double
 double tangential_dashpot_coefficient(const ContactSettings& settings, double m_eff, double ks);
 
 // Normal stiffness of a contact seen by the time-step estimate (N/m): kn for the depth law,
-// kn times a characteristic chord for the area law.
+// kn times a characteristic chord for the area law, kn for the energy law (the stiffness of a
+// face contact as wide as its reference length).
 double effective_normal_stiffness(const ContactSettings& settings, double kn, double chord);
 
 }  // namespace polydem

@@ -99,6 +99,7 @@ void evaluate_pairs(const Particles& p, const PairTable& props, const ContactSet
   PairForceStats stats = result;  // a local, kept in registers through the loop
   const bool relative_dashpot =
       settings.damping == Damping::Viscous && settings.frame == DampingFrame::Relative;
+  const bool energy_law = settings.normal == NormalLaw::Energy;
   for (long k = first; k < last; ++k) {
     const int i = c.pairs[k].i;
     const int j = c.pairs[k].j;
@@ -122,15 +123,19 @@ void evaluate_pairs(const Particles& p, const PairTable& props, const ContactSet
     const double m_eff = p.mass[i] * p.mass[j] / (p.mass[i] + p.mass[j]);
     const Vec2 field_relative =
         relative_dashpot ? field.difference(p.position[i], p.position[j]) : Vec2{};
-    const ContactResult r = contact_force(ov, a, b, props.get(p.material[i], p.material[j]),
-                                          settings, m_eff, c.tangential[k], dt, field_relative);
+    PairProperties pair = props.get(p.material[i], p.material[j]);
+    if (energy_law)
+      pair.reference_length = std::min(mean_edge_length(p.outline(i), p.vertex_count(i)),
+                                       mean_edge_length(p.outline(j), p.vertex_count(j)));
+    const ContactResult r =
+        contact_force(ov, a, b, pair, settings, m_eff, c.tangential[k], dt, field_relative);
     const double depth = ov.chord > 0.0 ? ov.area / ov.chord : 0.0;
     c.cost[k] = 2;
     c.touching[k] = 1;
     c.sliding[k] = r.sliding ? 1 : 0;
     if (update_history) c.tangential[k] = r.tangential_force;
     c.force[k] = r.force_on_a;
-    c.point[k] = ov.centroid;
+    c.point[k] = r.point;
     c.normal[k] = ov.normal;
     c.normal_force[k] = r.normal_force;
     c.overlap_area[k] = ov.area;

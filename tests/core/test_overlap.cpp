@@ -176,6 +176,10 @@ TEST(PolygonOverlap, FaceToFaceOverlapOfSquaresIsRectangle) {
   EXPECT_EQ(o.normal, Vec2(1, 0));
   EXPECT_NEAR(o.chord, 1.0, 1e-15);
   EXPECT_NEAR(o.area / o.chord, depth, 1e-15) << "mean depth A / chord of a face contact";
+  // The chord runs along the small square's face inside the big one, from (2, 0.5) to (2, 1.5).
+  EXPECT_NEAR(o.chord_midpoint.x, 2.0, 1e-15);
+  EXPECT_NEAR(o.chord_midpoint.y, 1.0, 1e-15);
+  EXPECT_NEAR(o.normal_extent, depth, 1e-15);
 }
 
 TEST(PolygonOverlap, VertexIntoEdgeAreaGrowsAsDepthSquaredTimesTanHalfAngle) {
@@ -201,6 +205,11 @@ TEST(PolygonOverlap, VertexIntoEdgeAreaGrowsAsDepthSquaredTimesTanHalfAngle) {
     EXPECT_NEAR(o.normal.y, -1.0, 1e-15) << "from the triangle (a) into the square (b)";
     // The depth law sees delta / 2: half the tip depth for a triangular overlap.
     EXPECT_NEAR(o.area / o.chord, delta / 2, chord_tolerance);
+    // The chord lies on the square's top face, centred over the tip; the extent along the
+    // normal is the tip's whole depth.
+    EXPECT_NEAR(o.chord_midpoint.x, 0.0, 1e-15);
+    EXPECT_NEAR(o.chord_midpoint.y, 1.0, 1e-15);
+    EXPECT_NEAR(o.normal_extent, delta, chord_tolerance);
   }
 }
 
@@ -425,6 +434,8 @@ TEST(PolygonOverlap, SwappingThePairKeepsAreaCentroidChordAndReversesNormalExact
     EXPECT_EQ(ab.area, ba.area);
     EXPECT_EQ(ab.centroid, ba.centroid);
     EXPECT_EQ(ab.chord, ba.chord);
+    EXPECT_EQ(ab.chord_midpoint, ba.chord_midpoint);
+    EXPECT_EQ(ab.normal_extent, ba.normal_extent);
     EXPECT_EQ(ab.normal, -ba.normal);
   }
   EXPECT_GT(overlapping, 1000);
@@ -642,6 +653,9 @@ TEST(HalfplaneOverlap, DiamondTipIntoWallGivesDepthSquared) {
   EXPECT_NEAR(o.chord, 2 * delta, 1e-12 * delta);
   EXPECT_NEAR(o.centroid.x, 0.0, 1e-15);
   EXPECT_NEAR(o.centroid.y, -delta / 3, 1e-15);
+  EXPECT_NEAR(o.chord_midpoint.x, 0.0, 1e-15);
+  EXPECT_NEAR(o.chord_midpoint.y, 0.0, 1e-15);  // on the wall line
+  EXPECT_NEAR(o.normal_extent, delta, 1e-12 * delta);
 }
 
 TEST(HalfplaneOverlap, InclinedWallThroughCentreCutsSquareInHalf) {

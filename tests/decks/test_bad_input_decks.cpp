@@ -139,3 +139,8 @@ TEST(Help, UnknownCommandIsAnError) {
   expect_clean_error(run_polydem({"-h", "shaer"}, dir),
                      R"(no manual page for 'shaer' \(polydem -h lists the commands\))");
 }
+
+TEST(BadInputDecks, UnknownContactChoiceStopsAtItsLine) {
+  expect_clean_error(run_deck("units si\ncontact linear normal energy dashpot stiff\n"),
+                     R"(in\.bad:2: contact: dashpot must be 'nominal' or 'contact', got 'stiff')");
+}

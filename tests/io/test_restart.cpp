@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <map>
+#include <regex>
 #include <utility>
 
 #include "io/restart.hpp"
@@ -329,4 +330,90 @@ TEST_F(RestartTest, FileWithoutDampingFrameReadsAsAbsoluteDamping) {
   EXPECT_EQ(back.lab().shear_max_inertial, 0.0);
   EXPECT_EQ(back.lab().axial_rate, 1.5);
   EXPECT_EQ(sim.contact().frame, DampingFrame::Relative);  // the default
+}
+
+namespace {
+
+// The message of the polydem::Error that reading `file` into a fresh simulation throws.
+std::string read_error(Log& log, const std::string& file) {
+  Simulation sim(log);
+  try {
+    read_restart(sim, file);
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+// Replaces the string attribute /model@NAME of a restart file by `value`.
+void rewrite_model_string(const std::string& file, const char* name, const std::string& value) {
+  const hid_t h = H5Fopen(file.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  ASSERT_GE(h, 0);
+  ASSERT_GE(H5Adelete_by_name(h, "/model", name, H5P_DEFAULT), 0);
+  const hid_t group = H5Gopen2(h, "/model", H5P_DEFAULT);
+  const hid_t type = H5Tcopy(H5T_C_S1);
+  H5Tset_size(type, value.size() + 1);
+  H5Tset_strpad(type, H5T_STR_NULLTERM);
+  H5Tset_cset(type, H5T_CSET_UTF8);  // as the writer (io/hdf5_handle.hpp)
+  const hid_t space = H5Screate(H5S_SCALAR);
+  const hid_t attribute = H5Acreate2(group, name, type, space, H5P_DEFAULT, H5P_DEFAULT);
+  ASSERT_GE(H5Awrite(attribute, type, value.c_str()), 0);
+  H5Aclose(attribute);
+  H5Sclose(space);
+  H5Tclose(type);
+  H5Gclose(group);
+  H5Fclose(h);
+}
+
+}  // namespace
+
+// The energy law, the contact-stiffness dashpot and the elastic Coulomb cap are carried by the
+// restart; a file written before they existed has the nominal dashpot and the total cap; a
+// name that is none of the choices is refused, naming the file and the attribute.
+TEST_F(RestartTest, ContactChoicesRoundTripAndOldOrUnknownNamesAreHandled) {
+  Simulation sim(log_);
+  jostled_pack(sim, 4, 3);
+  sim.modify_contact([&](ContactSettings& c) {
+    c.normal = NormalLaw::Energy;
+    c.damping = Damping::Viscous;
+    c.viscous_zeta = 0.3;
+    c.dashpot = DashpotStiffness::Contact;
+    c.coulomb = CoulombCap::Elastic;
+  });
+  const std::string file = folder_ / "choices.h5";
+  write_restart(sim, file);
+  {
+    Simulation back(log_);
+    read_restart(back, file);
+    EXPECT_EQ(back.contact().normal, NormalLaw::Energy);
+    EXPECT_EQ(back.contact().dashpot, DashpotStiffness::Contact);
+    EXPECT_EQ(back.contact().coulomb, CoulombCap::Elastic);
+  }
+  const hid_t h = H5Fopen(file.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  ASSERT_GE(h, 0);
+  ASSERT_GE(H5Adelete_by_name(h, "/model", "dashpot_stiffness", H5P_DEFAULT), 0);
+  ASSERT_GE(H5Adelete_by_name(h, "/model", "coulomb_cap", H5P_DEFAULT), 0);
+  H5Fclose(h);
+  {
+    Simulation back(log_);
+    read_restart(back, file);
+    EXPECT_EQ(back.contact().normal, NormalLaw::Energy);
+    EXPECT_EQ(back.contact().dashpot, DashpotStiffness::Nominal);
+    EXPECT_EQ(back.contact().coulomb, CoulombCap::Total);
+  }
+  write_restart(sim, file);
+  rewrite_model_string(file, "dashpot_stiffness", "own");
+  EXPECT_TRUE(std::regex_search(read_error(log_, file),
+                                std::regex("choices\\.h5.*/model/dashpot_stiffness.*'own'")))
+      << read_error(log_, file);
+  write_restart(sim, file);
+  rewrite_model_string(file, "coulomb_cap", "spring");
+  EXPECT_TRUE(std::regex_search(read_error(log_, file),
+                                std::regex("choices\\.h5.*/model/coulomb_cap.*'spring'")))
+      << read_error(log_, file);
+  write_restart(sim, file);
+  rewrite_model_string(file, "normal_law", "hertz");
+  EXPECT_TRUE(std::regex_search(read_error(log_, file),
+                                std::regex("choices\\.h5.*/model/normal_law.*'hertz'")))
+      << read_error(log_, file);
 }

@@ -1,5 +1,5 @@
-// contact linear [normal depth|area] [damping none|local A|viscous Z [tangential ZT]]
-//                [frame relative|absolute]
+// contact linear [normal depth|area|energy] [damping none|local A|viscous Z [tangential ZT]]
+//                [dashpot nominal|contact] [coulomb total|elastic] [frame relative|absolute]
 #include <string>
 #include <vector>
 
@@ -27,18 +27,20 @@ bool damping_words_fit(const std::vector<std::string>& d, Damping damping) {
 
 void contact_command(Context& ctx, const Args& args) {
   require_args(args, 1,
-               "contact linear [normal depth|area] "
+               "contact linear [normal depth|area|energy] "
                "[damping none|local A|viscous Z [tangential ZT]] "
-               "[frame relative|absolute]");
+               "[dashpot nominal|contact] [coulomb total|elastic] [frame relative|absolute]");
   if (args[0] != "linear")
     throw Error("contact law '" + args[0] + "' is unknown (available: linear)");
-  const Keywords kw(args, 1, {{"normal", 1}, {"damping", kVariadic}, {"frame", 1}});
+  const Keywords kw(
+      args, 1,
+      {{"normal", 1}, {"damping", kVariadic}, {"dashpot", 1}, {"coulomb", 1}, {"frame", 1}});
   // The names and the ranges are the settings' own (physics/contact_law.hpp,
   // check_contact_settings through set_contact), as restarts read them.
   ContactSettings settings;
   const std::string normal = kw.word("normal", "depth");
   if (!normal_law_from_name(normal, settings.normal))
-    throw Error("normal must be 'depth' or 'area', got '" + normal + "'");
+    throw Error("normal must be 'depth', 'area' or 'energy', got '" + normal + "'");
   if (kw.has("damping")) {
     const auto& d = kw.values("damping");
     if (!damping_from_name(d[0], settings.damping) || !damping_words_fit(d, settings.damping))
@@ -53,6 +55,12 @@ void contact_command(Context& ctx, const Args& args) {
         throw Error("tangential damping ratio must be in [0, 1) (got " + d[3] + ")");
     }
   }
+  const std::string dashpot = kw.word("dashpot", "nominal");
+  if (!dashpot_stiffness_from_name(dashpot, settings.dashpot))
+    throw Error("dashpot must be 'nominal' or 'contact', got '" + dashpot + "'");
+  const std::string coulomb = kw.word("coulomb", "total");
+  if (!coulomb_cap_from_name(coulomb, settings.coulomb))
+    throw Error("coulomb must be 'total' or 'elastic', got '" + coulomb + "'");
   const std::string frame = kw.word("frame", "relative");
   if (!damping_frame_from_name(frame, settings.frame))
     throw Error("frame must be 'relative' or 'absolute', got '" + frame + "'");
