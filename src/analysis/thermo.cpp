@@ -26,6 +26,8 @@ const std::map<std::string, Getter>& getters() {
       {"step", [](const Simulation& s) { return static_cast<double>(s.step()); }},
       {"time", [](const Simulation& s) { return s.time(); }},
       {"dt", [](const Simulation& s) { return s.timestep(); }},
+      {"dtcrit", [](const Simulation& s) { return s.critical_timestep(); }},
+      {"dtmulti", [](const Simulation& s) { return s.multi_contact_timestep(); }},
       {"atoms", [](const Simulation& s) { return static_cast<double>(s.particles().size()); }},
       {"particles", [](const Simulation& s) { return static_cast<double>(s.particles().size()); }},
       {"ke", [](const Simulation& s) { return kinetic_energy(s); }},

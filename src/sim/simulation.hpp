@@ -140,6 +140,10 @@ public:
   // Critical time step estimate 2 min(sqrt(m/k), sqrt(I/(k r^2))) over particles and
   // materials; 0 when there are no particles.
   double critical_timestep() const;
+  // The critical step of the last evaluation's touching contacts together: 2 / sqrt(lambda),
+  // lambda a Gershgorin bound on the largest eigenvalue of M^-1/2 K M^-1/2 over every grain's
+  // (x, y, theta) (sim/timestep_contacts.cpp); 0 without contacts. Reported, not used.
+  double multi_contact_timestep() const;
   bool timestep_is_auto() const { return dt_auto_; }
   double timestep_safety() const { return dt_safety_; }
   double timestep_fixed() const { return dt_fixed_; }

@@ -44,12 +44,20 @@ std::uint64_t hash_state(const Simulation& sim) {
   return h;
 }
 
-void packed_box(Simulation& sim) {
+// energy: the energy law with the contact-stiffness dashpots (viscous 0.3) and the elastic cap.
+void packed_box(Simulation& sim, bool energy = false) {
   for (Shape& s : study_shapes()) sim.add_shape(s);
   sim.add_material(sand());
   sim.modify_contact([&](ContactSettings& c) {
     c.damping = Damping::Local;
     c.local_alpha = 0.7;
+    if (energy) {
+      c.normal = NormalLaw::Energy;
+      c.damping = Damping::Viscous;
+      c.viscous_zeta = 0.3;
+      c.dashpot = DashpotStiffness::Contact;
+      c.coulomb = CoulombCap::Elastic;
+    }
   });
   sim.modify_walls([&](Walls& w) {
     w.active = true;
@@ -69,12 +77,12 @@ void packed_box(Simulation& sim) {
   sim.set_timestep_auto(0.1);
 }
 
-std::uint64_t run_with_threads(int threads, long steps) {
+std::uint64_t run_with_threads(int threads, long steps, bool energy = false) {
   const ThreadCount use(threads);
   Log log;
   log.set_screen(false);
   Simulation sim(log);
-  packed_box(sim);
+  packed_box(sim, energy);
   sim.run(steps);
   return hash_state(sim);
 }
@@ -83,6 +91,10 @@ std::uint64_t run_with_threads(int threads, long steps) {
 
 TEST(Determinism, OneAndTwoThreadsGiveBitIdenticalStates) {
   EXPECT_EQ(run_with_threads(1, 3000), run_with_threads(2, 3000));
+}
+
+TEST(Determinism, OneAndTwoThreadsGiveBitIdenticalStatesUnderTheEnergyLaw) {
+  EXPECT_EQ(run_with_threads(1, 3000, true), run_with_threads(2, 3000, true));
 }
 
 TEST(Determinism, SplitRunEqualsSingleRun) {
