@@ -194,6 +194,7 @@ void PvdCollection::add(double time, const std::string& dataset_path) {
                 (restored ? " (the collection is kept as it was)" : ""));
   }
   cursor_ += static_cast<long>(element.size());
+  bytes_written_ += static_cast<long>(element.size()) + 1;
 }
 
 void PvdCollection::rewrite() {
@@ -209,6 +210,7 @@ void PvdCollection::rewrite() {
   // intact (io/atomic_file.hpp); the renamed file stays open for the snapshots to come.
   TemporaryFile file(path_, "ParaView collection");
   file.write(text);
+  bytes_written_ += static_cast<long>(text.size());
   fd_ = file.commit_keeping_open();
   cursor_ = cursor;
   reserve_end_ = cursor + reserve;

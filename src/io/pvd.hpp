@@ -46,6 +46,9 @@ public:
 
   const std::string& path() const { return path_; }
   const std::vector<Entry>& entries() const { return entries_; }
+  // Bytes written to the file so far (whole writes and snapshots' lines): the cost of a series,
+  // linear in its length (a test checks it without a clock).
+  long bytes_written() const { return bytes_written_; }
 
   // Continues the collection in the file, if there is one: reads its entries and keeps those up
   // to `time` (the later ones belong to a run that the state being continued did not see), then
@@ -70,6 +73,7 @@ private:
   int fd_ = -1;           // the file, open once written
   long cursor_ = 0;       // where the next element goes: the reserve's start
   long reserve_end_ = 0;  // where the reserve ends and the tail begins
+  long bytes_written_ = 0;
 };
 
 }  // namespace polydem

@@ -10,7 +10,6 @@
 #include <vtkXMLDataElement.h>
 #include <vtkXMLUtilities.h>
 
-#include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -71,13 +70,12 @@ bool same(const std::vector<PvdCollection::Entry>& a, const std::vector<PvdColle
   return true;
 }
 
-// Seconds to add `count` snapshots to a new collection.
-double seconds_for(const std::string& file, int count) {
+// Bytes written to add `count` snapshots to a new collection.
+long bytes_for(const std::string& file, int count) {
   fs::remove(file);
   PvdCollection pvd(file);
-  const auto start = std::chrono::steady_clock::now();
   for (int k = 0; k < count; ++k) pvd.add(1e-6 * k, "d_" + std::to_string(k) + ".vtp");
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return pvd.bytes_written();
 }
 
 }  // namespace
@@ -102,14 +100,14 @@ TEST_F(PvdTest, TheFileReadsBackAsItsEntriesAfterEverySnapshot) {
 }
 
 TEST_F(PvdTest, ASnapshotCostsTheSameAtTheEndOfALongSeriesAsAtItsStart) {
-  // Linear: 10,000 snapshots within 3 times 10 x the cost of 1,000 (a whole rewrite each time
-  // was quadratic: 100 times). The best of three of each, against the noise of a shared machine.
-  double one = 1e30, ten = 1e30;
-  for (int round = 0; round < 3; ++round) {
-    one = std::min(one, seconds_for(path("one.pvd"), 1000));
-    ten = std::min(ten, seconds_for(path("ten.pvd"), 10000));
-  }
-  EXPECT_LT(ten, 30.0 * one) << "1,000: " << one << " s, 10,000: " << ten << " s";
+  // Linear: the bytes written for 10,000 snapshots within 3 times 10 x those of 1,000 (a whole
+  // rewrite each time was quadratic: 100 times). Counted, not timed: a clock on a loaded machine
+  // failed the timed version of this test.
+  const long one = bytes_for(path("one.pvd"), 1000);
+  const long ten = bytes_for(path("ten.pvd"), 10000);
+  EXPECT_GT(one, 1000 * 60);  // every line written
+  EXPECT_LT(ten, 30 * one) << "1,000: " << one << " bytes, 10,000: " << ten << " bytes";
+  EXPECT_LT(ten, 4 * fs::file_size(path("ten.pvd")));  // the doubling reserve: at most a few times
 }
 
 TEST_F(PvdTest, AWriterKilledAtAnyMomentLeavesACompleteCollection) {
