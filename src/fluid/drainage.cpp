@@ -121,12 +121,8 @@ EqualisationMode slowest_equalisation(const FlowLinks& links, const std::vector<
 EqualisationMode slowest_equalisation(const PoreNetwork& network, const Particles& particles,
                                       const Walls& walls, int iterations) {
   const std::vector<Vec2> x = network.vertex_positions(particles, walls);
-  const auto& triangles = network.mesh().triangles;
-  std::vector<Vec2> centres(triangles.size());
-  for (std::size_t i = 0; i < triangles.size(); ++i) {
-    const auto& t = triangles[i];
-    centres[i] = (x[t[0]] + x[t[1]] + x[t[2]]) / 3.0;
-  }
+  std::vector<Vec2> centres(network.pore_count());
+  for (std::size_t i = 0; i < centres.size(); ++i) centres[i] = pore_centre(network.mesh(), x, i);
   return slowest_equalisation(network.links(), network.storage(), network.settings().kw, centres,
                               iterations);
 }
