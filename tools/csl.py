@@ -16,6 +16,18 @@ n - 2 for lambda and Gamma). phi_cs = asin(M/2) (2D: q = s1 - s3, p = (s1 + s3)/
 Members not at a critical state are listed with the reason and never fitted; members without
 a table are listed as missing.
 
+A member run on several samples (manifest keys member and seed, `-seeds S` of
+scripts/study.sh) is one point: its critical state is detected on the mean curve of its seeds
+(seeds.py) and the window means of each seed over that window are reported with their 95%
+interval. The CSL is fitted to the members' means, so the scatter of the points about the line,
+from which its intervals come, holds the seed-to-seed scatter (divided by S, as a mean's) and
+the members' departures from one line alike; it does not need a separate term.
+
+Whether the methods' lines differ is an analysis of covariance (stats.compare_lines) on the
+members at a critical state: one line of e on ln p' (and one M) for all against one per method,
+an F test with its p-value, for the three methods, drained against undrained, and constant
+volume against cylinder.
+
     tools/csl.py out/study.jsonl --more out/members
 
 --more DIR writes DIR/NAME.more (the reason, one line) for each member still moving at the end
@@ -30,10 +42,13 @@ import sys
 
 import numpy as np
 
+import dataclasses
+
 import critical_state
 import tool_options
-from stats import fit_line, fit_through_origin
-from study import ManifestError, read_manifest
+from seeds import mean_curve, seed_spread
+from stats import compare_lines, fit_line, fit_through_origin
+from study import ManifestError, group_members, read_manifest
 from thermo_table import ThermoError, read
 
 GROUPS = ("drained", "constant_volume", "cylinder", "all")
@@ -59,8 +74,55 @@ def analyse_run(run, options):
     return entry
 
 
-def analyse(runs, options=None):
-    return [analyse_run(run, options or {}) for run in runs]
+SEED_QUANTITIES = ("q", "p", "e", "u")
+
+
+def analyse_member(seeds, options, confidence=0.95):
+    """A member over its seeds (runs of one test on independent samples): with one seed, that
+    run's entry; with several, the critical state detected on the mean curve of the seeds
+    present (seeds.mean_curve), "seeds" the seeds' own entries and "seed_stats" the mean, sd
+    and interval over the seeds of each one's mean over the mean curve's window. A member is
+    unreadable if a seed is, missing if every seed is."""
+    runs = [analyse_run(run, options) for run in seeds]
+    if len(seeds) == 1:
+        return dict(runs[0], seeds=runs)
+    run = dataclasses.replace(seeds[0], name=seeds[0].member_name)
+    entry = {"run": run, "status": "missing", "result": None, "error": "", "seeds": runs}
+    unreadable = [x for x in runs if x["status"] == "unreadable"]
+    present = [x for x in runs if x["status"] in ("reached", "not reached")]
+    if unreadable:
+        entry.update(status="unreadable", error=unreadable[0]["error"])
+        return entry
+    if not present:
+        return entry
+    try:
+        curve = mean_curve([x["shear"] for x in present])
+        entry["result"] = critical_state.detect(curve, **options)
+    except (ThermoError, KeyError) as err:
+        entry.update(status="unreadable", error=str(err.args[0]))
+        return entry
+    entry["shear"] = curve
+    entry["status"] = "reached" if entry["result"]["reached"] else "not reached"
+    result = entry["result"]
+    if "ea_start" in result:
+        stats = {}
+        for name in SEED_QUANTITIES:
+            values = []
+            for x in present:
+                if name not in x["shear"]:
+                    break
+                ea = np.asarray(x["shear"]["ea"], float)
+                rows = (ea >= result["ea_start"] - 1e-9) & (ea <= result["ea_end"] + 1e-9)
+                values.append(float(np.mean(np.asarray(x["shear"][name], float)[rows])))
+            else:
+                stats[name] = seed_spread(values, confidence)
+        entry["seed_stats"] = stats
+    return entry
+
+
+def analyse(runs, options=None, confidence=0.95):
+    """One entry per member (group_members), in the manifest's order."""
+    return [analyse_member(seeds, options or {}, confidence) for _, seeds in group_members(runs)]
 
 
 def fit_group(points, confidence=0.95):
@@ -95,6 +157,58 @@ def fit_study(entries, confidence=0.95):
                   for x in members]
         fits[group] = dict(fit_group(points, confidence), runs=[x["run"].name for x in members])
     return fits
+
+
+def _main_points(entries, methods):
+    members = [x for x in entries if x["status"] == "reached" and x["run"].series == "main"
+               and x["run"].method in methods]
+    return ([x["result"]["mean"]["p"] / 1e3 for x in members],
+            [x["result"]["mean"]["q"] / 1e3 for x in members],
+            [x["result"]["mean"]["e"] for x in members], [x["run"].method for x in members])
+
+
+def compare_methods(entries):
+    """Whether the methods' critical state lines differ (stats.compare_lines, an analysis of
+    covariance on the members' critical states): of e on ln(p'/kPa) and of q on p' through the
+    origin (M), with the three methods as the factor ("methods") and with drained against
+    undrained (constant volume and cylinder together: "drained_undrained") and constant volume
+    against cylinder ("undrained_methods")."""
+    out = {}
+    for key, methods, relabel in (
+            ("methods", ("drained", "constant_volume", "cylinder"), None),
+            ("drained_undrained", ("drained", "constant_volume", "cylinder"),
+             lambda m: "drained" if m == "drained" else "undrained"),
+            ("undrained_methods", ("constant_volume", "cylinder"), None)):
+        p, q, e, labels = _main_points(entries, methods)
+        if relabel:
+            labels = [relabel(m) for m in labels]
+        if len(set(labels)) < 2:
+            out[key] = {"note": "fewer than two groups with members at a critical state"}
+            continue
+        out[key] = {"groups": sorted(set(labels), key=labels.index), "n": len(labels),
+                    "e_line": compare_lines(np.log(p), e, labels)["lines"],
+                    "M": compare_lines(p, q, labels, through_origin=True)["lines"]}
+    return out
+
+
+def comparison_table(comparison):
+    lines = ["Do the methods' lines differ? (analysis of covariance; p < 0.05: they differ)"]
+    for key, title in (("methods", "drained / constant volume / cylinder"),
+                       ("drained_undrained", "drained / undrained"),
+                       ("undrained_methods", "constant volume / cylinder")):
+        c = comparison[key]
+        if "note" in c:
+            lines.append(f"  {title}: {c['note']}")
+            continue
+        parts = []
+        for name, test in (("M", c["M"]), ("e-ln p' line", c["e_line"])):
+            if test["F"] is None:
+                parts.append(f"{name}: {test['note']}")
+            else:
+                parts.append(f"{name}: F({test['dof1']},{test['dof2']}) = {test['F']:.3g}, "
+                             f"p = {test['p_value']:.3g}")
+        lines.append(f"  {title} ({c['n']} members): " + "; ".join(parts))
+    return lines
 
 
 def _pm(value, ci, digits):
@@ -138,6 +252,14 @@ def runs_table(entries):
         lines.append(f"  {x['run'].name:<32}{m['q'] / 1e3:10.2f}{m['p'] / 1e3:10.2f}"
                      f"{m['q'] / m['p']:8.4f}{m['e']:8.4f}{u}  {100 * r['ea_start']:.1f}-"
                      f"{100 * r['ea_end']:.1f}%{series}")
+        stats = x.get("seed_stats")
+        if stats:
+            n = stats["q"]["n"]
+            spread = ", ".join(
+                f"{k} {v['ci'] / (1e3 if k != 'e' else 1.0):.{2 if k != 'e' else 4}f}"
+                for k, v in stats.items() if v["ci"] is not None)
+            lines.append(f"    mean of {n} seeds; 95% interval of the seeds' window means: "
+                         f"+- {spread}")
     if not any(x["status"] == "reached" for x in entries):
         lines.append("  (none)")
     for status, title in (("not reached", "Not at a critical state (excluded from the fits):"),
@@ -153,8 +275,9 @@ def runs_table(entries):
     return lines
 
 
-def report(entries, fits, confidence=0.95):
-    return "\n".join(csl_table(fits, confidence) + [""] + runs_table(entries))
+def report(entries, fits, confidence=0.95, comparison=None):
+    extra = [""] + comparison_table(comparison) if comparison else []
+    return "\n".join(csl_table(fits, confidence) + extra + [""] + runs_table(entries))
 
 
 def entry_json(x):
@@ -165,11 +288,18 @@ def entry_json(x):
         out["error"] = x["error"]
     if x["result"] is not None:
         out["critical_state"] = x["result"]
+    if len(x.get("seeds", [])) > 1:
+        out["seeds"] = [{"name": s["run"].name, "seed": s["run"].seed, "status": s["status"]}
+                        for s in x["seeds"]]
+        if "seed_stats" in x:
+            out["seed_stats"] = x["seed_stats"]
     return out
 
 
-def write_json(path, entries, fits, confidence):
+def write_json(path, entries, fits, confidence, comparison=None):
     document = {"confidence": confidence, "csl": fits, "runs": [entry_json(x) for x in entries]}
+    if comparison is not None:
+        document["comparison"] = comparison
     with open(path, "w", encoding="utf-8") as f:
         json.dump(critical_state.json_safe(document), f, indent=2)
         f.write("\n")
@@ -199,18 +329,21 @@ def write_csv(path, entries):
 
 
 def write_more_markers(folder, entries):
-    """NAME.more in folder for the members still moving; a stale one of the others is removed.
-    Returns the names marked."""
+    """NAME.more in folder for the runs of the members still moving (every seed of a member
+    whose mean curve is: they are continued together, so that the mean stays over the same
+    seeds); a stale one of the others is removed. Returns the names marked."""
     marked = []
     for x in entries:
-        path = os.path.join(folder, x["run"].name + ".more")
         reason = (x["result"] or {}).get("reason", "")
-        if x["status"] == "not reached" and reason.startswith("still moving"):
-            with open(path, "w", encoding="utf-8") as f:
-                f.write(reason + "\n")
-            marked.append(x["run"].name)
-        elif os.path.exists(path):
-            os.remove(path)
+        moving = x["status"] == "not reached" and reason.startswith("still moving")
+        for run in [s["run"] for s in x.get("seeds", [x])]:
+            path = os.path.join(folder, run.name + ".more")
+            if moving:
+                with open(path, "w", encoding="utf-8") as f:
+                    f.write(reason + "\n")
+                marked.append(run.name)
+            elif os.path.exists(path):
+                os.remove(path)
     return marked
 
 
@@ -262,16 +395,21 @@ def main(argv=None):
         outputs += [(f"--more marker of {run.name}", os.path.join(args.more, run.name + ".more"))
                     for run in runs]
     tool_options.check_outputs(parser, outputs, inputs)
-    entries = analyse(runs, critical_state.detection_options(args))
+    try:
+        entries = analyse(runs, critical_state.detection_options(args), args.confidence)
+    except ManifestError as err:
+        print(f"csl: {err}", file=sys.stderr)
+        return 1
     fits = fit_study(entries, args.confidence)
-    text = report(entries, fits, args.confidence)
+    comparison = compare_methods(entries)
+    text = report(entries, fits, args.confidence, comparison)
     print(text)
     try:
         if args.text:
             with open(args.text, "w", encoding="utf-8") as f:
                 f.write(text + "\n")
         if args.json:
-            write_json(args.json, entries, fits, args.confidence)
+            write_json(args.json, entries, fits, args.confidence, comparison)
         if args.csv:
             write_csv(args.csv, entries)
         if args.more:

@@ -124,3 +124,71 @@ def fit_line(x, y, confidence=0.95):
             "intercept_ci": _half_width(s2 * (1.0 / n + xm * xm / sxx), dof, confidence),
             "slope_ci": _half_width(s2 / sxx, dof, confidence),
             "r2": _r_squared(y, residual), "n": n}
+
+
+def f_survival(f, dof1, dof2):
+    """P(F > f) for Fisher's F with (dof1, dof2) degrees of freedom:
+    I_x(dof2/2, dof1/2) with x = dof2 / (dof2 + dof1 f)."""
+    if not (dof1 > 0 and dof2 > 0):
+        raise ValueError("degrees of freedom must be positive")
+    if f <= 0.0:
+        return 1.0
+    if math.isinf(f):
+        return 0.0
+    return regularized_incomplete_beta(dof2 / 2.0, dof1 / 2.0, dof2 / (dof2 + dof1 * f))
+
+
+def _residual_sum(design, y):
+    """Least-squares residual sum of squares of y on the columns of design, and the design's
+    rank (a group with a single x value adds a slope the data cannot fix)."""
+    coefficients, _, rank, _ = np.linalg.lstsq(design, y, rcond=None)
+    residual = y - design @ coefficients
+    return float(residual @ residual), int(rank)
+
+
+def _nested_f_test(reduced, full, y):
+    """F test of a reduced linear model against the full one it is nested in."""
+    rss_reduced, rank_reduced = _residual_sum(reduced, y)
+    rss_full, rank_full = _residual_sum(full, y)
+    dof1, dof2 = rank_full - rank_reduced, len(y) - rank_full
+    out = {"rss_reduced": rss_reduced, "rss_full": rss_full, "dof1": dof1, "dof2": dof2}
+    if dof1 < 1 or dof2 < 1:
+        out.update(F=None, p_value=None, note="too few members for the test")
+        return out
+    if rss_full <= 0.0:
+        out.update(F=math.inf, p_value=0.0 if rss_reduced > 0.0 else 1.0)
+        return out
+    f = (max(rss_reduced - rss_full, 0.0) / dof1) / (rss_full / dof2)
+    out.update(F=f, p_value=f_survival(f, dof1, dof2))
+    return out
+
+
+def compare_lines(x, y, groups, through_origin=False):
+    """Analysis of covariance: do the groups share one line y = a + b x (or y = b x)?
+
+    Fits the groups' own lines (own slope and, unless through_origin, own intercept) and one
+    common line, and returns the F test of the common line against the groups' own:
+    F = ((RSS_common - RSS_own) / (k_own - k_common)) / (RSS_own / (n - k_own)), k the number
+    of coefficients, with its p-value P(F' > F). Without through_origin it also tests parallel
+    lines (one slope, own intercepts) against the own lines ("slopes"), and one line against the
+    parallel ones ("intercepts", given the common slope). A dict of those tests (each F, p_value,
+    dof1, dof2, rss_reduced, rss_full; F and p_value None with a note when the data cannot
+    resolve the test) and the groups' names in order."""
+    x, y = np.asarray(x, float), np.asarray(y, float)
+    labels = list(groups)
+    if not len(x) == len(y) == len(labels):
+        raise ValueError("x, y and groups must have the same length")
+    names = sorted(set(labels), key=labels.index)
+    if len(names) < 2:
+        raise ValueError("a comparison of lines needs two groups")
+    indicator = np.array([[1.0 if g == name else 0.0 for name in names] for g in labels])
+    ones = np.ones((len(x), 1))
+    if through_origin:
+        common, own = x[:, None], indicator * x[:, None]
+        return {"groups": names, "lines": _nested_f_test(common, own, y)}
+    common = np.hstack([ones, x[:, None]])
+    parallel = np.hstack([indicator, x[:, None]])
+    own = np.hstack([indicator, indicator * x[:, None]])
+    return {"groups": names, "lines": _nested_f_test(common, own, y),
+            "slopes": _nested_f_test(parallel, own, y),
+            "intercepts": _nested_f_test(common, parallel, y)}

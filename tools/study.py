@@ -19,6 +19,9 @@ a name appears twice the later line wins, so a resumed study may append again). 
   final state, examples/study/in.extend), relative to the manifest's folder, in order; the tools
   join each one's last shear to the member's, without its first row (a re-measurement of the
   state the shear ended in)
+* member: the member this run is a seed of (default: its name); runs of one member are the
+  same test on independent samples (`-seeds S` of scripts/study.sh), averaged by the tools
+* seed: which of the member's samples it is, 1, 2, ... (default 1)
 
 A member whose table does not exist (yet) is missing: the tools list it and go on.
 """
@@ -30,7 +33,8 @@ from dataclasses import dataclass
 METHODS = ("drained", "constant_volume", "cylinder")
 DENSITIES = ("dense", "loose")
 SERIES = ("main", "kw")
-KEYS = ("name", "table", "method", "density", "pc", "kw", "series", "continued")
+KEYS = ("name", "table", "method", "density", "pc", "kw", "series", "continued", "member",
+        "seed")
 
 
 class ManifestError(Exception):
@@ -47,6 +51,12 @@ class Run:
     kw: float = None  # Pa
     series: str = "main"
     continued: tuple = ()  # absolute paths of the tables that continue the shear
+    member: str = ""  # the member this run is a seed of ("": its own name)
+    seed: int = 1
+
+    @property
+    def member_name(self):
+        return self.member or self.name
 
     @property
     def exists(self):
@@ -92,7 +102,13 @@ def run_from_record(record, folder, where):
     continued = record.get("continued", [])
     if not isinstance(continued, list) or not all(isinstance(c, str) and c for c in continued):
         raise ManifestError(f"{where}: 'continued' must be a list of file names")
-    return Run(name=str(name), table=os.path.normpath(os.path.join(folder, table)),
+    member = record.get("member") or ""
+    if not isinstance(member, str):
+        raise ManifestError(f"{where}: 'member' must be a name")
+    seed = record.get("seed", 1)
+    if isinstance(seed, bool) or not isinstance(seed, int) or seed < 1:
+        raise ManifestError(f"{where}: 'seed' must be an integer >= 1 (got {seed!r})")
+    return Run(name=str(name), member=member, seed=seed, table=os.path.normpath(os.path.join(folder, table)),
                method=_choice(record, "method", METHODS, where),
                density=_choice(record, "density", DENSITIES, where),
                pc=_number(record, "pc", where, True), kw=_number(record, "kw", where, False),
@@ -144,3 +160,26 @@ def read_manifest(path):
     if not runs:
         raise ManifestError(f"{path}: no runs")
     return list(runs.values())
+
+
+def group_members(runs):
+    """[(member name, [its runs by seed])] in order of first appearance: the seeds of a member
+    must be one test (method, density, pc, kw, series) on different samples."""
+    members = {}
+    for run in runs:
+        members.setdefault(run.member_name, []).append(run)
+    out = []
+    for name, seeds in members.items():
+        first = seeds[0]
+        for run in seeds[1:]:
+            for key in ("method", "density", "pc", "kw", "series"):
+                if getattr(run, key) != getattr(first, key):
+                    raise ManifestError(f"member {name}: its seeds {first.name} and {run.name} "
+                                        f"differ in '{key}' ({getattr(first, key)!r} and "
+                                        f"{getattr(run, key)!r})")
+        numbers = [run.seed for run in seeds]
+        if len(set(numbers)) != len(numbers):
+            raise ManifestError(f"member {name}: seed {max(set(numbers), key=numbers.count)} "
+                                "appears under two names")
+        out.append((name, sorted(seeds, key=lambda run: run.seed)))
+    return out
