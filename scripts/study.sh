@@ -1,24 +1,30 @@
 #!/usr/bin/env bash
 # The whole critical-state study (examples/study/) on this machine: the eight samples, the
 # shears, then the critical state line and the standard figures.
-#   scripts/study.sh [-np N] [-extend] [-var NAME VALUE ...]
+#   scripts/study.sh [-np N] [-seeds S] [-extend] [-var NAME VALUE ...]
 # -np N: partitions run side by side under mpirun (default 2, one per core; 1 runs the decks in
 # one process without MPI); -var is passed to polydem (e.g. -var strain 0.2 for a quick study).
+# -seeds S: every sample and member on S independent samples (seed k uses seed + 1000 (k - 1);
+# the names of k > 1 end in _sK); the tools average each member over its seeds (default 1).
 # -extend: then continue the members still moving at the end of their shear to axial strain
 # `more` (settings.in: 0.60; -var more S) with in.extend, and fit again.
 # Resumable: run it again after an interruption and it finishes only what is missing (samples
 # whose restart exists and members whose .done file exists are skipped).
 # Output in examples/study/out/: samples/, members/ (thermo tables), study.jsonl (the manifest),
-# csl.txt and csl.json (the critical state line), figures/*.png, and out/log.samples* and
-# out/log.members* and out/log.extend* (one log per partition and phase).
+# csl.txt and csl.json (the critical state line), report.md (the reference study's claims with
+# their verdicts), figures/*.png, and out/log.samples* and out/log.members* and out/log.extend*
+# (one log per partition and phase).
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 np=2
+seeds=""
+seeds_given=0
 extend=0
 vars=()
 while [ $# -gt 0 ]; do
   case "$1" in
     -np) np="$2"; shift 2 ;;
+    -seeds) seeds_given=1; seeds="${2-}"; shift $(($# > 1 ? 2 : 1)) ;;
     -extend) extend=1; shift ;;
     -var) vars+=(-var "$2" "$3"); shift 3 ;;
     -h|--help) awk 'NR > 1 && !/^#/ {exit} NR > 1' "$0"; exit 0 ;;  # the opening comment
@@ -35,6 +41,16 @@ setting() {
   done
   echo "$value"
 }
+# Seeds per member: -seeds S, else the `seeds` setting (-var seeds S or settings.in).
+if [ "$seeds_given" = 1 ]; then
+  vars+=(-var seeds "$seeds")
+else
+  seeds=$(setting seeds)
+fi
+if ! [[ "$seeds" =~ ^[1-9][0-9]*$ ]]; then
+  echo "study.sh: -seeds needs a whole number of samples per member, 1 or more (got '$seeds')" >&2
+  exit 1
+fi
 # -extend continues the members from their final strain to `more`: checked before anything runs.
 if [ "$extend" = 1 ]; then
   strain=$(setting strain)
@@ -75,10 +91,12 @@ phase() {
   else
     "$polydem" -in "$deck" -log "out/log.$name" -screen none "${vars[@]}" &
   fi
-  local pid=$!
+  local pid=$! ticks=0
   while kill -0 "$pid" 2>/dev/null; do
-    sleep 30
+    sleep 1  # checked every second, so that a phase ends when its run does
     kill -0 "$pid" 2>/dev/null || break
+    ticks=$((ticks + 1))
+    [ $((ticks % 30)) = 0 ] || continue
     done_count=$(compgen -G "$pattern" | wc -l || true)
     now=$(($(date +%s) - start))
     local line="study: $name $done_count/$total done, $(hms "$now") elapsed"
@@ -96,10 +114,10 @@ phase() {
   echo "study: $name $done_count/$total done in $(hms $(($(date +%s) - start)))"
 }
 
-phase in.samples 8 'out/samples/*.h5' samples
+phase in.samples $((8 * seeds)) 'out/samples/*.h5' samples
 members=$(grep -c '' <(sed -n '/^variable *method *universe/,/^variable *density/p' members.in \
   | grep -o -w -E 'drained|constant_volume|cylinder'))
-phase in.members "$members" 'out/members/*.done' members
+phase in.members $((members * seeds)) 'out/members/*.done' members
 
 python=/usr/bin/python3
 if [ "$extend" = 1 ]; then
@@ -112,5 +130,6 @@ if [ "$extend" = 1 ]; then
 fi
 "$python" "$root/tools/csl.py" out/study.jsonl --text out/csl.txt --json out/csl.json
 "$python" "$root/tools/study_figures.py" out/study.jsonl --out out/figures
-echo "study: the critical state line is in examples/study/out/csl.txt, the figures in" \
-     "examples/study/out/figures/"
+"$python" "$root/tools/report.py" out/study.jsonl --out out/report.md
+echo "study: the critical state line is in examples/study/out/csl.txt, the claims' verdicts in" \
+     "examples/study/out/report.md, the figures in examples/study/out/figures/"

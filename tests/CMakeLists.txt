@@ -52,8 +52,14 @@ polydem_test_layer(decks polydem_script)
 # writing into it (no cache, no bytecode).
 add_test(NAME tools_pytest
          COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider tests/tools
+                 --ignore=tests/tools/test_study_seeds.py
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-set_tests_properties(tools_pytest PROPERTIES LABELS tools TIMEOUT 600
+# The study on tiny samples with two seeds under mpirun (about 45 s): a test of its own, so that
+# ctest -j runs it beside the others.
+add_test(NAME study_seeds_pytest
+         COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider tests/tools/test_study_seeds.py
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(tools_pytest study_seeds_pytest PROPERTIES LABELS tools TIMEOUT 900
                      ENVIRONMENT "MPLBACKEND=Agg;PYTHONDONTWRITEBYTECODE=1;POLYDEM_EXECUTABLE=$<TARGET_FILE:polydem>;OMP_NUM_THREADS=1")
 
 # No #include in src/ points up a layer (util -> core -> ... -> app): linking catches a call

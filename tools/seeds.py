@@ -5,7 +5,7 @@ A member's large-strain state is chaotic (manual/study.md: a change of the last 
 p' at 20-40% by tens of %), so only means over seeds (or over long windows) carry meaning. Given
 the last shear of each seed:
 
-* mean_curve: q, p', e, u, ev averaged over the seeds at common axial strains. The grid is the
+* mean_curve: q, p', e, u, ev (every column) averaged over the seeds at common axial strains. The grid is the
   first seed's rows up to the smallest final strain of the seeds (every seed covers it), each
   seed's column interpolated linearly in ea onto it; with one seed it is that seed's table as
   it is. The mean curve also carries each column's standard deviation over the seeds
@@ -25,12 +25,13 @@ import numpy as np
 from stats import student_t_quantile
 from thermo_table import ThermoError, ThermoTable
 
-AVERAGED = ("q", "p", "e", "u", "ev", "s1", "s3", "wxx", "wyy")
+NOT_AVERAGED = ("ea", "step", "time", "stage")  # the grid, counters and labels
 
 
 def mean_curve(shears):
     """The mean over seeds of their shears (ThermoTables with an `ea` column): a ThermoTable of
-    ea and the columns of AVERAGED that every seed has, each with NAME_sd beside it."""
+    ea and every other column that all seeds have (but step, time and stage), each with NAME_sd
+    beside it."""
     if not shears:
         raise ValueError("a mean curve needs at least one shear")
     for shear in shears:
@@ -44,7 +45,7 @@ def mean_curve(shears):
     grid = ea_first[ea_first <= end + 1e-12]
     if len(grid) == 0:
         grid = ea_first[:1]
-    names = [n for n in AVERAGED if all(n in s for s in shears)]
+    names = [n for n in first.names if n not in NOT_AVERAGED and all(n in s for s in shears)]
     columns = {"ea": grid}
     for name in names:
         values = np.array([np.interp(grid, np.asarray(s["ea"], float),
