@@ -210,6 +210,37 @@ def _fit_rows(fits):
     return rows
 
 
+INERTIAL_LIMIT = 1e-3  # quasi-static: the inertial number on every row at or below it
+
+
+def inertial_rows(entries):
+    """Report lines on the inertial number: its largest value over every row of every seed of
+    every member that has an `inertial` column, and the members above INERTIAL_LIMIT."""
+    worst, above, without = (0.0, None), [], []
+    for x in entries:
+        values = [float(np.nanmax(np.asarray(s["shear"]["inertial"], float)))
+                  for s in x.get("seeds", [x]) if s.get("shear") is not None
+                  and "inertial" in s["shear"] and len(s["shear"]) > 0]
+        if not values:
+            if x.get("shear") is not None:
+                without.append(x["run"].name)
+            continue
+        largest = max(values)
+        if largest > worst[0]:
+            worst = (largest, x["run"].name)
+        if largest > INERTIAL_LIMIT:
+            above.append(f"{x['run'].name} ({largest:.2g})")
+    if worst[1] is None:
+        return ["No member's table has the `inertial` column."]
+    lines = [f"Largest inertial number on any row of any member: {worst[0]:.3g} "
+             f"({worst[1]}); limit {INERTIAL_LIMIT:g}: " +
+             ("every row at or below it." if not above else
+              f"{len(above)} members above it: {', '.join(above)}.")]
+    if without:
+        lines.append(f"Without the column: {', '.join(without)}.")
+    return lines
+
+
 def build_report(entries, manifest, figures="figures", today=None):
     """The report's markdown text."""
     fits = csl.fit_study(entries)
@@ -247,6 +278,7 @@ def build_report(entries, manifest, figures="figures", today=None):
                 "| case | figures | verdict |", "|---|---|---|"] + rows + [""]
     out[out.index("## The reference study's claims") + 2:
         out.index("## The reference study's claims") + 2] = summary + [""]
+    out += ["## Quasi-static", ""] + inertial_rows(entries) + [""]
     not_reached = [x for x in main if x["status"] != "reached"]
     out += ["## Members not at a critical state", ""]
     out += [f"* {x['run'].name}: {x['status']}"

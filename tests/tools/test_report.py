@@ -87,6 +87,7 @@ def test_methods_that_agree_within_their_seeds_hold_and_apart_do_not(tmp_path):
     assert apart["Constant volume and cylinder agree at 200 kPa"] == "does not hold"
     assert apart["The methods get closer as Kw rises"] == "does not hold"
     assert "| claim | verdict |" in text and "## Members not at a critical state" in text
+    assert "No member's table has the `inertial` column." in text  # the synthetic tables
 
 
 def test_one_seed_cannot_resolve_agreement(tmp_path):
@@ -104,3 +105,21 @@ def test_the_command_line_writes_the_report(tmp_path):
     assert "2 seed(s) per member" in text
     # drained members are absent: those claims are not resolved, and say why
     assert "### 1. Strength grows with the confining pressure (drained): not resolved" in text
+
+
+def test_the_largest_inertial_number_and_the_members_above_the_limit():
+    from thermo_table import ThermoTable
+
+    def entry(name, inertial):
+        shear = ThermoTable(["ea", "inertial"], {"ea": 0.1 * np.arange(len(inertial)),
+                                                 "inertial": np.array(inertial)})
+        seed = {"run": type("Run", (), {"name": name})(), "shear": shear}
+        return dict(seed, seeds=[seed])
+
+    lines = report.inertial_rows([entry("a", [1e-4, 5e-4, 2e-4]), entry("b", [3e-4, 9e-4, 1e-4])])
+    assert lines == ["Largest inertial number on any row of any member: 0.0009 (b); limit 0.001: "
+                     "every row at or below it."]
+    lines = report.inertial_rows([entry("a", [1e-4, 5e-4]), entry("b", [3e-4, 2.5e-3])][:1] +
+                                 [entry("c", [2e-3, 1e-4, 0.0])])
+    assert lines == ["Largest inertial number on any row of any member: 0.002 (c); limit 0.001: "
+                     "1 members above it: c (0.002)."]
