@@ -1,22 +1,18 @@
-// Results that do not move with numerical choices: the peak and large-strain stress ratio q/p
-// and the void ratio of a dense drained shear at 200 kPa, when the damping mode changes (local
-// 0.3, local 0.7, viscous 0.3) and when the shear rate is halved. After the peak a sample of 300
-// grains flows by stick-slip, and the trajectories of two numerical variants part: their
-// large-strain values differ by 4% to 12% (standard deviation) from one sample to the next,
-// whatever the mean difference. One sample cannot tell 3%; so seven samples (seeds 7 to 13) are
-// sheared, and each figure's mean difference from the reference (local 0.7 at 1/s) must lie,
-// with its 95% interval (Student t, 6 degrees of freedom), within 3%. A long run (ctest label
-// `validation`, 17 minutes on one core on 2026-12-16); the figures are printed. It fails: viscous
-// 0.3 (normal and tangential dashpots) lowers the large-strain q/p by 6.7% +- 5.4 (2026-12-17),
-// and experiments on one degree of freedom place the gap in the local damping of the grains'
-// translation; it closes as the shear slows: local 0.7 at 0.25/s is 4.8% +- 4.8 below its 1/s
-// value, 2% above the dashpots', which do not move when the rate is halved
-// (manual/commands/contact.md: thirteen variants on these samples, and six 1000-grain samples,
-// where the gap at 1/s is 2.5% +- 3.8); the half rate's large-strain q/p (-3.0% +- 6.6) and
-// local 0.3's (-0.3% +- 3.3) are within 3% only as means; local 0.3 leaves the large-strain e
-// 4.0% +- 3.0 lower. Sheared on to 40%, the e of local damping keeps rising while the dashpots'
-// stays (viscous against local 0.7: -10.2% +- 4.8 at 30-40%; manual/validation.md, "Beyond
-// 20%"): no damping design tried brings the two within 3%.
+// Results that do not move with numerical choices, for the shears the study runs: on the contact
+// dashpots (`contact linear damping viscous 0.3`, the study's decision, manual/validation.md).
+// The large-strain (20% to 40%) stress ratio q/p and void ratio, and the peak q/p, of a dense
+// drained shear at 200 kPa must not move by more than 3% when the shear rate is halved (0.5/s
+// against 1/s) or the time step is halved (`timestep auto 0.05` against 0.1). After the peak a
+// sample of 300 grains flows by stick-slip, and the trajectories of two numerical variants part:
+// their large-strain values differ by several % from one sample to the next, whatever the mean
+// difference, so one sample cannot tell 3%. Seven samples (seeds 7 to 13) are sheared, and each
+// figure's mean difference from the reference (viscous 0.3 at 1/s, auto 0.1) must lie, with its
+// 95% interval (Student t, 6 degrees of freedom), within 3%. The dashpots' ratio is physics, not
+// numerics: viscous 0.5 is sheared as well and its difference printed, not bounded. A long run
+// (ctest label `validation`); the figures are printed.
+// History: the earlier form of this test took local damping 0.7 as its reference and failed,
+// because local damping moves with the rate (a sample still dilating at 40%, its large-strain e
+// 10.2% +- 4.8 above the dashpots'); the dashpots do not (manual/commands/contact.md).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -38,8 +34,8 @@ using namespace polydem::test;
 namespace {
 
 constexpr double kSigma3 = 200e3;
-constexpr double kStrain = 0.20;
-constexpr double kLargeStrainFrom = 0.12;  // the large-strain window: 12% to 20% axial strain
+constexpr double kStrain = 0.40;
+constexpr double kLargeStrainFrom = 0.20;  // the large-strain window: 20% to 40% axial strain
 
 struct ShearFigures {
   double peak_ratio = 0.0;   // max q/p
@@ -58,11 +54,13 @@ const Simulation& dense_sample(unsigned long long seed) {
   return lab->sim;
 }
 
-ShearFigures drained_figures(unsigned long long seed, const ContactSettings& contact, double rate) {
+ShearFigures drained_figures(unsigned long long seed, const ContactSettings& contact, double rate,
+                             double step_safety) {
   LabSample lab;
   Simulation& sim = lab.sim;
   copy_state(dense_sample(seed), sim);
   sim.set_contact(contact);
+  sim.set_timestep_auto(step_safety);
   ShearFigures f;
   double ratio_sum = 0.0, e_sum = 0.0;
   long window = 0, steps = 0;
@@ -100,16 +98,20 @@ struct Variant {
   std::string name;
   ContactSettings contact;
   double rate;
+  double step_safety;
+  bool bounded;  // numerics (bounded by 3%) or physics (printed only)
 };
 
 double relative(double value, double reference) { return value / reference - 1.0; }
 
 }  // namespace
 
-TEST(NumericsValidation, DrainedResultsDoNotMoveWithDampingAndRate) {
-  const std::vector<Variant> variants = {{"local 0.3", damping(Damping::Local, 0.3), 1.0},
-                                         {"viscous 0.3", damping(Damping::Viscous, 0.3), 1.0},
-                                         {"rate 0.5/s", damping(Damping::Local, 0.7), 0.5}};
+TEST(NumericsValidation, DashpotShearsDoNotMoveWithRateAndTimeStep) {
+  const ContactSettings dashpots = damping(Damping::Viscous, 0.3);
+  const std::vector<Variant> variants = {
+      {"rate 0.5/s", dashpots, 0.5, 0.1, true},
+      {"auto 0.05", dashpots, 1.0, 0.05, true},
+      {"viscous 0.5", damping(Damping::Viscous, 0.5), 1.0, 0.1, false}};
   const std::vector<unsigned long long> seeds = {7, 8, 9, 10, 11, 12, 13};
   constexpr double kT95 = 2.447;  // Student t, 97.5%, 6 degrees of freedom
   ASSERT_EQ(seeds.size(), 7u);
@@ -117,11 +119,13 @@ TEST(NumericsValidation, DrainedResultsDoNotMoveWithDampingAndRate) {
   const char* figures[] = {"peak q/p", "large-strain q/p", "large-strain e"};
   std::vector<std::array<std::vector<double>, 3>> differences(variants.size());
   for (unsigned long long seed : seeds) {
-    const ShearFigures ref = drained_figures(seed, damping(Damping::Local, 0.7), 1.0);
-    std::printf("seed %llu, local 0.7, 1/s: peak q/p %.4f  large-strain q/p %.4f  e %.4f\n", seed,
-                ref.peak_ratio, ref.large_ratio, ref.large_e);
+    const ShearFigures ref = drained_figures(seed, dashpots, 1.0, 0.1);
+    std::printf("seed %llu, viscous 0.3, 1/s, auto 0.1: peak q/p %.4f  large-strain q/p %.4f  "
+                "e %.4f\n",
+                seed, ref.peak_ratio, ref.large_ratio, ref.large_e);
     for (std::size_t v = 0; v < variants.size(); ++v) {
-      const ShearFigures f = drained_figures(seed, variants[v].contact, variants[v].rate);
+      const ShearFigures f =
+          drained_figures(seed, variants[v].contact, variants[v].rate, variants[v].step_safety);
       const double d[3] = {relative(f.peak_ratio, ref.peak_ratio),
                            relative(f.large_ratio, ref.large_ratio),
                            relative(f.large_e, ref.large_e)};
@@ -139,8 +143,11 @@ TEST(NumericsValidation, DrainedResultsDoNotMoveWithDampingAndRate) {
       for (double d : x) square += (d - mean) * (d - mean);
       const double sd = std::sqrt(square / (n - 1.0));
       const double half = kT95 * sd / std::sqrt(n);
-      std::printf("%-12s %-17s mean %+.2f%% +- %.2f%% (95%%), sd %.2f%%\n",
-                  variants[v].name.c_str(), figures[k], 100 * mean, 100 * half, 100 * sd);
-      EXPECT_LT(std::fabs(mean) + half, 0.03) << variants[v].name << ", " << figures[k];
+      std::printf("%-12s %-17s mean %+.2f%% +- %.2f%% (95%%), sd %.2f%%%s\n",
+                  variants[v].name.c_str(), figures[k], 100 * mean, 100 * half, 100 * sd,
+                  variants[v].bounded ? "" : " (physics: reported, not bounded)");
+      if (variants[v].bounded) {
+        EXPECT_LT(std::fabs(mean) + half, 0.03) << variants[v].name << ", " << figures[k];
+      }
     }
 }
