@@ -55,16 +55,42 @@ Stress2 dynamic_stress(const Simulation& sim) {
   const Particles& p = sim.particles();
   const Vec2 centre = sim.boundary().imposed_field().centre;
   double sum[2][2] = {{0, 0}, {0, 0}};
-  // The net contact force of each particle: its net force without the force terms' (gravity,
-  // the pore water) of the same evaluation.
-  for (std::size_t i = 0; i < p.size(); ++i)
-    add_term(sum, p.force[i] - sim.term_force_on(i), p.position[i] - centre);
+  // The net force of each particle (contacts and every force term): what inertia and damping
+  // balance.
+  for (std::size_t i = 0; i < p.size(); ++i) add_term(sum, p.force[i], p.position[i] - centre);
   const double volume = sim.boundary().area() * sim.thickness();
   Stress2 s;
   if (!(volume > 0.0)) return s;
   s.xx = sum[0][0] / volume;
   s.yy = sum[1][1] / volume;
   s.xy = 0.5 * (sum[0][1] + sum[1][0]) / volume;
+  return s;
+}
+
+Stress2 force_term_stress(const Simulation& sim) {
+  require_box(sim, "the force terms' stress");
+  const Particles& p = sim.particles();
+  const Vec2 centre = sim.boundary().imposed_field().centre;
+  double sum[2][2] = {{0, 0}, {0, 0}};
+  for (std::size_t i = 0; i < p.size(); ++i)
+    add_term(sum, sim.term_force_on(i), p.position[i] - centre);
+  const double volume = sim.boundary().area() * sim.thickness();
+  Stress2 s;
+  if (!(volume > 0.0)) return s;
+  // add_term sums -T (x) r: the moment's sign is the other one.
+  const Boundary& box = sim.boundary();
+  const double t = sim.thickness();
+  s.xx = -sum[0][0] / volume + (pair_total_stress(box, kPairX, t) - pair_stress(box, kPairX, t));
+  s.yy = -sum[1][1] / volume + (pair_total_stress(box, kPairY, t) - pair_stress(box, kPairY, t));
+  s.xy = -0.5 * (sum[0][1] + sum[1][0]) / volume;
+  return s;
+}
+
+Stress2 total_boundary_stress(const Simulation& sim) {
+  require_box(sim, "the total stress");
+  Stress2 s;
+  s.xx = pair_total_stress(sim.boundary(), kPairX, sim.thickness());
+  s.yy = pair_total_stress(sim.boundary(), kPairY, sim.thickness());
   return s;
 }
 

@@ -31,16 +31,33 @@ Stress2 love_weber_stress(const Simulation& sim);
 
 PrincipalStresses principal_stresses(const Stress2& s);
 
-// The dynamic stress (manual/physics.md, Stresses and measurements): what the walls carry beyond
-// the Love-Weber stress,
+// The dynamic stress (manual/physics.md, Stresses and measurements): what inertia and damping
+// carry,
 //   sigma_dyn = -(1 / (A t)) sum_p F_p (x) (x_p - x_c), symmetrised,
-// F_p the net contact and wall force on particle p of the last force evaluation (every force
-// term's force taken out: gravity, the pore water; Simulation::term_force_on), x_c the centre
-// of the box. The pair terms of sum_p sum_c f (x) x_c cancel, so the boundary stress of the
-// contacts is exactly love_weber_stress + dynamic_stress: the term vanishes in static
-// equilibrium without force terms, and during a shear it is the stress that inertia, damping
-// and the force terms carry. Throws without walls.
+// F_p the net force on particle p of the last force evaluation (contacts, walls and every force
+// term: m a plus what local damping takes), x_c the centre of the box. It vanishes in static
+// equilibrium whatever else pushes the grains (gravity, the pore water). In the double sum over
+// particles and their contacts the pair terms cancel, so the walls' contact stress is exactly
+//   boundary = love_weber_stress + dynamic_stress + the force terms' moment on the grains
+// (force_term_stress without the walls' part). Until 2026-12-25 F_p was the net contact force,
+// and the force terms' moment was counted as dynamic: at rest in water whose pressures are not
+// quite even (a creeping sample, gravity) it was not 0. Throws without walls.
 Stress2 dynamic_stress(const Simulation& sim);
+
+// The force terms' stress (the water's, in a cylinder shear; under gravity, also the weight's):
+//   sigma_terms = (1 / (A t)) sum_p T_p (x) (x_p - x_c), symmetrised, + the terms' wall stress,
+// T_p every force term's force on particle p in the last force evaluation (the water's G^T u)
+// and the terms' wall stress their force on each pair of walls (the water's pressure times the
+// wall's length) per area, as in pair_total_stress - pair_stress. For a uniform pressure u it is
+// u on the diagonal. So every row satisfies
+//   total = love_weber_stress + force_term_stress + dynamic_stress,
+// total the walls' total stress (pair_total_stress, the contacts and the water): the grains'
+// effective stress, the water's and the dynamic one. Throws without walls.
+Stress2 force_term_stress(const Simulation& sim);
+
+// The total stress on the walls, diag(pair_total_stress of x, of y): contacts plus the force
+// terms' forces on the walls (the pore water).
+Stress2 total_boundary_stress(const Simulation& sim);
 
 // How far from quasi-static: |sigma_dyn| / p, |s| = sqrt((sxx^2 + syy^2 + 2 sxy^2) / 2) (the
 // magnitude of an isotropic stress), p the Love-Weber mean stress; 0 when p <= 0.

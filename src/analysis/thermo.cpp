@@ -56,11 +56,17 @@ const std::map<std::string, Getter>& getters() {
       {"s3b", [](const Simulation& s) { return principal_stresses(boundary_stress(s)).s3; }},
       {"pb", [](const Simulation& s) { return mean_stress(boundary_stress(s)); }},
       {"qb", [](const Simulation& s) { return deviator_stress(boundary_stress(s)); }},
-      // What inertia and damping carry: boundary = Love-Weber + dynamic.
+      // What inertia and damping carry, and the water's stress:
+      // total = Love-Weber + water's (force terms') + dynamic.
       {"dxx", [](const Simulation& s) { return dynamic_stress(s).xx; }},
       {"dyy", [](const Simulation& s) { return dynamic_stress(s).yy; }},
       {"dxy", [](const Simulation& s) { return dynamic_stress(s).xy; }},
       {"dyn", [](const Simulation& s) { return dynamic_stress_ratio(s); }},
+      {"uxx", [](const Simulation& s) { return force_term_stress(s).xx; }},
+      {"uyy", [](const Simulation& s) { return force_term_stress(s).yy; }},
+      {"uxy", [](const Simulation& s) { return force_term_stress(s).xy; }},
+      {"txx", [](const Simulation& s) { return total_boundary_stress(s).xx; }},
+      {"tyy", [](const Simulation& s) { return total_boundary_stress(s).yy; }},
       {"u", [](const Simulation& s) { return excess_pore_pressure(s); }},
       // The pore water of the cylinder method (0 without it).
       {"umin", [](const Simulation& s) { return pore_water(s).umin; }},

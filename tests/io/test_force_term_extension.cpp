@@ -3,12 +3,13 @@
 // and the pore water (sim/force_term.hpp), and a restart section of its own (io/restart.hpp);
 // nothing in src/ knows it. The tests check that it acts (the closed-form oscillation of a
 // grain on a spring, and its energy), that it bounds the automatic time step, that it follows
-// the storage sort and a restart bit for bit, and that the dynamic stress takes its forces out
-// (boundary stress of the contacts = Love-Weber + dynamic, exactly, with the springs pulling
-// grains into a wall).
+// the storage sort and a restart bit for bit, and that the stresses add up with its forces
+// (boundary stress of the contacts = Love-Weber + the terms' moment + dynamic, exactly, with the
+// springs pulling grains into a wall).
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <memory>
 #include <vector>
@@ -212,7 +213,8 @@ TEST_F(ForceTermTest, AForceTermFollowsTheStorageSort) {
       sim.add_particle(0, 0, x, 0.0);
     }
     for (int id = 1; id <= 60; id += 2)
-      springs->attach(sim, id, sim.particles().position[id - 1] + Vec2{rng.uniform(-1e-3, 1e-3), 0});
+      springs->attach(sim, id,
+                      sim.particles().position[id - 1] + Vec2{rng.uniform(-1e-3, 1e-3), 0});
     springs->set_bound(sim);
     sim.add_force(std::move(springs));
     sim.set_sort(sorted ? 7 : 0, 0.01);
@@ -268,12 +270,13 @@ TEST_F(ForceTermTest, AForceTermFollowsARestartBitForBit) {
 }
 
 // Springs pull a third of a pack towards the right wall, and once the pack has settled they are
-// balanced by contacts. The dynamic stress takes the terms' forces out of the net forces, so that
-// Love-Weber + dynamic stress is the moment of the walls' contact forces about the box centre,
-// -(1 / (A t)) sum_wall-contacts f (x) (x_c - x_centre), to round-off (the pair terms cancel).
-// Had it kept the springs' forces it would be off by their moment, which is checked to be a
-// thousand times the tolerance here (it is 2e-5 of the walls' stress of this squeezed pack).
-TEST_F(ForceTermTest, TheDynamicStressTakesOutTheTermsForces) {
+// balanced by contacts. The walls' contact stress, the moment of their contact forces about the
+// box centre -(1 / (A t)) sum_wall-contacts f (x) (x_c - x_centre), is then Love-Weber + the
+// force terms' stress (the springs' moment on the grains; they push no wall) + the dynamic
+// stress, to round-off (the pair terms cancel). The dynamic stress is what inertia and damping
+// carry: the settled pack's is far below the springs' moment, which it counted until
+// 2026-12-25 (it took the terms' forces out of the net forces).
+TEST_F(ForceTermTest, TheForceTermsStressIsTheirMomentAndTheDynamicStressTheRest) {
   Simulation sim(log_);
   jostled_pack(sim);
   sim.set_gravity({0.0, 0.0});
@@ -296,11 +299,17 @@ TEST_F(ForceTermTest, TheDynamicStressTakesOutTheTermsForces) {
   for (std::size_t i = 0; i < p.size(); ++i) add(tied, force[i], p.position[i] - centre);
   const Stress2 inside = love_weber_stress(sim);
   const Stress2 dynamic = dynamic_stress(sim);
+  const Stress2 terms = force_term_stress(sim);
   const double scale = std::fabs(walls[0][0]) / volume + std::fabs(walls[1][1]) / volume;
   ASSERT_GT(scale, 0.0);
-  EXPECT_NEAR(inside.xx + dynamic.xx, walls[0][0] / volume, 1e-12 * scale);
-  EXPECT_NEAR(inside.yy + dynamic.yy, walls[1][1] / volume, 1e-12 * scale);
-  EXPECT_NEAR(inside.xy + dynamic.xy, walls[0][1] / volume, 1e-12 * scale);
+  EXPECT_NEAR(inside.xx + terms.xx + dynamic.xx, walls[0][0] / volume, 1e-12 * scale);
+  EXPECT_NEAR(inside.yy + terms.yy + dynamic.yy, walls[1][1] / volume, 1e-12 * scale);
+  EXPECT_NEAR(inside.xy + terms.xy + dynamic.xy, walls[0][1] / volume, 1e-12 * scale);
+  // The terms' stress is the springs' moment (sign: sum T (x) r / (A t)).
+  EXPECT_NEAR(terms.xx, -tied[0][0] / volume, 1e-12 * scale);
   EXPECT_GT(std::fabs(tied[0][0]) / volume, 1e-9 * scale) << "the springs' moment";
+  std::printf("springs' moment %.3g Pa, dynamic stress %.3g Pa (walls %.3g Pa)\n",
+              tied[0][0] / volume, dynamic.xx, walls[0][0] / volume);
+  EXPECT_LT(std::fabs(dynamic.xx), 0.1 * std::fabs(tied[0][0]) / volume) << "settled";
   EXPECT_GT(springs.energy(sim), 0.0);
 }

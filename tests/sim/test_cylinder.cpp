@@ -274,8 +274,9 @@ TEST(Cylinder, OnALooseSampleEvenPressuresApproachTheConstantVolumeMethod) {
 
 // Through liquefaction: with pipes that keep the pores even, the cylinder method reads the same
 // excess pore pressure as the constant-volume method, u / s3'(start) near 1, and on every row the
-// lateral walls' contact stress is the grains' own effective stress plus the dynamic stress
-// (boundary = Love-Weber + dynamic). Until the wall-cut grains' wetted outlines were closed
+// walls' total stress is the grains' own effective stress plus the water's stress plus the
+// dynamic stress (total = Love-Weber + water + dynamic: by constant volume the water's is 0 and
+// the total is the contacts'). Until the wall-cut grains' wetted outlines were closed
 // (2026-12-25) a liquefied cylinder sample kept its lateral walls' contact stress at 14-19 kPa
 // against the grains' 1-2 kPa (the water's push on the grains along the walls) and read u/s3'
 // 0.84 against 1.0 (500 grains at 100 kPa); now wxx and sxx agree to tens of Pa after
@@ -283,6 +284,7 @@ TEST(Cylinder, OnALooseSampleEvenPressuresApproachTheConstantVolumeMethod) {
 TEST(Cylinder, ALiquefiedSampleReadsTheSamePorePressureByBothMethods) {
   const double confining = 100e3;
   double ratio[2], worst_identity[2] = {0.0, 0.0}, lowest_p[2];
+  double largest_water_moment[2] = {0.0, 0.0};
   const Drainage modes[2] = {Drainage::ConstantVolume, Drainage::Cylinder};
   for (int m = 0; m < 2; ++m) {
     LabSample lab;
@@ -300,10 +302,13 @@ TEST(Cylinder, ALiquefiedSampleReadsTheSamePorePressureByBothMethods) {
     long steps = 0;
     sim.add_writer(std::make_unique<StepWatcher>([&](const Simulation& s) {
       if (++steps % 500) return;
-      const Stress2 walls = boundary_stress(s), inside = love_weber_stress(s);
-      const Stress2 dynamic = dynamic_stress(s);
-      worst_identity[m] = std::max({worst_identity[m], std::fabs(walls.xx - inside.xx - dynamic.xx),
-                                    std::fabs(walls.yy - inside.yy - dynamic.yy)});
+      const Stress2 total = total_boundary_stress(s), inside = love_weber_stress(s);
+      const Stress2 dynamic = dynamic_stress(s), water = force_term_stress(s);
+      worst_identity[m] =
+          std::max({worst_identity[m], std::fabs(total.xx - inside.xx - water.xx - dynamic.xx),
+                    std::fabs(total.yy - inside.yy - water.yy - dynamic.yy)});
+      largest_water_moment[m] = std::max(largest_water_moment[m],
+                                         std::fabs(water.xx - (total.xx - boundary_stress(s).xx)));
       lowest_p[m] = std::min(lowest_p[m], mean_stress(inside));
     }));
     shear(sim, options);
@@ -311,8 +316,10 @@ TEST(Cylinder, ALiquefiedSampleReadsTheSamePorePressureByBothMethods) {
   }
   std::printf(
       "liquefied at 2%%: u / s3'(start) %.4f constant volume, %.4f cylinder; lowest p' "
-      "%.3g / %.3g Pa; boundary - (Love-Weber + dynamic) at most %.3g / %.3g Pa\n",
-      ratio[0], ratio[1], lowest_p[0], lowest_p[1], worst_identity[0], worst_identity[1]);
+      "%.3g / %.3g Pa; total - (Love-Weber + water + dynamic) at most %.3g / %.3g Pa; the "
+      "water's moment on the grains up to %.3g Pa\n",
+      ratio[0], ratio[1], lowest_p[0], lowest_p[1], worst_identity[0], worst_identity[1],
+      largest_water_moment[1]);
   for (int m = 0; m < 2; ++m) {
     EXPECT_GT(ratio[m], 0.95) << "liquefied, method " << m;
     EXPECT_LT(lowest_p[m], 0.05 * confining) << "method " << m;
