@@ -17,7 +17,8 @@ PressureSolver::PressureSolver(SolverKind kind, double tolerance, int refactor_i
     : kind_(kind),
       tolerance_(tolerance),
       refactor_iterations_(refactor_iterations),
-      factor_(std::make_unique<Factor>()) {}
+      factor_(std::make_unique<Factor>()),
+      held_update_(std::make_unique<HeldUpdate>()) {}
 PressureSolver::~PressureSolver() = default;
 PressureSolver::PressureSolver(PressureSolver&&) noexcept = default;
 PressureSolver& PressureSolver::operator=(PressureSolver&&) noexcept = default;
@@ -91,6 +92,7 @@ void PressureSolver::factorise(const std::vector<double>& volume, double kw, dou
   if (f.ldlt.info() != Eigen::Success)
     throw Error("pore pressure: the flow matrix is not positive definite");
   f.keep_factor();
+  held_update_->clear(links_.pores);
   factor_volumes_ = volume;
   factor_kw_ = kw;
   factor_dt_ = dt;
@@ -121,11 +123,12 @@ void PressureSolver::restore_increment(const std::vector<double>& increment) {
 // as alone: the same bits); the second takes the maximum and the sum, in pore order.
 double PressureSolver::correct(const WaterBalance& balance, double& defect) {
   factor_->solve(r_, z_);
+  if (held_update_->active) held_update_->apply(z_);
   const std::size_t n = links_.pores;
   const double* __restrict storage =
       (matrix_storage_ ? *matrix_storage_ : balance.storage_new).data();
   const double* __restrict storage_new = balance.storage_new.data();
-  const double* __restrict factor_volume = factor_volumes_.data();
+  const double* __restrict factor_volume = preconditioner_volumes().data();
   const double* __restrict z = z_.data();
   double* __restrict increment = increment_.data();
   double* __restrict error = error_.data();
@@ -179,9 +182,14 @@ void PressureSolver::add_pipe_flows(const std::vector<double>& u, double dt) {
   }
 }
 
+const std::vector<double>& PressureSolver::preconditioner_volumes() const {
+  return held_update_->active ? held_update_->volumes : factor_volumes_;
+}
+
 void PressureSolver::residual_of_correction(const std::vector<double>& storage, double kw) {
+  const std::vector<double>& volumes = preconditioner_volumes();
   for (std::size_t i = 0; i < links_.pores; ++i) {
-    const double change = storage[i] - factor_volumes_[i];
+    const double change = storage[i] - volumes[i];
     r_[i] = -(change / kw) * z_[i];
   }
 }

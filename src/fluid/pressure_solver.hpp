@@ -68,6 +68,10 @@ struct SolveReport {
 // negative leaves it, and the step is solved again until the set stays the same. The water
 // balance is exact: the free pores' pressures get the uniform shift, the held pores' vapour is
 // what their own balance leaves.
+// With the kept factor, a held set that differs from the factor's in at most
+// kMaxHeldUpdate pores is solved with that factor and a low-rank update (Woodbury: the pores
+// whose penalty is added or taken away, pressure_solver_cavitation.cpp) instead of a new
+// factorisation; the step's error bound is the same (every pore within `tolerance`).
 struct Cavitation {
   double pressure = 0.0;                            // PV (Pa, absolute)
   const std::vector<double>* vapour_old = nullptr;  // Phi_i at the start of the step (m^3)
@@ -125,6 +129,14 @@ private:
   void residual_of_correction(const std::vector<double>& storage, double kw);
   // b's pipe terms into rhs_ (step(): only when b itself is solved).
   void add_pipe_flows(const std::vector<double>& u, double dt);
+  // The kept factor's low-rank update for the pores whose holding differs from the factor's
+  // (held_ against factor_held_, at the matrix storage held_storage_): true when the factor
+  // can solve this round with it (no pore differs, or few enough), false when it must be
+  // renewed.
+  bool prepare_held_update(double kw, double dt);
+  // The storage volumes of the matrix that the corrections solve with: the factor's, or those of
+  // the factor with its held-set update.
+  const std::vector<double>& preconditioner_volumes() const;
   // The step with cavitation (see Cavitation).
   SolveReport step_cavitating(const std::vector<double>& volume_old,
                               const std::vector<double>& volume_new,
@@ -134,12 +146,14 @@ private:
                               const std::array<double, kWallCount>& drain_pressure,
                               std::array<double, kWallCount>& drain_flow, const Cavitation& cav);
 
-  struct Factor;  // Eigen's matrix and SimplicialLDLT, out of the header
+  struct Factor;      // Eigen's matrix and SimplicialLDLT, out of the header
+  struct HeldUpdate;  // the held set's low-rank update of the kept factor
   SolverKind kind_;
   double tolerance_;
   int refactor_iterations_;
   FlowLinks links_;
   std::unique_ptr<Factor> factor_;
+  std::unique_ptr<HeldUpdate> held_update_;
   std::vector<double> factor_volumes_;
   double factor_dt_ = 0.0;
   double factor_kw_ = 0.0;

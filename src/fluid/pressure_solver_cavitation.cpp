@@ -16,6 +16,70 @@ constexpr double kHeldPenalty = 1e8;
 // At most this many solves of the active set per step; a set that still changes is kept as the
 // last solve left it (its water balance is exact whatever the set).
 constexpr int kMaxCavitationRounds = 16;
+// The kept factor's held-set update (PressureSolver::HeldUpdate) takes at most this many pores
+// whose holding differs from the factor's; beyond them the factor is renewed. Each costs one
+// solve with the factor when it joins (its column) and n multiply-adds per correction.
+constexpr std::size_t kMaxHeldUpdate = 24;
+// A capacitance matrix less well conditioned than this (PartialPivLU's estimate of the
+// reciprocal condition number, after scaling to a unit diagonal) renews the factor instead.
+constexpr double kMinCapacitanceCondition = 1e-10;
+
+bool PressureSolver::prepare_held_update(double kw, double dt) {
+  HeldUpdate& h = *held_update_;
+  h.active = false;
+  const std::size_t n = links_.pores;
+  if (factor_held_.size() != n || h.slot.size() != n) return false;
+  h.pores.clear();
+  for (std::size_t i = 0; i < n; ++i)
+    if ((held_[i] != 0) != (factor_held_[i] != 0)) {
+      if (h.pores.size() == kMaxHeldUpdate) return false;
+      h.pores.push_back(static_cast<int>(i));
+    }
+  if (h.pores.empty()) return true;
+  // The columns of the pores that have none yet: g_j = A0^-1 e_j, and A0's off-diagonal part of
+  // row j times it.
+  for (const int j : h.pores) {
+    if (h.slot[j] >= 0) continue;
+    h.unit.assign(n, 0.0);
+    h.unit[j] = 1.0;
+    std::vector<double> column(n);
+    factor_->solve(h.unit, column);
+    double off = 0.0;
+    for (std::size_t k = 0; k < links_.pipe_pores.size(); ++k) {
+      const int a = links_.pipe_pores[k][0], b = links_.pipe_pores[k][1];
+      if (a == j) off -= dt * links_.pipe_conductance[k] * column[b];
+      if (b == j) off -= dt * links_.pipe_conductance[k] * column[a];
+    }
+    h.slot[j] = static_cast<int>(h.columns.size());
+    h.columns.push_back(std::move(column));
+    h.off_sum.push_back(off);
+  }
+  // C = E^-1 + U^T G with its diagonal from A0's rows (HeldUpdate), scaled to a unit diagonal.
+  const Eigen::Index k = static_cast<Eigen::Index>(h.pores.size());
+  h.capacitance.resize(k, k);
+  h.scale.resize(static_cast<std::size_t>(k));
+  for (Eigen::Index a = 0; a < k; ++a) {
+    const int j = h.pores[a];
+    const double e = (held_storage_[j] - factor_volumes_[j]) / kw;
+    const double d0 = factor_volumes_[j] / kw + flow_diagonal_[j];
+    const double t = held_storage_[j] / kw + flow_diagonal_[j];
+    const double diagonal = (t - e * h.off_sum[h.slot[j]]) / (e * d0);
+    if (!(std::fabs(diagonal) > 0.0) || !std::isfinite(diagonal)) return false;
+    h.scale[a] = 1.0 / std::sqrt(std::fabs(diagonal));
+    h.capacitance(a, a) = diagonal;
+  }
+  for (Eigen::Index a = 0; a < k; ++a)
+    for (Eigen::Index b = 0; b < k; ++b) {
+      if (a != b) h.capacitance(a, b) = h.columns[h.slot[h.pores[b]]][h.pores[a]];
+      h.capacitance(a, b) *= h.scale[a] * h.scale[b];
+    }
+  h.lu.compute(h.capacitance);
+  if (!(h.lu.rcond() > kMinCapacitanceCondition)) return false;
+  h.volumes = factor_volumes_;
+  for (const int j : h.pores) h.volumes[j] = held_storage_[j];
+  h.active = true;
+  return true;
+}
 
 SolveReport PressureSolver::step_cavitating(const std::vector<double>& volume_old,
                                             const std::vector<double>& volume_new,
@@ -64,17 +128,17 @@ SolveReport PressureSolver::step_cavitating(const std::vector<double>& volume_ol
     }
     for (std::size_t i = 0; i < n; ++i)
       r_[i] = rhs_[i] - (storage_kw_[i] + flow_diagonal_[i]) * x[i];
+    // The pipes' part of r; that of b only when b itself is solved (a renewed factor, below),
+    // as in step().
     for (std::size_t k = 0; k < links_.pipe_pores.size(); ++k) {
       const int a = links_.pipe_pores[k][0], b = links_.pipe_pores[k][1];
       const double c = dt * links_.pipe_conductance[k];
       const double flow = c * (u[a] - u[b]);
-      rhs_[a] -= flow;
-      rhs_[b] += flow;
       r_[a] += c * x[b] - flow;
       r_[b] += c * x[a] + flow;
     }
     const bool same_factor =
-        kept && have_factor_ && dt == factor_dt_ && kw == factor_kw_ && factor_held_ == held_;
+        kept && have_factor_ && dt == factor_dt_ && kw == factor_kw_ && prepare_held_update(kw, dt);
     double defect = 0.0;
     double bound = INFINITY;
     if (same_factor) {
@@ -87,7 +151,9 @@ SolveReport PressureSolver::step_cavitating(const std::vector<double>& volume_ol
       }
       report.iterations += corrections;
     }
+    held_update_->active = false;
     if (bound > tolerance_) {
+      add_pipe_flows(u, dt);
       factorise(held_storage_, kw, dt);
       factor_held_ = held_;
       report.factorised = true;

@@ -3,6 +3,7 @@
 // factor, the step; pressure_solver_cavitation.cpp: the step with cavitation's active set): the
 // kept LDL^T factor with its unrolled triangular solves, and the water balance of a step. Not for
 // use outside src/fluid/pressure_solver*.cpp.
+#include <Eigen/LU>
 #include <Eigen/SparseCholesky>
 #include <algorithm>
 #include <numeric>
@@ -72,20 +73,34 @@ struct PressureSolver::Factor {
   // of run_length[r] entries each.
   std::vector<int> back_column, run_start, run_length;
 
+  // The factor's values, and its pattern's arrays when the pattern is not the last factor's. A
+  // refactorisation with the same symbolic analysis (the same links) has the same pattern: then
+  // only the values are new, and the columns' order of the backward solve (order_backward, a
+  // sort: 0.8 million instructions at 2,142 pores, 40% of a refactorisation) is kept.
   void keep_factor() {
     const auto& l = ldlt.matrixL().nestedExpression();
     const Eigen::Index n = l.cols();
-    l_begin.assign(l.outerIndexPtr(), l.outerIndexPtr() + n + 1);
-    l_row.assign(l.innerIndexPtr(), l.innerIndexPtr() + l_begin[n]);
-    l_value.assign(l.valuePtr(), l.valuePtr() + l_begin[n]);
+    const int* outer = l.outerIndexPtr();
+    const int* inner = l.innerIndexPtr();
+    const auto& p = ldlt.permutationP().indices();
+    const bool same_pattern =
+        static_cast<Eigen::Index>(l_begin.size()) == n + 1 &&
+        std::equal(l_begin.begin(), l_begin.end(), outer) &&
+        static_cast<Eigen::Index>(l_row.size()) == outer[n] &&
+        std::equal(l_row.begin(), l_row.end(), inner) &&
+        static_cast<Eigen::Index>(permutation.size()) == p.size() &&
+        std::equal(permutation.begin(), permutation.end(), p.data());
+    l_value.assign(l.valuePtr(), l.valuePtr() + outer[n]);
+    const Eigen::VectorXd d = ldlt.vectorD();  // returned by value: copy once
+    inverse_d.resize(n);
+    for (Eigen::Index i = 0; i < n; ++i) inverse_d[i] = 1.0 / d[i];
+    if (same_pattern) return;
+    l_begin.assign(outer, outer + n + 1);
+    l_row.assign(inner, inner + l_begin[n]);
     l_column.resize(static_cast<std::size_t>(l_begin[n]));
     for (Eigen::Index j = 0; j < n; ++j)
       std::fill(l_column.begin() + l_begin[j], l_column.begin() + l_begin[j + 1],
                 static_cast<int>(j));
-    const Eigen::VectorXd d = ldlt.vectorD();  // returned by value: copy once
-    inverse_d.resize(n);
-    for (Eigen::Index i = 0; i < n; ++i) inverse_d[i] = 1.0 / d[i];
-    const auto& p = ldlt.permutationP().indices();
     permutation.assign(p.data(), p.data() + p.size());
     work.resize(n);
     order_backward();
@@ -203,6 +218,54 @@ struct PressureSolver::Factor {
       }
     }
     for (std::size_t i = 0; i < n; ++i) x[i] = y[permutation[i]];
+  }
+};
+
+// The kept factor's update for a held set that differs from the factor's (cavitation,
+// pressure_solver_cavitation.cpp). The factor is that of A0; the matrix of a round is
+// A = A0 + D + U E U^T, U the columns of the identity at the pores whose holding differs
+// (`pores`), E their change of diagonal (a penalty added or taken away, huge either way) and D
+// the other pores' small change of storage, which the corrections iterate on as without
+// cavitation. The corrections solve with M = A0 + U E U^T by Woodbury's identity,
+//   M^-1 r = y - G C^-1 (U^T y),   y = A0^-1 r,   G = A0^-1 U,   C = E^-1 + U^T G,
+// so a pore that joins or leaves the held set costs one solve with the kept factor (its column
+// of G, kept while the factor is) instead of a factorisation. C's diagonal is taken from A0's
+// row of the column, A0_jj g_jj = 1 + sum_k dt C_jk g_kj: for a pore whose penalty is taken
+// away, E^-1 + g_jj is the difference of two numbers of order 1/penalty, and the row gives it
+// as t_j - E_j s_j over E_j A0_jj (t_j the matrix's diagonal, s_j the row's off-diagonal sum
+// with g) without that cancellation.
+struct PressureSolver::HeldUpdate {
+  std::vector<int> pores;  // the pores whose holding differs from the factor's, in order
+  std::vector<int> slot;   // per pore: its column in `columns` (-1: none yet)
+  std::vector<std::vector<double>> columns;  // g_j = A0^-1 e_j of the factor in use
+  std::vector<double> off_sum;               // sum_k A0_jk g_kj over k != j, per column
+  std::vector<double> volumes;  // the storage volumes of M: the factor's, `pores` at A's
+  Eigen::MatrixXd capacitance;  // C, scaled symmetrically to a unit diagonal
+  std::vector<double> scale;    // that scaling, 1 / sqrt |C_jj|
+  Eigen::PartialPivLU<Eigen::MatrixXd> lu;
+  Eigen::VectorXd weights;
+  std::vector<double> unit;  // e_j, for a column's solve
+  bool active = false;       // the corrections use the update
+
+  // A new factor: no column is valid.
+  void clear(std::size_t n) {
+    pores.clear();
+    slot.assign(n, -1);
+    columns.clear();
+    off_sum.clear();
+    active = false;
+  }
+  // z = A0^-1 r in, M^-1 r out.
+  void apply(std::vector<double>& z) {
+    const Eigen::Index k = static_cast<Eigen::Index>(pores.size());
+    weights.resize(k);
+    for (Eigen::Index a = 0; a < k; ++a) weights[a] = scale[a] * z[pores[a]];
+    const Eigen::VectorXd lambda = lu.solve(weights);
+    for (Eigen::Index a = 0; a < k; ++a) {
+      const double l = scale[a] * lambda[a];
+      const double* g = columns[slot[pores[a]]].data();
+      for (std::size_t i = 0; i < z.size(); ++i) z[i] -= l * g[i];
+    }
   }
 };
 
