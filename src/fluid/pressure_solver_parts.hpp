@@ -83,13 +83,12 @@ struct PressureSolver::Factor {
     const int* outer = l.outerIndexPtr();
     const int* inner = l.innerIndexPtr();
     const auto& p = ldlt.permutationP().indices();
-    const bool same_pattern =
-        static_cast<Eigen::Index>(l_begin.size()) == n + 1 &&
-        std::equal(l_begin.begin(), l_begin.end(), outer) &&
-        static_cast<Eigen::Index>(l_row.size()) == outer[n] &&
-        std::equal(l_row.begin(), l_row.end(), inner) &&
-        static_cast<Eigen::Index>(permutation.size()) == p.size() &&
-        std::equal(permutation.begin(), permutation.end(), p.data());
+    const bool same_pattern = static_cast<Eigen::Index>(l_begin.size()) == n + 1 &&
+                              std::equal(l_begin.begin(), l_begin.end(), outer) &&
+                              static_cast<Eigen::Index>(l_row.size()) == outer[n] &&
+                              std::equal(l_row.begin(), l_row.end(), inner) &&
+                              static_cast<Eigen::Index>(permutation.size()) == p.size() &&
+                              std::equal(permutation.begin(), permutation.end(), p.data());
     l_value.assign(l.valuePtr(), l.valuePtr() + outer[n]);
     const Eigen::VectorXd d = ldlt.vectorD();  // returned by value: copy once
     inverse_d.resize(n);
