@@ -147,7 +147,8 @@ double inertial_number(const Simulation& sim) {
   if (rate == 0.0 || !sim.boundary().present() || sim.particles().empty()) return 0.0;
   const double p = particle_mean_stress(sim);
   if (!(p > 0.0)) return 0.0;
-  return rate * mean_particle_size(sim) * std::sqrt(grain_density(sim) / p);
+  // The rate's magnitude: negative in extension.
+  return std::fabs(rate) * mean_particle_size(sim) * std::sqrt(grain_density(sim) / p);
 }
 
 double excess_pore_pressure(const Simulation& sim) {

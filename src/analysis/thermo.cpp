@@ -79,6 +79,13 @@ const std::map<std::string, Getter>& getters() {
        [](const Simulation& s) { return pair_stress(active_walls(s), kPairX, s.thickness()); }},
       {"wyy",
        [](const Simulation& s) { return pair_stress(active_walls(s), kPairY, s.thickness()); }},
+      // s3/s1 of the walls, lateral over axial (K0 after `consolidate P k0`).
+      {"k0",
+       [](const Simulation& s) {
+         const Boundary& b = active_walls(s);
+         const double axial = pair_stress(b, kPairY, s.thickness());
+         return axial > 0.0 ? pair_stress(b, kPairX, s.thickness()) / axial : 0.0;
+       }},
       {"inertial", [](const Simulation& s) { return inertial_number(s); }},
       // The axial strain rate in force (1/s; 0 when no shear runs).
       {"erate", [](const Simulation& s) { return axial_rate_in_force(s); }},

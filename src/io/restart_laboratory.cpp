@@ -37,6 +37,12 @@ void write_laboratory(const Simulation& sim, const RestartGroup& g) {
   g.set_integer("sheared", lab.sheared ? 1 : 0);
   g.set_integer("shearing", lab.shearing ? 1 : 0);
   g.set_string("shear_drainage", drainage_name(lab.shear_drainage));
+  // Written only off the defaults (compression, isotropic), so that the files of the decks that
+  // ran before the stress paths stay the same to the byte.
+  if (lab.consolidation_ratio != 1.0) g.set_double("consolidation_ratio", lab.consolidation_ratio);
+  if (lab.shear_path != ShearPath::Compression)
+    g.set_string("shear_path", shear_path_name(lab.shear_path));
+  if (lab.shear_path == ShearPath::ConstantMean) g.set_double("mean_stress0", lab.mean_stress0);
   g.set_double("shear_rate", lab.shear_rate);
   g.set_double("shear_strain", lab.shear_strain);
   g.set_double("shear_max_speed", lab.shear_max_speed);
@@ -158,6 +164,16 @@ void check_laboratory(const RestartGroup& g, const Laboratory& lab) {
                          value_text(lab.sigma3) + ")");
   if (lab.shearing && !lab.sheared)
     g.fail("shearing", "a shear runs but none has started (sheared is 0)");
+  if (!(lab.consolidation_ratio > 0.0 && std::isfinite(lab.consolidation_ratio)))
+    g.fail("consolidation_ratio",
+           "must be positive and finite (got " + value_text(lab.consolidation_ratio) + ")");
+  if (lab.shear_path == ShearPath::ConstantMean &&
+      !(lab.mean_stress0 > 0.0 && std::isfinite(lab.mean_stress0)))
+    g.fail("mean_stress0", "must be positive and finite for a constant_p shear (got " +
+                               value_text(lab.mean_stress0) + ")");
+  if (lab.shear_path == ShearPath::ConstantMean && lab.shear_drainage != Drainage::Drained)
+    g.fail("shear_path", "constant_p is a drained path (the shear is " +
+                             std::string(drainage_name(lab.shear_drainage)) + ")");
   for (const auto& [name, value] : {std::pair{"shear_end_height", lab.shear_end_height},
                                     std::pair{"shear_end_width", lab.shear_end_width}})
     if (!(value >= 0.0) || (value > 0.0 && (lab.shearing || !lab.sheared)))
@@ -173,6 +189,16 @@ RestartInstall read_laboratory(const RestartGroup& g) {
   lab.shearing = read_flag(g, "shearing");
   lab.shear_drainage = read_drainage(g, "shear_drainage");
   lab.shear_rate = g.get_double("shear_rate");
+  // Added with the stress paths: absent means isotropic consolidation and compression.
+  if (g.has_attribute("consolidation_ratio"))
+    lab.consolidation_ratio = g.get_double("consolidation_ratio");
+  if (g.has_attribute("shear_path")) {
+    const std::string path = g.get_string("shear_path");
+    if (!shear_path_from_name(path, lab.shear_path))
+      g.fail("shear_path",
+             "unknown shear path '" + path + "' (compression, extension, constant_p)");
+  }
+  if (g.has_attribute("mean_stress0")) lab.mean_stress0 = g.get_double("mean_stress0");
   // Added after the first files were written: absent means no resumable shear target.
   if (g.has_attribute("shear_strain")) lab.shear_strain = g.get_double("shear_strain");
   if (g.has_attribute("shear_max_speed")) lab.shear_max_speed = g.get_double("shear_max_speed");

@@ -1,5 +1,6 @@
-// Isotropic consolidation (ConsolidationStage, sim/laboratory.hpp): both pairs of faces servo
-// at the target until the sample is in equilibrium there, then a hold with the faces still.
+// Consolidation (ConsolidationStage, sim/laboratory.hpp): isotropic, K0 or a held stress ratio,
+// each pair of faces driven by its control (sim/stress_path.hpp) until the sample is in
+// equilibrium at the target, then a hold with the faces still.
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -8,6 +9,7 @@
 #include "sim/laboratory.hpp"
 #include "sim/pore_pressure.hpp"
 #include "sim/simulation.hpp"
+#include "sim/value_checks.hpp"
 #include "util/error.hpp"
 
 namespace polydem {
@@ -17,6 +19,34 @@ ConsolidationStage::ConsolidationStage(ConsolidationOptions options, Measure unb
   if (!(options_.pressure > 0.0)) throw Error("the consolidation pressure must be positive");
   if (!(options_.tolerance > 0.0)) throw Error("tol must be positive");
   if (options_.check_every < 1) options_.check_every = 1;
+  const double p = options_.pressure;
+  axes_[kPairY] = AxisControl::stress(p);
+  switch (options_.path) {
+    case ConsolidationPath::Isotropic:
+      axes_[kPairX] = AxisControl::stress(p);
+      break;
+    case ConsolidationPath::K0:
+      axes_[kPairX] = AxisControl::held();  // zero lateral strain
+      break;
+    case ConsolidationPath::Ratio: {
+      const std::string problem = stress_ratio_problem(options_.ratio);
+      if (!problem.empty()) throw Error("ratio K: " + problem);
+      axes_[kPairX] = AxisControl::coupled(Coupling::Ratio, options_.ratio);
+      break;
+    }
+  }
+}
+
+std::string stress_ratio_problem(double ratio) {
+  if (ratio > 0.0 && ratio <= 1.0) return "";
+  return "the stress ratio s3/s1 must be in (0, 1], the axial stress the major one (got " +
+         value_text(ratio) + ")";
+}
+
+double ConsolidationStage::stress_ratio(const Simulation& sim) {
+  const double t = sim.thickness();
+  const double axial = pair_stress(sim.boundary(), kPairY, t);
+  return axial > 0.0 ? pair_stress(sim.boundary(), kPairX, t) / axial : 0.0;
 }
 
 void ConsolidationStage::setup(Simulation& sim) {
@@ -32,8 +62,16 @@ void ConsolidationStage::setup(Simulation& sim) {
 bool ConsolidationStage::stresses_within_tolerance(const Simulation& sim) const {
   const double t = sim.thickness();
   const double p = options_.pressure;
-  for (int pair : {kPairX, kPairY})
-    if (std::fabs(pair_stress(sim.boundary(), pair, t) - p) > options_.tolerance * p) return false;
+  const double tol = options_.tolerance;
+  if (std::fabs(pair_stress(sim.boundary(), kPairY, t) - p) > tol * p) return false;
+  switch (options_.path) {
+    case ConsolidationPath::Isotropic:
+      return std::fabs(pair_stress(sim.boundary(), kPairX, t) - p) <= tol * p;
+    case ConsolidationPath::K0:
+      return true;  // the lateral stress is what the sample gives
+    case ConsolidationPath::Ratio:
+      return std::fabs(stress_ratio(sim) - options_.ratio) <= tol * options_.ratio;
+  }
   return true;
 }
 
@@ -58,14 +96,18 @@ void ConsolidationStage::end_of_step(Simulation& sim) {
     sim.boundary().stop();
     return;
   }
-  for (int pair : {kPairX, kPairY}) servo_pair(sim.boundary(), pair, options_.pressure, servo_);
+  const double axial = pair_stress(sim.boundary(), kPairY, sim.thickness());
+  for (int pair : {kPairX, kPairY}) drive_axis(sim.boundary(), pair, axes_[pair], servo_, axial);
 }
 
 double ConsolidationStage::progress(const Simulation& sim) const {
   if (converged_) return 1.0;
   const double t = sim.thickness();
-  const double reached =
-      std::min(pair_stress(sim.boundary(), kPairX, t), pair_stress(sim.boundary(), kPairY, t));
+  // The stress the path waits for: on the K0 path only the axial one.
+  const double axial = pair_stress(sim.boundary(), kPairY, t);
+  const double reached = options_.path == ConsolidationPath::Isotropic
+                             ? std::min(pair_stress(sim.boundary(), kPairX, t), axial)
+                             : axial;
   const double stress = std::clamp(reached / options_.pressure, 0.0, 1.0);
   // The ratio falls roughly exponentially: progress on a log scale from the first check.
   double settling = 0.0;
@@ -87,7 +129,14 @@ std::string ConsolidationStage::report(const Simulation& sim) const {
   // + 0.0: a stress of -0 (no contact on a wall) prints as 0.
   os << "wall stresses x " << pair_stress(sim.boundary(), kPairX, t) + 0.0 << " Pa, y "
      << pair_stress(sim.boundary(), kPairY, t) + 0.0 << " Pa (target " << options_.pressure
-     << " Pa +- " << options_.tolerance * 100.0 << "%), unbalanced force ratio ";
+     << " Pa +- " << options_.tolerance * 100.0 << "%";
+  if (options_.path != ConsolidationPath::Isotropic) os << " on y";
+  os << ")";
+  if (options_.path == ConsolidationPath::K0) os << ", s3/s1 K0 " << stress_ratio(sim);
+  if (options_.path == ConsolidationPath::Ratio)
+    os << ", s3/s1 " << stress_ratio(sim) << " (target " << options_.ratio << " +- "
+       << options_.tolerance * 100.0 << "%)";
+  os << ", unbalanced force ratio ";
   if (last_ufr_ >= 0.0)
     os << last_ufr_;
   else

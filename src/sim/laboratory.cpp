@@ -35,9 +35,33 @@ const char* drainage_name(Drainage d) {
   return "?";
 }
 
+const char* shear_path_name(ShearPath path) {
+  switch (path) {
+    case ShearPath::Compression:
+      return "compression";
+    case ShearPath::Extension:
+      return "extension";
+    case ShearPath::ConstantMean:
+      return "constant_p";
+  }
+  return "?";
+}
+
+bool shear_path_from_name(const std::string& name, ShearPath& path) {
+  for (ShearPath p : {ShearPath::Compression, ShearPath::Extension, ShearPath::ConstantMean})
+    if (name == shear_path_name(p)) {
+      path = p;
+      return true;
+    }
+  return false;
+}
+
 double axial_rate_in_force(const Simulation& sim) {
   const bool stage_shears = dynamic_cast<const ShearStage*>(sim.stage()) != nullptr;
-  return sim.lab().shearing || stage_shears ? sim.lab().axial_rate : 0.0;
+  if (!sim.lab().shearing && !stage_shears) return 0.0;
+  // The magnitude is state (the inertial cap's); extension unloads the axis.
+  return sim.lab().shear_path == ShearPath::Extension ? -sim.lab().axial_rate
+                                                      : sim.lab().axial_rate;
 }
 
 double mean_particle_size(const Simulation& sim) {

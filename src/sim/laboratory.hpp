@@ -11,6 +11,7 @@
 #include "boundary/servo.hpp"
 #include "fluid/pore_network.hpp"
 #include "sim/component.hpp"
+#include "sim/stress_path.hpp"
 
 namespace polydem {
 
@@ -21,10 +22,28 @@ class Simulation;
 enum class Drainage { Drained, ConstantVolume, Cylinder };
 const char* drainage_name(Drainage d);
 
+// The stress path of a shear (sim/stress_path.hpp): axial compression at a constant lateral
+// stress (or the drainage's lateral rule), axial extension (the axial faces move apart at the
+// rate, the lateral rule as in compression), or compression at a constant mean stress
+// p = (s_axial + s_lateral)/2 (drained: the lateral target 2 p0 - s_axial).
+enum class ShearPath { Compression, Extension, ConstantMean };
+const char* shear_path_name(ShearPath path);  // "compression", "extension", "constant_p"
+// The path of a name; false for an unknown one.
+bool shear_path_from_name(const std::string& name, ShearPath& path);
+
+// The consolidation paths: both axes at P; the axial one at P with the lateral faces still
+// (zero lateral strain, K0); the axial one at P with the lateral stress at K times the axial.
+enum class ConsolidationPath { Isotropic, K0, Ratio };
+// A held stress ratio s3/s1: in (0, 1] (the axial stress the major one). Empty when it is.
+std::string stress_ratio_problem(double ratio);
+
 // Lab state. Every field is state: a restart must save and restore all of them.
 struct Laboratory {
   Drainage drainage = Drainage::Drained;  // mode for the next shear (`drained`, `undrained`)
   double consolidation_pressure = -1.0;   // Pa, of the last `consolidate`; < 0: none yet
+  // s3/s1 the last `consolidate` ended at: 1 isotropic, K of `ratio K`, the measured K0 of
+  // `k0`. A drained shear's default lateral stress is consolidation_ratio * P.
+  double consolidation_ratio = 1.0;
 
   // The current or last shear. Strains are measured from height0/width0/area0.
   bool sheared = false;  // a shear has started since the walls were made
@@ -33,6 +52,9 @@ struct Laboratory {
   // state after any step is one a restart reads back: a shear is running or it has ended.
   bool shearing = false;
   Drainage shear_drainage = Drainage::Drained;
+  ShearPath shear_path = ShearPath::Compression;
+  // The mean wall stress (s_axial + s_lateral)/2 at the start of a constant_p shear (Pa).
+  double mean_stress0 = 0.0;
   double shear_rate = 0.0;  // axial strain rate R (1/s)
   // `inertial I` of the shear: the axial rate is capped so that the inertial number stays at
   // I (0: no cap); and the axial strain rate in force (1/s): R, or less under the cap.
@@ -90,7 +112,9 @@ ServoSettings make_servo(const Simulation& sim, double alpha, double max_speed);
 constexpr long kDefaultConsolidationHold = 5000;
 
 struct ConsolidationOptions {
-  double pressure = 0.0;    // target isotropic stress P (Pa)
+  double pressure = 0.0;  // target isotropic (or, on the other paths, axial) stress P (Pa)
+  ConsolidationPath path = ConsolidationPath::Isotropic;
+  double ratio = 1.0;       // K of ConsolidationPath::Ratio
   double tolerance = 0.01;  // |sigma_pair - P| <= tolerance * P on both pairs
   double ufr_limit = 0.01;  // unbalanced force ratio below this
   int checks_needed = 3;    // consecutive passing checks
@@ -101,7 +125,10 @@ struct ConsolidationOptions {
   double max_speed = -1.0;  // m/s; <= 0: the default cap
 };
 
-// Isotropic consolidation: both pairs servo at P until the stresses are within the tolerance
+// Consolidation: isotropic, both pairs servo at P; K0, the axial pair servo at P with the
+// lateral faces still; ratio, the axial pair at P and the lateral at K times the axial stress
+// (sim/stress_path.hpp). It goes on until the stresses are within the tolerance (isotropic:
+// both at P; K0: the axial; ratio: the axial at P and s3/s1 within tolerance * K of K)
 // and the unbalanced force ratio below its limit on `checks_needed` consecutive checks; then
 // the walls stop and are held still for `hold_steps` steps, during which every check must still
 // pass (a sample that is still moving, or walls that were still pushing, relaxes out of the
@@ -125,13 +152,17 @@ public:
   bool holding() const { return hold_start_ >= 0; }
   // Times the hold failed and the servo resumed.
   int restarts() const { return restarts_; }
-  // "wall stresses 199.1e3 / 201.3e3 Pa (target 200e3 +- 1%), unbalanced force ratio 0.02"
+  // "wall stresses 199.1e3 / 201.3e3 Pa (target 200e3 +- 1%), unbalanced force ratio 0.02";
+  // K0 and ratio paths add "s3/s1 K0 0.52" or "s3/s1 0.5 (target 0.5 +- 1%)".
   std::string report(const Simulation& sim) const;
   double max_speed() const { return servo_.max_speed; }
+  // The lateral over the axial wall stress now (0 without an axial stress).
+  static double stress_ratio(const Simulation& sim);
 
 private:
   bool stresses_within_tolerance(const Simulation& sim) const;
   ConsolidationOptions options_;
+  std::array<AxisControl, 2> axes_;  // the control of the x and y pairs
   Measure ufr_;
   ServoSettings servo_;
   int passed_ = 0;
@@ -155,6 +186,7 @@ struct ShearOptions {
   double rate = 0.0;    // axial strain rate R (1/s) on the initial height
   double strain = 0.0;  // final axial strain S
   Drainage drainage = Drainage::Drained;
+  ShearPath path = ShearPath::Compression;
   double sigma3 = 0.0;  // lateral stress of a drained shear (Pa)
   double alpha = kDefaultServoAlpha;
   double max_speed = -1.0;  // lateral servo cap (m/s); <= 0: the default cap
@@ -169,12 +201,15 @@ struct ShearOptions {
   bool resume_ended = false;
 };
 
-// Axial strain of the walls since the start of the last shear, (H0 - H) / H0; 0 before any.
+// Axial strain of the walls since the start of the last shear, (H0 - H) / H0; 0 before any
+// (negative in extension).
 double shear_axial_strain(const Simulation& sim);
+// How far the last shear has gone along its path: the axial strain, its magnitude in extension.
+double shear_path_strain(const Simulation& sim);
 
-// The axial strain rate in force (1/s): that of the shear stage that runs (also on the step
-// that ends it, whose thermo row and dumps show the rate the step was sheared at) or of a shear
-// saved while it ran; 0 otherwise.
+// The axial strain rate in force (1/s, negative in extension): that of the shear stage that
+// runs (also on the step that ends it, whose thermo row and dumps show the rate the step was
+// sheared at) or of a shear saved while it ran; 0 otherwise.
 double axial_rate_in_force(const Simulation& sim);
 
 // The options of the shear recorded in sim.lab(), for `shear resume`: to its target, or with

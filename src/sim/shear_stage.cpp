@@ -18,8 +18,13 @@ ShearStage::ShearStage(ShearOptions options, Measure mean_stress)
     : options_(options), mean_stress_(std::move(mean_stress)) {
   if (!(options_.rate > 0.0)) throw Error("rate must be positive");
   if (!(options_.strain > 0.0) || options_.strain >= 1.0) throw Error("strain must be in (0, 1)");
-  if (options_.drainage == Drainage::Drained && !(options_.sigma3 > 0.0))
+  if (options_.drainage == Drainage::Drained && options_.path != ShearPath::ConstantMean &&
+      !(options_.sigma3 > 0.0))
     throw Error("sigma3 must be positive for a drained shear");
+  if (options_.path == ShearPath::ConstantMean && options_.drainage != Drainage::Drained)
+    throw Error(
+        "path constant_p is a drained path (undrained, the volume, not the mean stress, is "
+        "held): give `drained` first");
   if (!(options_.max_inertial >= 0.0) || !std::isfinite(options_.max_inertial))
     throw Error("the inertial cap must be 0 (none) or positive and finite (got " +
                 value_text(options_.max_inertial) + ")");
@@ -63,6 +68,11 @@ double shear_axial_strain(const Simulation& sim) {
   return h0 > 0.0 ? (h0 - sim.boundary().height()) / h0 : 0.0;
 }
 
+double shear_path_strain(const Simulation& sim) {
+  const double ea = shear_axial_strain(sim);
+  return sim.lab().shear_path == ShearPath::Extension ? -ea : ea;
+}
+
 ShearOptions resume_options(const Simulation& sim, double strain) {
   const Laboratory& lab = sim.lab();
   const bool ended = !lab.shearing && lab.sheared && lab.shear_end_height > 0.0;
@@ -78,6 +88,7 @@ ShearOptions resume_options(const Simulation& sim, double strain) {
   options.rate = lab.shear_rate;
   options.strain = lab.shear_strain;
   options.drainage = lab.shear_drainage;
+  options.path = lab.shear_path;
   options.sigma3 = lab.sigma3;
   options.max_speed = lab.shear_max_speed;
   options.max_inertial = lab.shear_max_inertial;
@@ -85,7 +96,7 @@ ShearOptions resume_options(const Simulation& sim, double strain) {
   options.resume_ended = ended;
   if (strain > 0.0) {
     if (!sim.boundary().present()) throw Error("shear resume: no walls");
-    const double reached = shear_axial_strain(sim);
+    const double reached = shear_path_strain(sim);
     if (!(strain < 1.0))
       throw Error("shear resume: strain must be below 1 (got " + value_text(strain) + ")");
     if (!(strain > reached))
@@ -134,16 +145,30 @@ void ShearStage::setup(Simulation& sim) {
         " Pa): consolidate it first (consolidate P), or read the restart of a "
         "consolidated sample");
   }
+  if (options_.path == ShearPath::ConstantMean && !(lateral_contact_stress > 0.0))
+    throw Error(
+        "a constant_p shear needs a sample that presses on its walls (the lateral contact "
+        "stress is " +
+        value_text(lateral_contact_stress == 0.0 ? 0.0 : lateral_contact_stress) +
+        " Pa): consolidate it first");
   lab.sheared = true;
   lab.shearing = true;
   lab.shear_drainage = options_.drainage;
+  lab.shear_path = options_.path;
+  // p0 of a constant_p shear: the walls' mean stress at the start.
+  lab.mean_stress0 =
+      options_.path == ShearPath::ConstantMean
+          ? 0.5 * (lateral_contact_stress + pair_stress(sim.boundary(), kPairY, sim.thickness()))
+          : 0.0;
   lab.shear_rate = options_.rate;
   lab.shear_strain = options_.strain;
   lab.shear_max_speed = options_.max_speed;
   lab.shear_max_inertial = options_.max_inertial;
   // The lateral target: sigma3 drained; the total lateral stress at the start (contacts plus the
   // pore water at u0) for the cylinder method.
+  // (constant_p: the lateral stress of the start, where its target begins.)
   lab.sigma3 = options_.drainage == Drainage::Drained ? options_.sigma3 : 0.0;
+  if (options_.path == ShearPath::ConstantMean) lab.sigma3 = lateral_contact_stress;
   if (options_.drainage == Drainage::Cylinder) {
     const PorePressure* water = sim.find_force<PorePressure>();
     if (!water) throw Error("a cylinder shear needs its pore network (prepare_shear)");
@@ -159,20 +184,29 @@ void ShearStage::setup(Simulation& sim) {
   set_wall_velocities(sim);
 }
 
+namespace {
+// The lateral control of a drained shear: sigma3, or 2 p0 - s_axial on the constant_p path.
+AxisControl drained_lateral(const Laboratory& lab) {
+  if (lab.shear_path == ShearPath::ConstantMean)
+    return AxisControl::coupled(Coupling::ConstantMean, lab.mean_stress0);
+  return AxisControl::stress(lab.sigma3);
+}
+}  // namespace
+
 void ShearStage::set_wall_velocities(Simulation& sim) {
   Boundary& w = sim.boundary();
-  // Each of the top and bottom walls at half the axial rate in force times H0, inwards.
-  const double axial_speed = 0.5 * sim.lab().axial_rate * sim.lab().height0;
-  set_pair_outward_speed(w, kPairY, -axial_speed);
+  Laboratory& lab = sim.lab();
+  // Each of the top and bottom walls at half the axial rate in force times H0, inwards (outwards
+  // in extension).
+  const double axial_rate =
+      lab.shear_path == ShearPath::Extension ? -lab.axial_rate : lab.axial_rate;
+  drive_axis(w, kPairY, AxisControl::strain_rate(axial_rate, lab.height0), servo_);
   // Constant volume: the width of the next step follows from the next height, W' = A0 / H'.
   const double dt = servo_.dt;
-  const double next_height = w.extent_after(kPairY, dt);
-  const double keep_area = 0.5 * (w.area() / next_height - w.width()) / dt;
   switch (options_.drainage) {
     case Drainage::ConstantVolume: {
-      const double next_width = sim.lab().area0 / next_height;
-      const double keep_area = 0.5 * (next_width - w.width()) / dt;
-      const PoreNetworkSettings& water = sim.lab().cylinder;
+      const double keep_area = constant_area_speed(w, lab.area0, dt);
+      const PoreNetworkSettings& water = lab.cylinder;
       if (!water.cavitates()) {
         set_pair_outward_speed(w, kPairX, keep_area);
         return;
@@ -181,11 +215,12 @@ void ShearStage::set_wall_velocities(Simulation& sim) {
       // effective stress cannot exceed s3'(start) + u0 - PV (u = s3'(start) - s3' stops at
       // PV - u0). Past it the sample dilates at that stress, the volume beyond A0 being vapour,
       // and it contracts back at that stress, until the vapour is gone and the area is A0 again.
-      const double cap = sim.lab().lateral_stress0 + water.u0 - water.vapour_pressure;
-      const double outward = servo_pair(w, kPairX, cap, servo_, &sim.lab().servo_integral);
+      const double cap = lab.lateral_stress0 + water.u0 - water.vapour_pressure;
+      const double outward =
+          drive_axis(w, kPairX, AxisControl::stress(cap), servo_, 0.0, &lab.servo_integral);
       if (outward <= keep_area) {
         set_pair_outward_speed(w, kPairX, keep_area);
-        sim.lab().servo_integral = 0.0;
+        lab.servo_integral = 0.0;
       }
       return;
     }
@@ -201,17 +236,20 @@ void ShearStage::set_wall_velocities(Simulation& sim) {
       // the skeleton and the water's own compressibility change. All of it is a function of the
       // current state (restarts continue bit-identically).
       // The network's reading at the positions of the contacts' (sim/pore_pressure.hpp).
+      const double keep_area = constant_area_speed(w, w.area(), dt);
       const PorePressure::ServoReading water = sim.find_force<PorePressure>()->servo_reading();
       servo_.water_stiffness[kPairX] =
           water.sealed_stiffness[kLeft] + water.sealed_stiffness[kRight];
-      const double effective_target = sim.lab().sigma3 - water.mean_pressure;
-      servo_pair(w, kPairX, effective_target, servo_, &sim.lab().servo_integral, keep_area);
+      const double effective_target = lab.sigma3 - water.mean_pressure;
+      drive_axis(w, kPairX, AxisControl::stress(effective_target), servo_, 0.0, &lab.servo_integral,
+                 keep_area);
       return;
     }
     case Drainage::Drained:
       break;
   }
-  servo_pair(w, kPairX, sim.lab().sigma3, servo_, &sim.lab().servo_integral);
+  drive_axis(w, kPairX, drained_lateral(lab), servo_, pair_stress(w, kPairY, sim.thickness()),
+             &lab.servo_integral);
 }
 
 void ShearStage::end_of_step(Simulation& sim) {
@@ -232,18 +270,18 @@ void ShearStage::end_of_step(Simulation& sim) {
 }
 
 bool ShearStage::finished(const Simulation& sim) const {
-  return shear_axial_strain(sim) >= options_.strain;  // 0 before a shear, and strain > 0
+  return shear_path_strain(sim) >= options_.strain;  // 0 before a shear, and strain > 0
 }
 
 double ShearStage::progress(const Simulation& sim) const {
-  return std::clamp(shear_axial_strain(sim) / options_.strain, 0.0, 1.0);
+  return std::clamp(shear_path_strain(sim) / options_.strain, 0.0, 1.0);
 }
 
 double ShearStage::steps_left(const Simulation& sim) const {
   const double rate = sim.lab().axial_rate;  // in force: R, or less under the inertial cap
   const double dt = sim.timestep();
   if (!(rate > 0.0) || !(dt > 0.0)) return -1.0;
-  return std::max(0.0, options_.strain - shear_axial_strain(sim)) / (rate * dt);
+  return std::max(0.0, options_.strain - shear_path_strain(sim)) / (rate * dt);
 }
 
 }  // namespace polydem

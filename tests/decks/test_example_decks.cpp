@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include "run_polydem.hpp"
@@ -199,4 +200,113 @@ TEST(ExampleDecks, CavitationDeckRunsBothMethodsAsWrittenOnASmallSample) {
     EXPECT_NE(table.front().find("cavfrac"), std::string::npos) << method;
     EXPECT_NE(table.front().find("vapour"), std::string::npos) << method;
   }
+}
+
+namespace {
+// The columns of a plain thermo table (thermo_modify table): name -> values, for the rows whose
+// stage is `stage` (empty: every row).
+std::map<std::string, std::vector<double>> table_columns(const fs::path& file,
+                                                         const std::string& stage = "") {
+  std::map<std::string, std::vector<double>> columns;
+  const auto lines = lines_of(read_text(file));
+  if (lines.empty()) return columns;
+  std::vector<std::string> names;
+  {
+    std::istringstream header(lines.front());
+    std::string name;
+    while (header >> name) names.push_back(name);
+  }
+  for (std::size_t k = 1; k < lines.size(); ++k) {
+    std::istringstream words(lines[k]);
+    std::vector<std::string> row;
+    std::string w;
+    while (words >> w) row.push_back(w);
+    if (row.size() != names.size()) continue;
+    bool keep = stage.empty();
+    for (std::size_t c = 0; c < names.size(); ++c)
+      if (names[c] == "stage") keep = keep || row[c] == stage;
+    if (!keep) continue;
+    for (std::size_t c = 0; c < names.size(); ++c)
+      if (names[c] != "stage") columns[names[c]].push_back(std::stod(row[c]));
+  }
+  return columns;
+}
+}  // namespace
+
+// examples/paths/in.k0 as written on 100 grains: the lateral walls never move (the width column
+// is one number), the axial stress ends at P and the deck prints K0 = wxx / wyy below 1.
+TEST(ExampleDecks, PathsK0DeckHoldsTheWidthAndPrintsK0) {
+  const ScratchDirectory scratch;
+  const fs::path& dir = scratch;
+  copy_example("biaxial", dir);
+  copy_example("paths", dir);
+  const fs::path run_dir = dir / "paths";
+  const auto r = run_polydem({"-in", "in.k0", "-log", "none", "-var", "n", "100"}, run_dir);
+  expect_clean_exit(r);
+  EXPECT_NE(r.out.find(", s3/s1 K0 "), std::string::npos) << r.out;
+  const auto at = r.out.find("K0 = ");
+  ASSERT_NE(at, std::string::npos);
+  const double k0 = std::stod(r.out.substr(at + 5));
+  EXPECT_GT(k0, 0.1);
+  EXPECT_LT(k0, 1.0);
+  auto k0_rows = table_columns(run_dir / "out/k0_line.txt", "consolidate");
+  const auto& width = k0_rows["width"];
+  ASSERT_GT(width.size(), 3u);
+  const double w_k0 = width.back();
+  const auto& wyy = k0_rows["wyy"];
+  EXPECT_NEAR(wyy.back() / 400e3, 1.0, 0.01);
+  // The rows of the k0 stage: from its first row on, the width is the same number.
+  std::size_t same = 0;
+  for (std::size_t k = width.size(); k-- > 0 && width[k] == w_k0;) ++same;
+  EXPECT_GT(same, 3u);
+}
+
+// examples/paths/in.constant_p to 2% on 100 grains: the walls' mean stress pb within 1% of its
+// start on every row after 0.1% of strain.
+TEST(ExampleDecks, PathsConstantPDeckHoldsTheMeanWallStress) {
+  const ScratchDirectory scratch;
+  const fs::path& dir = scratch;
+  copy_example("biaxial", dir);
+  copy_example("paths", dir);
+  const fs::path run_dir = dir / "paths";
+  const auto r = run_polydem(
+      {"-in", "in.constant_p", "-log", "none", "-var", "n", "100", "-var", "strain", "0.02"},
+      run_dir);
+  expect_clean_exit(r);
+  EXPECT_NE(r.out.find("sheared (drained, constant_p) to axial strain"), std::string::npos);
+  auto rows = table_columns(run_dir / "out/constant_p.txt", "shear");
+  const auto& ea = rows["ea"];
+  const auto& pb = rows["pb"];
+  ASSERT_GT(ea.size(), 5u);
+  const double p0 = pb.front();
+  for (std::size_t k = 0; k < ea.size(); ++k)
+    if (ea[k] > 0.001) EXPECT_NEAR(pb[k] / p0, 1.0, 0.01) << "row " << k << " ea " << ea[k];
+  EXPECT_GE(ea.back(), 0.02);
+  EXPECT_GT(rows["qb"].back(), 0.3 * p0);
+}
+
+// examples/paths/in.extension to 2% on 100 grains: ea falls to -2% with the lateral stress held,
+// then the same sample in compression; both print q/p.
+TEST(ExampleDecks, PathsExtensionDeckUnloadsTheAxisAndComparesWithCompression) {
+  const ScratchDirectory scratch;
+  const fs::path& dir = scratch;
+  copy_example("biaxial", dir);
+  copy_example("paths", dir);
+  const fs::path run_dir = dir / "paths";
+  const auto r = run_polydem(
+      {"-in", "in.extension", "-log", "none", "-var", "n", "100", "-var", "strain", "0.02"},
+      run_dir);
+  expect_clean_exit(r);
+  EXPECT_NE(r.out.find("extension: q/p = "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("compression: q/p = "), std::string::npos);
+  auto ext = table_columns(run_dir / "out/extension.txt", "shear");
+  ASSERT_GT(ext["ea"].size(), 3u);
+  EXPECT_LE(ext["ea"].back(), -0.02);
+  EXPECT_LT(ext["erate"].back(), 0.0);
+  for (std::size_t k = 0; k < ext["ea"].size(); ++k)
+    if (ext["ea"][k] < -0.001) EXPECT_NEAR(ext["wxx"][k] / 200e3, 1.0, 0.02);
+  EXPECT_LT(ext["wyy"].back(), ext["wxx"].back()) << "the axial stress unloaded";
+  auto comp = table_columns(run_dir / "out/compression.txt", "shear");
+  ASSERT_FALSE(comp["ea"].empty());
+  EXPECT_GE(comp["ea"].back(), 0.02);
 }

@@ -1,4 +1,4 @@
-// consolidate P [tol T] [friction MU] [max_steps N] [ufr U] [vmax V] [hold N]
+// consolidate P [k0 | ratio K] [tol T] [friction MU] [max_steps N] [ufr U] [vmax V] [hold N]
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -20,7 +20,8 @@ namespace polydem::script {
 namespace {
 
 constexpr const char* kUsage =
-    "consolidate P [tol T] [friction MU] [max_steps N] [ufr U] [vmax V] [hold N]";
+    "consolidate P [k0 | ratio K] [tol T] [friction MU] [max_steps N] [ufr U] [vmax V] "
+    "[hold N]";
 
 // Restores the interparticle friction when consolidation ends, also by an error.
 struct FrictionOverride {
@@ -66,9 +67,26 @@ void consolidate_command(Context& ctx, const Args& args) {
   require_args(args, 1, kUsage);
   ConsolidationOptions options;
   options.pressure = parse_number(args[0], "P");
-  const Keywords kw(
-      args, 1,
-      {{"tol", 1}, {"friction", 1}, {"max_steps", 1}, {"ufr", 1}, {"vmax", 1}, {"hold", 1}});
+  const Keywords kw(args, 1,
+                    {{"k0", 0},
+                     {"ratio", 1},
+                     {"tol", 1},
+                     {"friction", 1},
+                     {"max_steps", 1},
+                     {"ufr", 1},
+                     {"vmax", 1},
+                     {"hold", 1}});
+  if (kw.has("k0") && kw.has("ratio"))
+    throw Error(
+        "k0 and ratio exclude each other: k0 holds the lateral walls still, ratio K "
+        "holds s3/s1 at K");
+  if (kw.has("k0")) options.path = ConsolidationPath::K0;
+  if (kw.has("ratio")) {
+    options.path = ConsolidationPath::Ratio;
+    options.ratio = kw.number("ratio", 1.0);
+    const std::string problem = stress_ratio_problem(options.ratio);
+    if (!problem.empty()) throw Error("ratio K: " + problem);
+  }
   options.tolerance = kw.number("tol", 0.01);
   options.ufr_limit = kw.number("ufr", 0.01);
   options.max_speed = kw.number("vmax", -1.0);
@@ -114,13 +132,26 @@ void consolidate_command(Context& ctx, const Args& args) {
     throw Error(os.str());
   }
   sim.lab().consolidation_pressure = options.pressure;
+  // s3/s1 at the end: what a drained shear's default lateral stress follows.
+  switch (options.path) {
+    case ConsolidationPath::Isotropic:
+      sim.lab().consolidation_ratio = 1.0;
+      break;
+    case ConsolidationPath::K0:
+      sim.lab().consolidation_ratio = ConsolidationStage::stress_ratio(sim);
+      break;
+    case ConsolidationPath::Ratio:
+      sim.lab().consolidation_ratio = options.ratio;
+      break;
+  }
   ctx.log.line("consolidated: " + stage.report(sim));
 }
 
 }  // namespace
 
 void register_command_consolidate(Registry& registry) {
-  registry.add({"consolidate", "isotropic consolidation by servo walls", consolidate_command});
+  registry.add({"consolidate", "isotropic, K0 or anisotropic consolidation by servo walls",
+                consolidate_command});
 }
 
 }  // namespace polydem::script

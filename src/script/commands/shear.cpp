@@ -1,4 +1,5 @@
-// shear axial rate R strain S [sigma3 P] [vmax V] [inertial I] | shear resume [strain S]
+// shear axial rate R strain S [path compression|extension|constant_p] [sigma3 P] [vmax V]
+//   [inertial I] | shear resume [strain S]
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -20,7 +21,8 @@ namespace polydem::script {
 namespace {
 
 constexpr const char* kUsage =
-    "shear axial rate R strain S [sigma3 P] [vmax V] [inertial I] | shear resume [strain S]";
+    "shear axial rate R strain S [path compression|extension|constant_p] [sigma3 P] [vmax V] "
+    "[inertial I] | shear resume [strain S]";
 
 // Stops the walls and ends the shear state when the run ends, also by an error.
 struct ShearScope {
@@ -42,8 +44,9 @@ ShearOptions parse_shear(Context& ctx, const Args& args) {
     return resume_options(ctx.sim, strain);
   }
   if (args[0] != "axial") throw Error("expected 'axial' or 'resume', got '" + args[0] + "'");
-  const Keywords kw(args, 1,
-                    {{"rate", 1}, {"strain", 1}, {"sigma3", 1}, {"vmax", 1}, {"inertial", 1}});
+  const Keywords kw(
+      args, 1,
+      {{"rate", 1}, {"strain", 1}, {"path", 1}, {"sigma3", 1}, {"vmax", 1}, {"inertial", 1}});
   if (!kw.has("rate")) throw Error("'rate' is required: " + std::string(kUsage));
   if (!kw.has("strain")) throw Error("'strain' is required: " + std::string(kUsage));
   Simulation& sim = ctx.sim;
@@ -51,14 +54,31 @@ ShearOptions parse_shear(Context& ctx, const Args& args) {
   options.rate = kw.number("rate", 0.0);
   options.strain = kw.number("strain", 0.0);
   options.drainage = sim.lab().drainage;
+  if (kw.has("path")) {
+    const std::string path = kw.word("path", "");
+    if (!shear_path_from_name(path, options.path))
+      throw Error("unknown path '" + path + "': compression, extension or constant_p");
+  }
+  if (options.path == ShearPath::ConstantMean && options.drainage != Drainage::Drained)
+    throw Error(std::string("path constant_p is a drained path (the shear would be ") +
+                drainage_name(options.drainage) +
+                ", which holds the volume, not the mean stress): give `drained` first");
+  if (options.path == ShearPath::ConstantMean && kw.has("sigma3"))
+    throw Error(
+        "'sigma3' has no meaning on path constant_p (the lateral stress follows 2 p0 - s_axial "
+        "from the mean stress p0 of the start): remove it");
   options.max_speed = kw.number("vmax", -1.0);
   if (kw.has("vmax") && !(options.max_speed > 0.0)) throw Error("vmax must be positive");
   options.max_inertial = kw.number("inertial", 0.0);
   if (kw.has("inertial") && !(options.max_inertial > 0.0 && std::isfinite(options.max_inertial)))
     throw Error("inertial I: the cap on the inertial number must be positive and finite (got " +
                 polydem::value_text(options.max_inertial) + ")");
-  if (options.drainage == Drainage::Drained) {
-    options.sigma3 = kw.number("sigma3", sim.lab().consolidation_pressure);
+  if (options.path == ShearPath::ConstantMean) {
+    // The lateral target follows the axial stress from the start's mean stress.
+  } else if (options.drainage == Drainage::Drained) {
+    // The consolidation's lateral stress: P, or K P after a k0 or ratio consolidation.
+    options.sigma3 =
+        kw.number("sigma3", sim.lab().consolidation_pressure * sim.lab().consolidation_ratio);
     if (kw.has("sigma3") && !(options.sigma3 > 0.0))
       throw Error("sigma3 must be positive (got " + polydem::value_text(options.sigma3) + ")");
     if (!(options.sigma3 > 0.0))
@@ -115,7 +135,7 @@ void shear_command(Context& ctx, const Args& args) {
       sim.remove_force(PorePressure::kKind);
     throw;
   }
-  const double done = options.resume ? shear_axial_strain(sim) : 0.0;
+  const double done = options.resume ? shear_path_strain(sim) : 0.0;
   // Under the inertial cap the rate may fall to its floor.
   const double slowest =
       options.max_inertial > 0.0 ? kInertialRateFloor * options.rate : options.rate;
@@ -128,8 +148,9 @@ void shear_command(Context& ctx, const Args& args) {
     sim.run(max_steps, &stage);
   }
   std::ostringstream os;
-  os << "sheared (" << drainage_name(options.drainage) << ") to axial strain "
-     << shear_axial_strain(sim);
+  os << "sheared (" << drainage_name(options.drainage);
+  if (options.path != ShearPath::Compression) os << ", " << shear_path_name(options.path);
+  os << ") to axial strain " << shear_axial_strain(sim);
   ctx.log.line(os.str());
   if (stage.cap_checks() > 0) {
     std::ostringstream cap;
