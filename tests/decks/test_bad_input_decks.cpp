@@ -39,9 +39,10 @@ TEST(BadInputDecks, TypoInAKeywordStopsAtItsLineNamingTheCommandAndTheWord) {
   polydem_test::copy_from_source({"tests/decks/data/in.bad_keyword"}, dir);
   ProcessResult result = run_polydem({"-in", "in.bad_keyword"}, dir);
   // The shared keyword parser names the command and the misspelt word.
-  expect_clean_error(result,
-                     R"(in\.bad_keyword:6: shear: unknown keyword 'strian' )"
-                     R"(\(available: rate, strain, sigma3, vmax, inertial; did you mean 'strain'\?\))");
+  expect_clean_error(
+      result,
+      R"(in\.bad_keyword:6: shear: unknown keyword 'strian' )"
+      R"(\(available: rate, strain, path, sigma3, vmax, inertial; did you mean 'strain'\?\))");
   EXPECT_NE(result.out.find("starting\n"), std::string::npos);
   EXPECT_EQ(result.out.find("never reached"), std::string::npos);
   EXPECT_NE(polydem_test::read_text(dir / "log.polydem").find("ERROR: in.bad_keyword:6: "),
