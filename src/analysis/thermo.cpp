@@ -87,6 +87,11 @@ const std::map<std::string, Getter>& getters() {
          return axial > 0.0 ? pair_stress(b, kPairX, s.thickness()) / axial : 0.0;
        }},
       {"inertial", [](const Simulation& s) { return inertial_number(s); }},
+      // The cyclic test (sim/laboratory.hpp): cycles since its start, the phase in the cycle,
+      // the cycle count at which the liquefaction criterion was reached (0: not reached).
+      {"cycle", [](const Simulation& s) { return cycles_done(s); }},
+      {"phase", [](const Simulation& s) { return cycle_phase(s); }},
+      {"ncycliq", [](const Simulation& s) { return s.lab().cyclic.cycles_to_criterion; }},
       // The axial strain rate in force (1/s; 0 when no shear runs).
       {"erate", [](const Simulation& s) { return axial_rate_in_force(s); }},
       {"ac", [](const Simulation& s) { return contact_fabric_anisotropy(s); }},

@@ -30,6 +30,87 @@ Drainage read_drainage(const RestartGroup& g, const std::string& name) {
   g.fail(name, "unknown drainage mode '" + text + "'");
 }
 
+// The cyclic record (sim/laboratory.hpp, CyclicRecord) as one row of doubles, in this order.
+constexpr std::size_t kCyclicValues = 20;
+
+std::vector<double> cyclic_values(const CyclicRecord& c) {
+  return {c.running ? 1.0 : 0.0,
+          c.strain_controlled ? 1.0 : 0.0,
+          c.q_mean,
+          c.q_amp,
+          c.strain_amp,
+          c.period,
+          static_cast<double>(c.cycles),
+          c.ru_limit,
+          c.da_limit,
+          c.start_time,
+          c.mean_stress0,
+          c.max_speed,
+          c.max_inertial,
+          c.speed_cap,
+          c.axial_integral,
+          static_cast<double>(c.extremes_cycle),
+          c.ea_min,
+          c.ea_max,
+          c.cycles_to_criterion,
+          static_cast<double>(c.criterion)};
+}
+
+// Finite values; flags 0 or 1; whole counts; a running test with a period and cycles (the
+// ranges of `cyclic`).
+CyclicRecord read_cyclic(const RestartGroup& g) {
+  const std::vector<double> v = g.get_doubles("cyclic", kCyclicValues);
+  for (double x : v)
+    if (!std::isfinite(x)) g.fail("cyclic", "must be finite (got " + value_text(x) + ")");
+  const auto whole = [](double x, double lo, double hi) {
+    return x >= lo && x <= hi && x == std::floor(x);
+  };
+  if (!whole(v[0], 0, 1) || !whole(v[1], 0, 1))
+    g.fail("cyclic", "the running and strain-controlled flags must be 0 or 1");
+  if (!whole(v[6], 0, kMaxRemeshEvery) || !whole(v[15], -1, kMaxRemeshEvery) || !whole(v[19], 0, 2))
+    g.fail("cyclic",
+           "the cycles, the extremes' cycle and the criterion must be whole numbers "
+           "in their ranges");
+  CyclicRecord c;
+  c.running = v[0] == 1.0;
+  c.strain_controlled = v[1] == 1.0;
+  c.q_mean = v[2];
+  c.q_amp = v[3];
+  c.strain_amp = v[4];
+  c.period = v[5];
+  c.cycles = static_cast<long>(v[6]);
+  c.ru_limit = v[7];
+  c.da_limit = v[8];
+  c.start_time = v[9];
+  c.mean_stress0 = v[10];
+  c.max_speed = v[11];
+  c.max_inertial = v[12];
+  c.speed_cap = v[13];
+  c.axial_integral = v[14];
+  c.extremes_cycle = static_cast<long>(v[15]);
+  c.ea_min = v[16];
+  c.ea_max = v[17];
+  c.cycles_to_criterion = v[18];
+  c.criterion = static_cast<int>(v[19]);
+  if (c.running) {
+    CyclicOptions o;
+    o.strain_controlled = c.strain_controlled;
+    o.q_mean = c.q_mean;
+    o.q_amp = c.q_amp;
+    o.strain_amp = c.strain_amp;
+    o.period = c.period;
+    o.cycles = c.cycles;
+    o.ru_limit = c.ru_limit;
+    o.da_limit = c.da_limit;
+    o.sigma3 = 1.0;  // the drained lateral stress is sigma3's, checked there
+    const std::string problem = cyclic_options_problem(o);
+    if (!problem.empty()) g.fail("cyclic", problem);
+    if (!(c.max_inertial >= 0.0) || !(c.speed_cap >= 0.0))
+      g.fail("cyclic", "the inertial cap and the speed cap must not be negative");
+  }
+  return c;
+}
+
 void write_laboratory(const Simulation& sim, const RestartGroup& g) {
   const Laboratory& lab = sim.lab();
   g.set_string("drainage", drainage_name(lab.drainage));
@@ -43,6 +124,8 @@ void write_laboratory(const Simulation& sim, const RestartGroup& g) {
   if (lab.shear_path != ShearPath::Compression)
     g.set_string("shear_path", shear_path_name(lab.shear_path));
   if (lab.shear_path == ShearPath::ConstantMean) g.set_double("mean_stress0", lab.mean_stress0);
+  // Written once a cyclic test has started (it has a period), so older decks' files are the same.
+  if (lab.cyclic.period > 0.0) g.set_doubles("cyclic", cyclic_values(lab.cyclic));
   g.set_double("shear_rate", lab.shear_rate);
   g.set_double("shear_strain", lab.shear_strain);
   g.set_double("shear_max_speed", lab.shear_max_speed);
@@ -164,6 +247,8 @@ void check_laboratory(const RestartGroup& g, const Laboratory& lab) {
                          value_text(lab.sigma3) + ")");
   if (lab.shearing && !lab.sheared)
     g.fail("shearing", "a shear runs but none has started (sheared is 0)");
+  if (lab.shearing && lab.cyclic.running)
+    g.fail("cyclic", "a shear and a cyclic test cannot both run");
   if (!(lab.consolidation_ratio > 0.0 && std::isfinite(lab.consolidation_ratio)))
     g.fail("consolidation_ratio",
            "must be positive and finite (got " + value_text(lab.consolidation_ratio) + ")");
@@ -199,6 +284,7 @@ RestartInstall read_laboratory(const RestartGroup& g) {
              "unknown shear path '" + path + "' (compression, extension, constant_p)");
   }
   if (g.has_attribute("mean_stress0")) lab.mean_stress0 = g.get_double("mean_stress0");
+  if (g.has_attribute("cyclic")) lab.cyclic = read_cyclic(g);
   // Added after the first files were written: absent means no resumable shear target.
   if (g.has_attribute("shear_strain")) lab.shear_strain = g.get_double("shear_strain");
   if (g.has_attribute("shear_max_speed")) lab.shear_max_speed = g.get_double("shear_max_speed");

@@ -23,6 +23,8 @@ public:
   // Steps still to go at the pace the stage has now (a shear's rate in force), for the progress
   // line's time left; negative when unknown (the time left then follows the fraction done).
   virtual double steps_left(const Simulation&) const { return -1.0; }
+  // What the progress line adds after the fraction done ("cycle 3.2 of 20"); empty: nothing.
+  virtual std::string progress_note(const Simulation&) const { return {}; }
 };
 
 class Writer {

@@ -68,6 +68,7 @@ void set_drainage(Simulation& sim, Drainage drainage, const PoreNetworkSettings&
                  drainage_name(drainage) +
                  (drainage == Drainage::Cylinder ? " of other water" : ""));
   if (lab.shearing && lab.shear_drainage == Drainage::Cylinder) lab.shearing = false;
+  if (lab.cyclic.running && lab.shear_drainage == Drainage::Cylinder) lab.cyclic.running = false;
 }
 
 std::string prepare_shear(Simulation& sim, const ShearOptions& options) {

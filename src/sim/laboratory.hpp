@@ -37,6 +37,31 @@ enum class ConsolidationPath { Isotropic, K0, Ratio };
 // A held stress ratio s3/s1: in (0, 1] (the axial stress the major one). Empty when it is.
 std::string stress_ratio_problem(double ratio);
 
+// ---- cyclic loading (sim/cyclic_stage.cpp) ----
+
+// What a cyclic test remembers (Laboratory::cyclic): all of it state, saved in restarts.
+struct CyclicRecord {
+  bool running = false;            // a cyclic test has started and not ended
+  bool strain_controlled = false;  // ea = A sin(2 pi t / T); else q = q_mean + q_amp sin(...)
+  double q_mean = 0.0;             // Pa
+  double q_amp = 0.0;              // Pa (csr CSR: 2 CSR p'0)
+  double strain_amp = 0.0;         // A
+  double period = 0.0;             // T (s)
+  long cycles = 0;                 // N
+  double ru_limit = 0.0;           // u / s3'0 of the criterion; 0: none
+  double da_limit = 0.0;           // double-amplitude axial strain of the criterion; 0: none
+  double start_time = 0.0;         // the simulation time at the start (s)
+  double mean_stress0 = 0.0;       // p'0 = (wxx + wyy)/2 at the start (Pa)
+  double max_speed = -1.0;         // vmax of the axial servo (m/s); <= 0: the default cap
+  double max_inertial = 0.0;       // inertial I of the axial servo; 0: none
+  double speed_cap = 0.0;          // the axial servo's cap in force under it (m/s); 0: none yet
+  double axial_integral = 0.0;     // the axial servo's integral term (Pa)
+  long extremes_cycle = -1;        // the cycle ea_min and ea_max are of
+  double ea_min = 0.0, ea_max = 0.0;
+  double cycles_to_criterion = 0.0;  // the cycle count at which the criterion was reached; 0: not
+  int criterion = 0;                 // 0 none, 1 u / s3'0, 2 double-amplitude strain
+};
+
 // Lab state. Every field is state: a restart must save and restore all of them.
 struct Laboratory {
   Drainage drainage = Drainage::Drained;  // mode for the next shear (`drained`, `undrained`)
@@ -79,6 +104,8 @@ struct Laboratory {
   PoreNetworkSettings cylinder;
   // The walls' reservoirs (`drain WALL pressure P | none`), applied to the pore network.
   std::array<Drain, kWallCount> drains{};
+  // The current or last cyclic test (`cyclic`); its strains and u use the reference state above.
+  CyclicRecord cyclic;
 };
 
 // Throws polydem::Error when there is no box (`what`, "the void ratio", needs one), or, for a
@@ -279,6 +306,66 @@ private:
   long cap_checks_ = 0;
   long capped_checks_ = 0;
   long floor_checks_ = 0;
+};
+
+// The lateral faces of a shear or a cyclic test for the next step, by the drainage mode (after
+// the axial faces' velocity is set: constant volume keeps the area of the next step): drained, the
+// servo at the path's target (sigma3, or 2 p0 - s_axial on constant_p); constant volume, the
+// constant-area rule (with cavitation's cap); cylinder, the total lateral stress of the start.
+void drive_lateral(Simulation& sim, Drainage drainage, ServoSettings& servo);
+
+struct CyclicOptions {
+  bool strain_controlled = false;
+  double q_mean = 0.0;      // Pa
+  double q_amp = 0.0;       // Pa; or from csr
+  double csr = 0.0;         // > 0: q_amp = 2 csr p'0 at the start
+  double strain_amp = 0.0;  // A of a strain-controlled test
+  double period = 0.0;      // T (s)
+  long cycles = 20;         // N
+  double ru_limit = 0.95;   // u / s3'0; 0: none
+  double da_limit = 0.05;   // double-amplitude axial strain; 0: none
+  Drainage drainage = Drainage::Drained;
+  double sigma3 = 0.0;  // drained lateral stress (Pa)
+  double alpha = kDefaultServoAlpha;
+  double max_speed = -1.0;  // axial servo cap (m/s); <= 0: the default
+  double max_inertial = 0.0;
+  bool resume = false;  // continue the test recorded in sim.lab().cyclic
+};
+// The problem with a set of options, empty when none.
+std::string cyclic_options_problem(const CyclicOptions& options);
+// The options of the cyclic test recorded in sim.lab() for `cyclic resume`; throws when none runs.
+CyclicOptions resume_cyclic_options(const Simulation& sim);
+// Cycles since the start of the last cyclic test, (t - t0) / T (0 before one), and the phase in
+// the current cycle, its fractional part in [0, 1).
+double cycles_done(const Simulation& sim);
+double cycle_phase(const Simulation& sim);
+
+// Cyclic loading: the axial faces at q(t) = q_mean + q_amp sin(2 pi t / T) above the lateral
+// stress (the servo, coupling Offset) or at ea(t) = A sin(2 pi t / T); the lateral faces by the
+// drainage (drive_lateral); until N cycles or a criterion: u / s3'0 >= ru (undrained), or a
+// double-amplitude axial strain within a cycle >= da. `inertial I` caps the axial servo's speed
+// so that the inertial number stays at I (the particles' mean stress passed in, as the shear's).
+class CyclicStage : public Stage {
+public:
+  using Measure = std::function<double(const Simulation&)>;
+  explicit CyclicStage(CyclicOptions options, Measure mean_stress = {});
+  std::string name() const override { return "cyclic"; }
+  void setup(Simulation& sim) override;
+  void end_of_step(Simulation& sim) override;
+  bool finished(const Simulation& sim) const override;
+  double progress(const Simulation& sim) const override;
+  double steps_left(const Simulation& sim) const override;
+  std::string progress_note(const Simulation& sim) const override;  // "cycle 3.2 of 20"
+  // "undrained constant_volume, q = 0 + 3e4 sin(2 pi t / 0.01) Pa (CSR 0.15): 3.2 cycles; ..."
+  std::string report(const Simulation& sim) const;
+
+private:
+  void set_wall_velocities(Simulation& sim);
+  void update_speed_cap(Simulation& sim);
+  CyclicOptions options_;
+  Measure mean_stress_;
+  ServoSettings servo_;
+  double default_cap_ = 0.0;
 };
 
 }  // namespace polydem

@@ -31,6 +31,8 @@ void Simulation::report_progress(const Stage* stage, long done, long steps, doub
   std::ostringstream os;
   os << (stage ? stage->name() : std::string("run")) << ": step " << step_ << ", "
      << static_cast<int>(100.0 * progress_fraction(stage, done, steps)) << "% done";
+  const std::string note = stage ? stage->progress_note(*this) : std::string();
+  if (!note.empty()) os << ", " << note;
   const double left = time_left(stage, done, steps, elapsed);
   if (left >= 0.0) os << ", about " << format_duration(left) << " left";
   log_->progress(os.str());

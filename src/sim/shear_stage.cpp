@@ -201,9 +201,15 @@ void ShearStage::set_wall_velocities(Simulation& sim) {
   const double axial_rate =
       lab.shear_path == ShearPath::Extension ? -lab.axial_rate : lab.axial_rate;
   drive_axis(w, kPairY, AxisControl::strain_rate(axial_rate, lab.height0), servo_);
+  drive_lateral(sim, options_.drainage, servo_);
+}
+
+void drive_lateral(Simulation& sim, Drainage drainage, ServoSettings& servo) {
+  Boundary& w = sim.boundary();
+  Laboratory& lab = sim.lab();
   // Constant volume: the width of the next step follows from the next height, W' = A0 / H'.
-  const double dt = servo_.dt;
-  switch (options_.drainage) {
+  const double dt = servo.dt;
+  switch (drainage) {
     case Drainage::ConstantVolume: {
       const double keep_area = constant_area_speed(w, lab.area0, dt);
       const PoreNetworkSettings& water = lab.cylinder;
@@ -217,7 +223,7 @@ void ShearStage::set_wall_velocities(Simulation& sim) {
       // and it contracts back at that stress, until the vapour is gone and the area is A0 again.
       const double cap = lab.lateral_stress0 + water.u0 - water.vapour_pressure;
       const double outward =
-          drive_axis(w, kPairX, AxisControl::stress(cap), servo_, 0.0, &lab.servo_integral);
+          drive_axis(w, kPairX, AxisControl::stress(cap), servo, 0.0, &lab.servo_integral);
       if (outward <= keep_area) {
         set_pair_outward_speed(w, kPairX, keep_area);
         lab.servo_integral = 0.0;
@@ -238,17 +244,17 @@ void ShearStage::set_wall_velocities(Simulation& sim) {
       // The network's reading at the positions of the contacts' (sim/pore_pressure.hpp).
       const double keep_area = constant_area_speed(w, w.area(), dt);
       const PorePressure::ServoReading water = sim.find_force<PorePressure>()->servo_reading();
-      servo_.water_stiffness[kPairX] =
+      servo.water_stiffness[kPairX] =
           water.sealed_stiffness[kLeft] + water.sealed_stiffness[kRight];
       const double effective_target = lab.sigma3 - water.mean_pressure;
-      drive_axis(w, kPairX, AxisControl::stress(effective_target), servo_, 0.0, &lab.servo_integral,
+      drive_axis(w, kPairX, AxisControl::stress(effective_target), servo, 0.0, &lab.servo_integral,
                  keep_area);
       return;
     }
     case Drainage::Drained:
       break;
   }
-  drive_axis(w, kPairX, drained_lateral(lab), servo_, pair_stress(w, kPairY, sim.thickness()),
+  drive_axis(w, kPairX, drained_lateral(lab), servo, pair_stress(w, kPairY, sim.thickness()),
              &lab.servo_integral);
 }
 

@@ -245,6 +245,8 @@ bool Simulation::discard_geometry_terms(const std::string& cause) {
   if (removed && lab_.shearing && lab_.shear_drainage == Drainage::Cylinder) {
     lab_.shearing = false;  // its water is gone: the shear cannot go on
   }
+  if (removed && lab_.cyclic.running && lab_.shear_drainage == Drainage::Cylinder)
+    lab_.cyclic.running = false;  // nor the cyclic test
   return removed;
 }
 

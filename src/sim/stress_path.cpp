@@ -9,6 +9,8 @@ double axis_target(const AxisControl& control, double other_stress) {
       return 2.0 * control.parameter - other_stress;
     case Coupling::Ratio:
       return control.parameter * other_stress;
+    case Coupling::Offset:
+      return other_stress + control.parameter;
     case Coupling::None:
       break;
   }

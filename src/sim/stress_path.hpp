@@ -6,6 +6,7 @@
 // and the lateral axis may follow the axial one by a coupled rule:
 //   constant mean stress  s_lateral = 2 p0 - s_axial       (p = (s1 + s3)/2 held at p0)
 //   stress ratio          s_lateral = K s_axial            (s3/s1 = K held)
+//   deviator              s_axial = s_lateral + q(t)       (a cyclic test's q)
 //   constant area         W' = A0 / H'                     (undrained by constant volume)
 // Compression is positive for stresses and strain rates: a positive rate brings the two faces
 // of the axis together (manual/physics.md, Conventions).
@@ -27,6 +28,7 @@ enum class Coupling {
   None,          // the target as given
   ConstantMean,  // target = 2 p0 - s_other (parameter p0, Pa)
   Ratio,         // target = K s_other (parameter K)
+  Offset,        // target = s_other + q (parameter q, Pa: a deviator on top of the other axis)
 };
 
 struct AxisControl {

@@ -310,3 +310,27 @@ TEST(ExampleDecks, PathsExtensionDeckUnloadsTheAxisAndComparesWithCompression) {
   ASSERT_FALSE(comp["ea"].empty());
   EXPECT_GE(comp["ea"].back(), 0.02);
 }
+
+// examples/paths/in.cyclic as written on 100 grains: the loose sample loaded at CSR 0.15 by
+// constant volume reaches u / s3'0 = 0.95 and the deck prints the cycle count; the table's cycle
+// column grows and u rises to the criterion.
+TEST(ExampleDecks, PathsCyclicDeckLiquefiesTheLooseSample) {
+  const ScratchDirectory scratch;
+  const fs::path& dir = scratch;
+  copy_example("biaxial", dir);
+  copy_example("paths", dir);
+  const fs::path run_dir = dir / "paths";
+  const auto r = run_polydem({"-in", "in.cyclic", "-log", "none", "-var", "n", "100"}, run_dir);
+  expect_clean_exit(r);
+  EXPECT_NE(r.out.find("; liquefied (u / s3'0 >= 0.95) at cycle "), std::string::npos) << r.out;
+  const auto at = r.out.find("cycles to liquefaction: ");
+  ASSERT_NE(at, std::string::npos);
+  const double cycles = std::stod(r.out.substr(at + 24));
+  EXPECT_GT(cycles, 0.0);
+  EXPECT_LT(cycles, 20.0);
+  auto rows = table_columns(run_dir / "out/cyclic.txt", "cyclic");
+  ASSERT_GT(rows["cycle"].size(), 5u);
+  for (std::size_t k = 1; k < rows["cycle"].size(); ++k)
+    EXPECT_GT(rows["cycle"][k], rows["cycle"][k - 1]);
+  EXPECT_GE(rows["u"].back(), 0.95 * rows["wxx"].front());
+}

@@ -50,6 +50,7 @@ TEST(StressPathLaw, CoupledTargetsFollowTheOtherAxis) {
   EXPECT_EQ(axis_target(AxisControl::stress(2e5), 123.0), 2e5);
   EXPECT_EQ(axis_target(AxisControl::coupled(Coupling::ConstantMean, 2e5), 3e5), 1e5);
   EXPECT_EQ(axis_target(AxisControl::coupled(Coupling::Ratio, 0.5), 3e5), 1.5e5);
+  EXPECT_EQ(axis_target(AxisControl::coupled(Coupling::Offset, 5e4), 1e5), 1.5e5);
   // Both faces move: the extent changes at rate * length.
   EXPECT_EQ(strain_rate_speed(2.0, 0.1), -0.1);
   EXPECT_EQ(strain_rate_speed(-2.0, 0.1), 0.1);
