@@ -11,6 +11,7 @@
 #include "boundary/servo.hpp"
 #include "fluid/pore_network.hpp"
 #include "sim/component.hpp"
+#include "sim/stress_path.hpp"
 
 namespace polydem {
 
@@ -21,10 +22,53 @@ class Simulation;
 enum class Drainage { Drained, ConstantVolume, Cylinder };
 const char* drainage_name(Drainage d);
 
+// The stress path of a shear (sim/stress_path.hpp): axial compression at a constant lateral
+// stress (or the drainage's lateral rule), axial extension (the axial faces move apart at the
+// rate, the lateral rule as in compression), or compression at a constant mean stress
+// p = (s_axial + s_lateral)/2 (drained: the lateral target 2 p0 - s_axial).
+enum class ShearPath { Compression, Extension, ConstantMean };
+const char* shear_path_name(ShearPath path);  // "compression", "extension", "constant_p"
+// The path of a name; false for an unknown one.
+bool shear_path_from_name(const std::string& name, ShearPath& path);
+
+// The consolidation paths: both axes at P; the axial one at P with the lateral faces still
+// (zero lateral strain, K0); the axial one at P with the lateral stress at K times the axial.
+enum class ConsolidationPath { Isotropic, K0, Ratio };
+// A held stress ratio s3/s1: in (0, 1] (the axial stress the major one). Empty when it is.
+std::string stress_ratio_problem(double ratio);
+
+// ---- cyclic loading (sim/cyclic_stage.cpp) ----
+
+// What a cyclic test remembers (Laboratory::cyclic): all of it state, saved in restarts.
+struct CyclicRecord {
+  bool running = false;            // a cyclic test has started and not ended
+  bool strain_controlled = false;  // ea = A sin(2 pi t / T); else q = q_mean + q_amp sin(...)
+  double q_mean = 0.0;             // Pa
+  double q_amp = 0.0;              // Pa (csr CSR: 2 CSR p'0)
+  double strain_amp = 0.0;         // A
+  double period = 0.0;             // T (s)
+  long cycles = 0;                 // N
+  double ru_limit = 0.0;           // u / s3'0 of the criterion; 0: none
+  double da_limit = 0.0;           // double-amplitude axial strain of the criterion; 0: none
+  double start_time = 0.0;         // the simulation time at the start (s)
+  double mean_stress0 = 0.0;       // p'0 = (wxx + wyy)/2 at the start (Pa)
+  double max_speed = -1.0;         // vmax of the axial servo (m/s); <= 0: the default cap
+  double max_inertial = 0.0;       // inertial I of the axial servo; 0: none
+  double speed_cap = 0.0;          // the axial servo's cap in force under it (m/s); 0: none yet
+  double axial_integral = 0.0;     // the axial servo's integral term (Pa)
+  long extremes_cycle = -1;        // the cycle ea_min and ea_max are of
+  double ea_min = 0.0, ea_max = 0.0;
+  double cycles_to_criterion = 0.0;  // the cycle count at which the criterion was reached; 0: not
+  int criterion = 0;                 // 0 none, 1 u / s3'0, 2 double-amplitude strain
+};
+
 // Lab state. Every field is state: a restart must save and restore all of them.
 struct Laboratory {
   Drainage drainage = Drainage::Drained;  // mode for the next shear (`drained`, `undrained`)
   double consolidation_pressure = -1.0;   // Pa, of the last `consolidate`; < 0: none yet
+  // s3/s1 the last `consolidate` ended at: 1 isotropic, K of `ratio K`, the measured K0 of
+  // `k0`. A drained shear's default lateral stress is consolidation_ratio * P.
+  double consolidation_ratio = 1.0;
 
   // The current or last shear. Strains are measured from height0/width0/area0.
   bool sheared = false;  // a shear has started since the walls were made
@@ -33,6 +77,9 @@ struct Laboratory {
   // state after any step is one a restart reads back: a shear is running or it has ended.
   bool shearing = false;
   Drainage shear_drainage = Drainage::Drained;
+  ShearPath shear_path = ShearPath::Compression;
+  // The mean wall stress (s_axial + s_lateral)/2 at the start of a constant_p shear (Pa).
+  double mean_stress0 = 0.0;
   double shear_rate = 0.0;  // axial strain rate R (1/s)
   // `inertial I` of the shear: the axial rate is capped so that the inertial number stays at
   // I (0: no cap); and the axial strain rate in force (1/s): R, or less under the cap.
@@ -57,6 +104,8 @@ struct Laboratory {
   PoreNetworkSettings cylinder;
   // The walls' reservoirs (`drain WALL pressure P | none`), applied to the pore network.
   std::array<Drain, kWallCount> drains{};
+  // The current or last cyclic test (`cyclic`); its strains and u use the reference state above.
+  CyclicRecord cyclic;
 };
 
 // Throws polydem::Error when there is no box (`what`, "the void ratio", needs one), or, for a
@@ -90,7 +139,9 @@ ServoSettings make_servo(const Simulation& sim, double alpha, double max_speed);
 constexpr long kDefaultConsolidationHold = 5000;
 
 struct ConsolidationOptions {
-  double pressure = 0.0;    // target isotropic stress P (Pa)
+  double pressure = 0.0;  // target isotropic (or, on the other paths, axial) stress P (Pa)
+  ConsolidationPath path = ConsolidationPath::Isotropic;
+  double ratio = 1.0;       // K of ConsolidationPath::Ratio
   double tolerance = 0.01;  // |sigma_pair - P| <= tolerance * P on both pairs
   double ufr_limit = 0.01;  // unbalanced force ratio below this
   int checks_needed = 3;    // consecutive passing checks
@@ -101,7 +152,10 @@ struct ConsolidationOptions {
   double max_speed = -1.0;  // m/s; <= 0: the default cap
 };
 
-// Isotropic consolidation: both pairs servo at P until the stresses are within the tolerance
+// Consolidation: isotropic, both pairs servo at P; K0, the axial pair servo at P with the
+// lateral faces still; ratio, the axial pair at P and the lateral at K times the axial stress
+// (sim/stress_path.hpp). It goes on until the stresses are within the tolerance (isotropic:
+// both at P; K0: the axial; ratio: the axial at P and s3/s1 within tolerance * K of K)
 // and the unbalanced force ratio below its limit on `checks_needed` consecutive checks; then
 // the walls stop and are held still for `hold_steps` steps, during which every check must still
 // pass (a sample that is still moving, or walls that were still pushing, relaxes out of the
@@ -125,13 +179,17 @@ public:
   bool holding() const { return hold_start_ >= 0; }
   // Times the hold failed and the servo resumed.
   int restarts() const { return restarts_; }
-  // "wall stresses 199.1e3 / 201.3e3 Pa (target 200e3 +- 1%), unbalanced force ratio 0.02"
+  // "wall stresses 199.1e3 / 201.3e3 Pa (target 200e3 +- 1%), unbalanced force ratio 0.02";
+  // K0 and ratio paths add "s3/s1 K0 0.52" or "s3/s1 0.5 (target 0.5 +- 1%)".
   std::string report(const Simulation& sim) const;
   double max_speed() const { return servo_.max_speed; }
+  // The lateral over the axial wall stress now (0 without an axial stress).
+  static double stress_ratio(const Simulation& sim);
 
 private:
   bool stresses_within_tolerance(const Simulation& sim) const;
   ConsolidationOptions options_;
+  std::array<AxisControl, 2> axes_;  // the control of the x and y pairs
   Measure ufr_;
   ServoSettings servo_;
   int passed_ = 0;
@@ -155,6 +213,7 @@ struct ShearOptions {
   double rate = 0.0;    // axial strain rate R (1/s) on the initial height
   double strain = 0.0;  // final axial strain S
   Drainage drainage = Drainage::Drained;
+  ShearPath path = ShearPath::Compression;
   double sigma3 = 0.0;  // lateral stress of a drained shear (Pa)
   double alpha = kDefaultServoAlpha;
   double max_speed = -1.0;  // lateral servo cap (m/s); <= 0: the default cap
@@ -169,12 +228,15 @@ struct ShearOptions {
   bool resume_ended = false;
 };
 
-// Axial strain of the walls since the start of the last shear, (H0 - H) / H0; 0 before any.
+// Axial strain of the walls since the start of the last shear, (H0 - H) / H0; 0 before any
+// (negative in extension).
 double shear_axial_strain(const Simulation& sim);
+// How far the last shear has gone along its path: the axial strain, its magnitude in extension.
+double shear_path_strain(const Simulation& sim);
 
-// The axial strain rate in force (1/s): that of the shear stage that runs (also on the step
-// that ends it, whose thermo row and dumps show the rate the step was sheared at) or of a shear
-// saved while it ran; 0 otherwise.
+// The axial strain rate in force (1/s, negative in extension): that of the shear stage that
+// runs (also on the step that ends it, whose thermo row and dumps show the rate the step was
+// sheared at) or of a shear saved while it ran; 0 otherwise.
 double axial_rate_in_force(const Simulation& sim);
 
 // The options of the shear recorded in sim.lab(), for `shear resume`: to its target, or with
@@ -244,6 +306,66 @@ private:
   long cap_checks_ = 0;
   long capped_checks_ = 0;
   long floor_checks_ = 0;
+};
+
+// The lateral faces of a shear or a cyclic test for the next step, by the drainage mode (after
+// the axial faces' velocity is set: constant volume keeps the area of the next step): drained, the
+// servo at the path's target (sigma3, or 2 p0 - s_axial on constant_p); constant volume, the
+// constant-area rule (with cavitation's cap); cylinder, the total lateral stress of the start.
+void drive_lateral(Simulation& sim, Drainage drainage, ServoSettings& servo);
+
+struct CyclicOptions {
+  bool strain_controlled = false;
+  double q_mean = 0.0;      // Pa
+  double q_amp = 0.0;       // Pa; or from csr
+  double csr = 0.0;         // > 0: q_amp = 2 csr p'0 at the start
+  double strain_amp = 0.0;  // A of a strain-controlled test
+  double period = 0.0;      // T (s)
+  long cycles = 20;         // N
+  double ru_limit = 0.95;   // u / s3'0; 0: none
+  double da_limit = 0.05;   // double-amplitude axial strain; 0: none
+  Drainage drainage = Drainage::Drained;
+  double sigma3 = 0.0;  // drained lateral stress (Pa)
+  double alpha = kDefaultServoAlpha;
+  double max_speed = -1.0;  // axial servo cap (m/s); <= 0: the default
+  double max_inertial = 0.0;
+  bool resume = false;  // continue the test recorded in sim.lab().cyclic
+};
+// The problem with a set of options, empty when none.
+std::string cyclic_options_problem(const CyclicOptions& options);
+// The options of the cyclic test recorded in sim.lab() for `cyclic resume`; throws when none runs.
+CyclicOptions resume_cyclic_options(const Simulation& sim);
+// Cycles since the start of the last cyclic test, (t - t0) / T (0 before one), and the phase in
+// the current cycle, its fractional part in [0, 1).
+double cycles_done(const Simulation& sim);
+double cycle_phase(const Simulation& sim);
+
+// Cyclic loading: the axial faces at q(t) = q_mean + q_amp sin(2 pi t / T) above the lateral
+// stress (the servo, coupling Offset) or at ea(t) = A sin(2 pi t / T); the lateral faces by the
+// drainage (drive_lateral); until N cycles or a criterion: u / s3'0 >= ru (undrained), or a
+// double-amplitude axial strain within a cycle >= da. `inertial I` caps the axial servo's speed
+// so that the inertial number stays at I (the particles' mean stress passed in, as the shear's).
+class CyclicStage : public Stage {
+public:
+  using Measure = std::function<double(const Simulation&)>;
+  explicit CyclicStage(CyclicOptions options, Measure mean_stress = {});
+  std::string name() const override { return "cyclic"; }
+  void setup(Simulation& sim) override;
+  void end_of_step(Simulation& sim) override;
+  bool finished(const Simulation& sim) const override;
+  double progress(const Simulation& sim) const override;
+  double steps_left(const Simulation& sim) const override;
+  std::string progress_note(const Simulation& sim) const override;  // "cycle 3.2 of 20"
+  // "undrained constant_volume, q = 0 + 3e4 sin(2 pi t / 0.01) Pa (CSR 0.15): 3.2 cycles; ..."
+  std::string report(const Simulation& sim) const;
+
+private:
+  void set_wall_velocities(Simulation& sim);
+  void update_speed_cap(Simulation& sim);
+  CyclicOptions options_;
+  Measure mean_stress_;
+  ServoSettings servo_;
+  double default_cap_ = 0.0;
 };
 
 }  // namespace polydem
