@@ -121,6 +121,50 @@ void check_final_overlaps(const Simulation& sim) {
   throw Error(os.str());
 }
 
+void UnstableStepGuard::reset() {
+  filled_ = 0;
+  next_ = 0;
+}
+
+double contact_elastic_energy(const Simulation& sim) {
+  const ContactList& c = sim.contacts();
+  double energy = 0.0;
+  for (std::size_t k = 0; k < c.size() && c.touching.size() == c.size(); ++k)
+    if (c.touching[k]) energy += 0.5 * std::fabs(c.normal_force[k]) * c.depth[k];
+  return energy;
+}
+
+void UnstableStepGuard::observe(const Simulation& sim, long reversed, double reversed_energy) {
+  counts_[next_] = reversed;
+  energies_[next_] = reversed_energy;
+  next_ = (next_ + 1) % kWindow;
+  if (filled_ < kWindow) ++filled_;
+  if (filled_ < kWindow) return;
+  long count = 0;
+  for (long n : counts_) count += n;
+  const double grains = static_cast<double>(sim.particles().size());
+  const double mean_count = static_cast<double>(count) / kWindow;
+  if (!(mean_count > kGrainFraction * grains)) return;
+  double energy = 0.0;
+  for (double e : energies_) energy += e;
+  energy /= kWindow;
+  const double elastic = contact_elastic_energy(sim);
+  if (!(energy > kEnergyFloor * elastic)) return;
+  const double dt = sim.timestep();
+  const double multi = sim.multi_contact_timestep();
+  std::ostringstream os;
+  os << "step " << sim.step() << ": the time step is unstable: over the last " << kWindow
+     << " steps the kicks reversed and grew the motion of " << value_text(mean_count) << " of "
+     << sim.particles().size() << " grains on average (kinetic energy " << value_text(energy)
+     << " J, " << value_text(elastic > 0.0 ? energy / elastic : 0.0)
+     << " of the contacts' elastic energy), a mode that flips sign and grows every step";
+  if (multi > 0.0)
+    os << "; the time step " << dt << " s is " << value_text(dt / multi)
+       << " times the multi-contact estimate " << multi << " s (thermo dtmulti)";
+  os << ": reduce the time step (timestep auto S with a smaller S, or a fixed step below dtmulti)";
+  throw Error(os.str());
+}
+
 std::string too_fast_message(const Simulation& sim, std::size_t i) {
   const Particles& p = sim.particles();
   const Vec2 v = p.velocity[i];
@@ -130,9 +174,15 @@ std::string too_fast_message(const Simulation& sim, std::size_t i) {
   os << "step " << sim.step() << ": particle " << p.id[i] << " moved too far in one step (velocity "
      << value_text(v.x) << " " << value_text(v.y) << " m/s, spin " << value_text(p.omega[i])
      << " rad/s): the run is unstable";
+  const double multi = sim.multi_contact_timestep();
   if (critical > 0.0 && dt > critical)
     os << ": the time step " << dt << " s is " << value_text(dt / critical)
        << " times the critical estimate " << critical << " s; reduce the time step";
+  else if (multi > 0.0 && dt > multi)
+    os << ": the time step " << dt << " s is " << value_text(dt / multi)
+       << " times the multi-contact estimate " << multi
+       << " s (thermo dtmulti: the contacts together vibrate faster than one); reduce the time "
+          "step";
   else
     os << "; the time step " << dt << " s is within its critical estimate " << critical
        << " s, so look first at what drives the grain: a velocity set on it, gravity, a wall's "

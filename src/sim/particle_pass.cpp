@@ -39,8 +39,22 @@ void particle_pass(Particles& p, const ContactList& contacts, const ParticleTerm
       const Vec2 v = relative ? p.velocity[i] - terms.field.at(p.position[i]) : p.velocity[i];
       add_local_damping(alpha, v, p.omega[i], f, torque);
     }
+    const Vec2 imposed = terms.reversed ? terms.field.at(p.position[i]) : Vec2{};
+    const Vec2 v_old = p.velocity[i] - imposed;
+    const double omega_old = p.omega[i];
     p.velocity[i] += f * (dt / p.mass[i]);
     p.omega[i] += torque * (dt / p.inertia[i]);
+    if (terms.reversed) {
+      const Vec2 v_new = p.velocity[i] - imposed;
+      const double m = p.mass[i], inertia = p.inertia[i];
+      double reversed = 0.0;
+      if (m * dot(v_old, v_new) + inertia * omega_old * p.omega[i] < 0.0) {  // rare
+        const double e_old = 0.5 * (m * norm2(v_old) + inertia * omega_old * omega_old);
+        const double e_new = 0.5 * (m * norm2(v_new) + inertia * p.omega[i] * p.omega[i]);
+        if (e_new > e_old) reversed = e_new;
+      }
+      terms.reversed[i] = reversed;
+    }
     p.position[i] += p.velocity[i] * dt;
     p.angle[i] += p.omega[i] * dt;
     p.update_outline(i, terms.shapes[p.shape[i]]);

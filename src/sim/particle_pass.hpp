@@ -43,6 +43,11 @@ struct ParticleTerms {
   // The force terms' forces, added first and last: f = before + pairs + walls + after.
   ExternalForces before;
   ExternalForces after;
+  // Stepping, per storage index (null: not recorded): the kinetic energy of the motion relative
+  // to `field` after the kick where the kick reversed that motion and grew it
+  // (m v_old . v_new + I w_old w_new < 0 and the energy rose), else 0: the signature of a step
+  // beyond the stability limit, whose modes flip sign and grow every step (sim/motion_guard.hpp).
+  double* reversed = nullptr;
 };
 
 // What a range of particles found.

@@ -81,6 +81,10 @@ void Simulation::compute_forces(double dt, ForceMode mode) {
   ParticleTerms terms{shapes_, materials_, contact_, box, box.imposed_field(), {}, {}};
   terms.before = term_forces(ForceTerm::Order::BeforeContacts);
   terms.after = term_forces(ForceTerm::Order::AfterContacts);
+  if (step) {
+    step_reversed_.resize(particles_.size());
+    terms.reversed = step_reversed_.data();
+  }
   Particles& p = particles_;
   using clock = SectionTimer::clock;
 #pragma omp parallel num_threads(parts) if (parts > 1)
@@ -158,6 +162,16 @@ void Simulation::compute_forces(double dt, ForceMode mode) {
     if (pr.walls.max_depth_ratio > wall_worst.max_depth_ratio) wall_worst = pr.walls;
   }
   box.collect_contacts();
+  if (step) {
+    // In storage order, serially: the same sums for any number of threads.
+    double reversed = 0.0;
+    long count = 0;
+    for (double e : step_reversed_) {
+      reversed += e;
+      count += e > 0.0;
+    }
+    unstable_guard_.observe(*this, count, reversed);
+  }
   check_depth(pair_worst, wall_worst);
   timer_.lap(Section::Other);
 }
@@ -183,6 +197,20 @@ void Simulation::check_depth(const PairForceStats& pair_worst, const WallForceSt
 void Simulation::check_motion() const {
   // A particle moving more than half its radius in one step means the run has blown up.
   if (too_fast_ >= 0) throw Error(too_fast_message(*this, static_cast<std::size_t>(too_fast_)));
+}
+
+void Simulation::warn_if_beyond_multi_contact_step() const {
+  // A fixed step above the estimate of the contacts together (an automatic one is checked by
+  // the `timestep` command's bound on S, and both by the unstable-step guard during the run).
+  if (dt_auto_ || particles_.empty()) return;
+  const double multi = multi_contact_timestep();
+  if (!(multi > 0.0 && dt_ > multi)) return;
+  std::ostringstream os;
+  os << "step " << step_ << ": the fixed time step " << dt_ << " s is " << dt_ / multi
+     << " times the multi-contact estimate " << multi
+     << " s of the contacts as they are (thermo dtmulti): the run is likely unstable "
+        "(the unstable-step guard will stop it if so); reduce the time step";
+  log_->warning(os.str());
 }
 
 void Simulation::step_once() {
@@ -225,6 +253,8 @@ RunSummary Simulation::run(long steps, Stage* stage) {
     ~StageScope() { slot = nullptr; }
   } stage_scope{stage_};
   setup_forces();
+  unstable_guard_.reset();
+  warn_if_beyond_multi_contact_step();
   if (stage) stage->setup(*this);
   for (auto& w : writers_) w->start_of_run(*this);
 

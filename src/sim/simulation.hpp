@@ -18,6 +18,7 @@
 #include "sim/component.hpp"
 #include "sim/force_term.hpp"
 #include "sim/laboratory.hpp"
+#include "sim/motion_guard.hpp"
 #include "sim/particle_pass.hpp"
 #include "sim/work_split.hpp"
 #include "util/random.hpp"
@@ -245,6 +246,8 @@ private:
   // walls.water: the sum of the terms' forces on each wall.
   void set_wall_term_forces();
   void prepare_run();
+  // The warning at a run's start for a fixed step above multi_contact_timestep().
+  void warn_if_beyond_multi_contact_step() const;
   // What the log says of a run (run_report.cpp): the progress line of a long one, and the
   // LAMMPS-style loop time, performance and time per section at its end.
   void report_progress(const Stage* stage, long done, long steps, double elapsed) const;
@@ -277,6 +280,10 @@ private:
   bool dt_auto_ = true;
   double dt_ = 0.0;  // step of the current run
   double max_depth_ratio_ = 0.0;
+  // Per particle, the last step's kinetic energy relative to the imposed field where the kick
+  // reversed and grew that motion, else 0 (ParticleTerms::reversed).
+  std::vector<double> step_reversed_;
+  UnstableStepGuard unstable_guard_;  // sim/motion_guard.hpp
   PairTable pair_table_;
   std::vector<PairIndex> fresh_pairs_;
   std::vector<std::unique_ptr<ForceTerm>> forces_;

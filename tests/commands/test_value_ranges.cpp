@@ -127,12 +127,13 @@ TEST_F(DeckTest, WarningsOfCommandsNameTheFileAndLine) {
 }
 
 TEST_F(DeckTest, WaterThatShortensTheTimeStepIsAWarningNamingTheShear) {
-  // Water on a sample of 12 grains with a long automatic step (half the contacts' critical
-  // one) shortens the step of a cylinder shear. (A cylinder shear needs a consolidated sample.)
+  // Water on a sample of 12 grains with a long automatic step (0.3 of the contacts' critical
+  // one, the largest `timestep auto` takes) shortens the step of a cylinder shear. (A cylinder
+  // shear needs a consolidated sample.)
   run(
       with_box("create_particles random 12 shapes sq material sand seed 3\n"
                "contact linear damping local 0.7\ntimestep auto 0.1\nconsolidate 100e3\n"
-               "timestep auto 0.5\n"
+               "timestep auto 0.3\n"
                "undrained cylinder kw 2.2e9 viscosity 1e-3 diameter 450e-6 u0 10e3\n"
                "shear axial rate 10 strain 0.0005\n"));
   EXPECT_NE(output().find("WARNING: test.in:10: shear: the pore water's stiffness shortens the "
