@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "core/overlap.hpp"
+#include "core/separation.hpp"
 
 namespace polydem {
 
@@ -14,7 +15,9 @@ void ContactList::replace_pairs(std::vector<PairIndex>& fresh) {
   std::vector<double> history(fresh.size(), 0.0);
   // New pairs are far apart (cost 0) until evaluated.
   std::vector<std::uint8_t> last_cost(fresh.size(), 0);
+  std::vector<SeparatingEdge> last_edge(fresh.size(), kNoSeparatingEdge);
   const bool costs = cost.size() == pairs.size();
+  const bool edges = separating_edge.size() == pairs.size();
   // Both lists are sorted by (i, j): one merge pass carries the history (and the cost of the
   // last evaluation, for sharing the work between threads) over.
   std::size_t k = 0;
@@ -23,6 +26,7 @@ void ContactList::replace_pairs(std::vector<PairIndex>& fresh) {
     if (k < pairs.size() && pairs[k] == fresh[m]) {
       history[m] = tangential[k];
       if (costs) last_cost[m] = cost[k];
+      if (edges) last_edge[m] = separating_edge[k];
     }
   }
   pairs.swap(fresh);
@@ -37,6 +41,7 @@ void ContactList::replace_pairs(std::vector<PairIndex>& fresh) {
   overlap_area.assign(n, 0.0);
   depth.assign(n, 0.0);
   cost.swap(last_cost);
+  separating_edge.swap(last_edge);
 }
 
 void ContactList::renumber(const std::vector<int>& new_index) {
@@ -100,14 +105,28 @@ void evaluate_pairs(const Particles& p, const PairTable& props, const ContactSet
   const bool relative_dashpot =
       settings.damping == Damping::Viscous && settings.frame == DampingFrame::Relative;
   const bool energy_law = settings.normal == NormalLaw::Energy;
+  SeparatingEdge* edges = c.separating_edge.size() == c.size() ? c.separating_edge.data() : nullptr;
   for (long k = first; k < last; ++k) {
     const int i = c.pairs[k].i;
     const int j = c.pairs[k].j;
     const double reach = p.radius[i] + p.radius[j];
     Overlap ov;
     const bool near = norm2(p.position[j] - p.position[i]) < reach * reach;
-    if (!near ||
-        !polygon_overlap(p.outline(i), p.vertex_count(i), p.outline(j), p.vertex_count(j), ov)) {
+    bool overlap = false;
+    if (near) {
+      // The edge that kept the pair apart last step, if it still does; else the full geometry,
+      // and the edge that separates the pair for the next step.
+      const Vec2* a = p.outline(i);
+      const Vec2* b = p.outline(j);
+      const int na = p.vertex_count(i), nb = p.vertex_count(j);
+      SeparatingEdge scratch = kNoSeparatingEdge;  // a list not sized by replace_pairs
+      SeparatingEdge& edge = edges != nullptr ? edges[k] : scratch;
+      if (!separated_by(a, na, b, nb, edge)) {
+        overlap = polygon_overlap(a, na, b, nb, ov);
+        edge = overlap ? kNoSeparatingEdge : find_separating_edge(a, na, b, nb);
+      }
+    }
+    if (!overlap) {
       c.cost[k] = near ? 1 : 0;
       c.touching[k] = 0;
       c.sliding[k] = 0;

@@ -7,6 +7,7 @@
 
 #include "core/neighbor_grid.hpp"
 #include "core/particles.hpp"
+#include "core/separation.hpp"
 #include "physics/contact_law.hpp"
 #include "physics/material.hpp"
 
@@ -28,6 +29,10 @@ struct ContactList {
   // What the pair cost to evaluate: 0 bounding circles apart, 1 near miss, 2 overlap. Only for
   // sharing the work between threads (WorkSplit).
   std::vector<std::uint8_t> cost;
+  // The edge that kept the pair apart at the last evaluation (core/separation.hpp), tried first
+  // at the next. Work only: what it holds never changes a result, so it is not saved in restarts
+  // and a renumbering clears it.
+  std::vector<SeparatingEdge> separating_edge;
 
   // The pairs of each particle, for summing forces per particle in parallel: entries
   // particle_pairs[particle_begin[i] .. particle_begin[i+1]) are 2 k + (1 if i is the pair's j),
