@@ -63,6 +63,32 @@ double extent_across(const ClipPolygon& poly, Vec2 normal) {
   return high - low;
 }
 
+// The point of the energy law's force line nearest the crossing points' mean (local coordinates
+// about `origin`, the result in world coordinates): with E that mean and q = sum over P-arcs of
+// (|end|^2 - |start|^2) / 2, the line x . D = q runs along the normal and through (S1 + S2) / 2 for
+// one arc. Deep overlaps can have several (convex outlines may cross 2k times): then the nearest
+// point to E, so that the energy law's torque is exact for any count.
+Vec2 chord_midpoint(const ClipPolygon& poly, Vec2 origin, double chord_x, double chord_y) {
+  double ends_x = 0.0, ends_y = 0.0, moment = 0.0;
+  int ends = 0;
+  unsigned char before = poly.on_clipper[poly.count - 1];
+  for (int i = 0; i < poly.count; ++i) {
+    const unsigned char here = poly.on_clipper[i];
+    if (before != here) {
+      const double sign = here ? 1.0 : -1.0;
+      ends_x += poly.x[i];
+      ends_y += poly.y[i];
+      moment += sign * 0.5 * (poly.x[i] * poly.x[i] + poly.y[i] * poly.y[i]);
+      ++ends;
+    }
+    before = here;
+  }
+  const double chord2 = chord_x * chord_x + chord_y * chord_y;
+  const Vec2 mean = Vec2{ends_x, ends_y} / static_cast<double>(ends);
+  const double along = (moment - (mean.x * chord_x + mean.y * chord_y)) / chord2;
+  return origin + mean + Vec2{chord_x, chord_y} * along;
+}
+
 Vec2 unit_or_x(Vec2 v) {
   const double length = std::hypot(v.x, v.y);  // hypot: no underflow for tiny v
   return length > 0.0 ? v / length : Vec2{1.0, 0.0};
@@ -79,7 +105,7 @@ bool comes_before(const Vec2* a, int na, const Vec2* b, int nb) {
 }
 
 // Steps 2-7 of the algorithm for the canonical order: P clipped by Q, normal from P to Q.
-bool overlap_in_order(const Vec2* p, int np, const Vec2* q, int nq, Overlap& out) {
+bool overlap_in_order(const Vec2* p, int np, const Vec2* q, int nq, Overlap& out, unsigned parts) {
   // Local coordinates about P's first vertex.
   const Vec2 origin = p[0];
   ClipPolygon buffers[2];
@@ -157,12 +183,8 @@ bool overlap_in_order(const Vec2* p, int np, const Vec2* q, int nq, Overlap& out
   if (!area_and_centroid(*current, shape)) return false;
 
   // Chord vector D = sum over P-arcs of (end - start); see step 6 above.
-  // Beside it, the crossing points' mean E and the moment sum q = sum over arcs of
-  // (|end|^2 - |start|^2) / 2 of the force line (see chord_midpoint below).
   const ClipPolygon& poly = *current;
   double chord_x = 0.0, chord_y = 0.0;
-  double ends_x = 0.0, ends_y = 0.0, moment = 0.0;
-  int ends = 0;
   int clipper_edges = 0;
   unsigned char before = poly.on_clipper[poly.count - 1];
   for (int i = 0; i < poly.count; ++i) {
@@ -172,53 +194,41 @@ bool overlap_in_order(const Vec2* p, int np, const Vec2* q, int nq, Overlap& out
       const double sign = here ? 1.0 : -1.0;  // P-arc ends here / starts here
       chord_x += sign * poly.x[i];
       chord_y += sign * poly.y[i];
-      ends_x += poly.x[i];
-      ends_y += poly.y[i];
-      moment += sign * 0.5 * (poly.x[i] * poly.x[i] + poly.y[i] * poly.y[i]);
-      ++ends;
     }
     before = here;
   }
   const double chord2 = chord_x * chord_x + chord_y * chord_y;
   const bool has_arcs = clipper_edges > 0 && clipper_edges < poly.count;
   out.centroid = origin + shape.centroid;
+  out.chord_midpoint = out.centroid;
   if (has_arcs && chord2 > kChordNoise * kChordNoise * shape.extent2) {
     const double chord = std::sqrt(chord2);
     out.normal = {chord_y / chord, -chord_x / chord};
     out.chord = chord;
-    // The line x . D = q, along the normal: through (S1 + S2) / 2 for one arc. Deep overlaps
-    // can have several (convex outlines may cross 2k times): the point of that line nearest the
-    // crossing points' mean, so that the energy law's torque is exact for any count.
-    const Vec2 mean = Vec2{ends_x, ends_y} / static_cast<double>(ends);
-    const double along = (moment - (mean.x * chord_x + mean.y * chord_y)) / chord2;
-    out.chord_midpoint = origin + mean + Vec2{chord_x, chord_y} * along;
+    if (parts & kChordMidpoint) out.chord_midpoint = chord_midpoint(poly, origin, chord_x, chord_y);
   } else {
     out.normal = unit_or_x(centre_line);
     out.chord = extent_across(poly, out.normal);
-    out.chord_midpoint = out.centroid;
   }
-  out.normal_extent = extent_across(poly, perp(out.normal));  // along perp(perp(n)) = -n
+  // Along perp(perp(n)) = -n.
+  out.normal_extent = parts & kNormalExtent ? extent_across(poly, perp(out.normal)) : 0.0;
   out.area = shape.area;
   return true;
 }
 
 }  // namespace
 
-bool polygon_overlap(const Vec2* a, int na, const Vec2* b, int nb, Overlap& out) {
+bool polygon_overlap(const Vec2* a, int na, const Vec2* b, int nb, Overlap& out, unsigned parts) {
   if (na < kMinVertices || nb < kMinVertices || na > kMaxVertices || nb > kMaxVertices) {
     return false;
   }
+  // overlap_in_order writes `out` only once it has found an overlap.
   if (comes_before(b, nb, a, na)) {
-    Overlap result;
-    if (!overlap_in_order(b, nb, a, na, result)) return false;
-    result.normal = -result.normal;
-    out = result;
+    if (!overlap_in_order(b, nb, a, na, out, parts)) return false;
+    out.normal = -out.normal;
     return true;
   }
-  Overlap result;
-  if (!overlap_in_order(a, na, b, nb, result)) return false;
-  out = result;
-  return true;
+  return overlap_in_order(a, na, b, nb, out, parts);
 }
 
 // One Sutherland-Hodgman pass of `a` against the solid side of the wall line, in coordinates

@@ -26,7 +26,12 @@ struct Overlap {
 // two polygons' vertex means, and the chord is the overlap's extent perpendicular to it.
 // Swapping a and b gives the same area, centroid, chord, chord midpoint and normal extent, and
 // the opposite normal.
-bool polygon_overlap(const Vec2* a, int na, const Vec2* b, int nb, Overlap& out);
+// `parts` may leave out what the caller does not read: without kChordMidpoint the chord midpoint
+// is the centroid, without kNormalExtent the normal extent is 0; every other field is the same to
+// the bit.
+enum OverlapParts : unsigned { kChordMidpoint = 1, kNormalExtent = 2, kAllOverlapParts = 3 };
+bool polygon_overlap(const Vec2* a, int na, const Vec2* b, int nb, Overlap& out,
+                     unsigned parts = kAllOverlapParts);
 
 // Overlap of a convex counter-clockwise polygon with the solid half-plane behind a wall line:
 // the solid is { x : dot(x - point, inward) < 0 }, where `inward` is the unit normal of the

@@ -105,6 +105,12 @@ void evaluate_pairs(const Particles& p, const PairTable& props, const ContactSet
   const bool relative_dashpot =
       settings.damping == Damping::Viscous && settings.frame == DampingFrame::Relative;
   const bool energy_law = settings.normal == NormalLaw::Energy;
+  // What the contact law reads of the overlap beyond area, centroid, normal and chord.
+  const unsigned parts =
+      (energy_law ? kChordMidpoint : 0u) |
+      (settings.damping == Damping::Viscous && settings.dashpot == DashpotStiffness::Contact
+           ? kNormalExtent
+           : 0u);
   SeparatingEdge* edges = c.separating_edge.size() == c.size() ? c.separating_edge.data() : nullptr;
   for (long k = first; k < last; ++k) {
     const int i = c.pairs[k].i;
@@ -122,7 +128,7 @@ void evaluate_pairs(const Particles& p, const PairTable& props, const ContactSet
       SeparatingEdge scratch = kNoSeparatingEdge;  // a list not sized by replace_pairs
       SeparatingEdge& edge = edges != nullptr ? edges[k] : scratch;
       if (!separated_by(a, na, b, nb, edge)) {
-        overlap = polygon_overlap(a, na, b, nb, ov);
+        overlap = polygon_overlap(a, na, b, nb, ov, parts);
         edge = overlap ? kNoSeparatingEdge : find_separating_edge(a, na, b, nb);
       }
     }
