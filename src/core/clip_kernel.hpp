@@ -4,6 +4,8 @@
 // area and centroid of the result. Header-only and inline, so that polygon_overlap (the hot
 // path of a step) compiles to the same code as when the kernel was private to it; callers
 // outside core use core/clip.hpp.
+#include <emmintrin.h>
+
 #include <cmath>
 
 #include "core/shape.hpp"
@@ -45,23 +47,34 @@ enum class ClipResult { kUnchanged, kClipped, kEmpty };
 // guard. A vertex exactly on the line is kept and never duplicated by a crossing point. Edges of
 // the result along the line get on_clipper = tag.
 // `in` is modified only in its slot `count` (a copy of vertex 0, so that no index wraps).
+//
+// The sides are computed two vertices at a time (SSE2: each lane the same IEEE operations as the
+// scalar expression, so the same bits), the copy of vertex 0 after the last one included, which
+// lets an odd count end on a whole pair (its side[m] is side[0]).
 inline ClipResult clip_by_line(ClipPolygon& in, ClipPolygon& out, double start_x, double start_y,
                                double edge_x, double edge_y, unsigned char tag) {
   const int m = in.count;
-  double side[kCapacity];
-  double lowest = INFINITY, highest = -INFINITY;
-  for (int i = 0; i < m; ++i) {
-    side[i] = edge_x * (in.y[i] - start_y) - edge_y * (in.x[i] - start_x);
-    lowest = min_of(lowest, side[i]);
-    highest = max_of(highest, side[i]);
-  }
-  if (!(lowest < 0.0)) return ClipResult::kUnchanged;
-  if (!(highest > 0.0) || m > kMaxClipInput) return ClipResult::kEmpty;
-
+  double side[kCapacity + 1];
   // A copy of vertex 0 after the last one, so that edge i always runs from i to i + 1.
-  side[m] = side[0];
   in.x[m] = in.x[0];
   in.y[m] = in.y[0];
+  const __m128d ex = _mm_set1_pd(edge_x), ey = _mm_set1_pd(edge_y);
+  const __m128d sx = _mm_set1_pd(start_x), sy = _mm_set1_pd(start_y);
+  __m128d low = _mm_set1_pd(INFINITY), high = _mm_set1_pd(-INFINITY);
+  for (int i = 0; i < m; i += 2) {  // vertices i and i + 1 <= m
+    const __m128d x = _mm_loadu_pd(in.x + i), y = _mm_loadu_pd(in.y + i);
+    const __m128d s =
+        _mm_sub_pd(_mm_mul_pd(ex, _mm_sub_pd(y, sy)), _mm_mul_pd(ey, _mm_sub_pd(x, sx)));
+    _mm_storeu_pd(side + i, s);
+    low = _mm_min_pd(s, low);  // s < low ? s : low, as min_of: a NaN side is passed over
+    high = _mm_max_pd(s, high);
+  }
+  const double lowest = min_of(_mm_cvtsd_f64(low), _mm_cvtsd_f64(_mm_unpackhi_pd(low, low)));
+  const double highest = max_of(_mm_cvtsd_f64(high), _mm_cvtsd_f64(_mm_unpackhi_pd(high, high)));
+  if (!(lowest < 0.0)) return ClipResult::kUnchanged;
+  if (!(highest > 0.0) || m > kMaxClipInput) return ClipResult::kEmpty;
+  side[m] = side[0];  // an even count ends before it
+
   int n = 0;
   for (int i = 0; i < m; ++i) {
     const int j = i + 1;
