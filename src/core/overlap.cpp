@@ -25,6 +25,8 @@
 //     mean(Q) - mean(P) (+x if the means coincide), the chord the overlap's extent across it.
 #include "core/overlap.hpp"
 
+#include <emmintrin.h>
+
 #include <cmath>
 #include <cstring>
 
@@ -106,48 +108,67 @@ bool comes_before(const Vec2* a, int na, const Vec2* b, int nb) {
 
 // Steps 2-7 of the algorithm for the canonical order: P clipped by Q, normal from P to Q.
 bool overlap_in_order(const Vec2* p, int np, const Vec2* q, int nq, Overlap& out, unsigned parts) {
-  // Local coordinates about P's first vertex.
+  // Local coordinates about P's first vertex. The loops run on SSE2 pairs: (x, y) of one vertex,
+  // or the same coordinate of two vertices; each lane does the scalar code's IEEE operations in
+  // its order (the sums vertex by vertex), so the bits are those of the scalar loops.
   const Vec2 origin = p[0];
+  const __m128d origin_xy = _mm_loadu_pd(&p[0].x);
   ClipPolygon buffers[2];
   ClipPolygon* current = &buffers[0];
   ClipPolygon* next = &buffers[1];
   std::memset(current->on_clipper, 0, kMaxVertices);  // constant size: one store, no call
-  double p_sum_x = 0.0, p_sum_y = 0.0;
+  __m128d p_sum = _mm_setzero_pd();
   for (int i = 0; i < np; ++i) {
-    const double x = p[i].x - origin.x, y = p[i].y - origin.y;
-    current->x[i] = x;
-    current->y[i] = y;
-    p_sum_x += x;
-    p_sum_y += y;
+    const __m128d v = _mm_sub_pd(_mm_loadu_pd(&p[i].x), origin_xy);
+    _mm_storel_pd(current->x + i, v);
+    _mm_storeh_pd(current->y + i, v);
+    p_sum = _mm_add_pd(p_sum, v);
   }
+  current->x[np] = current->x[0];  // the wrap copy: the pairs below end on it for an odd count
+  current->y[np] = current->y[0];
   current->count = np;
-  double qx[kMaxVertices + 1], qy[kMaxVertices + 1];  // one more: edge k runs from k to k + 1
-  double q_sum_x = 0.0, q_sum_y = 0.0;
+  double qx[kMaxVertices + 2], qy[kMaxVertices + 2];  // one more: edge k runs from k to k + 1
+  __m128d q_sum = _mm_setzero_pd();
   for (int j = 0; j < nq; ++j) {
-    const double x = q[j].x - origin.x, y = q[j].y - origin.y;
-    qx[j] = x;
-    qy[j] = y;
-    q_sum_x += x;
-    q_sum_y += y;
+    const __m128d v = _mm_sub_pd(_mm_loadu_pd(&q[j].x), origin_xy);
+    _mm_storel_pd(qx + j, v);
+    _mm_storeh_pd(qy + j, v);
+    q_sum = _mm_add_pd(q_sum, v);
   }
   qx[nq] = qx[0];
   qy[nq] = qy[0];
   // mean(Q) - mean(P). The same arithmetic for both means: exactly zero for identical pairs.
-  const Vec2 centre_line = {q_sum_x * kInverseCount[nq] - p_sum_x * kInverseCount[np],
-                            q_sum_y * kInverseCount[nq] - p_sum_y * kInverseCount[np]};
-  double p_high = -INFINITY;
-  for (int i = 0; i < np; ++i) {
-    p_high = max_of(p_high, current->x[i] * centre_line.x + current->y[i] * centre_line.y);
+  const __m128d centre = _mm_sub_pd(_mm_mul_pd(q_sum, _mm_set1_pd(kInverseCount[nq])),
+                                    _mm_mul_pd(p_sum, _mm_set1_pd(kInverseCount[np])));
+  const Vec2 centre_line = {_mm_cvtsd_f64(centre), _mm_cvtsd_f64(_mm_unpackhi_pd(centre, centre))};
+  const __m128d cx = _mm_set1_pd(centre_line.x), cy = _mm_set1_pd(centre_line.y);
+  // P's support along the centre line: max_of over the vertices (the wrap copy repeats vertex 0).
+  __m128d high = _mm_set1_pd(-INFINITY);
+  for (int i = 0; i < np; i += 2) {
+    const __m128d s = _mm_add_pd(_mm_mul_pd(_mm_loadu_pd(current->x + i), cx),
+                                 _mm_mul_pd(_mm_loadu_pd(current->y + i), cy));
+    high = _mm_max_pd(s, high);  // s > high ? s : high, as max_of
   }
-  double q_low = INFINITY;
-  int q_nearest = 0;     // Q's vertex farthest towards P along the centre line
-  unsigned q_below = 0;  // bit j: Q's vertex j lies below P's support along the centre line
-  for (int j = 0; j < nq; ++j) {
-    const double s = qx[j] * centre_line.x + qy[j] * centre_line.y;
-    q_nearest = s < q_low ? j : q_nearest;
-    q_low = min_of(q_low, s);
-    q_below |= unsigned(s < p_high) << j;
+  const double p_high = max_of(_mm_cvtsd_f64(high), _mm_cvtsd_f64(_mm_unpackhi_pd(high, high)));
+  // Q's projections: their least value, the first vertex that has it (Q's vertex farthest
+  // towards P, as the scalar running minimum found it) and bit j of q_below: vertex j lies below
+  // P's support along the centre line.
+  const __m128d p_high2 = _mm_set1_pd(p_high);
+  __m128d low = _mm_set1_pd(INFINITY);
+  double q_side[kMaxVertices + 2];
+  unsigned q_below = 0;
+  for (int j = 0; j < nq; j += 2) {
+    const __m128d s =
+        _mm_add_pd(_mm_mul_pd(_mm_loadu_pd(qx + j), cx), _mm_mul_pd(_mm_loadu_pd(qy + j), cy));
+    _mm_storeu_pd(q_side + j, s);
+    low = _mm_min_pd(s, low);
+    q_below |= unsigned(_mm_movemask_pd(_mm_cmplt_pd(s, p_high2))) << j;
   }
+  q_below &= (2u << (nq - 1)) - 1;  // not the wrap copy's bit
+  const double q_low = min_of(_mm_cvtsd_f64(low), _mm_cvtsd_f64(_mm_unpackhi_pd(low, low)));
+  int q_nearest = 0;
+  while (q_nearest < nq && !(q_side[q_nearest] == q_low)) ++q_nearest;
+  if (q_nearest == nq) q_nearest = 0;  // no finite least value (not for finite outlines)
   const bool means_differ = centre_line.x != 0.0 || centre_line.y != 0.0;
   if (means_differ && p_high <= q_low) return false;
 
