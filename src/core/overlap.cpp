@@ -25,6 +25,8 @@
 //     mean(Q) - mean(P) (+x if the means coincide), the chord the overlap's extent across it.
 #include "core/overlap.hpp"
 
+#include <emmintrin.h>
+
 #include <cmath>
 #include <cstring>
 
@@ -63,6 +65,32 @@ double extent_across(const ClipPolygon& poly, Vec2 normal) {
   return high - low;
 }
 
+// The point of the energy law's force line nearest the crossing points' mean (local coordinates
+// about `origin`, the result in world coordinates): with E that mean and q = sum over P-arcs of
+// (|end|^2 - |start|^2) / 2, the line x . D = q runs along the normal and through (S1 + S2) / 2 for
+// one arc. Deep overlaps can have several (convex outlines may cross 2k times): then the nearest
+// point to E, so that the energy law's torque is exact for any count.
+Vec2 chord_midpoint(const ClipPolygon& poly, Vec2 origin, double chord_x, double chord_y) {
+  double ends_x = 0.0, ends_y = 0.0, moment = 0.0;
+  int ends = 0;
+  unsigned char before = poly.on_clipper[poly.count - 1];
+  for (int i = 0; i < poly.count; ++i) {
+    const unsigned char here = poly.on_clipper[i];
+    if (before != here) {
+      const double sign = here ? 1.0 : -1.0;
+      ends_x += poly.x[i];
+      ends_y += poly.y[i];
+      moment += sign * 0.5 * (poly.x[i] * poly.x[i] + poly.y[i] * poly.y[i]);
+      ++ends;
+    }
+    before = here;
+  }
+  const double chord2 = chord_x * chord_x + chord_y * chord_y;
+  const Vec2 mean = Vec2{ends_x, ends_y} / static_cast<double>(ends);
+  const double along = (moment - (mean.x * chord_x + mean.y * chord_y)) / chord2;
+  return origin + mean + Vec2{chord_x, chord_y} * along;
+}
+
 Vec2 unit_or_x(Vec2 v) {
   const double length = std::hypot(v.x, v.y);  // hypot: no underflow for tiny v
   return length > 0.0 ? v / length : Vec2{1.0, 0.0};
@@ -79,49 +107,68 @@ bool comes_before(const Vec2* a, int na, const Vec2* b, int nb) {
 }
 
 // Steps 2-7 of the algorithm for the canonical order: P clipped by Q, normal from P to Q.
-bool overlap_in_order(const Vec2* p, int np, const Vec2* q, int nq, Overlap& out) {
-  // Local coordinates about P's first vertex.
+bool overlap_in_order(const Vec2* p, int np, const Vec2* q, int nq, Overlap& out, unsigned parts) {
+  // Local coordinates about P's first vertex. The loops run on SSE2 pairs: (x, y) of one vertex,
+  // or the same coordinate of two vertices; each lane does the scalar code's IEEE operations in
+  // its order (the sums vertex by vertex), so the bits are those of the scalar loops.
   const Vec2 origin = p[0];
+  const __m128d origin_xy = _mm_loadu_pd(&p[0].x);
   ClipPolygon buffers[2];
   ClipPolygon* current = &buffers[0];
   ClipPolygon* next = &buffers[1];
   std::memset(current->on_clipper, 0, kMaxVertices);  // constant size: one store, no call
-  double p_sum_x = 0.0, p_sum_y = 0.0;
+  __m128d p_sum = _mm_setzero_pd();
   for (int i = 0; i < np; ++i) {
-    const double x = p[i].x - origin.x, y = p[i].y - origin.y;
-    current->x[i] = x;
-    current->y[i] = y;
-    p_sum_x += x;
-    p_sum_y += y;
+    const __m128d v = _mm_sub_pd(_mm_loadu_pd(&p[i].x), origin_xy);
+    _mm_storel_pd(current->x + i, v);
+    _mm_storeh_pd(current->y + i, v);
+    p_sum = _mm_add_pd(p_sum, v);
   }
+  current->x[np] = current->x[0];  // the wrap copy: the pairs below end on it for an odd count
+  current->y[np] = current->y[0];
   current->count = np;
-  double qx[kMaxVertices + 1], qy[kMaxVertices + 1];  // one more: edge k runs from k to k + 1
-  double q_sum_x = 0.0, q_sum_y = 0.0;
+  double qx[kMaxVertices + 2], qy[kMaxVertices + 2];  // one more: edge k runs from k to k + 1
+  __m128d q_sum = _mm_setzero_pd();
   for (int j = 0; j < nq; ++j) {
-    const double x = q[j].x - origin.x, y = q[j].y - origin.y;
-    qx[j] = x;
-    qy[j] = y;
-    q_sum_x += x;
-    q_sum_y += y;
+    const __m128d v = _mm_sub_pd(_mm_loadu_pd(&q[j].x), origin_xy);
+    _mm_storel_pd(qx + j, v);
+    _mm_storeh_pd(qy + j, v);
+    q_sum = _mm_add_pd(q_sum, v);
   }
   qx[nq] = qx[0];
   qy[nq] = qy[0];
   // mean(Q) - mean(P). The same arithmetic for both means: exactly zero for identical pairs.
-  const Vec2 centre_line = {q_sum_x * kInverseCount[nq] - p_sum_x * kInverseCount[np],
-                            q_sum_y * kInverseCount[nq] - p_sum_y * kInverseCount[np]};
-  double p_high = -INFINITY;
-  for (int i = 0; i < np; ++i) {
-    p_high = max_of(p_high, current->x[i] * centre_line.x + current->y[i] * centre_line.y);
+  const __m128d centre = _mm_sub_pd(_mm_mul_pd(q_sum, _mm_set1_pd(kInverseCount[nq])),
+                                    _mm_mul_pd(p_sum, _mm_set1_pd(kInverseCount[np])));
+  const Vec2 centre_line = {_mm_cvtsd_f64(centre), _mm_cvtsd_f64(_mm_unpackhi_pd(centre, centre))};
+  const __m128d cx = _mm_set1_pd(centre_line.x), cy = _mm_set1_pd(centre_line.y);
+  // P's support along the centre line: max_of over the vertices (the wrap copy repeats vertex 0).
+  __m128d high = _mm_set1_pd(-INFINITY);
+  for (int i = 0; i < np; i += 2) {
+    const __m128d s = _mm_add_pd(_mm_mul_pd(_mm_loadu_pd(current->x + i), cx),
+                                 _mm_mul_pd(_mm_loadu_pd(current->y + i), cy));
+    high = _mm_max_pd(s, high);  // s > high ? s : high, as max_of
   }
-  double q_low = INFINITY;
-  int q_nearest = 0;     // Q's vertex farthest towards P along the centre line
-  unsigned q_below = 0;  // bit j: Q's vertex j lies below P's support along the centre line
-  for (int j = 0; j < nq; ++j) {
-    const double s = qx[j] * centre_line.x + qy[j] * centre_line.y;
-    q_nearest = s < q_low ? j : q_nearest;
-    q_low = min_of(q_low, s);
-    q_below |= unsigned(s < p_high) << j;
+  const double p_high = max_of(_mm_cvtsd_f64(high), _mm_cvtsd_f64(_mm_unpackhi_pd(high, high)));
+  // Q's projections: their least value, the first vertex that has it (Q's vertex farthest
+  // towards P, as the scalar running minimum found it) and bit j of q_below: vertex j lies below
+  // P's support along the centre line.
+  const __m128d p_high2 = _mm_set1_pd(p_high);
+  __m128d low = _mm_set1_pd(INFINITY);
+  double q_side[kMaxVertices + 2];
+  unsigned q_below = 0;
+  for (int j = 0; j < nq; j += 2) {
+    const __m128d s =
+        _mm_add_pd(_mm_mul_pd(_mm_loadu_pd(qx + j), cx), _mm_mul_pd(_mm_loadu_pd(qy + j), cy));
+    _mm_storeu_pd(q_side + j, s);
+    low = _mm_min_pd(s, low);
+    q_below |= unsigned(_mm_movemask_pd(_mm_cmplt_pd(s, p_high2))) << j;
   }
+  q_below &= (2u << (nq - 1)) - 1;  // not the wrap copy's bit
+  const double q_low = min_of(_mm_cvtsd_f64(low), _mm_cvtsd_f64(_mm_unpackhi_pd(low, low)));
+  int q_nearest = 0;
+  while (q_nearest < nq && !(q_side[q_nearest] == q_low)) ++q_nearest;
+  if (q_nearest == nq) q_nearest = 0;  // no finite least value (not for finite outlines)
   const bool means_differ = centre_line.x != 0.0 || centre_line.y != 0.0;
   if (means_differ && p_high <= q_low) return false;
 
@@ -157,12 +204,8 @@ bool overlap_in_order(const Vec2* p, int np, const Vec2* q, int nq, Overlap& out
   if (!area_and_centroid(*current, shape)) return false;
 
   // Chord vector D = sum over P-arcs of (end - start); see step 6 above.
-  // Beside it, the crossing points' mean E and the moment sum q = sum over arcs of
-  // (|end|^2 - |start|^2) / 2 of the force line (see chord_midpoint below).
   const ClipPolygon& poly = *current;
   double chord_x = 0.0, chord_y = 0.0;
-  double ends_x = 0.0, ends_y = 0.0, moment = 0.0;
-  int ends = 0;
   int clipper_edges = 0;
   unsigned char before = poly.on_clipper[poly.count - 1];
   for (int i = 0; i < poly.count; ++i) {
@@ -172,53 +215,41 @@ bool overlap_in_order(const Vec2* p, int np, const Vec2* q, int nq, Overlap& out
       const double sign = here ? 1.0 : -1.0;  // P-arc ends here / starts here
       chord_x += sign * poly.x[i];
       chord_y += sign * poly.y[i];
-      ends_x += poly.x[i];
-      ends_y += poly.y[i];
-      moment += sign * 0.5 * (poly.x[i] * poly.x[i] + poly.y[i] * poly.y[i]);
-      ++ends;
     }
     before = here;
   }
   const double chord2 = chord_x * chord_x + chord_y * chord_y;
   const bool has_arcs = clipper_edges > 0 && clipper_edges < poly.count;
   out.centroid = origin + shape.centroid;
+  out.chord_midpoint = out.centroid;
   if (has_arcs && chord2 > kChordNoise * kChordNoise * shape.extent2) {
     const double chord = std::sqrt(chord2);
     out.normal = {chord_y / chord, -chord_x / chord};
     out.chord = chord;
-    // The line x . D = q, along the normal: through (S1 + S2) / 2 for one arc. Deep overlaps
-    // can have several (convex outlines may cross 2k times): the point of that line nearest the
-    // crossing points' mean, so that the energy law's torque is exact for any count.
-    const Vec2 mean = Vec2{ends_x, ends_y} / static_cast<double>(ends);
-    const double along = (moment - (mean.x * chord_x + mean.y * chord_y)) / chord2;
-    out.chord_midpoint = origin + mean + Vec2{chord_x, chord_y} * along;
+    if (parts & kChordMidpoint) out.chord_midpoint = chord_midpoint(poly, origin, chord_x, chord_y);
   } else {
     out.normal = unit_or_x(centre_line);
     out.chord = extent_across(poly, out.normal);
-    out.chord_midpoint = out.centroid;
   }
-  out.normal_extent = extent_across(poly, perp(out.normal));  // along perp(perp(n)) = -n
+  // Along perp(perp(n)) = -n.
+  out.normal_extent = parts & kNormalExtent ? extent_across(poly, perp(out.normal)) : 0.0;
   out.area = shape.area;
   return true;
 }
 
 }  // namespace
 
-bool polygon_overlap(const Vec2* a, int na, const Vec2* b, int nb, Overlap& out) {
+bool polygon_overlap(const Vec2* a, int na, const Vec2* b, int nb, Overlap& out, unsigned parts) {
   if (na < kMinVertices || nb < kMinVertices || na > kMaxVertices || nb > kMaxVertices) {
     return false;
   }
+  // overlap_in_order writes `out` only once it has found an overlap.
   if (comes_before(b, nb, a, na)) {
-    Overlap result;
-    if (!overlap_in_order(b, nb, a, na, result)) return false;
-    result.normal = -result.normal;
-    out = result;
+    if (!overlap_in_order(b, nb, a, na, out, parts)) return false;
+    out.normal = -out.normal;
     return true;
   }
-  Overlap result;
-  if (!overlap_in_order(a, na, b, nb, result)) return false;
-  out = result;
-  return true;
+  return overlap_in_order(a, na, b, nb, out, parts);
 }
 
 // One Sutherland-Hodgman pass of `a` against the solid side of the wall line, in coordinates
