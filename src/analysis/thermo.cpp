@@ -7,6 +7,7 @@
 #include "analysis/fabric.hpp"
 #include "analysis/measure.hpp"
 #include "analysis/soil.hpp"
+#include "analysis/water_permeability.hpp"
 #include "boundary/servo.hpp"
 #include "sim/simulation.hpp"
 #include "util/constants.hpp"
@@ -74,6 +75,8 @@ const std::map<std::string, Getter>& getters() {
       {"teq", [](const Simulation& s) { return equalisation_time(s); }},
       {"drainage", [](const Simulation& s) { return drainage_number(s); }},
       {"uflow", [](const Simulation& s) { return flow_pressure(s); }},
+      {"kx", [](const Simulation& s) { return running_permeability(s, 0); }},
+      {"ky", [](const Simulation& s) { return running_permeability(s, 1); }},
       {"ptot", [](const Simulation& s) { return total_mean_stress(s); }},
       {"wxx",
        [](const Simulation& s) { return pair_stress(active_walls(s), kPairX, s.thickness()); }},

@@ -215,9 +215,17 @@ void PoreNetwork::remesh(const Particles& particles, const Walls& walls) {
 
   const std::vector<double> lengths = pipe_lengths(mesh_, positions);
   pipe_conductance_.resize(lengths.size());
-  for (std::size_t k = 0; k < lengths.size(); ++k)
-    pipe_conductance_[k] =
-        pipe_conductance(settings_.diameter, settings_.viscosity, lengths[k], settings_.thickness);
+  if (settings_.pipes == PipeModel::kThroat) {
+    const std::vector<double> apertures = throat_apertures(mesh_, positions, particles, walls);
+    for (std::size_t k = 0; k < lengths.size(); ++k)
+      pipe_conductance_[k] =
+          pipe_conductance(throat_diameter(settings_.diameter, apertures[k], mesh_.spacing),
+                           settings_.viscosity, lengths[k], settings_.thickness);
+  } else {
+    for (std::size_t k = 0; k < lengths.size(); ++k)
+      pipe_conductance_[k] = pipe_conductance(settings_.diameter, settings_.viscosity, lengths[k],
+                                              settings_.thickness);
+  }
   const std::vector<double> faces = wall_face_lengths(mesh_, positions, walls);
   face_conductance_.resize(faces.size());
   for (std::size_t k = 0; k < faces.size(); ++k)

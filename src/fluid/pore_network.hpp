@@ -51,6 +51,7 @@
 #include "fluid/pore_geometry.hpp"
 #include "fluid/pore_mesh.hpp"
 #include "fluid/pore_remap.hpp"
+#include "fluid/pore_throats.hpp"
 #include "fluid/pressure_solver.hpp"
 #include "fluid/wall_drift.hpp"
 
@@ -96,6 +97,9 @@ struct PoreNetworkSettings {
   // the same to 1 Pa and the extremes to 3 Pa.
   double tolerance = 10.0;
   int refactor_iterations = 1;
+  // `pipes throat`: each pipe's diameter from its throat's aperture, D the calibration
+  // (fluid/pore_throats.hpp); uniform (the default, the reference study's): every pipe D.
+  PipeModel pipes = PipeModel::kUniform;
 };
 
 // The ranges of the water's settings, one rule for every place a user's value enters (`undrained
@@ -232,6 +236,10 @@ public:
   // Phi_i (m^3): each pore's vapour; empty without cavitation.
   const std::vector<double>& vapour() const { return vapour_; }
   const FlowLinks& links() const { return solver_.links(); }
+  // Every pipe's conductance (mesh().pipes' order) and every wall face's, open or not
+  // (mesh().wall_faces' order), m^3/(Pa s), as the last remesh set them.
+  const std::vector<double>& pipe_conductances() const { return pipe_conductance_; }
+  const std::vector<double>& face_conductances() const { return face_conductance_; }
   const PressureSolver& solver() const { return solver_; }
 
   // Imposes pressures (tests, restarts): one value per pore.

@@ -25,6 +25,14 @@ bool read_flag(const RestartGroup& g, const std::string& name) {
   return flag == 1;
 }
 
+PipeModel read_pipe_model(const RestartGroup& g, const std::string& name) {
+  const std::string word = g.get_string(name);
+  if (word == "throat") return PipeModel::kThroat;
+  if (word == "uniform") return PipeModel::kUniform;
+  g.fail(name, "must be 'uniform' or 'throat' (got '" + word + "')");
+  return PipeModel::kUniform;
+}
+
 void check_water_settings(const RestartGroup& g, const std::string& field,
                           const PoreNetworkSettings& settings) {
   double value = 0.0;

@@ -42,6 +42,9 @@ bool read_flag(const RestartGroup& g, const std::string& name);
 void check_water_settings(const RestartGroup& g, const std::string& field,
                           const PoreNetworkSettings& settings);
 
+// String attribute `name`: the pipes of `undrained cylinder ... pipes` ("uniform" or "throat").
+PipeModel read_pipe_model(const RestartGroup& g, const std::string& name);
+
 // |value - expected| <= 1e-9 |expected|, expected finite.
 bool agrees(double value, double expected);
 

@@ -56,6 +56,8 @@ void write_laboratory(const Simulation& sim, const RestartGroup& g) {
   g.set_doubles("cylinder",
                 {c.kw, c.viscosity, c.diameter, c.u0, static_cast<double>(c.remesh_every)});
   if (c.cavitates()) g.set_double("cylinder_cavitation", c.vapour_pressure);
+  // Added with the throat model; absent: uniform pipes (files of the default stay as they were).
+  if (c.pipes != PipeModel::kUniform) g.set_string("cylinder_pipes", pipe_model_name(c.pipes));
   std::vector<double> drains;
   for (const Drain& d : lab.drains) {
     drains.push_back(d.open ? 1.0 : 0.0);
@@ -207,6 +209,7 @@ RestartInstall read_laboratory(const RestartGroup& g) {
       g.fail("cylinder_cavitation",
              problem + " (got " + value_text(lab.cylinder.vapour_pressure) + ")");
   }
+  if (g.has_attribute("cylinder_pipes")) lab.cylinder.pipes = read_pipe_model(g, "cylinder_pipes");
   if (g.has_attribute("drains")) lab.drains = read_drains(g);
   check_laboratory(g, lab);
   return [lab](Simulation& sim) { sim.lab() = lab; };

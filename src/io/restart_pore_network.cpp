@@ -69,6 +69,8 @@ void write_pore_network(const Simulation& sim, const RestartGroup& g) {
   g.set_doubles("settings", {c.kw, c.viscosity, c.diameter, c.u0, c.thickness, c.spacing,
                              c.tolerance, static_cast<double>(c.refactor_iterations)});
   g.set_string("solver", c.solver == SolverKind::kCholesky ? "cholesky" : "kept_factor");
+  // Added with the throat model; absent: uniform pipes (files of the default stay as they were).
+  if (c.pipes != PipeModel::kUniform) g.set_string("pipes", pipe_model_name(c.pipes));
   g.set_integer("remesh_every", water->remesh_every());
   const double limit = water->step_limit();
   g.set_double("step_limit", std::isfinite(limit) ? limit : 0.0);  // 0: no limit
@@ -224,6 +226,7 @@ RestartInstall read_pore_network(const RestartGroup& g) {
     s.settings.solver = SolverKind::kKeptFactor;
   else
     g.fail("solver", "unknown solver '" + solver + "'");
+  if (g.has_attribute("pipes")) s.settings.pipes = read_pipe_model(g, "pipes");
   const std::int64_t remesh_every = g.get_integer("remesh_every");
   if (remesh_every < 1) g.fail("remesh_every", "must be at least 1");
   double step_limit = g.get_double("step_limit");

@@ -58,7 +58,7 @@ void set_drainage(Simulation& sim, Drainage drainage, const PoreNetworkSettings&
   const PoreNetworkSettings& has = made->network().settings();
   const bool same =
       drainage == Drainage::Cylinder && has.kw == water.kw && has.viscosity == water.viscosity &&
-      has.diameter == water.diameter && has.u0 == water.u0 &&
+      has.diameter == water.diameter && has.pipes == water.pipes && has.u0 == water.u0 &&
       made->remesh_every() == water.remesh_every &&
       (has.vapour_pressure == water.vapour_pressure || (!has.cavitates() && !water.cavitates()));
   if (same) return;

@@ -15,6 +15,7 @@
 
 #include "fixture.hpp"
 #include "io/restart.hpp"
+#include "sim/pore_pressure.hpp"
 
 namespace fs = std::filesystem;
 
@@ -120,6 +121,9 @@ TEST_F(RestartRoundTrip, ACheckpointOnTheLastStepOfAShearIsTheStateTheRunLeavesA
   } modes[] = {{"drained", "consolidate 100e3\n"},
                {"undrained constant_volume", "consolidate 100e3\n"},
                {"undrained cylinder kw 2.2e8 viscosity 1e-3 diameter 450e-6 u0 10e3 remesh 50",
+                "consolidate 100e3\n"},
+               {"undrained cylinder kw 2.2e8 viscosity 1e-3 diameter 450e-6 u0 10e3 remesh 50 "
+                "pipes throat",
                 "consolidate 100e3\n"}};
   for (const auto& mode : modes) {
     SCOPED_TRACE(mode.drainage);
@@ -130,7 +134,14 @@ TEST_F(RestartRoundTrip, ACheckpointOnTheLastStepOfAShearIsTheStateTheRunLeavesA
     EXPECT_EQ(read_bytes("ck.h5"), read_bytes("after.h5"));
     // Continued from the checkpoint and from the state in memory: the same end state.
     run("shear resume strain 0.003\nwrite_restart direct.h5\n");
-    run("clear\nread_restart ck.h5\nshear resume strain 0.003\nwrite_restart resumed.h5\n");
+    run("clear\nread_restart ck.h5\n");
+    // The pipe model travels with the laboratory's water and with the network's.
+    const bool throat = std::string(mode.drainage).find("throat") != std::string::npos;
+    const auto model = throat ? polydem::PipeModel::kThroat : polydem::PipeModel::kUniform;
+    EXPECT_EQ(sim().lab().cylinder.pipes, model);
+    if (const auto* water = sim().find_force<polydem::PorePressure>())
+      EXPECT_EQ(water->network().settings().pipes, model);
+    run("shear resume strain 0.003\nwrite_restart resumed.h5\n");
     EXPECT_EQ(read_bytes("resumed.h5"), read_bytes("direct.h5"));
   }
 }

@@ -1,5 +1,5 @@
 // undrained constant_volume | undrained cylinder kw KW viscosity MU diameter D u0 U0 [remesh N]
-//                                               [cavitation PV]
+//                                               [cavitation PV] [pipes uniform|throat]
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -14,12 +14,17 @@ namespace {
 
 constexpr const char* kUsage =
     "undrained constant_volume [u0 U0 cavitation PV] | undrained cylinder kw KW viscosity MU "
-    "diameter D u0 U0 [remesh N] [cavitation PV]";
+    "diameter D u0 U0 [remesh N] [cavitation PV] [pipes uniform|throat]";
 
 PoreNetworkSettings parse_cylinder(const Args& args) {
-  const Keywords kw(
-      args, 1,
-      {{"kw", 1}, {"viscosity", 1}, {"diameter", 1}, {"u0", 1}, {"remesh", 1}, {"cavitation", 1}});
+  const Keywords kw(args, 1,
+                    {{"kw", 1},
+                     {"viscosity", 1},
+                     {"diameter", 1},
+                     {"u0", 1},
+                     {"remesh", 1},
+                     {"cavitation", 1},
+                     {"pipes", 1}});
   for (const char* required : {"kw", "viscosity", "diameter", "u0"})
     if (!kw.has(required)) throw Error(std::string("'") + required + "' is required: " + kUsage);
   PoreNetworkSettings c;
@@ -29,6 +34,11 @@ PoreNetworkSettings parse_cylinder(const Args& args) {
   c.u0 = kw.number("u0", 0.0);
   c.remesh_every = kw.integer("remesh", c.remesh_every);
   if (kw.has("cavitation")) c.vapour_pressure = kw.number("cavitation", 0.0);
+  const std::string pipes = kw.word("pipes", "uniform");
+  if (pipes == "throat")
+    c.pipes = PipeModel::kThroat;
+  else if (pipes != "uniform")
+    throw Error("pipes must be 'uniform' or 'throat', got '" + pipes + "'");
   // The water's ranges (fluid/pore_network.hpp), as restarts and the network check them; Kw up
   // to 100 times real water's (kMaxWaterBulkModulus says why; constant_volume is the stiff
   // limit).
