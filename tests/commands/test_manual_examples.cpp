@@ -204,6 +204,8 @@ TEST(ManualText, EveryLinkAndEveryPageNamedExists) {
     for (auto m = std::sregex_iterator(text.begin(), text.end(), page_name);
          m != std::sregex_iterator(); ++m) {
       const std::string name = (*m)[1];
+      // A study's report (tools/report.py) is a page a run writes, not one of the repository.
+      if (fs::path(name).filename() == "report.md") continue;
       const fs::path source = POLYDEM_SOURCE_DIR;
       EXPECT_TRUE(fs::exists(file.parent_path() / name) || fs::exists(source / name) ||
                   fs::exists(source / "manual" / name) ||
