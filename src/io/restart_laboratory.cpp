@@ -93,15 +93,7 @@ CyclicRecord read_cyclic(const RestartGroup& g) {
   c.cycles_to_criterion = v[18];
   c.criterion = static_cast<int>(v[19]);
   if (c.running) {
-    CyclicOptions o;
-    o.strain_controlled = c.strain_controlled;
-    o.q_mean = c.q_mean;
-    o.q_amp = c.q_amp;
-    o.strain_amp = c.strain_amp;
-    o.period = c.period;
-    o.cycles = c.cycles;
-    o.ru_limit = c.ru_limit;
-    o.da_limit = c.da_limit;
+    CyclicOptions o = cyclic_options_of(c);
     o.sigma3 = 1.0;  // the drained lateral stress is sigma3's, checked there
     const std::string problem = cyclic_options_problem(o);
     if (!problem.empty()) g.fail("cyclic", problem);

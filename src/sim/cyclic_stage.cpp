@@ -70,13 +70,7 @@ double cycle_phase(const Simulation& sim) {
   return n - std::floor(n);
 }
 
-CyclicOptions resume_cyclic_options(const Simulation& sim) {
-  const Laboratory& lab = sim.lab();
-  const CyclicRecord& c = lab.cyclic;
-  if (!c.running)
-    throw Error(
-        "no cyclic test to resume: the state was not saved during one (write it with "
-        "`restart N FILE` while `cyclic` runs)");
+CyclicOptions cyclic_options_of(const CyclicRecord& c) {
   CyclicOptions o;
   o.strain_controlled = c.strain_controlled;
   o.q_mean = c.q_mean;
@@ -86,10 +80,20 @@ CyclicOptions resume_cyclic_options(const Simulation& sim) {
   o.cycles = c.cycles;
   o.ru_limit = c.ru_limit;
   o.da_limit = c.da_limit;
-  o.drainage = lab.shear_drainage;
-  o.sigma3 = lab.sigma3;
   o.max_speed = c.max_speed;
   o.max_inertial = c.max_inertial;
+  return o;
+}
+
+CyclicOptions resume_cyclic_options(const Simulation& sim) {
+  const Laboratory& lab = sim.lab();
+  if (!lab.cyclic.running)
+    throw Error(
+        "no cyclic test to resume: the state was not saved during one (write it with "
+        "`restart N FILE` while `cyclic` runs)");
+  CyclicOptions o = cyclic_options_of(lab.cyclic);
+  o.drainage = lab.shear_drainage;
+  o.sigma3 = lab.sigma3;
   o.resume = true;
   return o;
 }

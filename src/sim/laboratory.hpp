@@ -333,6 +333,9 @@ struct CyclicOptions {
 };
 // The problem with a set of options, empty when none.
 std::string cyclic_options_problem(const CyclicOptions& options);
+// The options a cyclic record holds (the loading, its limits and caps; drainage, sigma3 and resume
+// as defaulted), for `cyclic resume` and the restart reader's checks.
+CyclicOptions cyclic_options_of(const CyclicRecord& record);
 // The options of the cyclic test recorded in sim.lab() for `cyclic resume`; throws when none runs.
 CyclicOptions resume_cyclic_options(const Simulation& sim);
 // Cycles since the start of the last cyclic test, (t - t0) / T (0 before one), and the phase in
