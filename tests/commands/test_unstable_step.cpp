@@ -1,4 +1,4 @@
-// The time step at its stability limit (issue 29; manual/commands/timestep.md): the multi-contact
+// The time step at its stability limit (manual/commands/timestep.md): the multi-contact
 // estimate (thermo dtmulti) against the measured limit of a dense sample sheared drained, the
 // unstable-step guard that stops a run beyond it, and the refusals and warnings of settings
 // beyond it.

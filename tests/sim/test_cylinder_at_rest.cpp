@@ -100,7 +100,7 @@ RestReading at_rest(const Simulation& sample, double u0, long steps) {
 
 }  // namespace
 
-// The check: at rest in water at a uniform pressure, dyn < 1e-4, for back pressures of
+// The check: at rest in water at a uniform pressure, dyn < 1e-4, for back pressures of
 // 300 kPa and 1 MPa, on the sample really at rest; and on both samples every stress adds up,
 // total = Love-Weber + the water's stress + dynamic, to round-off, with the water's stress the
 // back pressure plus the excess that the sample's creep builds in its sealed pores. Measured on

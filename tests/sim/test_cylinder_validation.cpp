@@ -1,5 +1,5 @@
-// The reference study's verification of the cylinder method, restated where it holds (issue 28;
-// manual/validation.md, "The cylinder method against constant volume"): with pipes that keep the
+// The reference study's verification of the cylinder method, restated where it holds
+// (manual/validation.md, "The cylinder method against constant volume"): with pipes that keep the
 // pores' pressures even (a small flow pressure, manual/commands/undrained.md "The drainage
 // number"), the cylinder method's excess pore pressure u and deviator q at 4% axial strain
 // approach those of the constant-volume method as the water's bulk modulus rises from 2.2e7 to
