@@ -128,8 +128,9 @@ void UnstableStepGuard::reset() {
 
 double contact_elastic_energy(const Simulation& sim) {
   const ContactList& c = sim.contacts();
+  if (c.touching.size() != c.size()) return 0.0;  // no force evaluation yet
   double energy = 0.0;
-  for (std::size_t k = 0; k < c.size() && c.touching.size() == c.size(); ++k)
+  for (std::size_t k = 0; k < c.size(); ++k)
     if (c.touching[k]) energy += 0.5 * std::fabs(c.normal_force[k]) * c.depth[k];
   return energy;
 }
